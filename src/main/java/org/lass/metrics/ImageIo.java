@@ -1,0 +1,85 @@
+package org.lass.metrics;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import javax.imageio.ImageIO;
+
+/** Reading and atomically writing PNG images, with errors that name the file. */
+public final class ImageIo {
+    private ImageIo() {
+    }
+
+    /**
+     * Writes a PNG atomically: into a temporary file in the target's folder (created if
+     * missing), then moved over the target, so readers never see a half-written image.
+     *
+     * @throws IOException naming the path when the image cannot be written
+     */
+    public static void writePng(BufferedImage image, Path target) throws IOException {
+        Path absolute = target.toAbsolutePath();
+        Path temp = null;
+        try {
+            Path folder = absolute.getParent();
+            Files.createDirectories(folder);
+            temp = Files.createTempFile(folder, "." + absolute.getFileName() + ".", ".tmp");
+            if (!ImageIO.write(image, "png", temp.toFile())) {
+                throw new IOException("no PNG writer for image type " + image.getType());
+            }
+            try {
+                Files.move(temp, absolute, StandardCopyOption.ATOMIC_MOVE,
+                        StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                // Same folder, so this only happens on unusual file systems; still a whole file.
+                Files.move(temp, absolute, StandardCopyOption.REPLACE_EXISTING);
+            }
+        } catch (IOException | RuntimeException e) {
+            if (temp != null) {
+                Files.deleteIfExists(temp);
+            }
+            throw new IOException("cannot write image " + target + ": " + describe(e), e);
+        }
+    }
+
+    /**
+     * Reads an image file (PNG, or any other format Java reads) as an 8-bit image.
+     *
+     * @throws IOException naming the path when the file is missing, unreadable or not an image
+     */
+    public static BufferedImage readImage(Path path) throws IOException {
+        BufferedImage image;
+        try (InputStream in = Files.newInputStream(path)) {
+            image = ImageIO.read(in);
+        } catch (NoSuchFileException e) {
+            throw new IOException("image file not found: " + path, e);
+        } catch (IOException | RuntimeException e) {
+            throw new IOException("cannot read image " + path + ": corrupt or unreadable ("
+                    + describe(e) + ")", e);
+        }
+        if (image == null) {
+            throw new IOException("cannot read image " + path + ": not a PNG or other known format");
+        }
+        return image;
+    }
+
+    /**
+     * Reads an image file into a display-referred {@link ImageBuffer} (values / 255).
+     *
+     * @throws IOException naming the path when the file is missing, unreadable or not an image
+     */
+    public static ImageBuffer readBuffer(Path path) throws IOException {
+        return ImageBuffer.fromDisplayImage(readImage(path));
+    }
+
+    /** The exception's type and message (file-system exceptions often carry only a path). */
+    private static String describe(Exception e) {
+        String message = e.getMessage();
+        String type = e.getClass().getSimpleName();
+        return message == null ? type : type + " " + message;
+    }
+}
