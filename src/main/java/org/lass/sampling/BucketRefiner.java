@@ -1,0 +1,309 @@
+package org.lass.sampling;
+
+import org.lass.grid.Node;
+import org.lass.grid.SampleGrid;
+import org.sunflow.core.Display;
+import org.sunflow.core.IntersectionState;
+import org.sunflow.core.Scene;
+import org.sunflow.core.ShadingState;
+import org.sunflow.image.Color;
+import org.sunflow.math.QMC;
+import org.sunflow.math.Vector3;
+
+/**
+ * Renders buckets for one thread: lays out the bucket's grid of subpixel corners, refines its
+ * nodes as the policy decides, fills unrefined nodes bilinearly and filters subpixels into pixels.
+ * Positions, QMC indices, jitter, traversal order and float arithmetic follow Sunflow's bucket
+ * sampler, so a policy that decides as Sunflow's does gives the same bits.
+ */
+final class BucketRefiner {
+    private final SamplerSettings settings;
+    private final Scene scene;
+    private final RefinePolicy policy;
+    private final RenderCounters counters;
+    private final int[] samplesPerPixel;
+    private final IntersectionState istate = new IntersectionState();
+    private final Node node = new Node();
+    private final int topLevel;
+    private SampleGrid grid;
+    private SampleGrid fullDepth;
+
+    BucketRefiner(SamplerSettings settings, Scene scene, RefinePolicy policy, int[] samplesPerPixel) {
+        this.settings = settings;
+        this.scene = scene;
+        this.policy = policy;
+        this.samplesPerPixel = samplesPerPixel;
+        this.topLevel = settings.levelOf(settings.maxStep);
+        this.counters = new RenderCounters(topLevel, settings.decisionLevels());
+    }
+
+    RenderCounters counters() {
+        return counters;
+    }
+
+    IntersectionState intersectionState() {
+        return istate;
+    }
+
+    /** Renders bucket (bx, by), shows it on the display and hands its grid to the observers. */
+    void renderBucket(Display display, int bx, int by, int sequence, int threadId,
+                      Iterable<BucketObserver> observers) throws Exception {
+        SamplerSettings s = settings;
+        int x0 = bx * s.bucketSize;
+        int y0 = by * s.bucketSize;
+        int bw = Math.min(s.bucketSize, s.imageWidth - x0);
+        int bh = Math.min(s.bucketSize, s.imageHeight - y0);
+        display.imagePrepare(x0, y0, bw, bh, threadId);
+
+        int border = s.filterBorder;
+        int sps = s.subpixelsPerPixel;
+        int gw = bw * sps + border * 2;
+        int gh = bh * sps + border * 2;
+        // Round up to whole coarsest nodes, plus the closing row and column of corners.
+        gw = (gw + (s.maxStep - 1)) & ~(s.maxStep - 1);
+        gh = (gh + (s.maxStep - 1)) & ~(s.maxStep - 1);
+        if (s.maxStep > 1) {
+            gw++;
+            gh++;
+        }
+        int sx0 = x0 * sps - border;
+        int sy0 = y0 * sps - border;
+        grid = layout(gw, gh, sx0, sy0);
+        fullDepth = null;
+        if (policy.needsFullDepth()) {
+            fullDepth = layout(gw, gh, sx0, sy0);
+            for (int i = 0; i < fullDepth.size(); i++) {
+                trace(fullDepth, i);
+            }
+            counters.fullDepthSamples += fullDepth.size();
+        }
+        policy.beginBucket(fullDepth);
+
+        for (int x = 0; x < gw - 1; x += s.maxStep) {
+            for (int y = 0; y < gh - 1; y += s.maxStep) {
+                refine(x, y, s.maxStep, s.topThreshold);
+            }
+        }
+        counters.buckets++;
+        BucketGeometry geometry = new BucketGeometry(x0, y0, bw, bh, gw, gh, border, s);
+        for (BucketObserver o : observers) {
+            o.bucketDone(sequence, geometry, grid);
+        }
+        countSamplesPerPixel(x0, y0, bw, bh, border);
+        filter(display, x0, y0, bw, bh);
+        grid = null;
+        fullDepth = null;
+    }
+
+    private SampleGrid layout(int gw, int gh, int sx0, int sy0) {
+        SamplerSettings s = settings;
+        SampleGrid g = new SampleGrid(gw, gh, sx0, sy0);
+        float invSubpixel = 1.0f / s.subpixelsPerPixel;
+        for (int y = 0, index = 0; y < gh; y++) {
+            for (int x = 0; x < gw; x++, index++) {
+                int sx = sx0 + x;
+                int sy = sy0 + y;
+                int j = sx & (s.sigmaLength - 1);
+                int k = sy & (s.sigmaLength - 1);
+                int qmc = (j << s.sigmaOrder) + QMC.sigma(k, s.sigmaOrder);
+                float dx = s.useJitter ? (float) QMC.halton(0, k) : 0.5f;
+                float dy = s.useJitter ? (float) QMC.halton(0, j) : 0.5f;
+                float rx = (sx + dx) * invSubpixel;
+                float ry = (sy + dy) * invSubpixel;
+                ry = s.imageHeight - ry;
+                g.rasterX[index] = rx;
+                g.rasterY[index] = ry;
+                g.qmcIndex[index] = qmc;
+                g.normalX[index] = 1f;
+                g.normalY[index] = 1f;
+                g.normalZ[index] = 1f;
+            }
+        }
+        return g;
+    }
+
+    private void refine(int x, int y, int step, float threshold) {
+        SampleGrid g = grid;
+        int i00 = x + y * g.width;
+        int i01 = i00 + step * g.width;
+        int i10 = i00 + step;
+        int i11 = i10 + step * g.width;
+        take(i00);
+        take(i01);
+        take(i10);
+        take(i11);
+        if (step > settings.minStep) {
+            int level = settings.levelOf(step);
+            int slot = level - topLevel;
+            node.set(g, x, y, step, level, threshold);
+            counters.nodesVisited[slot]++;
+            long t0 = System.nanoTime();
+            boolean split = policy.refine(node);
+            counters.policyNanos += System.nanoTime() - t0;
+            if (split) {
+                counters.nodesRefined[slot]++;
+                int half = step >> 1;
+                float next = threshold * 2;
+                refine(x, y, half, next);
+                refine(x + half, y, half, next);
+                refine(x, y + half, half, next);
+                refine(x + half, y + half, half, next);
+                return;
+            }
+        }
+        float ds = 1.0f / step;
+        for (int i = 0; i <= step; i++) {
+            for (int j = 0; j <= step; j++) {
+                int p = x + i + (y + j) * g.width;
+                if (g.state[p] == SampleGrid.EMPTY) {
+                    g.bilerp(p, i00, i01, i10, i11, i * ds, j * ds);
+                }
+            }
+        }
+    }
+
+    private void take(int i) {
+        if (grid.state[i] == SampleGrid.SAMPLED) {
+            return;
+        }
+        if (fullDepth != null) {
+            grid.copySample(fullDepth, i, i);
+        } else {
+            trace(grid, i);
+        }
+        counters.samplesTaken++;
+        if (!Float.isFinite(grid.red[i]) || !Float.isFinite(grid.green[i]) || !Float.isFinite(grid.blue[i])) {
+            counters.nonFiniteSamples++;
+        }
+    }
+
+    /** Traces grid point i as Sunflow's bucket sampler would. */
+    private void trace(SampleGrid g, int i) {
+        float x = g.rasterX[i];
+        float y = g.rasterY[i];
+        int qmc = g.qmcIndex[i];
+        double q0 = QMC.halton(1, qmc);
+        double q1 = QMC.halton(2, qmc);
+        double q2 = QMC.halton(3, qmc);
+        int n = settings.samplesPerPoint;
+        if (n > 1) {
+            // Several rays per point: colours and coverage add up; no instance, shader or normal is kept.
+            float r = 0f;
+            float gr = 0f;
+            float b = 0f;
+            float a = 0f;
+            double inv = 1.0 / n;
+            for (int k = 0; k < n; k++) {
+                ShadingState state;
+                if (k == 0) {
+                    state = scene.getRadiance(istate, x, y, q1, q2, q0, qmc, 4, null);
+                } else {
+                    double time = QMC.mod1(q0 + k * inv);
+                    double lensU = QMC.mod1(q1 + QMC.halton(0, k));
+                    double lensV = QMC.mod1(q2 + QMC.halton(1, k));
+                    state = scene.getRadiance(istate, x, y, lensU, lensV, time, qmc + k, 4, null);
+                }
+                if (state != null) {
+                    float[] c = state.getResult().getRGB();
+                    r += c[0];
+                    gr += c[1];
+                    b += c[2];
+                    a += state.getInstance() == null ? 0 : 1;
+                }
+            }
+            float scale = (float) inv;
+            g.red[i] = r * scale;
+            g.green[i] = gr * scale;
+            g.blue[i] = b * scale;
+            g.alpha[i] = a * scale;
+        } else {
+            ShadingState state = scene.getRadiance(istate, x, y, q1, q2, q0, qmc, 4, null);
+            if (state == null) {
+                g.red[i] = 0f;
+                g.green[i] = 0f;
+                g.blue[i] = 0f;
+            } else {
+                Color c = state.getResult();
+                float[] rgb = c.getRGB();
+                g.red[i] = rgb[0];
+                g.green[i] = rgb[1];
+                g.blue[i] = rgb[2];
+                g.shader[i] = state.getShader();
+                g.instance[i] = state.getInstance();
+                Vector3 normal = state.getNormal();
+                if (normal != null) {
+                    g.normalX[i] = normal.x;
+                    g.normalY[i] = normal.y;
+                    g.normalZ[i] = normal.z;
+                }
+                g.alpha[i] = state.getInstance() == null ? 0 : 1;
+            }
+        }
+        g.state[i] = SampleGrid.SAMPLED;
+    }
+
+    private void countSamplesPerPixel(int x0, int y0, int bw, int bh, int border) {
+        if (samplesPerPixel == null) {
+            return;
+        }
+        int sps = settings.subpixelsPerPixel;
+        for (int y = 0; y < bh; y++) {
+            for (int x = 0; x < bw; x++) {
+                int count = 0;
+                for (int j = 0; j < sps; j++) {
+                    for (int i = 0; i < sps; i++) {
+                        if (grid.isSampled(grid.index(x * sps + border + i, y * sps + border + j))) {
+                            count++;
+                        }
+                    }
+                }
+                samplesPerPixel[(x0 + x) + (y0 + y) * settings.imageWidth] = count * settings.samplesPerPoint;
+            }
+        }
+    }
+
+    private void filter(Display display, int x0, int y0, int bw, int bh) {
+        SamplerSettings s = settings;
+        SampleGrid g = grid;
+        Color[] rgb = new Color[bw * bh];
+        float[] alpha = new float[bw * bh];
+        int fs = s.filterBorder;
+        float fhs = s.filterHalfSize;
+        int sps = s.subpixelsPerPixel;
+        float cy = s.imageHeight - (y0 + 0.5f);
+        for (int y = 0, index = 0; y < bh; y++, cy--) {
+            float cx = x0 + 0.5f;
+            for (int x = 0; x < bw; x++, index++, cx++) {
+                float r = 0f;
+                float gr = 0f;
+                float b = 0f;
+                float a = 0f;
+                float weight = 0f;
+                for (int j = -fs, sy = y * sps; j <= fs; j++, sy++) {
+                    for (int i = -fs, sx = x * sps, p = sx + sy * g.width; i <= fs; i++, sx++, p++) {
+                        float dx = g.rasterX[p] - cx;
+                        if (Math.abs(dx) > fhs) {
+                            continue;
+                        }
+                        float dy = g.rasterY[p] - cy;
+                        if (Math.abs(dy) > fhs) {
+                            continue;
+                        }
+                        float f = s.filter.get(dx, dy);
+                        if (g.hasColour(p)) {
+                            r += f * g.red[p];
+                            gr += f * g.green[p];
+                            b += f * g.blue[p];
+                        }
+                        a += f * g.alpha[p];
+                        weight += f;
+                    }
+                }
+                float invWeight = 1.0f / weight;
+                rgb[index] = new Color(r * invWeight, gr * invWeight, b * invWeight);
+                alpha[index] = a * invWeight;
+            }
+        }
+        display.imageUpdate(x0, y0, bw, bh, rgb, alpha);
+    }
+}

@@ -1,0 +1,49 @@
+package org.lass.sampling;
+
+import org.lass.grid.Node;
+import org.lass.grid.SampleGrid;
+import org.sunflow.image.Color;
+
+/**
+ * Sunflow's own rule: refine when any pair of corners differs in instance or shader, has colour
+ * contrast above the level's threshold (which doubles per level), differs in alpha by more than
+ * the threshold relative to their sum, or has normals whose dot product is below 0.9.
+ */
+public final class ContrastPolicy implements RefinePolicy {
+    private final Color first = new Color();
+    private final Color second = new Color();
+
+    @Override
+    public String name() {
+        return "contrast";
+    }
+
+    @Override
+    public boolean refine(Node node) {
+        SampleGrid g = node.grid;
+        int c00 = node.corner00();
+        int c01 = node.corner01();
+        int c10 = node.corner10();
+        int c11 = node.corner11();
+        float t = node.contrastThreshold;
+        // Same pair order as Sunflow, so short-circuiting sees the same values.
+        return differs(g, c00, c01, t) || differs(g, c00, c10, t) || differs(g, c00, c11, t)
+            || differs(g, c01, c11, t) || differs(g, c10, c11, t) || differs(g, c01, c10, t);
+    }
+
+    private boolean differs(SampleGrid g, int a, int b, float threshold) {
+        if (g.instance[a] != g.instance[b] || g.shader[a] != g.shader[b]) {
+            return true;
+        }
+        first.set(g.red[a], g.green[a], g.blue[a]);
+        second.set(g.red[b], g.green[b], g.blue[b]);
+        if (Color.hasContrast(first, second, threshold)) {
+            return true;
+        }
+        if (Math.abs(g.alpha[a] - g.alpha[b]) / (g.alpha[a] + g.alpha[b]) > threshold) {
+            return true;
+        }
+        float dot = g.normalX[a] * g.normalX[b] + g.normalY[a] * g.normalY[b] + g.normalZ[a] * g.normalZ[b];
+        return dot < 0.9f;
+    }
+}

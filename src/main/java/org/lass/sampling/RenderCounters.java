@@ -1,0 +1,57 @@
+package org.lass.sampling;
+
+/**
+ * What a render cost, per thread and then merged: nodes visited and refined per level, grid
+ * samples traced, time spent deciding. Level index 0 is the coarsest level of the render.
+ */
+public final class RenderCounters {
+    public final int topLevel;
+    public final long[] nodesVisited;
+    public final long[] nodesRefined;
+    /** Grid samples taken (traced, or copied from the full-depth pass for the oracle). */
+    public long samplesTaken;
+    /** Samples traced only to give a policy the full depth (oracle); not part of its cost. */
+    public long fullDepthSamples;
+    /** Samples whose radiance was NaN or infinite. */
+    public long nonFiniteSamples;
+    public long policyNanos;
+    public long buckets;
+
+    public RenderCounters(int topLevel, int levels) {
+        this.topLevel = topLevel;
+        nodesVisited = new long[levels];
+        nodesRefined = new long[levels];
+    }
+
+    public int levels() {
+        return nodesVisited.length;
+    }
+
+    public synchronized void add(RenderCounters other) {
+        for (int i = 0; i < nodesVisited.length; i++) {
+            nodesVisited[i] += other.nodesVisited[i];
+            nodesRefined[i] += other.nodesRefined[i];
+        }
+        samplesTaken += other.samplesTaken;
+        fullDepthSamples += other.fullDepthSamples;
+        nonFiniteSamples += other.nonFiniteSamples;
+        policyNanos += other.policyNanos;
+        buckets += other.buckets;
+    }
+
+    public long totalVisited() {
+        long s = 0;
+        for (long v : nodesVisited) {
+            s += v;
+        }
+        return s;
+    }
+
+    public long totalRefined() {
+        long s = 0;
+        for (long v : nodesRefined) {
+            s += v;
+        }
+        return s;
+    }
+}

@@ -1,0 +1,121 @@
+package org.lass.sampling;
+
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * What lass's sampler needs beyond Sunflow's options (the policy, observers) and what it hands
+ * back (counters, samples per pixel). Sunflow builds samplers by name with no arguments, so a
+ * session is registered here and found through the option {@value #OPTION}.
+ */
+public final class RenderSession {
+    public static final String OPTION = "lass.session";
+
+    private static final Map<String, RenderSession> REGISTRY = new ConcurrentHashMap<>();
+    private static final AtomicLong NEXT_ID = new AtomicLong(1);
+
+    private final String id;
+    private final PolicyFactory policyFactory;
+    private final String policyName;
+    private final List<BucketObserver> observers = new CopyOnWriteArrayList<>();
+    private volatile boolean cancelled;
+    private volatile SamplerSettings settings;
+    private volatile RenderCounters counters;
+    private volatile int[] samplesPerPixel;
+    private volatile long renderNanos;
+
+    public RenderSession(String policyName, PolicyFactory policyFactory) {
+        this.id = "session-" + NEXT_ID.getAndIncrement();
+        this.policyName = policyName;
+        this.policyFactory = policyFactory;
+    }
+
+    /** Makes the session visible to samplers; pass {@link #id()} as the option {@value #OPTION}. */
+    public RenderSession register() {
+        REGISTRY.put(id, this);
+        return this;
+    }
+
+    public void unregister() {
+        REGISTRY.remove(id);
+    }
+
+    static RenderSession lookup(String id) {
+        RenderSession s = REGISTRY.get(id);
+        if (s == null) {
+            throw new IllegalStateException("no lass render session '" + id + "' is registered");
+        }
+        return s;
+    }
+
+    public String id() {
+        return id;
+    }
+
+    public String policyName() {
+        return policyName;
+    }
+
+    PolicyFactory policyFactory() {
+        return policyFactory;
+    }
+
+    public RenderSession addObserver(BucketObserver observer) {
+        observers.add(observer);
+        return this;
+    }
+
+    List<BucketObserver> observers() {
+        return observers;
+    }
+
+    /** Asks a running render to stop after its current buckets. */
+    public void cancel() {
+        cancelled = true;
+    }
+
+    public boolean isCancelled() {
+        return cancelled;
+    }
+
+    void started(SamplerSettings settings, RenderCounters counters, int[] samplesPerPixel) {
+        this.settings = settings;
+        this.counters = counters;
+        this.samplesPerPixel = samplesPerPixel;
+    }
+
+    void finished(long nanos) {
+        this.renderNanos = nanos;
+    }
+
+    /** The grid settings of the last render, or null before one started. */
+    public SamplerSettings settings() {
+        return settings;
+    }
+
+    public RenderCounters counters() {
+        return counters;
+    }
+
+    /** Primary samples (eye rays) whose grid point lies in each pixel, row-major; null before a render. */
+    public int[] samplesPerPixel() {
+        return samplesPerPixel;
+    }
+
+    public long renderNanos() {
+        return renderNanos;
+    }
+
+    /** Primary samples (eye rays) per image pixel, filter border included, as Sunflow counts eye rays. */
+    public double primarySamplesPerPixel() {
+        SamplerSettings s = settings;
+        RenderCounters c = counters;
+        if (s == null || c == null) {
+            return 0;
+        }
+        return (double) c.samplesTaken * s.samplesPerPoint / ((double) s.imageWidth * s.imageHeight);
+    }
+}

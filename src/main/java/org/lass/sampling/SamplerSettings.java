@@ -1,0 +1,94 @@
+package org.lass.sampling;
+
+import org.sunflow.PluginRegistry;
+import org.sunflow.core.Filter;
+import org.sunflow.core.Options;
+
+/**
+ * The sample grid of a render, read from Sunflow's options with the same keys, defaults and
+ * clamping as Sunflow's bucket sampler, so that both lay samples out identically.
+ */
+public final class SamplerSettings {
+    public final int imageWidth;
+    public final int imageHeight;
+    public final int bucketSize;
+    public final String bucketOrder;
+    public final int minDepth;
+    public final int maxDepth;
+    /** Rays per grid sample ({@code aa.samples}). */
+    public final int samplesPerPoint;
+    public final float contrast;
+    public final boolean jitter;
+    public final String filterName;
+    public final Filter filter;
+    /** Subpixels per pixel side at full depth. */
+    public final int subpixelsPerPixel;
+    /** Side of the finest node, in subpixels. */
+    public final int minStep;
+    /** Side of the coarsest node, in subpixels. */
+    public final int maxStep;
+    public final boolean useJitter;
+    /** Contrast threshold of the coarsest level. */
+    public final float topThreshold;
+    /** Half the filter's width, in pixels. */
+    public final float filterHalfSize;
+    /** Filter border, in subpixels. */
+    public final int filterBorder;
+    public final int sigmaOrder;
+    public final int sigmaLength;
+
+    public SamplerSettings(Options options, int imageWidth, int imageHeight) {
+        this.imageWidth = imageWidth;
+        this.imageHeight = imageHeight;
+        bucketSize = clamp(options.getInt("bucket.size", 32), 16, 512);
+        bucketOrder = options.getString("bucket.order", "hilbert");
+        minDepth = clamp(options.getInt("aa.min", 0), -4, 5);
+        maxDepth = clamp(options.getInt("aa.max", 0), minDepth, 5);
+        samplesPerPoint = clamp(options.getInt("aa.samples", 1), 1, 256);
+        jitter = options.getBoolean("aa.jitter", false);
+        float c = options.getFloat("aa.contrast", 0.1f);
+        contrast = c < 0 ? 0 : (c > 1 ? 1 : c);
+        subpixelsPerPixel = maxDepth > 0 ? 1 << maxDepth : 1;
+        minStep = maxDepth >= 0 ? 1 : 1 << -maxDepth;
+        if (minDepth == maxDepth) {
+            maxStep = minStep;
+        } else {
+            // As Sunflow computes it: for aa.min > 0 the coarsest side is 2^aa.min subpixels (not
+            // 2^(max - min)), so "aa 1 3" starts at quarter-pixel nodes. Kept for identical output.
+            maxStep = minDepth > 0 ? 1 << minDepth : subpixelsPerPixel << -minDepth;
+        }
+        useJitter = jitter && maxDepth > 0;
+        topThreshold = contrast * (float) Math.pow(2.0, minDepth);
+        filterName = options.getString("filter", "box");
+        filter = PluginRegistry.filterPlugins.createObject(filterName);
+        if (filter == null) {
+            throw new IllegalArgumentException("unknown filter '" + filterName + "'; known filters: "
+                + String.join(", ", PluginNames.of(PluginRegistry.filterPlugins)));
+        }
+        filterHalfSize = filter.getSize() * 0.5f;
+        filterBorder = (int) Math.ceil(subpixelsPerPixel * (filterHalfSize - 0.5f));
+        sigmaOrder = Math.min(15, Math.max(0, maxDepth) + 13);
+        sigmaLength = 1 << sigmaOrder;
+    }
+
+    /** Level of a node of the given side: 0 is one pixel, each refinement adds one. */
+    public int levelOf(int step) {
+        return Math.max(0, maxDepth) - Integer.numberOfTrailingZeros(step);
+    }
+
+    /** Number of levels at which nodes are decided (from the coarsest down to one above the finest). */
+    public int decisionLevels() {
+        return Integer.numberOfTrailingZeros(maxStep) - Integer.numberOfTrailingZeros(minStep);
+    }
+
+    private static int clamp(int v, int lo, int hi) {
+        return Math.max(lo, Math.min(hi, v));
+    }
+
+    @Override
+    public String toString() {
+        return "SamplerSettings(" + imageWidth + "x" + imageHeight + ", aa=" + minDepth + ".." + maxDepth
+            + ", samples=" + samplesPerPoint + ", filter=" + filterName + ", jitter=" + useJitter
+            + ", bucket=" + bucketSize + " " + bucketOrder + ")";
+    }
+}
