@@ -25,11 +25,14 @@ final class BucketRefiner {
     private final IntersectionState istate = new IntersectionState();
     private final Node node = new Node();
     private final int topLevel;
+    private final FullDepthStore replay;
     private SampleGrid grid;
     private SampleGrid fullDepth;
 
-    BucketRefiner(SamplerSettings settings, Scene scene, RefinePolicy policy, int[] samplesPerPixel) {
+    BucketRefiner(SamplerSettings settings, Scene scene, RefinePolicy policy, int[] samplesPerPixel,
+                  FullDepthStore replay) {
         this.settings = settings;
+        this.replay = replay;
         this.scene = scene;
         this.policy = policy;
         this.samplesPerPixel = samplesPerPixel;
@@ -70,14 +73,20 @@ final class BucketRefiner {
         int sy0 = y0 * sps - border;
         grid = layout(gw, gh, sx0, sy0);
         fullDepth = null;
-        if (policy.needsFullDepth()) {
+        if (replay != null) {
+            fullDepth = replay.get(x0, y0);
+            if (fullDepth == null || fullDepth.width != gw || fullDepth.height != gh) {
+                throw new IllegalStateException("the full-depth store does not match this render (bucket at "
+                    + x0 + "," + y0 + ")");
+            }
+        } else if (policy.needsFullDepth()) {
             fullDepth = layout(gw, gh, sx0, sy0);
             for (int i = 0; i < fullDepth.size(); i++) {
                 trace(fullDepth, i);
             }
             counters.fullDepthSamples += fullDepth.size();
         }
-        policy.beginBucket(fullDepth);
+        policy.beginBucket(policy.needsFullDepth() ? fullDepth : null);
 
         for (int x = 0; x < gw - 1; x += s.maxStep) {
             for (int y = 0; y < gh - 1; y += s.maxStep) {

@@ -82,7 +82,7 @@ public final class LassSampler implements ImageSampler {
         Dispatcher dispatcher = new Dispatcher(buckets);
         for (int t = 0; t < threadCount; t++) {
             RefinePolicy policy = session.policyFactory().create(s);
-            Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel), display, dispatcher);
+            Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay()), display, dispatcher);
             w.setPriority(scene.getThreadPriority());
             workers.add(w);
             w.start();

@@ -22,6 +22,7 @@ public final class RenderSession {
     private final String policyName;
     private final List<BucketObserver> observers = new CopyOnWriteArrayList<>();
     private volatile boolean cancelled;
+    private volatile FullDepthStore replay;
     private volatile SamplerSettings settings;
     private volatile RenderCounters counters;
     private volatile int[] samplesPerPixel;
@@ -70,6 +71,16 @@ public final class RenderSession {
 
     List<BucketObserver> observers() {
         return observers;
+    }
+
+    /** Replays samples from a recorded full-depth pass instead of tracing them (see {@link FullDepthStore}). */
+    public RenderSession replayFrom(FullDepthStore store) {
+        this.replay = store;
+        return this;
+    }
+
+    FullDepthStore replay() {
+        return replay;
     }
 
     /** Asks a running render to stop after its current buckets. */
