@@ -1,0 +1,44 @@
+package org.lass.model;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.Locale;
+
+/**
+ * lass's metadata comment in an ARFF header: one line {@code % lass-info: {json}} before
+ * {@code @data}, holding a partial {@link ModelInfo} (feature set, label kind, depths, threshold,
+ * scene). Weka ignores comments, so the file stays a plain ARFF for the Explorer; the trainer and
+ * {@link ModelFile#importWekaModel} read it back.
+ */
+public final class ArffInfo {
+    public static final String PREFIX = "% lass-info: ";
+
+    private ArffInfo() {
+    }
+
+    /** The comment line (without a line break) describing {@code info}. */
+    public static String commentLine(ModelInfo info) {
+        return PREFIX + Json.writeCompact(info.toJson());
+    }
+
+    /** The metadata of an ARFF ({@code .gz} read through gzip), or {@code null} when it has none. */
+    public static ModelInfo read(Path arff) throws IOException {
+        try (BufferedReader in = ModelFile.openText(arff)) {
+            String line;
+            while ((line = in.readLine()) != null) {
+                if (line.startsWith(PREFIX)) {
+                    try {
+                        return ModelInfo.fromJson(Json.parseObject(line.substring(PREFIX.length())));
+                    } catch (IllegalArgumentException e) {
+                        throw new IOException("bad lass-info comment in " + arff + ": " + e.getMessage());
+                    }
+                }
+                if (line.trim().toLowerCase(Locale.ROOT).startsWith("@data")) {
+                    return null;
+                }
+            }
+            return null;
+        }
+    }
+}

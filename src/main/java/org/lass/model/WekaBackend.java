@@ -1,0 +1,78 @@
+package org.lass.model;
+
+import weka.classifiers.AbstractClassifier;
+import weka.classifiers.Classifier;
+import weka.core.DenseInstance;
+import weka.core.Instances;
+
+/**
+ * Queries any Weka classifier through {@code distributionForInstance}. Each backend owns one
+ * {@link DenseInstance} (bound to the header) whose value array is overwritten per query, so a
+ * backend is for one thread only; {@link #copyForThread()} gives another thread its own instance
+ * and its own copy of the classifier (Weka does not promise that classifiers are reentrant).
+ * Weka allocates its result array per query; this back end is the reference, not the fast path.
+ */
+public final class WekaBackend implements RefineClassifier {
+    private final Classifier classifier;
+    private final Instances header;
+    private final double[] values;
+    private final DenseInstance instance;
+    private final int featureCount;
+    private final int yesIndex;
+
+    /**
+     * @param classifier a trained classifier
+     * @param header its training header: the features then the class attribute, class index set
+     */
+    public WekaBackend(Classifier classifier, Instances header) {
+        if (header.classIndex() != header.numAttributes() - 1) {
+            throw new IllegalArgumentException("Weka header must have its class attribute last and the class index set");
+        }
+        this.classifier = classifier;
+        this.header = new Instances(header, 0);
+        this.featureCount = header.numAttributes() - 1;
+        this.values = new double[header.numAttributes()];
+        this.values[featureCount] = weka.core.Utils.missingValue();
+        // DenseInstance keeps the array it is given, so writing into `values` updates the instance.
+        this.instance = new DenseInstance(1.0, values);
+        this.instance.setDataset(this.header);
+        int yes = header.classAttribute().indexOfValue(org.lass.features.FeatureSchema.CLASS_YES);
+        if (yes < 0) {
+            throw new IllegalArgumentException("class attribute has no value 'yes'");
+        }
+        this.yesIndex = yes;
+    }
+
+    @Override
+    public double probabilityOfRefine(double[] features) {
+        System.arraycopy(features, 0, values, 0, featureCount);
+        try {
+            return classifier.distributionForInstance(instance)[yesIndex];
+        } catch (Exception e) {
+            throw new IllegalStateException("Weka classifier " + classifier.getClass().getName() + " failed: " + e, e);
+        }
+    }
+
+    @Override
+    public RefineClassifier copyForThread() {
+        try {
+            return new WekaBackend(AbstractClassifier.makeCopy(classifier), header);
+        } catch (Exception e) {
+            throw new IllegalStateException("cannot copy Weka classifier " + classifier.getClass().getName() + ": " + e, e);
+        }
+    }
+
+    @Override
+    public int featureCount() {
+        return featureCount;
+    }
+
+    public Classifier classifier() {
+        return classifier;
+    }
+
+    @Override
+    public String describe() {
+        return "Weka " + classifier.getClass().getSimpleName();
+    }
+}

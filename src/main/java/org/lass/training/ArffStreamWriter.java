@@ -1,0 +1,197 @@
+package org.lass.training;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.OutputStreamWriter;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.zip.GZIPOutputStream;
+import org.lass.features.FeatureSchema;
+import org.lass.model.ArffInfo;
+import org.lass.model.ModelInfo;
+
+/**
+ * Streams training instances to an ARFF file as they are made, never holding them in memory.
+ * The header comes from the {@link FeatureSchema}; a path ending in {@code .gz} is gzip-compressed.
+ * The file appears only on a successful {@link #close()} (written to a temp file in the same
+ * folder, then renamed); {@link #abort()} or a failure deletes the temp file.
+ *
+ * <p>Numbers are written with {@link Double#toString} (integral values without ".0"), which Weka
+ * reads back to the same double, so the trainer sees exactly the values the sampler will query
+ * with. Not thread-safe: write from one thread (the sampler orders buckets before writing).
+ */
+public final class ArffStreamWriter implements AutoCloseable {
+    private final Path target;
+    private final Path temp;
+    private final FeatureSchema schema;
+    private final Writer out;
+    private final StringBuilder line = new StringBuilder(256);
+    private long countNo;
+    private long countYes;
+    private boolean finished;
+
+    /** Opens {@code target} for the schema's instances, with no metadata comment. */
+    public ArffStreamWriter(Path target, FeatureSchema schema) throws IOException {
+        this(target, schema, null);
+    }
+
+    /**
+     * Opens {@code target}; {@code info} (may be {@code null}) is written as a {@code % lass-info}
+     * comment so the trainer knows depth, threshold, label kind and scene.
+     *
+     * @throws IOException naming the path when the folder is missing or not writable
+     */
+    public ArffStreamWriter(Path target, FeatureSchema schema, ModelInfo info) throws IOException {
+        this.target = target;
+        this.schema = schema;
+        Path dir = target.toAbsolutePath().getParent();
+        if (dir == null || !Files.isDirectory(dir)) {
+            throw new IOException("cannot write ARFF " + target + ": folder " + dir + " does not exist");
+        }
+        if (Files.isDirectory(target)) {
+            throw new IOException("cannot write ARFF " + target + ": it is a folder");
+        }
+        try {
+            temp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
+        } catch (AccessDeniedException e) {
+            throw new IOException("cannot write ARFF " + target + ": folder " + dir + " is not writable", e);
+        } catch (IOException e) {
+            throw new IOException("cannot write ARFF " + target + ": " + e.getMessage(), e);
+        }
+        Writer w = null;
+        try {
+            OutputStream file = Files.newOutputStream(temp);
+            if (target.getFileName().toString().endsWith(".gz")) {
+                file = new GZIPOutputStream(file, 1 << 16);
+            }
+            w = new BufferedWriter(new OutputStreamWriter(file, StandardCharsets.UTF_8), 1 << 16);
+            writeHeader(w, info);
+        } catch (IOException | RuntimeException e) {
+            if (w != null) {
+                try {
+                    w.close();
+                } catch (IOException ignored) {
+                    // already failing
+                }
+            }
+            Files.deleteIfExists(temp);
+            throw e;
+        }
+        this.out = w;
+    }
+
+    private void writeHeader(Writer w, ModelInfo info) throws IOException {
+        w.write("% lass training instances: one line per sample-grid node of a full-depth render\n");
+        if (info != null) {
+            w.write(ArffInfo.commentLine(info.toBuilder().featureSet(schema.featureSet()).build()));
+            w.write('\n');
+        }
+        w.write("@relation " + schema.relationName() + "\n\n");
+        for (String name : schema.names()) {
+            w.write("@attribute " + name + " numeric\n");
+        }
+        w.write("@attribute " + FeatureSchema.CLASS_NAME + " {" + FeatureSchema.CLASS_NO + "," + FeatureSchema.CLASS_YES + "}\n\n");
+        w.write("@data\n");
+    }
+
+    /**
+     * Appends one instance.
+     *
+     * @param features the node's features, {@code schema.size()} finite values
+     * @param refine its label
+     * @throws IllegalArgumentException for a wrong length or a non-finite value (naming the feature)
+     */
+    public void write(double[] features, boolean refine) throws IOException {
+        if (finished) {
+            throw new IllegalStateException("ARFF writer for " + target + " is closed");
+        }
+        if (features.length != schema.size()) {
+            throw new IllegalArgumentException("expected " + schema.size() + " features, got " + features.length);
+        }
+        line.setLength(0);
+        for (int i = 0; i < features.length; i++) {
+            double v = features[i];
+            if (!Double.isFinite(v)) {
+                throw new IllegalArgumentException("feature " + schema.names().get(i) + " is " + v + " (must be finite)");
+            }
+            appendNumber(line, v);
+            line.append(',');
+        }
+        line.append(refine ? FeatureSchema.CLASS_YES : FeatureSchema.CLASS_NO).append('\n');
+        try {
+            out.append(line);
+        } catch (IOException e) {
+            abort();
+            throw new IOException("cannot write ARFF " + target + ": " + e.getMessage(), e);
+        }
+        if (refine) {
+            countYes++;
+        } else {
+            countNo++;
+        }
+    }
+
+    /** Shortest text that Weka parses back to the same double; integers without a fraction. */
+    static void appendNumber(StringBuilder b, double v) {
+        if (v == Math.rint(v) && Math.abs(v) < 1e15) {
+            b.append((long) v);
+        } else {
+            b.append(Double.toString(v));
+        }
+    }
+
+    public long countNo() {
+        return countNo;
+    }
+
+    public long countYes() {
+        return countYes;
+    }
+
+    public long count() {
+        return countNo + countYes;
+    }
+
+    public Path target() {
+        return target;
+    }
+
+    /** Flushes and renames the temp file onto the target. Calling it again does nothing. */
+    @Override
+    public void close() throws IOException {
+        if (finished) {
+            return;
+        }
+        finished = true;
+        try {
+            out.close();
+            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+        } catch (IOException e) {
+            Files.deleteIfExists(temp);
+            throw new IOException("cannot write ARFF " + target + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** Discards everything written: the temp file is deleted and the target is left untouched. */
+    public void abort() {
+        if (finished) {
+            return;
+        }
+        finished = true;
+        try {
+            out.close();
+        } catch (IOException ignored) {
+            // the file is being discarded
+        }
+        try {
+            Files.deleteIfExists(temp);
+        } catch (IOException ignored) {
+            // best effort: nothing else to do with a temp file we cannot delete
+        }
+    }
+}

@@ -1,0 +1,587 @@
+package org.lass.training;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.zip.GZIPInputStream;
+import org.lass.features.FeatureSchema;
+import org.lass.features.FeatureSet;
+import org.lass.model.ArffInfo;
+import org.lass.model.ConstantClassifier;
+import org.lass.model.ModelFile;
+import org.lass.model.ModelInfo;
+import org.lass.model.WekaSchema;
+import weka.classifiers.AbstractClassifier;
+import weka.classifiers.Classifier;
+import weka.classifiers.CostMatrix;
+import weka.classifiers.bayes.NaiveBayes;
+import weka.classifiers.meta.CostSensitiveClassifier;
+import weka.classifiers.trees.J48;
+import weka.core.DenseInstance;
+import weka.core.Instance;
+import weka.core.Instances;
+import weka.core.Utils;
+import weka.core.converters.ArffLoader;
+
+/**
+ * Trains a refine classifier from a lass ARFF: streams the ARFF with bounded memory (all
+ * positives, a seeded reservoir sample of negatives, reweighted to their true total), optionally
+ * chooses J48's size by cross-validation, cross-validates the final configuration with figures
+ * weighted to the true class proportions, trains on all kept data and writes the model file and
+ * its JSON report.
+ */
+public final class Trainer {
+    /** The J48 defaults (-C 0.25 -M 2) the selection never exceeds in size. */
+    public static final double DEFAULT_CONFIDENCE = 0.25;
+    public static final int DEFAULT_MIN_LEAF = 2;
+
+    private Trainer() {
+    }
+
+    /**
+     * Trains and saves: the model at {@code modelOut}, the report at {@code <modelOut>.json}.
+     *
+     * @param partialInfo what the caller knows of the training render (label kind, depths,
+     *     threshold, scene); may be {@code null}. Fields also in the ARFF's lass-info comment must agree.
+     * @throws IllegalArgumentException for bad options, an ARFF that is not a lass ARFF or holds no
+     *     instances, or metadata that contradicts the ARFF
+     */
+    public static TrainingResult trainFromArff(Path arff, Path modelOut, TrainerOptions opts, ModelInfo partialInfo)
+        throws IOException {
+        opts.validate();
+        long start = System.nanoTime();
+        List<String> warnings = new ArrayList<>();
+        Spec spec = parseClassifier(opts.classifier);
+
+        ModelInfo fromArff = ArffInfo.read(arff);
+        ModelInfo known = partialInfo == null ? fromArff : partialInfo.mergedWith(fromArff, "the caller", "the ARFF");
+        LoadedData loaded = load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet());
+        if (loaded.skippedMissingClass > 0) {
+            warnings.add(loaded.skippedMissingClass + " instances without a class value were skipped");
+        }
+
+        Classifier finalModel;
+        CvFigures cv = null;
+        J48Selection selection = null;
+        long trainMillis;
+        Instances data = loaded.data;
+        if (loaded.totalYes == 0 || loaded.totalNo == 0) {
+            boolean allYes = loaded.totalNo == 0;
+            warnings.add("the training data hold only refine=" + (allYes ? "yes" : "no") + " instances"
+                + (allYes ? "" : " (a flat scene?)") + ": the model " + (allYes ? "always" : "never")
+                + " refines; no cross-validation");
+            long t0 = System.nanoTime();
+            finalModel = new ConstantClassifier(allYes ? 1 : 0);
+            trainMillis = (System.nanoTime() - t0) / 1_000_000;
+        } else {
+            Classifier template = spec.template;
+            long t0 = System.nanoTime();
+            if (spec.plainJ48 && opts.selectJ48) {
+                selection = selectJ48(data, opts);
+                template = j48(selection.chosenConfidence(), selection.chosenMinLeaf());
+                t0 = System.nanoTime();
+                finalModel = build(template, data, opts.balance);
+                trainMillis = (System.nanoTime() - t0) / 1_000_000;
+                selection = checkNotLargerThanDefault(selection, finalModel, data, opts);
+                if (selection.note() != null && selection.note().startsWith("replaced")) {
+                    template = j48(DEFAULT_CONFIDENCE, DEFAULT_MIN_LEAF);
+                    t0 = System.nanoTime();
+                    finalModel = build(template, data, opts.balance);
+                    trainMillis = (System.nanoTime() - t0) / 1_000_000;
+                }
+            } else {
+                finalModel = build(template, data, opts.balance);
+                trainMillis = (System.nanoTime() - t0) / 1_000_000;
+            }
+            int folds = Math.min(opts.folds, data.numInstances());
+            if (folds < opts.folds) {
+                warnings.add("only " + data.numInstances() + " instances: " + folds + "-fold cross-validation");
+            }
+            if (folds >= 2) {
+                cv = crossValidate(template, data, folds, opts.seed, opts.balance, opts.cutoff, opts.cutoffs);
+                if (cv.recall() == 0) {
+                    warnings.add("the model finds none of the refine instances at cutoff " + opts.cutoff
+                        + " in cross-validation");
+                }
+            } else {
+                warnings.add("too few instances for cross-validation");
+            }
+        }
+
+        Instances header = new Instances(data, 0);
+        Map<String, Object> cvInfo = null;
+        if (cv != null) {
+            cvInfo = new LinkedHashMap<>();
+            cvInfo.put("folds", cv.folds());
+            cvInfo.put("cutoff", cv.cutoff());
+            cvInfo.put("accuracy", cv.accuracy());
+            cvInfo.put("kappa", cv.kappa());
+            cvInfo.put("precision", cv.precision());
+            cvInfo.put("recall", cv.recall());
+            cvInfo.put("f1", cv.f1());
+            cvInfo.put("neverRefineAccuracy", cv.neverRefineAccuracy());
+        }
+        ModelInfo base = known == null ? ModelInfo.builder().build() : known;
+        ModelInfo info = base.toBuilder()
+            .featureSet(loaded.featureSet)
+            .classifier(finalModel.getClass().getName(), ModelFile.options(finalModel))
+            .instances(loaded.totalNo, loaded.totalYes)
+            .crossValidation(cvInfo)
+            .wekaVersion(weka.core.Version.VERSION)
+            .createdAt(Instant.now().toString())
+            .origin(ModelInfo.ORIGIN_TRAINED)
+            .build();
+        ModelFile model = ModelFile.of(finalModel, header, info).save(modelOut);
+        Path reportPath = modelOut.resolveSibling(modelOut.getFileName() + ".json");
+        long kept = loaded.keptNo + loaded.keptYes;
+        TrainingReport report = new TrainingReport(arff.toString(), loaded.featureSet.id(), opts.toString(),
+            finalModel.getClass().getName(), ModelFile.options(finalModel), loaded.totalNo, loaded.totalYes,
+            loaded.keptNo, loaded.keptYes, loaded.skippedMissingClass, cv, selection, modelSize(finalModel, header),
+            trainMillis, kept / Math.max(trainMillis / 1000.0, 1e-3), (System.nanoTime() - start) / 1_000_000,
+            List.copyOf(warnings), modelOut.toString(), reportPath.toString());
+        writeAtomically(reportPath, report.toJsonText());
+        return new TrainingResult(model, report);
+    }
+
+    // ---------------------------------------------------------------- classifier specs
+
+    /** A parsed classifier spec: an untrained, configured classifier. */
+    public record Spec(Classifier template, boolean plainJ48, String text) {
+    }
+
+    /**
+     * Parses {@code j48}, {@code nb}, either with Weka options, or a Weka class name with options.
+     *
+     * @throws IllegalArgumentException naming the unknown class or the bad options
+     */
+    public static Spec parseClassifier(String spec) {
+        String[] parts;
+        try {
+            parts = Utils.splitOptions(spec.trim());
+        } catch (Exception e) {
+            throw new IllegalArgumentException("cannot parse classifier '" + spec + "': " + e.getMessage());
+        }
+        if (parts.length == 0) {
+            throw new IllegalArgumentException("classifier must be given (j48, nb or a Weka class name)");
+        }
+        String name = parts[0];
+        String[] options = new String[parts.length - 1];
+        System.arraycopy(parts, 1, options, 0, options.length);
+        String className = switch (name.toLowerCase(java.util.Locale.ROOT)) {
+            case "j48" -> J48.class.getName();
+            case "nb", "naivebayes" -> NaiveBayes.class.getName();
+            default -> name;
+        };
+        Class<?> c;
+        try {
+            c = Class.forName(className);
+        } catch (ClassNotFoundException | LinkageError e) {
+            throw new IllegalArgumentException("unknown classifier '" + name + "' (expected j48, nb or a Weka class name"
+                + " such as weka.classifiers.trees.RandomForest)");
+        }
+        if (!Classifier.class.isAssignableFrom(c)) {
+            throw new IllegalArgumentException("'" + className + "' is not a Weka classifier");
+        }
+        String optionText = String.join(" ", options);
+        Classifier classifier;
+        try {
+            classifier = AbstractClassifier.forName(className, options.clone());
+        } catch (Exception e) {
+            throw new IllegalArgumentException("bad options for " + className + " '" + optionText + "': " + e.getMessage());
+        }
+        boolean plainJ48 = c == J48.class && options.length == 0;
+        return new Spec(classifier, plainJ48, spec.trim());
+    }
+
+    static J48 j48(double confidence, int minLeaf) {
+        J48 j = new J48();
+        j.setConfidenceFactor((float) confidence);
+        j.setMinNumObj(minLeaf);
+        return j;
+    }
+
+    // ---------------------------------------------------------------- loading
+
+    /** The kept instances (weights: how many true instances each stands for) and the true counts. */
+    public record LoadedData(Instances data, FeatureSet featureSet, long totalNo, long totalYes, long keptNo,
+                             long keptYes, long skippedMissingClass) {
+    }
+
+    /**
+     * Streams a lass ARFF ({@code .gz} too) keeping at most {@code maxInstances}: every positive
+     * (unless positives alone exceed the limit) and a seeded uniform sample of negatives. Kept
+     * instances of a subsampled class carry weight (class total / kept of that class).
+     *
+     * @param expected the feature set the caller expects, or {@code null} to take the ARFF's
+     */
+    public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected) throws IOException {
+        if (!Files.isRegularFile(arff)) {
+            throw new IOException("ARFF file not found: " + arff);
+        }
+        Random random = new Random(seed);
+        Reservoir yes = new Reservoir(maxInstances, random);
+        Reservoir no = new Reservoir(maxInstances, random);
+        long skipped = 0;
+        Instances structure;
+        FeatureSet set;
+        try (InputStream in = open(arff)) {
+            ArffLoader loader = new ArffLoader();
+            try {
+                loader.setSource(in);
+                structure = loader.getStructure();
+            } catch (IOException | RuntimeException e) {
+                throw new IllegalArgumentException("not an ARFF file: " + arff + " (" + e.getMessage() + ")");
+            }
+            set = expected != null ? expected : WekaSchema.featureSetOf(structure);
+            if (set == null) {
+                throw new IllegalArgumentException("ARFF " + arff + " is not a lass ARFF (relation '"
+                    + structure.relationName() + "'): " + WekaSchema.firstMismatch(structure, FeatureSchema.of(FeatureSet.PAPER)));
+            }
+            String mismatch = WekaSchema.firstMismatch(structure, FeatureSchema.of(set));
+            if (mismatch != null) {
+                throw new IllegalArgumentException("ARFF " + arff + " does not fit the " + set.id() + " feature set: " + mismatch);
+            }
+            structure.setClassIndex(structure.numAttributes() - 1);
+            int classIndex = structure.classIndex();
+            Instance row;
+            try {
+                while ((row = loader.getNextInstance(structure)) != null) {
+                    double[] values = row.toDoubleArray();
+                    if (Utils.isMissingValue(values[classIndex])) {
+                        skipped++;
+                    } else if (values[classIndex] == 1) {
+                        yes.offer(values);
+                    } else {
+                        no.offer(values);
+                    }
+                }
+            } catch (IOException | RuntimeException e) {
+                throw new IllegalArgumentException("bad data in ARFF " + arff + ": " + e.getMessage());
+            }
+        }
+        long totalYes = yes.seen;
+        long totalNo = no.seen;
+        if (totalYes + totalNo == 0) {
+            throw new IllegalArgumentException("ARFF " + arff + " holds no instances");
+        }
+        long keepYes = totalYes;
+        long keepNo = totalNo;
+        if (totalYes + totalNo > maxInstances) {
+            // All positives while they leave room for at least a tenth of the limit in negatives.
+            keepNo = Math.max(maxInstances - totalYes, Math.min(totalNo, maxInstances / 10));
+            keepYes = Math.min(totalYes, maxInstances - keepNo);
+        }
+        Instances data = new Instances(structure, (int) (keepYes + keepNo));
+        List<double[]> keptYes = yes.take((int) keepYes, random);
+        List<double[]> keptNo = no.take((int) keepNo, random);
+        double yesWeight = keepYes == 0 ? 1 : (double) totalYes / keepYes;
+        double noWeight = keepNo == 0 ? 1 : (double) totalNo / keepNo;
+        for (double[] v : keptYes) {
+            data.add(new DenseInstance(yesWeight, v));
+        }
+        for (double[] v : keptNo) {
+            data.add(new DenseInstance(noWeight, v));
+        }
+        return new LoadedData(data, set, totalNo, totalYes, keepNo, keepYes, skipped);
+    }
+
+    private static InputStream open(Path file) throws IOException {
+        InputStream in = new java.io.BufferedInputStream(Files.newInputStream(file), 1 << 16);
+        return file.getFileName().toString().endsWith(".gz") ? new GZIPInputStream(in, 1 << 16) : in;
+    }
+
+    /** Uniform sample of at most {@code capacity} items of a stream (Algorithm R). */
+    private static final class Reservoir {
+        final int capacity;
+        final Random random;
+        final List<double[]> items = new ArrayList<>();
+        long seen;
+
+        Reservoir(int capacity, Random random) {
+            this.capacity = capacity;
+            this.random = random;
+        }
+
+        void offer(double[] item) {
+            seen++;
+            if (items.size() < capacity) {
+                items.add(item);
+            } else {
+                long j = random.nextLong(seen);
+                if (j < capacity) {
+                    items.set((int) j, item);
+                }
+            }
+        }
+
+        /** A uniform subset of {@code count} of the kept items, in stream order when all are taken. */
+        List<double[]> take(int count, Random rnd) {
+            if (count >= items.size()) {
+                return items;
+            }
+            List<double[]> copy = new ArrayList<>(items);
+            Collections.shuffle(copy, rnd);
+            return copy.subList(0, count);
+        }
+    }
+
+    // ---------------------------------------------------------------- training and CV
+
+    /** Trains a fresh copy of {@code template} on {@code data} with the given class balance. */
+    public static Classifier build(Classifier template, Instances data, Balance balance) {
+        try {
+            Instances train = reweighted(data, balance);
+            Classifier c = AbstractClassifier.makeCopy(template);
+            if (balance == Balance.COST) {
+                double[] totals = classWeights(data);
+                CostMatrix costs = new CostMatrix(2);
+                costs.setCell(0, 1, 1.0);
+                costs.setCell(1, 0, totals[1] > 0 ? totals[0] / totals[1] : 1.0);
+                CostSensitiveClassifier wrapper = new CostSensitiveClassifier();
+                wrapper.setClassifier(c);
+                wrapper.setCostMatrix(costs);
+                wrapper.setMinimizeExpectedCost(false);
+                c = wrapper;
+            }
+            c.buildClassifier(train);
+            return c;
+        } catch (Exception e) {
+            throw new IllegalArgumentException("training " + template.getClass().getName() + " failed: " + e.getMessage(), e);
+        }
+    }
+
+    /** Total weight per class (index 0 = no, 1 = yes). */
+    static double[] classWeights(Instances data) {
+        double[] w = new double[2];
+        for (int i = 0; i < data.numInstances(); i++) {
+            Instance x = data.instance(i);
+            w[(int) x.classValue()] += x.weight();
+        }
+        return w;
+    }
+
+    /**
+     * A copy whose weights sum to the number of instances (so J48's minimum leaf size keeps its
+     * meaning); with {@link Balance#WEIGHT} each class then carries half of it.
+     */
+    static Instances reweighted(Instances data, Balance balance) {
+        double[] w = classWeights(data);
+        double n = data.numInstances();
+        double[] factor = new double[2];
+        if (balance == Balance.WEIGHT && w[0] > 0 && w[1] > 0) {
+            factor[0] = n / (2 * w[0]);
+            factor[1] = n / (2 * w[1]);
+        } else {
+            factor[0] = factor[1] = n / (w[0] + w[1]);
+        }
+        Instances copy = new Instances(data, data.numInstances());
+        for (int i = 0; i < data.numInstances(); i++) {
+            Instance x = data.instance(i);
+            DenseInstance y = new DenseInstance(x.weight() * factor[(int) x.classValue()], x.toDoubleArray());
+            copy.add(y);
+        }
+        return copy;
+    }
+
+    /**
+     * Seeded, stratified k-fold cross-validation; each fold is trained with the balance and
+     * evaluated with the data's own weights (the true class proportions).
+     */
+    public static CvFigures crossValidate(Classifier template, Instances data, int folds, long seed, Balance balance,
+                                          double cutoff, double[] cutoffs) {
+        Instances shuffled = new Instances(data);
+        shuffled.randomize(new Random(seed));
+        shuffled.stratify(folds);
+        int n = shuffled.numInstances();
+        double[] probability = new double[n];
+        boolean[] refine = new boolean[n];
+        double[] weight = new double[n];
+        int at = 0;
+        for (int fold = 0; fold < folds; fold++) {
+            Instances train = shuffled.trainCV(folds, fold);
+            Instances test = shuffled.testCV(folds, fold);
+            Classifier c = build(template, train, balance);
+            for (int i = 0; i < test.numInstances(); i++) {
+                Instance x = test.instance(i);
+                try {
+                    probability[at] = c.distributionForInstance(x)[1];
+                } catch (Exception e) {
+                    throw new IllegalStateException("classifier failed during cross-validation: " + e.getMessage(), e);
+                }
+                refine[at] = x.classValue() == 1;
+                weight[at] = x.weight();
+                at++;
+            }
+        }
+        return CvFigures.of(folds, probability, refine, weight, cutoff, cutoffs);
+    }
+
+    // ---------------------------------------------------------------- J48 selection
+
+    /** Cross-validates the J48 grid (and the default) on a subsample and picks the smallest good tree. */
+    public static J48Selection selectJ48(Instances data, TrainerOptions opts) {
+        Instances sample = subsample(data, opts.gridMaxInstances, new Random(opts.seed));
+        int folds = Math.min(opts.gridFolds, sample.numInstances());
+        List<double[]> points = new ArrayList<>();
+        for (double c : opts.gridConfidence) {
+            for (int m : opts.gridMinLeaf) {
+                points.add(new double[] {c, m});
+            }
+        }
+        boolean hasDefault = points.stream().anyMatch(p -> p[0] == DEFAULT_CONFIDENCE && p[1] == DEFAULT_MIN_LEAF);
+        if (!hasDefault) {
+            points.add(new double[] {DEFAULT_CONFIDENCE, DEFAULT_MIN_LEAF});
+        }
+        List<J48Selection.Row> rows = new ArrayList<>();
+        J48Selection.Row defaultRow = null;
+        double best = -1;
+        for (double[] p : points) {
+            J48 template = j48(p[0], (int) p[1]);
+            CvFigures f = crossValidate(template, sample, folds, opts.seed, opts.balance, opts.cutoff, new double[0]);
+            J48 tree = treeOf(build(template, sample, opts.balance));
+            J48Selection.Row row = new J48Selection.Row(p[0], (int) p[1], f.f1(), (int) tree.measureTreeSize(),
+                (int) tree.measureNumLeaves());
+            rows.add(row);
+            best = Math.max(best, row.f1());
+            if (p[0] == DEFAULT_CONFIDENCE && p[1] == DEFAULT_MIN_LEAF) {
+                defaultRow = row;
+            }
+        }
+        J48Selection.Row chosen = null;
+        for (J48Selection.Row r : rows) {
+            if (r.treeSize() > defaultRow.treeSize() || r.f1() < best - opts.f1Tolerance) {
+                continue;
+            }
+            if (chosen == null || r.treeSize() < chosen.treeSize()
+                || (r.treeSize() == chosen.treeSize() && r.f1() > chosen.f1())) {
+                chosen = r;
+            }
+        }
+        String note = null;
+        if (chosen == null) {
+            // Every tree within tolerance of the best is larger than the default: take the best of the rest.
+            for (J48Selection.Row r : rows) {
+                if (r.treeSize() <= defaultRow.treeSize() && (chosen == null || r.f1() > chosen.f1())) {
+                    chosen = r;
+                }
+            }
+            note = "the best F1 needs a tree larger than the default; chose the best tree no larger than it";
+        }
+        return new J48Selection(List.copyOf(rows), sample.numInstances(), folds, opts.f1Tolerance, best,
+            chosen.confidence(), chosen.minLeaf(), chosen.treeSize(), defaultRow.treeSize(), note);
+    }
+
+    /** Measures the final tree against the default trained on the same data; replaces a larger choice by the default. */
+    private static J48Selection checkNotLargerThanDefault(J48Selection s, Classifier finalModel, Instances data,
+                                                          TrainerOptions opts) {
+        J48 chosen = treeOf(finalModel);
+        int chosenSize = (int) chosen.measureTreeSize();
+        int defaultSize = chosenSize;
+        boolean isDefault = s.chosenConfidence() == DEFAULT_CONFIDENCE && s.chosenMinLeaf() == DEFAULT_MIN_LEAF;
+        if (!isDefault) {
+            defaultSize = (int) treeOf(build(j48(DEFAULT_CONFIDENCE, DEFAULT_MIN_LEAF), data, opts.balance)).measureTreeSize();
+        }
+        String note = s.note();
+        double confidence = s.chosenConfidence();
+        int minLeaf = s.chosenMinLeaf();
+        if (chosenSize > defaultSize) {
+            note = "replaced C=" + confidence + " M=" + minLeaf + " (tree size " + chosenSize
+                + " on all data) by the default, which is smaller there";
+            confidence = DEFAULT_CONFIDENCE;
+            minLeaf = DEFAULT_MIN_LEAF;
+            chosenSize = defaultSize;
+        }
+        return new J48Selection(s.rows(), s.instances(), s.folds(), s.tolerance(), s.bestF1(), confidence, minLeaf,
+            chosenSize, defaultSize, note);
+    }
+
+    static J48 treeOf(Classifier c) {
+        if (c instanceof CostSensitiveClassifier cost) {
+            c = cost.getClassifier();
+        }
+        return (J48) c;
+    }
+
+    /** At most {@code max} instances: positives first (up to half), negatives fill the rest; weights keep class totals. */
+    static Instances subsample(Instances data, int max, Random random) {
+        if (data.numInstances() <= max) {
+            return data;
+        }
+        List<Instance> yes = new ArrayList<>();
+        List<Instance> no = new ArrayList<>();
+        for (int i = 0; i < data.numInstances(); i++) {
+            (data.instance(i).classValue() == 1 ? yes : no).add(data.instance(i));
+        }
+        Collections.shuffle(yes, random);
+        Collections.shuffle(no, random);
+        int keepYes = Math.min(yes.size(), Math.max(max / 2, max - no.size()));
+        int keepNo = Math.min(no.size(), max - keepYes);
+        double[] totals = classWeights(data);
+        Instances out = new Instances(data, max);
+        addScaled(out, yes.subList(0, keepYes), totals[1]);
+        addScaled(out, no.subList(0, keepNo), totals[0]);
+        return out;
+    }
+
+    private static void addScaled(Instances out, List<Instance> kept, double classTotal) {
+        double keptTotal = 0;
+        for (Instance x : kept) {
+            keptTotal += x.weight();
+        }
+        double scale = keptTotal > 0 ? classTotal / keptTotal : 1;
+        for (Instance x : kept) {
+            out.add(new DenseInstance(x.weight() * scale, x.toDoubleArray()));
+        }
+    }
+
+    // ---------------------------------------------------------------- reporting
+
+    /**
+     * Size of a model. J48: {@code leaves} and {@code treeSize} (nodes). NaiveBayes with normal
+     * estimators: {@code parameters} = per class and feature a mean and a standard deviation, one
+     * shared precision per feature, and one prior per class. Constant: one parameter.
+     */
+    public static Map<String, Object> modelSize(Classifier c, Instances header) {
+        Map<String, Object> m = new LinkedHashMap<>();
+        if (c instanceof CostSensitiveClassifier cost) {
+            c = cost.getClassifier();
+        }
+        if (c instanceof J48 j) {
+            m.put("leaves", (long) j.measureNumLeaves());
+            m.put("treeSize", (long) j.measureTreeSize());
+        } else if (c instanceof NaiveBayes nb && !nb.getUseKernelEstimator() && !nb.getUseSupervisedDiscretization()) {
+            int features = header.numAttributes() - 1;
+            int classes = header.numClasses();
+            m.put("parameters", (long) (classes * features * 2 + features + classes));
+        } else if (c instanceof ConstantClassifier) {
+            m.put("parameters", 1L);
+        } else {
+            m.put("size", "not measured for " + c.getClass().getSimpleName());
+        }
+        return m;
+    }
+
+    private static void writeAtomically(Path target, String text) throws IOException {
+        Path dir = target.toAbsolutePath().getParent();
+        Path temp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
+        try {
+            try (Writer w = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
+                w.write(text);
+            }
+            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+        } finally {
+            Files.deleteIfExists(temp);
+        }
+    }
+}

@@ -1,0 +1,96 @@
+package org.lass.training;
+
+import java.util.Arrays;
+
+/**
+ * Settings of {@link Trainer}, with defaults. Set the public fields, then call {@link #validate()}
+ * (the trainer calls it too).
+ */
+public final class TrainerOptions {
+    /**
+     * Classifier: {@code j48}, {@code nb} (NaiveBayes), either followed by Weka options
+     * ({@code j48 -C 0.1 -M 5}), or a Weka class name with options
+     * ({@code weka.classifiers.trees.RandomForest -I 50}).
+     */
+    public String classifier = "j48";
+    /** For a plain {@code j48} (no options): choose pruning confidence and min leaf size by CV (smallest tree within {@link #f1Tolerance} of the best F1). */
+    public boolean selectJ48 = true;
+    /** Cross-validation folds (at least 2). */
+    public int folds = 10;
+    /** Seed for subsampling and cross-validation; same seed, same figures. */
+    public long seed = 1;
+    /** Largest number of instances kept in memory; above it all positives and a seeded random subset of negatives are kept. */
+    public int maxInstances = 400_000;
+    /** Class balance for training (evaluation always uses the true class proportions). */
+    public Balance balance = Balance.WEIGHT;
+    /** Cutoffs on P(refine) at which the report gives precision and recall of the refine class. */
+    public double[] cutoffs = {0.1, 0.2, 0.3, 0.5, 0.7};
+    /** The cutoff of the headline figures (accuracy, kappa, precision, recall, F1, confusion matrix): refine when P(refine) >= cutoff. */
+    public double cutoff = 0.5;
+    /** J48 selection: a tree's refine-class F1 may be this much below the best and still be chosen (0.002 = 0.2 points). */
+    public double f1Tolerance = 0.002;
+    /** J48 selection grid: pruning confidences (J48 -C, each in (0, 0.5]). */
+    public double[] gridConfidence = {0.05, 0.1, 0.25, 0.5};
+    /** J48 selection grid: minimum instances per leaf (J48 -M, each at least 1). */
+    public int[] gridMinLeaf = {2, 5, 10, 25, 50, 100};
+    /** J48 selection runs on a subsample of at most this many instances. */
+    public int gridMaxInstances = 20_000;
+    /** Cross-validation folds of the J48 selection. */
+    public int gridFolds = 5;
+
+    /** Throws {@link IllegalArgumentException} naming the first bad setting. */
+    public TrainerOptions validate() {
+        if (classifier == null || classifier.isBlank()) {
+            throw new IllegalArgumentException("classifier must be given (j48, nb or a Weka class name)");
+        }
+        if (folds < 2) {
+            throw new IllegalArgumentException("folds must be at least 2, got " + folds);
+        }
+        if (gridFolds < 2) {
+            throw new IllegalArgumentException("gridFolds must be at least 2, got " + gridFolds);
+        }
+        if (maxInstances < 2) {
+            throw new IllegalArgumentException("maxInstances must be at least 2, got " + maxInstances);
+        }
+        if (gridMaxInstances < 2) {
+            throw new IllegalArgumentException("gridMaxInstances must be at least 2, got " + gridMaxInstances);
+        }
+        if (balance == null) {
+            throw new IllegalArgumentException("balance must be none, weight or cost");
+        }
+        if (!(cutoff > 0 && cutoff < 1)) {
+            throw new IllegalArgumentException("cutoff must be in (0, 1), got " + cutoff);
+        }
+        for (double c : cutoffs) {
+            if (!(c > 0 && c < 1)) {
+                throw new IllegalArgumentException("cutoffs must be in (0, 1), got " + c);
+            }
+        }
+        if (!(f1Tolerance >= 0 && f1Tolerance < 1)) {
+            throw new IllegalArgumentException("f1Tolerance must be in [0, 1), got " + f1Tolerance);
+        }
+        if (gridConfidence.length == 0 || gridMinLeaf.length == 0) {
+            throw new IllegalArgumentException("the J48 selection grid must not be empty");
+        }
+        for (double c : gridConfidence) {
+            if (!(c > 0 && c <= 0.5)) {
+                throw new IllegalArgumentException("gridConfidence values must be in (0, 0.5], got " + c);
+            }
+        }
+        for (int m : gridMinLeaf) {
+            if (m < 1) {
+                throw new IllegalArgumentException("gridMinLeaf values must be at least 1, got " + m);
+            }
+        }
+        return this;
+    }
+
+    @Override
+    public String toString() {
+        return "TrainerOptions(classifier=" + classifier + ", selectJ48=" + selectJ48 + ", folds=" + folds
+            + ", seed=" + seed + ", maxInstances=" + maxInstances + ", balance=" + balance.id()
+            + ", cutoff=" + cutoff + ", cutoffs=" + Arrays.toString(cutoffs) + ", f1Tolerance=" + f1Tolerance
+            + ", gridConfidence=" + Arrays.toString(gridConfidence) + ", gridMinLeaf=" + Arrays.toString(gridMinLeaf)
+            + ", gridMaxInstances=" + gridMaxInstances + ", gridFolds=" + gridFolds + ")";
+    }
+}

@@ -1,0 +1,120 @@
+package org.lass.training;
+
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.lass.model.Json;
+
+/**
+ * What the trainer did and how good the model is. {@link #toJson()} is written beside the model
+ * as {@code <model>.json}; {@link #toText()} is printed.
+ *
+ * @param countsNo instances labelled "no" in the ARFF
+ * @param countsYes instances labelled "yes" in the ARFF
+ * @param keptNo negatives kept after subsampling (each standing for {@code countsNo / keptNo})
+ * @param keptYes positives kept (all, unless they alone exceed the limit)
+ * @param cv cross-validation of the final configuration, {@code null} for single-class data
+ * @param selection J48 selection, or {@code null} when it did not run
+ * @param modelSize size measures of the final model (J48: leaves and tree size; NaiveBayes: parameters)
+ * @param trainMillis time to build the final model on the kept data
+ */
+public record TrainingReport(String arff, String featureSet, String options, String classifierClass,
+                             String classifierOptions, long countsNo, long countsYes, long keptNo, long keptYes,
+                             long skippedMissingClass, CvFigures cv, J48Selection selection,
+                             Map<String, Object> modelSize, long trainMillis, double instancesPerSecond,
+                             long totalMillis, List<String> warnings, String modelPath, String reportPath) {
+
+    public Map<String, Object> toJson() {
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("arff", arff);
+        m.put("featureSet", featureSet);
+        m.put("options", options);
+        m.put("classifierClass", classifierClass);
+        m.put("classifierOptions", classifierOptions);
+        Map<String, Object> counts = new LinkedHashMap<>();
+        counts.put("no", countsNo);
+        counts.put("yes", countsYes);
+        counts.put("keptNo", keptNo);
+        counts.put("keptYes", keptYes);
+        counts.put("skippedMissingClass", skippedMissingClass);
+        m.put("instances", counts);
+        m.put("crossValidation", cv == null ? null : cv.toJson());
+        m.put("j48Selection", selection == null ? null : selection.toJson());
+        m.put("modelSize", modelSize);
+        m.put("trainMillis", trainMillis);
+        m.put("instancesPerSecond", instancesPerSecond);
+        m.put("totalMillis", totalMillis);
+        m.put("warnings", warnings);
+        m.put("model", modelPath);
+        m.put("report", reportPath);
+        return m;
+    }
+
+    /** The report as indented JSON text. */
+    public String toJsonText() {
+        return Json.write(toJson()) + "\n";
+    }
+
+    /** The printed form. */
+    public String toText() {
+        StringBuilder b = new StringBuilder();
+        b.append("Training data  ").append(arff).append(" (").append(featureSet).append(" features)\n");
+        b.append(String.format(Locale.ROOT, "  instances    no %,d  yes %,d  (refine share %.2f%%)%n", countsNo, countsYes,
+            100.0 * countsYes / Math.max(1, countsNo + countsYes)));
+        if (keptNo != countsNo || keptYes != countsYes) {
+            b.append(String.format(Locale.ROOT, "  kept         no %,d  yes %,d  (negatives subsampled and reweighted)%n",
+                keptNo, keptYes));
+        }
+        if (skippedMissingClass > 0) {
+            b.append(String.format(Locale.ROOT, "  skipped      %,d instances without a class value%n", skippedMissingClass));
+        }
+        b.append("Classifier     ").append(classifierClass).append(' ').append(classifierOptions).append('\n');
+        b.append("Options        ").append(options).append('\n');
+        if (selection != null) {
+            b.append(String.format(Locale.ROOT,
+                "J48 selection  %d grid points, %d-fold CV on %,d instances: best F1 %.4f, chose C=%s M=%d"
+                    + " (tree size %d; default C=0.25 M=2: %d)%n",
+                selection.rows().size(), selection.folds(), selection.instances(), selection.bestF1(),
+                trim(selection.chosenConfidence()), selection.chosenMinLeaf(), selection.chosenTreeSize(),
+                selection.defaultTreeSize()));
+            if (selection.note() != null) {
+                b.append("  note         ").append(selection.note()).append('\n');
+            }
+        }
+        if (cv != null) {
+            b.append(String.format(Locale.ROOT, "Cross-validation (%d folds, refine when P(refine) >= %s)%n", cv.folds(),
+                trim(cv.cutoff())));
+            b.append(String.format(Locale.ROOT, "  refine class precision %.4f  recall %.4f  F1 %.4f  kappa %.4f%n",
+                cv.precision(), cv.recall(), cv.f1(), cv.kappa()));
+            b.append(String.format(Locale.ROOT,
+                "  accuracy %.2f%%, but a model that never refines scores %.2f%% accuracy here:"
+                    + " accuracy alone hides the class imbalance%n", 100 * cv.accuracy(), 100 * cv.neverRefineAccuracy()));
+            b.append("  confusion (weighted to the true class totals)   predicted no   predicted yes\n");
+            b.append(String.format(Locale.ROOT, "    actual no  %30.1f %15.1f%n", cv.confusion()[0][0], cv.confusion()[0][1]));
+            b.append(String.format(Locale.ROOT, "    actual yes %30.1f %15.1f%n", cv.confusion()[1][0], cv.confusion()[1][1]));
+            b.append("  cutoff  precision  recall  nodes refined\n");
+            for (CvFigures.AtCutoff a : cv.byCutoff()) {
+                b.append(String.format(Locale.ROOT, "  %6s  %9.4f  %6.4f  %12.2f%%%n", trim(a.cutoff()), a.precision(),
+                    a.recall(), 100 * a.refinedShare()));
+            }
+        }
+        b.append("Model size     ");
+        modelSize.forEach((k, v) -> b.append(k).append(' ').append(v).append("  "));
+        b.append('\n');
+        b.append(String.format(Locale.ROOT, "Time           train %d ms (%,.0f instances/s), total %d ms%n", trainMillis,
+            instancesPerSecond, totalMillis));
+        for (String w : warnings) {
+            b.append("WARNING: ").append(w).append('\n');
+        }
+        if (modelPath != null) {
+            b.append("Model          ").append(modelPath).append('\n');
+            b.append("Report         ").append(reportPath).append('\n');
+        }
+        return b.toString();
+    }
+
+    private static String trim(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+}
