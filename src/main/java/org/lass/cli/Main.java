@@ -1,7 +1,95 @@
 package org.lass.cli;
 
+import java.io.PrintStream;
+import java.io.PrintWriter;
+
+import org.lass.scene.RenderOptionException;
+import org.lass.scene.SunflowLog;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/**
+ * The {@code lass} command line. {@link #run} does the work and returns the exit code (0 ok,
+ * 1 failure, 2 usage error) so tests can call it in-process; {@link #main} only exits with it.
+ * Errors are one line, {@code lass: error: ...}; a stack trace follows only with
+ * {@code -v 4} or {@code LASS_DEBUG=1}.
+ */
 public final class Main {
+    /** Exit code of a failed command. */
+    public static final int EXIT_FAILURE = 1;
+    /** Exit code of a usage error (bad flag or value). */
+    public static final int EXIT_USAGE = 2;
+
+    private Main() {
+    }
+
     public static void main(String[] args) {
-        System.out.println("lass");
+        System.exit(run(args, System.out, System.err));
+    }
+
+    /** Runs lass with {@code args}, writing to {@code out} and {@code err}; returns the exit code. */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
+        CommandLine commandLine = commandLine(new Io(out, err));
+        int code = commandLine.execute(args);
+        out.flush();
+        err.flush();
+        return code;
+    }
+
+    /** The command tree with its error handling; subcommands are registered here, in one place. */
+    static CommandLine commandLine(Io io) {
+        CommandLine root = new CommandLine(new LassCommand());
+        root.addSubcommand("render", new RenderCommand(io));
+        root.addSubcommand("demo", new DemoCommand(io));
+        // Later: train, bench, preview.
+        root.setPosixClusteredShortOptionsAllowed(false);
+        root.setOut(new PrintWriter(io.out(), true));
+        root.setErr(new PrintWriter(io.err(), true));
+        root.setParameterExceptionHandler((e, args) -> {
+            io.err().println("lass: error: " + oneLine(e.getMessage())
+                    + " (see: lass " + subcommandName(e.getCommandLine()) + "--help)");
+            return EXIT_USAGE;
+        });
+        root.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
+            io.err().println("lass: error: " + oneLine(messageOf(e)));
+            if (debugWanted()) {
+                e.printStackTrace(io.err());
+            }
+            return e instanceof RenderOptionException || e instanceof UsageException ? EXIT_USAGE : EXIT_FAILURE;
+        });
+        return root;
+    }
+
+    private static String subcommandName(CommandLine commandLine) {
+        return commandLine == null || commandLine.getParent() == null ? "" : commandLine.getCommandName() + " ";
+    }
+
+    private static boolean debugWanted() {
+        return "1".equals(System.getenv("LASS_DEBUG")) || SunflowLog.install().verbosity() >= 4;
+    }
+
+    private static String messageOf(Throwable e) {
+        String message = e.getMessage();
+        return message == null || message.isBlank() ? e.toString() : message;
+    }
+
+    /** Keeps an error to one line. */
+    static String oneLine(String message) {
+        return message == null ? "" : message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim();
+    }
+
+    /** The root command: prints its usage when called without a subcommand. */
+    @Command(name = "lass", mixinStandardHelpOptions = true, version = "lass 0.1.0",
+            description = "Learned adaptive supersampling for the Sunflow ray tracer.",
+            footer = "Run 'lass COMMAND --help' for a command's flags.")
+    static final class LassCommand implements Runnable {
+        @CommandLine.Spec
+        CommandLine.Model.CommandSpec spec;
+
+        @Override
+        public void run() {
+            spec.commandLine().usage(spec.commandLine().getOut());
+        }
     }
 }

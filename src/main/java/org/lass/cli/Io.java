@@ -1,0 +1,7 @@
+package org.lass.cli;
+
+import java.io.PrintStream;
+
+/** The streams a command writes to: results to {@code out}, errors, logs and progress to {@code err}. */
+public record Io(PrintStream out, PrintStream err) {
+}

@@ -1,0 +1,74 @@
+package org.lass.cli;
+
+import java.util.concurrent.Callable;
+
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.ImageFile;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.RenderStats;
+import org.lass.scene.RenderSummary;
+import org.lass.scene.Renderer;
+import org.lass.scene.SceneLoader;
+import org.lass.scene.SunflowLog;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+
+/**
+ * {@code lass render SCENE [flags]}: renders a scene as Sunflow's command line would and prints
+ * a summary (resolution, sampler, samples per pixel, rays, wall time) to standard output.
+ */
+@Command(name = "render", mixinStandardHelpOptions = true, separator = " ", sortOptions = false,
+        description = "Render a Sunflow scene and print a summary of what it cost.")
+public final class RenderCommand implements Callable<Integer> {
+    @Mixin
+    RenderFlags flags = new RenderFlags();
+
+    private final Io io;
+
+    public RenderCommand(Io io) {
+        this.io = io;
+    }
+
+    /** What a render produced: the scene, its pixels, its cost and the summary printed. */
+    public record Result(LoadedScene scene, CapturingDisplay image, RenderStats stats, RenderSummary summary) {
+    }
+
+    @Override
+    public Integer call() {
+        Result result = execute();
+        if (result != null) {
+            io.out().print(result.summary().format());
+        }
+        return 0;
+    }
+
+    /** Renders as the flags say; returns null with {@code -buildonly}. */
+    public Result execute() {
+        SunflowLog.install().verbosity(flags.verbosity).stream(io.err())
+                .progress(flags.progress || System.console() != null);
+        RenderOptions options = flags.toRenderOptions().validate();
+        ImageFile output = flags.output == null || flags.buildOnly ? null : ImageFile.create(flags.output);
+        try {
+            LoadedScene scene = SceneLoader.load(flags.scene);
+            scene.apply(options);
+            if (flags.buildOnly) {
+                io.out().println("built " + scene.file() + " (sha256 " + scene.contentHash() + ")");
+                return null;
+            }
+            CapturingDisplay display = new CapturingDisplay(output == null ? null : output.display());
+            RenderStats stats = Renderer.render(scene, display);
+            RenderSummary summary = RenderSummary.of(scene, stats);
+            if (output != null) {
+                output.commit();
+                summary.add("output", output.target().toString());
+            }
+            return new Result(scene, display, stats, summary);
+        } finally {
+            if (output != null) {
+                output.close();
+            }
+        }
+    }
+}

@@ -1,0 +1,216 @@
+package org.lass.cli;
+
+import java.nio.file.Path;
+
+import org.lass.scene.QuickShader;
+import org.lass.scene.RenderOptions;
+
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * The flags of {@code lass render}: Sunflow's own command-line flags with the same names and
+ * meanings, plus a few of lass's. This is the render command's one option block; new flags (for
+ * lass's sampler policies) go here, and {@link #samplerName()} is the one place that decides
+ * which image sampler renders.
+ */
+public final class RenderFlags {
+    /** Scene-default marker used in help texts. */
+    static final String SCENE_DEFAULT = "Default: the scene's value";
+
+    @Parameters(index = "0", paramLabel = "SCENE", description = "Scene file: .sc, .sca, .scb or .java.")
+    Path scene;
+
+    @Option(names = "-o", paramLabel = "FILE",
+            description = "Write the image to FILE (.png, .hdr, .exr, .tga, .igi), atomically. Default: no file.")
+    Path output;
+
+    @Option(names = "-aa", arity = "2", paramLabel = "MIN MAX", hideParamSyntax = true,
+            description = "Anti-aliasing depths: MIN coarsest, MAX finest (-4..5; 2^D subpixels per pixel side). "
+                    + SCENE_DEFAULT + " (Sunflow: 0 0).")
+    int[] antiAliasing;
+
+    @Option(names = "-resolution", arity = "2", paramLabel = "W H", hideParamSyntax = true,
+            description = "Image width and height in pixels (1..16384). " + SCENE_DEFAULT + " (Sunflow: 640 480).")
+    int[] resolution;
+
+    @Option(names = "-threads", paramLabel = "N",
+            description = "Render threads, 0 for one per core. " + SCENE_DEFAULT + " (Sunflow: 0).")
+    Integer threads;
+
+    @Option(names = "-sampler", paramLabel = "NAME",
+            description = "Image sampler (bucket, ipr, fast, multipass...). " + SCENE_DEFAULT + " (Sunflow: bucket).")
+    String sampler;
+
+    @Option(names = "-ipr", description = "Progressive rendering: the same as -sampler ipr. Default: ${DEFAULT-VALUE}.")
+    boolean ipr;
+
+    @Option(names = "-filter", paramLabel = "NAME",
+            description = "Pixel filter (box, gaussian, mitchell, triangle, catmull-rom, blackman-harris, sinc, lanczos,"
+                    + " bspline). " + SCENE_DEFAULT + " (Sunflow: box).")
+    String filter;
+
+    @Option(names = "-contrast", paramLabel = "C",
+            description = "Contrast threshold of adaptive refinement (aa.contrast). " + SCENE_DEFAULT + " (Sunflow: 0.1).")
+    Float contrast;
+
+    @Option(names = "-samples", paramLabel = "N",
+            description = "Samples per subpixel for depth of field, motion blur and area effects (aa.samples). "
+                    + SCENE_DEFAULT + " (Sunflow: 1).")
+    Integer samples;
+
+    @Option(names = "-bucket", arity = "2", paramLabel = "N ORDER", hideParamSyntax = true,
+            description = "Bucket size in pixels and bucket order (hilbert, spiral, column, row, diagonal, random;"
+                    + " prefix 'inverse' to reverse). " + SCENE_DEFAULT + " (Sunflow: 32 hilbert).")
+    String[] bucket;
+
+    @Option(names = "-nogui", description = "Accepted for Sunflow compatibility; lass never opens a window. Default: ${DEFAULT-VALUE}.")
+    boolean noGui;
+
+    @Option(names = "-hipri", description = "Render threads at normal priority. Default: ${DEFAULT-VALUE} (low priority).")
+    boolean highPriority;
+
+    @Option(names = "-lopri", description = "Render threads at low priority (Sunflow's default). Default: ${DEFAULT-VALUE}.")
+    boolean lowPriority;
+
+    @Option(names = "-showaa", description = "Show the anti-aliasing depth reached per pixel instead of the image."
+            + " Default: ${DEFAULT-VALUE}.")
+    boolean showAntiAliasing;
+
+    @Option(names = "-nogi", description = "Turn off the scene's global illumination. Default: ${DEFAULT-VALUE}.")
+    boolean noGlobalIllumination;
+
+    @Option(names = "-nocaustics", description = "Turn off the scene's caustics. Default: ${DEFAULT-VALUE}.")
+    boolean noCaustics;
+
+    @Option(names = "-pathgi", paramLabel = "N", description = "Path-traced global illumination with N samples."
+            + " Default: off.")
+    Integer pathGiSamples;
+
+    @Option(names = "-quick_gray", description = "Plain gray diffuse shader on every surface. Default: ${DEFAULT-VALUE}.")
+    boolean quickGray;
+
+    @Option(names = "-quick_normals", description = "Surface normals shown as colours. Default: ${DEFAULT-VALUE}.")
+    boolean quickNormals;
+
+    @Option(names = "-quick_uvs", description = "Surface (u, v) shown as colours. Default: ${DEFAULT-VALUE}.")
+    boolean quickUvs;
+
+    @Option(names = "-quick_id", description = "One colour per instance. Default: ${DEFAULT-VALUE}.")
+    boolean quickId;
+
+    @Option(names = "-quick_prims", description = "One colour per primitive. Default: ${DEFAULT-VALUE}.")
+    boolean quickPrims;
+
+    @Option(names = "-quick_wire", description = "Wireframe shader. Default: ${DEFAULT-VALUE}.")
+    boolean quickWire;
+
+    @Option(names = "-quick_ambocc", paramLabel = "D",
+            description = "Ambient occlusion on every surface, maximum distance D. Default: off.")
+    Float quickAmbientOcclusion;
+
+    @Option(names = "-buildonly", description = "Load and build the scene, do not render. Default: ${DEFAULT-VALUE}.")
+    boolean buildOnly;
+
+    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "2",
+            description = "Sunflow log verbosity: 0 none, 1 errors, 2 warnings, 3 info, 4 details (and stack traces)."
+                    + " Default: ${DEFAULT-VALUE}.")
+    int verbosity;
+
+    @Option(names = "-progress", description = "Show a progress bar on standard error even when it is not a terminal."
+            + " Default: ${DEFAULT-VALUE} (shown on terminals only).")
+    boolean progress;
+
+    /**
+     * The image sampler to render with: {@code -ipr} means {@code ipr}, else {@code -sampler},
+     * else null (the scene's own). lass's sampler policies will plug in here.
+     */
+    String samplerName() {
+        if (ipr && sampler != null && !sampler.equals("ipr")) {
+            throw new UsageException("-ipr and -sampler " + sampler + " contradict each other");
+        }
+        return ipr ? "ipr" : sampler;
+    }
+
+    /** The overrides these flags ask for (not validated yet). */
+    RenderOptions toRenderOptions() {
+        RenderOptions options = new RenderOptions();
+        if (resolution != null) {
+            options.resolution(resolution[0], resolution[1]);
+        }
+        if (antiAliasing != null) {
+            options.antiAliasing(antiAliasing[0], antiAliasing[1]);
+        }
+        if (samples != null) {
+            options.samples(samples);
+        }
+        if (contrast != null) {
+            options.contrast(contrast);
+        }
+        if (filter != null) {
+            options.filter(filter);
+        }
+        String samplerName = samplerName();
+        if (samplerName != null) {
+            options.sampler(samplerName);
+        }
+        if (bucket != null) {
+            options.bucket(parseBucketSize(bucket[0]), bucket[1]);
+        }
+        if (threads != null) {
+            options.threads(threads);
+        }
+        if (highPriority && lowPriority) {
+            throw new UsageException("-hipri and -lopri contradict each other");
+        }
+        if (highPriority || lowPriority) {
+            options.parameter("threads.lowPriority", !highPriority);
+        }
+        if (showAntiAliasing) {
+            options.parameter("aa.display", true);
+        }
+        if (noGlobalIllumination && pathGiSamples != null) {
+            throw new UsageException("-nogi and -pathgi contradict each other");
+        }
+        options.noGlobalIllumination(noGlobalIllumination);
+        if (pathGiSamples != null) {
+            if (pathGiSamples < 1) {
+                throw new UsageException("-pathgi needs at least 1 sample, got " + pathGiSamples);
+            }
+            options.parameter("gi.engine", "path");
+            options.parameter("gi.path.samples", pathGiSamples);
+        }
+        options.noCaustics(noCaustics);
+        QuickShader quick = quickShader();
+        if (quick != null) {
+            options.quickShader(quick, quickAmbientOcclusion == null ? 0 : quickAmbientOcclusion);
+        }
+        return options;
+    }
+
+    private QuickShader quickShader() {
+        QuickShader chosen = null;
+        int count = 0;
+        boolean[] set = {quickGray, quickNormals, quickUvs, quickId, quickPrims, quickWire, quickAmbientOcclusion != null};
+        QuickShader[] shaders = {QuickShader.GRAY, QuickShader.NORMALS, QuickShader.UVS, QuickShader.INSTANCE_ID,
+            QuickShader.PRIMITIVE_ID, QuickShader.WIREFRAME, QuickShader.AMBIENT_OCCLUSION};
+        for (int i = 0; i < set.length; i++) {
+            if (set[i]) {
+                chosen = shaders[i];
+                count++;
+            }
+        }
+        if (count > 1) {
+            throw new UsageException("use at most one -quick_* shader");
+        }
+        return chosen;
+    }
+
+    private static int parseBucketSize(String text) {
+        try {
+            return Integer.parseInt(text);
+        } catch (NumberFormatException e) {
+            throw new UsageException("-bucket: size must be a whole number of pixels, got \"" + text + "\"");
+        }
+    }
+}

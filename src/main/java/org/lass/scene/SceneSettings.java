@@ -1,0 +1,64 @@
+package org.lass.scene;
+
+import java.lang.reflect.Method;
+
+import org.sunflow.SunflowAPI;
+import org.sunflow.core.Options;
+
+/**
+ * The render settings a scene will be rendered with: its own {@code image} block merged with the
+ * overrides, with Sunflow's defaults where neither sets a value.
+ *
+ * @param width image width in pixels
+ * @param height image height in pixels
+ * @param aaMin coarsest anti-aliasing depth
+ * @param aaMax finest anti-aliasing depth
+ * @param samples samples per sub-pixel ({@code aa.samples})
+ * @param contrast contrast threshold ({@code aa.contrast})
+ * @param jitter whether sample positions are jittered
+ * @param filter pixel filter name
+ * @param sampler image sampler name
+ * @param bucketSize bucket size in pixels
+ * @param bucketOrder bucket order name
+ * @param threads render threads (0: one per core)
+ */
+public record SceneSettings(int width, int height, int aaMin, int aaMax, int samples, float contrast,
+        boolean jitter, String filter, String sampler, int bucketSize, String bucketOrder, int threads) {
+
+    /** Sunflow's defaults when neither the scene nor an override sets a value. */
+    public static final SceneSettings SUNFLOW_DEFAULTS =
+            new SceneSettings(640, 480, 0, 0, 1, 0.1f, false, "box", "bucket", 32, "hilbert", 0);
+
+    /** Reads the settings from the scene's options object (Sunflow keeps it private). */
+    public static SceneSettings read(SunflowAPI api) {
+        Options options = lookupOptions(api);
+        SceneSettings d = SUNFLOW_DEFAULTS;
+        if (options == null) {
+            return d;
+        }
+        return new SceneSettings(
+                options.getInt("resolutionX", d.width()),
+                options.getInt("resolutionY", d.height()),
+                options.getInt("aa.min", d.aaMin()),
+                options.getInt("aa.max", d.aaMax()),
+                options.getInt("aa.samples", d.samples()),
+                options.getFloat("aa.contrast", d.contrast()),
+                options.getBoolean("aa.jitter", d.jitter()),
+                options.getString("filter", d.filter()),
+                options.getString("sampler", d.sampler()),
+                options.getInt("bucket.size", d.bucketSize()),
+                options.getString("bucket.order", d.bucketOrder()),
+                options.getInt("threads", d.threads()));
+    }
+
+    private static Options lookupOptions(SunflowAPI api) {
+        try {
+            Method lookup = SunflowAPI.class.getDeclaredMethod("lookupOptions", String.class);
+            lookup.setAccessible(true);
+            return (Options) lookup.invoke(api, SunflowAPI.DEFAULT_OPTIONS);
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            throw new IllegalStateException("cannot read the scene's options from this Sunflow build"
+                    + " (SunflowAPI.lookupOptions missing): " + e, e);
+        }
+    }
+}

@@ -1,0 +1,67 @@
+package org.lass.scene;
+
+import java.lang.reflect.Field;
+import java.util.ArrayList;
+import java.util.List;
+
+import org.sunflow.PluginRegistry;
+import org.sunflow.core.parser.SCAsciiParser;
+import org.sunflow.core.parser.SCBinaryParser;
+import org.sunflow.system.Plugins;
+import org.sunflow.util.FastHashMap;
+
+/** Registration of the scene parsers the Debian Sunflow build leaves out, and plugin name lists. */
+public final class SunflowPlugins {
+    private static boolean parsersRegistered;
+
+    private SunflowPlugins() {
+    }
+
+    /**
+     * Registers the parsers for {@code .sc} (with line tracking), {@code .sca} and {@code .scb}
+     * files, once; later calls do nothing.
+     */
+    public static synchronized void ensureParsers() {
+        SunflowLog.install();
+        if (parsersRegistered) {
+            return;
+        }
+        PluginRegistry.parserPlugins.registerPlugin("sc", LineTrackingScParser.class);
+        PluginRegistry.parserPlugins.registerPlugin("sca", SCAsciiParser.class);
+        PluginRegistry.parserPlugins.registerPlugin("scb", SCBinaryParser.class);
+        parsersRegistered = true;
+    }
+
+    /** Valid image sampler names ({@code bucket}, {@code ipr}, ... and any lass registers). */
+    public static List<String> samplerNames() {
+        return names(PluginRegistry.imageSamplerPlugins);
+    }
+
+    /** Valid pixel filter names. */
+    public static List<String> filterNames() {
+        return names(PluginRegistry.filterPlugins);
+    }
+
+    /** Valid bucket order names. */
+    public static List<String> bucketOrderNames() {
+        return names(PluginRegistry.bucketOrderPlugins);
+    }
+
+    /** The registered names of one Sunflow plugin table, sorted. */
+    public static List<String> names(Plugins<?> plugins) {
+        try {
+            Field classes = Plugins.class.getDeclaredField("pluginClasses");
+            classes.setAccessible(true);
+            FastHashMap<?, ?> map = (FastHashMap<?, ?>) classes.get(plugins);
+            List<String> names = new ArrayList<>();
+            for (FastHashMap.Entry<?, ?> entry : map) {
+                names.add(String.valueOf(entry.getKey()));
+            }
+            names.sort(null);
+            return names;
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            throw new IllegalStateException("this Sunflow build hides its plugin names"
+                    + " (Plugins.pluginClasses not readable): " + e, e);
+        }
+    }
+}
