@@ -73,11 +73,11 @@ public final class LassSampler implements ImageSampler {
         display.imageBegin(s.imageWidth, s.imageHeight, s.bucketSize);
         int[] samplesPerPixel = new int[s.imageWidth * s.imageHeight];
         RenderCounters total = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());
-        session.started(s, total, samplesPerPixel);
+        int threadCount = Math.max(1, scene.getThreads());
+        session.started(s, total, samplesPerPixel, threadCount);
         int buckets = bucketCoords.length / 2;
         UI.taskStart("Rendering", 0, buckets);
         long start = System.nanoTime();
-        int threadCount = Math.max(1, scene.getThreads());
         List<Worker> workers = new ArrayList<>();
         Dispatcher dispatcher = new Dispatcher(buckets);
         for (int t = 0; t < threadCount; t++) {

@@ -27,6 +27,7 @@ public final class RenderSession {
     private volatile RenderCounters counters;
     private volatile int[] samplesPerPixel;
     private volatile long renderNanos;
+    private volatile int threads;
 
     public RenderSession(String policyName, PolicyFactory policyFactory) {
         this.id = "session-" + NEXT_ID.getAndIncrement();
@@ -92,7 +93,8 @@ public final class RenderSession {
         return cancelled;
     }
 
-    void started(SamplerSettings settings, RenderCounters counters, int[] samplesPerPixel) {
+    void started(SamplerSettings settings, RenderCounters counters, int[] samplesPerPixel, int threads) {
+        this.threads = threads;
         this.settings = settings;
         this.counters = counters;
         this.samplesPerPixel = samplesPerPixel;
@@ -114,6 +116,20 @@ public final class RenderSession {
     /** Primary samples (eye rays) whose grid point lies in each pixel, row-major; null before a render. */
     public int[] samplesPerPixel() {
         return samplesPerPixel;
+    }
+
+    /** Render threads of the last render. */
+    public int threads() {
+        return threads;
+    }
+
+    /** Share of the render threads' time spent deciding (policy time over wall time times threads). */
+    public double policyShare() {
+        RenderCounters c = counters;
+        if (c == null || renderNanos <= 0) {
+            return Double.NaN;
+        }
+        return (double) c.policyNanos / ((double) renderNanos * Math.max(1, threads));
     }
 
     public long renderNanos() {

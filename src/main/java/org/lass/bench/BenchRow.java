@@ -1,0 +1,43 @@
+package org.lass.bench;
+
+/**
+ * One point of the speed-against-error comparison. Wall time, rays and model time are known only
+ * for rendered points; replayed points (copied from the recorded full-depth pass) have NaN there.
+ */
+public record BenchRow(String method, String settings, boolean rendered, double primarySamplesPerPixel,
+                       double totalRays, double wallSeconds, double trainingSeconds, double policyShare,
+                       double rmse, double psnr, long visibleErrorPixels, String modelSize) {
+
+    public static final String CSV_HEADER = "method,settings,source,primary_samples_per_pixel,total_rays,"
+        + "wall_seconds,training_seconds,policy_share,rmse,psnr,visible_error_pixels,model_size";
+
+    public String source() {
+        return rendered ? "rendered" : "replayed";
+    }
+
+    public String toCsv() {
+        return String.join(",", csv(method), csv(settings), source(), num(primarySamplesPerPixel), num(totalRays),
+            num(wallSeconds), num(trainingSeconds), num(policyShare), num(rmse), num(psnr),
+            Long.toString(visibleErrorPixels), csv(modelSize));
+    }
+
+    static String num(double v) {
+        if (Double.isNaN(v)) {
+            return "";
+        }
+        if (Double.isInfinite(v)) {
+            return v > 0 ? "inf" : "-inf";
+        }
+        return String.format(java.util.Locale.ROOT, "%.6g", v);
+    }
+
+    private static String csv(String s) {
+        if (s == null) {
+            return "";
+        }
+        if (s.contains(",") || s.contains("\"")) {
+            return "\"" + s.replace("\"", "\"\"") + "\"";
+        }
+        return s;
+    }
+}

@@ -1,0 +1,72 @@
+package org.lass.bench;
+
+import org.lass.metrics.ImageBuffer;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.RenderSession;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.RenderStats;
+import org.lass.scene.Renderer;
+
+/** One render of a loaded scene, by lass's sampler with a session or by Sunflow's stock sampler. */
+public record Run(ImageBuffer image, RenderStats stats, RenderSession session, int[] samplesPerPixel) {
+
+    /** Settings every bench render shares; each run sets them all so nothing leaks between runs. */
+    public record Grid(int width, int height, int aaMin, int aaMax, String filter, int threads) {
+        RenderOptions options(String sampler, float contrast) {
+            return new RenderOptions().resolution(width, height).antiAliasing(aaMin, aaMax).filter(filter)
+                .sampler(sampler).threads(threads).contrast(contrast).jitter(false);
+        }
+    }
+
+    /** Renders with lass's sampler and the given session (registered for the render only). */
+    public static Run lass(LoadedScene scene, Grid grid, RenderSession session) {
+        LassSampler.register();
+        session.register();
+        try {
+            RenderOptions o = grid.options(LassSampler.NAME, 0.1f).parameter(RenderSession.OPTION, session.id());
+            scene.apply(o);
+            CapturingDisplay display = new CapturingDisplay();
+            RenderStats stats = Renderer.render(scene, display);
+            return new Run(image(display), stats, session, session.samplesPerPixel());
+        } finally {
+            session.unregister();
+        }
+    }
+
+    /** Renders with Sunflow's own bucket sampler at {@code aa min max} and the given contrast. */
+    public static Run stock(LoadedScene scene, Grid grid, int aaMin, int aaMax, float contrast) {
+        Grid g = new Grid(grid.width(), grid.height(), aaMin, aaMax, grid.filter(), grid.threads());
+        scene.apply(g.options("bucket", contrast));
+        CapturingDisplay display = new CapturingDisplay();
+        RenderStats stats = Renderer.render(scene, display);
+        return new Run(image(display), stats, null, null);
+    }
+
+    public static ImageBuffer image(CapturingDisplay display) {
+        ImageBuffer b = ImageBuffer.linear(display.width(), display.height());
+        float[] rgb = display.rgbPixels();
+        float[] alpha = display.alphaPixels();
+        for (int y = 0, p = 0; y < display.height(); y++) {
+            for (int x = 0; x < display.width(); x++, p++) {
+                b.setRgb(x, y, rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
+                b.setAlpha(x, y, alpha[p]);
+            }
+        }
+        return b;
+    }
+
+    public double primarySamplesPerPixel() {
+        return session != null ? session.primarySamplesPerPixel() : stats.primarySamplesPerPixel();
+    }
+
+    public double wallSeconds() {
+        return stats.wallTimeSeconds();
+    }
+
+    /** Share of the render's thread time spent in the refine policy (lass renders only). */
+    public double policyShare() {
+        return session == null ? Double.NaN : session.policyShare();
+    }
+}
