@@ -98,6 +98,7 @@ public final class SceneLoader {
         evaluator.setExtendedClass(SunflowAPI.class);
         evaluator.setDefaultImports(SCRIPT_IMPORTS);
         evaluator.setClassName("LassSceneScript");
+        evaluator.setDebuggingInformation(true, true, true);
         SunflowAPI api;
         try {
             evaluator.cook(fileName, new StringReader(source));

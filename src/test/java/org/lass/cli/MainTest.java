@@ -1,0 +1,215 @@
+package org.lass.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.lass.scene.QuickShader;
+import org.lass.scene.RenderOptions;
+
+import picocli.CommandLine;
+
+class MainTest {
+    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    static final String EDGES = PROJECT.resolve("scenes/edges.sc").toString();
+
+    @TempDir
+    Path folder;
+
+    /** Exit code, standard output and standard error of one in-process run. */
+    record Run(int code, String out, String err) {
+    }
+
+    static Run run(String... args) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    }
+
+    static RenderFlags parse(String... args) {
+        RenderCommand command = new RenderCommand(new Io(System.out, System.err));
+        new CommandLine(command).parseArgs(args);
+        return command.flags;
+    }
+
+    @Test
+    void defaultsKeepTheScenesOwnSettings() {
+        RenderFlags flags = parse("scene.sc");
+        assertEquals(Path.of("scene.sc"), flags.scene);
+        assertNull(flags.output);
+        assertNull(flags.antiAliasing);
+        assertNull(flags.resolution);
+        assertNull(flags.threads);
+        assertNull(flags.sampler);
+        assertNull(flags.filter);
+        assertNull(flags.contrast);
+        assertNull(flags.samples);
+        assertNull(flags.bucket);
+        assertNull(flags.pathGiSamples);
+        assertNull(flags.quickAmbientOcclusion);
+        assertFalse(flags.ipr || flags.noGui || flags.highPriority || flags.lowPriority || flags.showAntiAliasing);
+        assertFalse(flags.noGlobalIllumination || flags.noCaustics || flags.buildOnly || flags.progress);
+        assertFalse(flags.quickGray || flags.quickNormals || flags.quickUvs || flags.quickId
+                || flags.quickPrims || flags.quickWire);
+        assertEquals(2, flags.verbosity);
+        RenderOptions options = flags.toRenderOptions();
+        assertNull(options.resolutionX());
+        assertNull(options.aaMin());
+        assertNull(options.sampler());
+        assertNull(options.filter());
+        assertNull(options.quickShader());
+        assertTrue(options.extraParameters().isEmpty());
+    }
+
+    @Test
+    void everyFlagIsParsed() {
+        RenderFlags flags = parse("s.sc", "-o", "x.png", "-aa", "-1", "2", "-resolution", "320", "240",
+                "-threads", "3", "-sampler", "bucket", "-filter", "gaussian", "-contrast", "0.05", "-samples", "4",
+                "-bucket", "16", "spiral", "-nogui", "-hipri", "-showaa", "-nogi", "-nocaustics", "-v", "3",
+                "-quick_ambocc", "1.5", "-progress");
+        RenderOptions options = flags.toRenderOptions().validate();
+        assertEquals(Path.of("x.png"), flags.output);
+        assertEquals(-1, options.aaMin());
+        assertEquals(2, options.aaMax());
+        assertEquals(320, options.resolutionX());
+        assertEquals(240, options.resolutionY());
+        assertEquals(3, options.threads());
+        assertEquals("bucket", options.sampler());
+        assertEquals("gaussian", options.filter());
+        assertEquals(0.05f, options.contrast());
+        assertEquals(4, options.samples());
+        assertEquals(16, options.bucketSize());
+        assertEquals("spiral", options.bucketOrder());
+        assertTrue(flags.noGui);
+        assertTrue(options.noGlobalIllumination());
+        assertTrue(options.noCaustics());
+        assertEquals(QuickShader.AMBIENT_OCCLUSION, options.quickShader());
+        assertEquals(Boolean.FALSE, options.extraParameters().get("threads.lowPriority"));
+        assertEquals(Boolean.TRUE, options.extraParameters().get("aa.display"));
+        assertEquals(3, flags.verbosity);
+        assertTrue(flags.progress);
+    }
+
+    @Test
+    void eachQuickShaderAndIprMapToSunflowNames() {
+        String[][] cases = {{"-quick_gray", "GRAY"}, {"-quick_normals", "NORMALS"}, {"-quick_uvs", "UVS"},
+            {"-quick_id", "INSTANCE_ID"}, {"-quick_prims", "PRIMITIVE_ID"}, {"-quick_wire", "WIREFRAME"}};
+        for (String[] c : cases) {
+            assertEquals(QuickShader.valueOf(c[1]), parse("s.sc", c[0]).toRenderOptions().quickShader(), c[0]);
+        }
+        assertEquals("ipr", parse("s.sc", "-ipr").toRenderOptions().sampler());
+        assertEquals("path", parse("s.sc", "-pathgi", "8").toRenderOptions().extraParameters().get("gi.engine"));
+        assertEquals(Boolean.TRUE, parse("s.sc", "-lopri").toRenderOptions().extraParameters().get("threads.lowPriority"));
+    }
+
+    private static void assertOneLineError(Run run, int code, String... fragments) {
+        assertEquals(code, run.code(), run.err());
+        String[] lines = run.err().strip().split("\\R");
+        assertEquals(1, lines.length, "one line: " + run.err());
+        assertTrue(lines[0].startsWith("lass: error: "), lines[0]);
+        for (String fragment : fragments) {
+            assertTrue(lines[0].contains(fragment), "'" + fragment + "' in: " + lines[0]);
+        }
+        assertEquals("", run.out());
+    }
+
+    private void assertNoFilesIn(Path dir) throws IOException {
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(0, files.count(), "no output or temporary files left");
+        }
+    }
+
+    @Test
+    void unknownSamplerListsValidNames() throws IOException {
+        assertOneLineError(run("render", EDGES, "-sampler", "magic", "-o", folder.resolve("a.png").toString()),
+                2, "magic", "bucket", "ipr");
+        assertNoFilesIn(folder);
+    }
+
+    @Test
+    void unknownFilterListsValidNames() {
+        assertOneLineError(run("render", EDGES, "-filter", "blurry"), 2, "blurry", "box", "gaussian", "mitchell");
+    }
+
+    @Test
+    void impossibleResolutionsAreUsageErrors() {
+        assertOneLineError(run("render", EDGES, "-resolution", "0", "24"), 2, "width");
+        assertOneLineError(run("render", EDGES, "-resolution", "32", "-5"), 2, "height");
+        assertOneLineError(run("render", EDGES, "-resolution", "20000", "24"), 2, "16384");
+        assertOneLineError(run("render", EDGES, "-resolution", "32"), 2);
+        assertOneLineError(run("render", EDGES, "-aa", "3", "1"), 2, "anti-aliasing");
+    }
+
+    @Test
+    void badOutputsFailWithoutWritingAnything() throws IOException {
+        assertOneLineError(run("render", EDGES, "-o", folder.resolve("no/such/dir/x.png").toString()), 1,
+                "does not exist");
+        assertOneLineError(run("render", EDGES, "-o", folder.resolve("x.gif").toString()), 2, "x.gif", ".png");
+        assertNoFilesIn(folder);
+    }
+
+    @Test
+    void missingAndMalformedScenesFailWithoutOutput() throws IOException {
+        String out = folder.resolve("x.png").toString();
+        assertOneLineError(run("render", folder.resolve("none.sc").toString(), "-o", out), 1, "not found", "none.sc");
+        String malformed = PROJECT.resolve("src/test/resources/scenes/malformed.sc").toString();
+        assertOneLineError(run("render", malformed, "-o", out), 1, "malformed.sc, line 6");
+        assertNoFilesIn(folder);
+    }
+
+    @Test
+    void unknownFlagIsAUsageError() {
+        assertOneLineError(run("render", EDGES, "-fast_please"), 2, "-fast_please");
+        assertOneLineError(run("bogus"), 2);
+    }
+
+    @Test
+    void renderPrintsTheSummaryAndWritesTheImageAtomically() throws IOException {
+        Path image = folder.resolve("edges.png");
+        Run run = run("render", EDGES, "-resolution", "32", "24", "-aa", "0", "1", "-threads", "2", "-o", image.toString());
+        assertEquals(0, run.code(), run.err());
+        assertTrue(run.out().contains("resolution:"), run.out());
+        assertTrue(run.out().contains("32x24"), run.out());
+        assertTrue(run.out().contains("sampler:") && run.out().contains("bucket"), run.out());
+        assertTrue(run.out().contains("aa min/max:") && run.out().contains("0 1"), run.out());
+        assertTrue(run.out().contains("primary samples/pixel:"), run.out());
+        assertTrue(run.out().contains("total rays:"), run.out());
+        assertTrue(run.out().contains("wall time:"), run.out());
+        assertTrue(Files.size(image) > 0);
+        try (Stream<Path> files = Files.list(folder)) {
+            assertArrayEquals(new Path[] {image}, files.toArray(Path[]::new), "only the image, no temporary file");
+        }
+    }
+
+    @Test
+    void helpListsEveryFlagWithDefaults() {
+        Run root = run("--help");
+        assertEquals(0, root.code());
+        assertTrue(root.out().contains("render") && root.out().contains("demo"), root.out());
+        Run render = run("render", "--help");
+        assertEquals(0, render.code());
+        String[] flags = {"-o", "-aa", "-resolution", "-threads", "-sampler", "-filter", "-contrast", "-samples",
+            "-bucket", "-nogui", "-v", "-ipr", "-nogi", "-nocaustics", "-quick_gray", "-quick_normals", "-quick_uvs",
+            "-quick_id", "-quick_ambocc", "-buildonly"};
+        for (String flag : flags) {
+            assertTrue(render.out().contains(flag + " "), flag + " in help");
+        }
+        assertTrue(render.out().contains("Default: 2"), "verbosity default shown");
+        assertTrue(render.out().contains("Default: false"), "boolean defaults shown");
+        assertTrue(render.out().contains("Sunflow: 0 0"), "aa default named");
+    }
+}
