@@ -57,6 +57,11 @@ public final class CompiledJ48Backend implements RefineClassifier {
      *     (nominal splits), with the reason
      */
     public static CompiledJ48Backend compile(J48 j48, Instances header) {
+        return compile(j48, header, NODES_PER_METHOD);
+    }
+
+    /** As {@link #compile(J48, Instances)} with a given method size (tests exercise the splitting with small ones). */
+    static CompiledJ48Backend compile(J48 j48, Instances header, int nodesPerMethod) {
         if (header.classIndex() != header.numAttributes() - 1) {
             throw new IllegalArgumentException("Weka header must have its class attribute last and the class index set");
         }
@@ -64,7 +69,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
         if (yes < 0) {
             throw new IllegalArgumentException("class attribute has no value 'yes'");
         }
-        Generator g = new Generator(header, yes, j48.getUseLaplace());
+        Generator g = new Generator(header, yes, j48.getUseLaplace(), nodesPerMethod);
         String source = g.generate(root(j48));
         SimpleCompiler compiler = new SimpleCompiler();
         compiler.setParentClassLoader(CompiledJ48Backend.class.getClassLoader());
@@ -140,12 +145,14 @@ public final class CompiledJ48Backend implements RefineClassifier {
         private final Instance probe;
         private final StringBuilder methods = new StringBuilder();
         private final Deque<ClassifierTree> pending = new ArrayDeque<>();
+        private final int nodesPerMethod;
         private int methodCount;
         private int nodesInMethod;
         int nodes;
 
-        Generator(Instances header, int yes, boolean laplace) {
+        Generator(Instances header, int yes, boolean laplace, int nodesPerMethod) {
             this.yes = yes;
+            this.nodesPerMethod = nodesPerMethod;
             this.laplace = laplace;
             // Any non-missing instance: leaf probabilities do not depend on it.
             this.probe = new DenseInstance(1.0, new double[header.numAttributes()]);
@@ -178,7 +185,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
                 out.append(pad).append("return ").append(literal(leafProbability(leaf))).append(";\n");
                 return;
             }
-            if (nodesInMethod >= NODES_PER_METHOD || depth >= DEPTH_PER_METHOD) {
+            if (nodesInMethod >= nodesPerMethod || depth >= DEPTH_PER_METHOD) {
                 pending.add(node);
                 out.append(pad).append("return n").append(methodCount + pending.size() - 1).append("(f);\n");
                 return;
