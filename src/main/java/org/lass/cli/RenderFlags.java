@@ -132,14 +132,14 @@ public final class RenderFlags {
         return ipr ? "ipr" : sampler;
     }
 
-    /** The overrides these flags ask for (not validated yet). */
+    /** The overrides these flags ask for (not validated yet); a repeated flag's last value wins, as in Sunflow. */
     RenderOptions toRenderOptions() {
         RenderOptions options = new RenderOptions();
         if (resolution != null) {
-            options.resolution(resolution[0], resolution[1]);
+            options.resolution(resolution[resolution.length - 2], resolution[resolution.length - 1]);
         }
         if (antiAliasing != null) {
-            options.antiAliasing(antiAliasing[0], antiAliasing[1]);
+            options.antiAliasing(antiAliasing[antiAliasing.length - 2], antiAliasing[antiAliasing.length - 1]);
         }
         if (samples != null) {
             options.samples(samples);
@@ -155,7 +155,7 @@ public final class RenderFlags {
             options.sampler(samplerName);
         }
         if (bucket != null) {
-            options.bucket(parseBucketSize(bucket[0]), bucket[1]);
+            options.bucket(parseBucketSize(bucket[bucket.length - 2]), bucket[bucket.length - 1]);
         }
         if (threads != null) {
             options.threads(threads);

@@ -215,7 +215,8 @@ public final class RenderOptions {
         }
         checkName("sampler", sampler, SunflowPlugins.samplerNames());
         checkName("filter", filter, SunflowPlugins.filterNames());
-        checkName("bucket order", bucketOrder, SunflowPlugins.bucketOrderNames());
+        checkName("bucket order", bucketOrder == null ? null : bucketOrder.replaceFirst("^(inverse|invert|reverse)\\s*", ""),
+                SunflowPlugins.bucketOrderNames());
         if (quickShader == QuickShader.AMBIENT_OCCLUSION
                 && (!Float.isFinite(ambientOcclusionDistance) || ambientOcclusionDistance <= 0)) {
             throw new RenderOptionException("ambient occlusion distance must be > 0, got "

@@ -77,7 +77,7 @@ class MainTest {
 
     @Test
     void everyFlagIsParsed() {
-        RenderFlags flags = parse("s.sc", "-o", "x.png", "-aa", "-1", "2", "-resolution", "320", "240",
+        RenderFlags flags = parse("s.sc", "-o", "x.png", "-aa", "0", "0", "-aa", "-1", "2", "-resolution", "320", "240",
                 "-threads", "3", "-sampler", "bucket", "-filter", "gaussian", "-contrast", "0.05", "-samples", "4",
                 "-bucket", "16", "spiral", "-nogui", "-hipri", "-showaa", "-nogi", "-nocaustics", "-v", "3",
                 "-quick_ambocc", "1.5", "-progress");
