@@ -1,0 +1,93 @@
+package org.lass.gui;
+
+import java.nio.file.Path;
+
+import org.lass.features.LabelKind;
+import org.lass.model.ModelFile;
+import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.Policies;
+import org.lass.sampling.PolicyFactory;
+
+/**
+ * Which refine policy a preview renders with: a built-in one by name, a learned model, or the
+ * full policy standing in for a training pass (training itself runs from the command line).
+ *
+ * @param policyName full, contrast or oracle for a named policy; "learned" or "full" otherwise
+ * @param model the loaded model for the learned policy, else null
+ * @param trainTarget the model file a training run would write ({@code --train}), else null
+ * @param threshold the oracle's label threshold T
+ * @param cutoff the learned policy's probability cutoff
+ */
+public record PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff) {
+    /** Label threshold when none is given (DESIGN.md). */
+    public static final double DEFAULT_THRESHOLD = 0.1;
+    /** Probability cutoff of the learned policy when none is given. */
+    public static final double DEFAULT_CUTOFF = 0.5;
+
+    public PolicyChoice {
+        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
+            throw new IllegalArgumentException("--threshold must be a finite number >= 0, got " + threshold);
+        }
+        if (!(cutoff >= 0 && cutoff <= 1)) {
+            throw new IllegalArgumentException("--cutoff must be in [0, 1], got " + cutoff);
+        }
+        if (model == null && trainTarget == null) {
+            // Fails now, with the list of names, for an unknown policy.
+            Policies.factory(policyName, LabelKind.MEAN, threshold);
+        }
+    }
+
+    /** A built-in policy: full, contrast or oracle. */
+    public static PolicyChoice named(String name, double threshold) {
+        return new PolicyChoice(name, null, null, threshold, DEFAULT_CUTOFF);
+    }
+
+    /** The learned policy of a loaded model. */
+    public static PolicyChoice learned(ModelFile model, double cutoff) {
+        return new PolicyChoice("learned", model, null, DEFAULT_THRESHOLD, cutoff);
+    }
+
+    /** The full policy, as the training pass renders, with a note on how to train. */
+    public static PolicyChoice training(Path target, double threshold) {
+        return new PolicyChoice("full", null, target, threshold, DEFAULT_CUTOFF);
+    }
+
+    /** The default: Sunflow's contrast rule. */
+    public static PolicyChoice defaults() {
+        return named("contrast", DEFAULT_THRESHOLD);
+    }
+
+    /**
+     * The policy factory for a render at {@code aa minDepth maxDepth}.
+     *
+     * @throws org.lass.model.ModelMismatchException when the model does not fit these depths
+     */
+    public PolicyFactory factory(int minDepth, int maxDepth) {
+        if (model != null) {
+            model.checkFits(minDepth, maxDepth, null, null, null);
+            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff);
+        }
+        return Policies.factory(policyName, LabelKind.MEAN, threshold);
+    }
+
+    /** A short description for the title bar. */
+    public String describe() {
+        if (model != null) {
+            return "learned " + (model.path() == null ? "model" : model.path().getFileName())
+                    + " (cutoff " + cutoff + ")";
+        }
+        if (policyName.equals("oracle")) {
+            return "oracle (T " + threshold + ")";
+        }
+        return policyName;
+    }
+
+    /** The standing note for the status line, or null. */
+    public String note() {
+        if (trainTarget == null) {
+            return null;
+        }
+        return "training pass shown with the full policy; train from the command line: ./lass render SCENE --train "
+                + trainTarget;
+    }
+}
