@@ -42,7 +42,8 @@ public final class Main {
         CommandLine root = new CommandLine(new LassCommand());
         root.addSubcommand("render", new RenderCommand(io));
         root.addSubcommand("demo", new DemoCommand(io));
-        // Later: train, bench, preview.
+        root.addSubcommand("bench", new BenchCommand(io));
+        // Later: train, preview.
         root.setPosixClusteredShortOptionsAllowed(false);
         root.setOut(new PrintWriter(io.out(), true));
         root.setErr(new PrintWriter(io.err(), true));

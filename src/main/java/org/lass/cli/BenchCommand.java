@@ -1,0 +1,123 @@
+package org.lass.cli;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.lass.bench.BenchRunner;
+import org.lass.bench.PaperTable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code lass bench}: speed against error on one scene (see {@link BenchRunner}), the paper's
+ * cross-validation table ({@code --paper-table}), or the per-query micro benchmark
+ * ({@code --micro}, JMH).
+ */
+@Command(name = "bench", mixinStandardHelpOptions = true, separator = " ",
+    description = "Speed against error: Sunflow's uniform and contrast sampling, lass's learned policy and the oracle, "
+        + "side by side in one run.")
+public final class BenchCommand implements Callable<Integer> {
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENE", description = "Scene to measure (.sc, .sca, .scb, .java).")
+    Path scene;
+
+    @Option(names = "-aa", arity = "2", paramLabel = "D",
+        description = "Anti-aliasing depths MIN MAX; aa MAX MAX is the reference. Default: 0 2.")
+    int[] aa = {0, 2};
+
+    @Option(names = "-resolution", arity = "2", paramLabel = "N",
+        description = "Image width and height. Default: 800 450.")
+    int[] resolution = {800, 450};
+
+    @Option(names = "-filter", defaultValue = "gaussian", description = "Pixel filter. Default: ${DEFAULT-VALUE}.")
+    String filter;
+
+    @Option(names = "-threads", defaultValue = "0", description = "Render threads, 0 for one per core. Default: ${DEFAULT-VALUE}.")
+    int threads;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output folder. Default: out/bench/<scene name>.")
+    Path out;
+
+    @Option(names = "--repeats", defaultValue = "3",
+        description = "Timed renders per main point (median quoted). Default: ${DEFAULT-VALUE}.")
+    int repeats;
+
+    @Option(names = "--folds", defaultValue = "5", description = "Cross-validation folds when training. Default: ${DEFAULT-VALUE}.")
+    int folds;
+
+    @Option(names = "--max-instances", defaultValue = "200000",
+        description = "Instances the trainer keeps (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
+    int maxInstances;
+
+    @Option(names = "--quick", description = "Fewer variants: extended features, mean label, J48 only.")
+    boolean quick;
+
+    @Option(names = "--paper-table", description = "Write the paper's Figure 1 table (NB, DT, NB+, DT+ at depths 1 and 2) instead.")
+    boolean paperTable;
+
+    @Option(names = "--micro", description = "Run the JMH micro benchmark of one refine query (Weka against compiled J48).")
+    boolean micro;
+
+    @Option(names = "--model", paramLabel = "MODEL", description = "With --micro: a lass J48 model to query (default: a synthetic tree).")
+    Path model;
+
+    private final Io io;
+
+    public BenchCommand(Io io) {
+        this.io = io;
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        if (micro) {
+            List<String> args = new ArrayList<>(List.of("org.lass.bench.QueryBenchmark", "-rf", "text"));
+            if (model != null) {
+                if (!Files.isRegularFile(model)) {
+                    throw new UsageException("model file not found: " + model);
+                }
+                args.addAll(List.of("-p", "model=" + model.toAbsolutePath()));
+            }
+            org.openjdk.jmh.Main.main(args.toArray(new String[0]));
+            return 0;
+        }
+        if (scene == null) {
+            throw new UsageException("bench needs a SCENE (or --micro)");
+        }
+        if (!Files.isRegularFile(scene)) {
+            throw new UsageException("scene file not found: " + scene);
+        }
+        String name = scene.getFileName().toString().replaceFirst("\\.[^.]+$", "");
+        Path folder = out != null ? out : DemoCommand.home().resolve("out/bench").resolve(name);
+        if (paperTable) {
+            List<PaperTable.Entry> entries = PaperTable.run(scene, resolution[0], resolution[1], filter, folds,
+                maxInstances, folder.resolve("paper-table"), io.err());
+            String md = PaperTable.markdown(entries);
+            Files.createDirectories(folder);
+            DemoCommand.writeAtomically(folder.resolve("paper-table.md"), md);
+            io.out().print(md);
+            return 0;
+        }
+        BenchRunner.Config c = new BenchRunner.Config();
+        c.scene = scene;
+        c.out = folder;
+        c.width = resolution[0];
+        c.height = resolution[1];
+        c.aaMin = aa[0];
+        c.aaMax = aa[1];
+        c.filter = filter;
+        c.threads = threads;
+        c.repeats = repeats;
+        c.trainFolds = folds;
+        c.trainMaxInstances = maxInstances;
+        if (quick) {
+            c.classifiers = new String[] {"j48"};
+            c.featureSets = new org.lass.features.FeatureSet[] {org.lass.features.FeatureSet.EXTENDED};
+            c.labels = new org.lass.features.LabelKind[] {org.lass.features.LabelKind.MEAN};
+        }
+        new BenchRunner(c, io.err()).run();
+        io.out().println("wrote " + folder.resolve("README.md") + ", results.csv, speed-vs-error.png, heatmaps/");
+        return 0;
+    }
+}

@@ -1,0 +1,92 @@
+package org.lass.cli;
+
+import java.nio.file.Path;
+import picocli.CommandLine.Option;
+
+/**
+ * lass's own flags of {@code lass render}: which refine policy, training, adaptive rendering with a
+ * model, heatmaps and error against a reference. Sunflow's flags live in {@link RenderFlags}.
+ */
+public final class LassFlags {
+    @Option(names = "--policy", paramLabel = "NAME",
+        description = "Render with lass's sampler and this refine policy: full, contrast or oracle. "
+            + "Default: Sunflow's own sampler (or -sampler).")
+    String policy;
+
+    @Option(names = "--threshold", paramLabel = "T",
+        description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: 0.1.")
+    Double threshold;
+
+    @Option(names = "--label", paramLabel = "KIND",
+        description = "Label: mean (the paper's: change of the node's mean colour) or mse (mean squared change "
+            + "of its fill). Default: mean.")
+    String label;
+
+    @Option(names = "--train", paramLabel = "MODEL",
+        description = "Render at full depth, stream one instance per node into ARFF, train a classifier and write "
+            + "MODEL (with its report MODEL.json).")
+    Path train;
+
+    @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
+        description = "With --train: j48, nb, or 'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
+    String classifier;
+
+    @Option(names = "--features", paramLabel = "SET",
+        description = "With --train: paper (level and corner colours) or extended (plus instance, shader, normals, "
+            + "contrast, alpha). Default: paper.")
+    String features;
+
+    @Option(names = "--arff", paramLabel = "FILE",
+        description = "With --train: keep the training instances in FILE (.arff or .arff.gz). Default: a temporary file.")
+    Path arff;
+
+    @Option(names = "--folds", paramLabel = "K", defaultValue = "10",
+        description = "With --train: cross-validation folds. Default: ${DEFAULT-VALUE}.")
+    int folds;
+
+    @Option(names = "--seed", paramLabel = "S", defaultValue = "1",
+        description = "With --train: seed of cross-validation and subsampling. Default: ${DEFAULT-VALUE}.")
+    long seed;
+
+    @Option(names = "--balance", paramLabel = "HOW", defaultValue = "weight",
+        description = "With --train: class balance, none, weight (instance weights) or cost (Weka's cost-sensitive "
+            + "wrapper). Default: ${DEFAULT-VALUE}.")
+    String balance;
+
+    @Option(names = "--max-instances", paramLabel = "N", defaultValue = "400000",
+        description = "With --train: most instances Weka loads (all positives, a weighted sample of negatives). "
+            + "Default: ${DEFAULT-VALUE}.")
+    int maxInstances;
+
+    @Option(names = "--no-select", description = "With --train and j48: keep Weka's default pruning instead of choosing "
+        + "the smallest tree within 0.2 F1 points of the best.")
+    boolean noSelect;
+
+    @Option(names = "--adaptive", paramLabel = "MODEL",
+        description = "Render with the learned policy of a lass model file (or a Weka .model with --arff's header).")
+    Path adaptive;
+
+    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
+        description = "With --adaptive: refine when the model's probability of refine is at least P. Default: ${DEFAULT-VALUE}.")
+    double cutoff;
+
+    @Option(names = "--backend", paramLabel = "NAME", defaultValue = "auto",
+        description = "With --adaptive: auto (compiled for J48, Weka otherwise), weka or compiled. Default: ${DEFAULT-VALUE}.")
+    String backend;
+
+    @Option(names = "--heatmap", paramLabel = "FILE.png",
+        description = "Write primary samples per pixel as a colour-mapped PNG with a legend (uses lass's sampler).")
+    Path heatmap;
+
+    @Option(names = "--reference", paramLabel = "FILE",
+        description = "Compare the render with this image (PNG): RMSE, PSNR, largest pixel error, visible errors.")
+    Path reference;
+
+    @Option(names = "--preview", description = "Show the render in a live preview window.")
+    boolean preview;
+
+    /** Whether any flag needs lass's own sampler. */
+    boolean usesLassSampler() {
+        return policy != null || train != null || adaptive != null || heatmap != null;
+    }
+}

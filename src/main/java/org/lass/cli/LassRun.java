@@ -1,0 +1,332 @@
+package org.lass.cli;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import org.lass.features.FeatureSchema;
+import org.lass.features.FeatureSet;
+import org.lass.features.LabelKind;
+import org.lass.metrics.ErrorMetrics;
+import org.lass.metrics.ErrorReport;
+import org.lass.metrics.Heatmap;
+import org.lass.metrics.ImageBuffer;
+import org.lass.metrics.ImageIo;
+import org.lass.model.ModelFile;
+import org.lass.model.ModelInfo;
+import org.lass.model.RefineClassifier;
+import org.lass.sampling.FullPolicy;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.Policies;
+import org.lass.sampling.RenderCounters;
+import org.lass.sampling.RenderSession;
+import org.lass.sampling.SamplerSettings;
+import org.lass.sampling.TrainingObserver;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.RenderSummary;
+import org.lass.scene.SceneSettings;
+import org.lass.training.ArffStreamWriter;
+import org.lass.training.Balance;
+import org.lass.training.Trainer;
+import org.lass.training.TrainerOptions;
+import org.lass.training.TrainingResult;
+
+/**
+ * The lass part of one {@code lass render}: checks lass's flags, sets up the render session (policy,
+ * training writer, model), and after the render trains, writes the heatmap and compares with the
+ * reference. Flags are checked before anything is rendered, so a bad one costs nothing.
+ */
+final class LassRun {
+    private final LassFlags flags;
+    private RenderSession session;
+    private ArffStreamWriter arffWriter;
+    private TrainingObserver trainingObserver;
+    private Path arffPath;
+    private boolean temporaryArff;
+    private ModelFile model;
+    private RefineClassifier backend;
+    private FeatureSet featureSet;
+    private LabelKind label;
+    private double threshold;
+    private TrainerOptions trainerOptions;
+    private SceneSettings settings;
+    private ImageBuffer referenceImage;
+
+    LassRun(LassFlags flags) {
+        this.flags = flags;
+    }
+
+    /** Checks the flags on their own, before the scene is loaded. */
+    void validate(RenderFlags sunflowFlags) {
+        LassFlags f = flags;
+        if (f.train != null && f.adaptive != null) {
+            throw new UsageException("--train and --adaptive cannot be used together: train first, then render with the model");
+        }
+        if (f.policy != null && (f.train != null || f.adaptive != null)) {
+            throw new UsageException("--policy cannot be combined with --train (always full) or --adaptive (always learned)");
+        }
+        if (f.usesLassSampler() && sunflowFlags.sampler != null && !LassSampler.NAME.equals(sunflowFlags.sampler)) {
+            throw new UsageException("-sampler " + sunflowFlags.sampler + " conflicts with lass's flags, which use the "
+                + LassSampler.NAME + " sampler");
+        }
+        if (f.policy != null) {
+            Policies.factory(f.policy, LabelKind.MEAN, 0.1); // names the valid policies on a bad one
+        }
+        label = f.label == null ? LabelKind.MEAN : parse(() -> LabelKind.parse(f.label));
+        threshold = f.threshold == null ? 0.1 : f.threshold;
+        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
+            throw new UsageException("--threshold must be a finite number >= 0, got " + f.threshold);
+        }
+        featureSet = f.features == null ? null : parse(() -> FeatureSet.parse(f.features));
+        if (!(f.cutoff >= 0 && f.cutoff <= 1)) {
+            throw new UsageException("--cutoff must be in [0, 1], got " + f.cutoff);
+        }
+        if (!f.backend.equals("auto") && !f.backend.equals("weka") && !f.backend.equals("compiled")) {
+            throw new UsageException("unknown --backend '" + f.backend + "' (expected auto, weka or compiled)");
+        }
+        if (f.heatmap != null) {
+            requirePngTarget(f.heatmap, "--heatmap");
+        }
+        if (f.reference != null && !Files.isRegularFile(f.reference)) {
+            throw new UsageException("reference image not found: " + f.reference);
+        }
+        if (f.train != null) {
+            requireWritableTarget(f.train, "--train");
+            if (f.arff != null) {
+                requireWritableTarget(f.arff, "--arff");
+            }
+            trainerOptions = new TrainerOptions();
+            trainerOptions.classifier = f.classifier;
+            trainerOptions.folds = f.folds;
+            trainerOptions.seed = f.seed;
+            trainerOptions.maxInstances = f.maxInstances;
+            trainerOptions.balance = parse(() -> Balance.parse(f.balance));
+            trainerOptions.selectJ48 = !f.noSelect;
+            trainerOptions.cutoff = f.cutoff;
+            parse(trainerOptions::validate);
+            parse(() -> Trainer.parseClassifier(f.classifier));
+        }
+        if (f.adaptive != null && !Files.isRegularFile(f.adaptive)) {
+            throw new UsageException("model file not found: " + f.adaptive);
+        }
+    }
+
+    private interface Check<T> {
+        T get();
+    }
+
+    private static <T> T parse(Check<T> check) {
+        try {
+            return check.get();
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
+        }
+    }
+
+    private static void requirePngTarget(Path file, String flag) {
+        if (!file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
+            throw new UsageException(flag + " writes a PNG: give a .png file name, got " + file);
+        }
+        requireWritableTarget(file, flag);
+    }
+
+    static void requireWritableTarget(Path file, String flag) {
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent == null || !Files.isDirectory(parent)) {
+            throw new UsageException(flag + ": folder does not exist: " + parent);
+        }
+        if (!Files.isWritable(parent)) {
+            throw new UsageException(flag + ": folder is not writable: " + parent);
+        }
+        if (Files.isDirectory(file)) {
+            throw new UsageException(flag + ": " + file + " is a folder");
+        }
+    }
+
+    /** Whether this render uses lass's sampler (and so a session). */
+    boolean active() {
+        return flags.usesLassSampler();
+    }
+
+    /**
+     * After the scene's own options and the user's overrides are applied: loads the model, opens the
+     * training writer and registers the session; returns the options that select it.
+     */
+    RenderOptions prepare(LoadedScene scene, PrintStream err) throws IOException {
+        settings = scene.settings();
+        if (flags.reference != null) {
+            referenceImage = ImageIo.readBuffer(flags.reference);
+            if (referenceImage.width() != settings.width() || referenceImage.height() != settings.height()) {
+                throw new UsageException("reference " + flags.reference + " is " + referenceImage.width() + "x"
+                    + referenceImage.height() + ", the render is " + settings.width() + "x" + settings.height());
+            }
+        }
+        if (!active()) {
+            return null;
+        }
+        if (flags.train != null) {
+            if (settings.aaMax() <= 0 || settings.aaMax() <= settings.aaMin()) {
+                throw new UsageException("nothing to learn at -aa " + settings.aaMin() + " " + settings.aaMax()
+                    + ": training needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
+            }
+            FeatureSet fs = featureSet == null ? FeatureSet.PAPER : featureSet;
+            featureSet = fs;
+            FeatureSchema schema = FeatureSchema.of(fs);
+            if (flags.arff != null) {
+                arffPath = flags.arff;
+            } else {
+                Path dir = flags.train.toAbsolutePath().getParent();
+                arffPath = Files.createTempFile(dir, "." + flags.train.getFileName() + ".", ".arff.gz");
+                Files.delete(arffPath);
+                temporaryArff = true;
+            }
+            ModelInfo info = trainingInfo(scene);
+            arffWriter = new ArffStreamWriter(arffPath, schema, info);
+            trainingObserver = new TrainingObserver(schema, label, threshold, arffWriter::write);
+            session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(trainingObserver);
+        } else if (flags.adaptive != null) {
+            model = ModelFile.load(flags.adaptive);
+            model.checkFits(settings.aaMin(), settings.aaMax(), featureSet, flags.label == null ? null : label,
+                flags.threshold);
+            boolean compiled = !flags.backend.equals("weka");
+            backend = model.backend(compiled);
+            if (flags.backend.equals("compiled") && !backend.describe().toLowerCase(Locale.ROOT).contains("compiled")
+                && !backend.describe().toLowerCase(Locale.ROOT).contains("constant")) {
+                throw new UsageException("--backend compiled needs a J48 model; " + flags.adaptive + " holds "
+                    + model.info().classifierClass());
+            }
+            session = new RenderSession("learned", LearnedPolicy.factory(model.schema(), backend, flags.cutoff));
+        } else {
+            String policy = flags.policy == null ? "contrast" : flags.policy;
+            session = new RenderSession(policy, Policies.factory(policy, label, threshold));
+        }
+        session.register();
+        LassSampler.register();
+        return new RenderOptions().sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id());
+    }
+
+    private ModelInfo trainingInfo(LoadedScene scene) {
+        return ModelInfo.builder().featureSet(featureSet).labelKind(label).aaDepths(settings.aaMin(), settings.aaMax())
+            .threshold(threshold).trainingScene(scene.file().toString(), scene.contentHash()).build();
+    }
+
+    /** The render failed or was cancelled: remove what was half-written. */
+    void abort() {
+        if (arffWriter != null) {
+            arffWriter.abort();
+        }
+        if (session != null) {
+            session.unregister();
+        }
+    }
+
+    /** After a successful render: lines for the summary, training, heatmap, reference metrics. */
+    void finish(CapturingDisplay display, RenderSummary summary, PrintStream out, PrintStream err) throws IOException {
+        try {
+            if (session != null) {
+                describeSession(summary);
+            }
+            if (referenceImage != null) {
+                ImageBuffer test = referenceImage.isLinear() ? toBuffer(display) : asWritten(display);
+                ErrorReport report = ErrorMetrics.compare(test, referenceImage);
+                summary.add("reference", flags.reference.toString());
+                summary.add("RMSE", String.format(Locale.ROOT, "%.6f", report.rmse()));
+                summary.add("PSNR", report.psnrText() + " dB");
+                summary.add("largest pixel error", String.format(Locale.ROOT, "%.4f (summed RGB)", report.maxPixelError()));
+                summary.add("visible errors", String.format(Locale.ROOT, "%d pixels (summed RGB error > 0.1)",
+                    report.visibleErrorPixels()));
+            }
+            if (flags.heatmap != null && session != null) {
+                int max = 1 << (2 * Math.max(0, settings.aaMax()));
+                Heatmap.of(session.samplesPerPixel(), settings.width(), settings.height(), "primary samples / pixel")
+                    .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
+                    .writePng(flags.heatmap);
+                summary.add("heatmap", flags.heatmap.toString());
+            }
+            if (arffWriter != null) {
+                arffWriter.close();
+                arffWriter = null;
+                summary.add("training instances", String.format(Locale.ROOT, "%d (%d refine, %d non-finite corners mapped)",
+                    trainingObserver.instances(), trainingObserver.positives(), trainingObserver.nonFiniteCorners()));
+                try {
+                    TrainingResult result = Trainer.trainFromArff(arffPath, flags.train, trainerOptions, null);
+                    err.print(result.report().toText());
+                    summary.add("model", flags.train + " (report " + result.report().reportPath() + ")");
+                    if (!temporaryArff) {
+                        summary.add("arff", arffPath.toString());
+                    }
+                } finally {
+                    if (temporaryArff) {
+                        Files.deleteIfExists(arffPath);
+                    }
+                }
+            }
+        } finally {
+            if (session != null) {
+                session.unregister();
+            }
+        }
+    }
+
+    private void describeSession(RenderSummary summary) {
+        RenderCounters c = session.counters();
+        SamplerSettings s = session.settings();
+        summary.add("policy", session.policyName() + (backend != null ? " (" + backend.describe() + ", cutoff "
+            + flags.cutoff + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold + ")" : ""));
+        summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", session.primarySamplesPerPixel()));
+        StringBuilder levels = new StringBuilder();
+        for (int i = 0; i < c.levels(); i++) {
+            if (i > 0) {
+                levels.append(", ");
+            }
+            levels.append(String.format(Locale.ROOT, "level %d: %d/%d", c.topLevel + i, c.nodesRefined[i],
+                c.nodesVisited[i]));
+        }
+        summary.add("nodes refined/visited", c.levels() == 0 ? "none (aa " + s.minDepth + " " + s.maxDepth + ")" : levels.toString());
+        summary.add("time deciding", String.format(Locale.ROOT, "%.2f%% of render thread time", 100 * session.policyShare()));
+        if (c.fullDepthSamples > 0) {
+            summary.add("oracle look-ahead", c.fullDepthSamples + " samples traced to compute labels (not counted as cost)");
+        }
+        if (c.nonFiniteSamples > 0) {
+            summary.add("non-finite samples", Long.toString(c.nonFiniteSamples));
+        }
+    }
+
+    private static int maxOf(int[] values) {
+        int m = 0;
+        for (int v : values) {
+            m = Math.max(m, v);
+        }
+        return m;
+    }
+
+    static ImageBuffer toBuffer(CapturingDisplay display) {
+        ImageBuffer b = ImageBuffer.linear(display.width(), display.height());
+        float[] rgb = display.rgbPixels();
+        for (int y = 0, p = 0; y < display.height(); y++) {
+            for (int x = 0; x < display.width(); x++, p++) {
+                b.setRgb(x, y, rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
+            }
+        }
+        return b;
+    }
+
+    /** The pixels as Sunflow's PNG writer stores them (colour divided by alpha, sRGB, 8 bits). */
+    static ImageBuffer asWritten(CapturingDisplay display) {
+        ImageBuffer b = ImageBuffer.displayReferred(display.width(), display.height());
+        float[] rgb = display.rgbPixels();
+        float[] alpha = display.alphaPixels();
+        for (int y = 0, p = 0; y < display.height(); y++) {
+            for (int x = 0; x < display.width(); x++, p++) {
+                int argb = new org.sunflow.image.Color(rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2])
+                    .mul(1.0f / alpha[p]).toNonLinear().toRGBA(alpha[p]);
+                b.setRgb(x, y, ((argb >> 16) & 0xff) / 255f, ((argb >> 8) & 0xff) / 255f, (argb & 0xff) / 255f);
+            }
+        }
+        return b;
+    }
+}
