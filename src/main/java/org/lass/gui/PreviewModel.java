@@ -400,13 +400,13 @@ public final class PreviewModel implements Display {
     }
 
     /**
-     * Asks the running render to stop; true when a render was busy and is now cancelling. The
-     * cancel action runs outside the lock.
+     * Asks the running render to stop; true when a render was running and is now cancelling
+     * (false when idle, finished or already cancelling). The cancel action runs outside the lock.
      */
     public boolean requestCancel() {
         Runnable action;
         synchronized (this) {
-            if (!state.busy()) {
+            if (state != RenderState.RENDERING) {
                 return false;
             }
             state = RenderState.CANCELLING;

@@ -1,0 +1,157 @@
+package org.lass.gui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.concurrent.atomic.AtomicBoolean;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Real renders of a small scene into the preview model, headless: progress, views, cancel, restart. */
+class PreviewRendererTest {
+    @TempDir
+    Path folder;
+
+    private static PreviewRequest request(Path scene, String policy, int w, int h, int aaMin, int aaMax, int threads) {
+        return new PreviewRequest(scene, PolicyChoice.named(policy, 0.1), new int[] {w, h}, new int[] {aaMin, aaMax},
+                threads);
+    }
+
+    private static boolean renderThreadsAlive() {
+        return Thread.getAllStackTraces().keySet().stream()
+                .anyMatch(t -> t.isAlive() && (t.getName().startsWith("lass-preview-render")
+                        || t.getName().startsWith("lass-bucket")));
+    }
+
+    @Test
+    void fullPolicyFillsEveryBucketAndEveryPixelReachesTheMaxDepth() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 40, 24, 0, 0);
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        renderer.start(request(scene, "full", 40, 24, 0, 1, 2));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
+        assertEquals(40, model.width());
+        assertEquals(24, model.height());
+        assertEquals(model.totalBuckets(), model.bucketsDone());
+        assertEquals(2, model.totalBuckets(), "40x24 in Sunflow's default 32-pixel buckets");
+        model.setView(PreviewModel.View.SAMPLES);
+        for (float v : model.viewValues()) {
+            assertEquals(4f, v, "full refinement at depth 1 puts 4 grid samples in every pixel");
+        }
+        model.setView(PreviewModel.View.LEVELS);
+        for (float v : model.viewValues()) {
+            assertEquals(1f, v);
+        }
+        assertTrue(model.samplesPerPixel() >= 4, "the sampler's figure counts the filter border too");
+        assertTrue(model.statusText().contains("rays"), model.statusText());
+        assertTrue(model.legendText().contains("L0 "), model.legendText());
+    }
+
+    @Test
+    void contrastPolicyRefinesOnlySomePixels() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 48, 32, 0, 0);
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        renderer.start(request(scene, "contrast", 48, 32, 0, 2, 1));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
+        model.setView(PreviewModel.View.LEVELS);
+        float[] levels = model.viewValues();
+        int[] perLevel = new int[3];
+        for (float v : levels) {
+            perLevel[(int) v]++;
+        }
+        assertTrue(perLevel[0] > 0, "flat areas stay at level 0");
+        assertTrue(perLevel[2] > 0, "edges reach the max depth");
+        assertEquals(0, model.legendMin());
+        assertEquals(2, model.legendMax());
+    }
+
+    @Test
+    void cancelStopsAfterTheCurrentBuckets() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 256, 192, 0, 0);
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        AtomicBoolean asked = new AtomicBoolean();
+        model.addListener(() -> {
+            if (model.bucketsDone() >= 1 && asked.compareAndSet(false, true)) {
+                new Thread(model::requestCancel).start();
+            }
+        });
+        renderer.start(request(scene, "full", 256, 192, 0, 2, 1));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.CANCELLED, model.state(), model.statusText());
+        assertTrue(model.bucketsDone() < model.totalBuckets(),
+                model.bucketsDone() + " of " + model.totalBuckets() + " buckets");
+        assertFalse(renderThreadsAlive());
+    }
+
+    @Test
+    void aSecondRenderCancelsTheFirstAndWaitsForIt() throws Exception {
+        Path big = GuiTestScenes.spheres(folder, 256, 192, 0, 0);
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        renderer.start(request(big, "full", 256, 192, 0, 2, 1));
+        while (model.bucketsDone() == 0 && renderer.busy()) {
+            Thread.sleep(5);
+        }
+        renderer.start(request(big, "contrast", 32, 24, 0, 1, 1));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
+        assertEquals(32, model.width(), "the model shows the second render");
+        assertEquals(model.totalBuckets(), model.bucketsDone());
+        renderer.shutdown();
+        assertFalse(renderThreadsAlive());
+    }
+
+    @Test
+    void problemsBecomeAFailedStateWithAOneLineMessage() throws Exception {
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        renderer.start(request(folder.resolve("missing.sc"), "contrast", 32, 24, 0, 1, 1));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.FAILED, model.state());
+        assertTrue(model.message().contains("missing.sc"), model.message());
+        assertFalse(model.message().contains("\n"));
+
+        Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 0);
+        renderer.start(new PreviewRequest(scene, PolicyChoice.named("full", 0.1), new int[] {0, 24}, null, 1));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.FAILED, model.state());
+        assertTrue(model.message().contains("width"), model.message());
+    }
+
+    @Test
+    void badPolicyChoicesAreRefusedAtOnce() {
+        IllegalArgumentException unknown = assertThrows(IllegalArgumentException.class,
+                () -> PolicyChoice.named("sharpest", 0.1));
+        assertTrue(unknown.getMessage().contains("unknown policy"), unknown.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> PolicyChoice.named("oracle", -1));
+        assertThrows(IllegalArgumentException.class, () -> new PolicyChoice("full", null, null, 0.1, 1.5));
+        PreviewRenderer renderer = new PreviewRenderer(new PreviewModel());
+        assertThrows(IllegalArgumentException.class,
+                () -> renderer.start(new PreviewRequest(null, PolicyChoice.defaults(), null, null, null)));
+    }
+
+    @Test
+    void trainingChoiceRendersFullAndSaysHowToTrain() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 0);
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        PolicyChoice training = PolicyChoice.training(Path.of("models/spheres.model"), 0.1);
+        assertEquals("full", training.policyName());
+        renderer.start(new PreviewRequest(scene, training, null, new int[] {0, 1}, 1));
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
+        assertTrue(model.statusText().contains("./lass render SCENE --train models/spheres.model"), model.statusText());
+        model.setView(PreviewModel.View.SAMPLES);
+        for (float v : model.viewValues()) {
+            assertEquals(4f, v);
+        }
+    }
+}
