@@ -43,7 +43,9 @@ public final class Main {
         root.addSubcommand("render", new RenderCommand(io));
         root.addSubcommand("demo", new DemoCommand(io));
         root.addSubcommand("bench", new BenchCommand(io));
-        // Later: train, preview.
+        root.addSubcommand("preview", new org.lass.gui.PreviewCommand(io.err()));
+        root.addSubcommand("train", new TrainCommand(io));
+        // Later: preview.
         root.setPosixClusteredShortOptionsAllowed(false);
         root.setOut(new PrintWriter(io.out(), true));
         root.setErr(new PrintWriter(io.err(), true));
