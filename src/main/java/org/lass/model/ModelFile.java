@@ -14,7 +14,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.List;
@@ -102,16 +101,7 @@ public final class ModelFile {
 
     /** Writes the model atomically (temp file in the same folder, then a rename) and returns it bound to {@code target}. */
     public ModelFile save(Path target) throws IOException {
-        Path dir = target.toAbsolutePath().getParent();
-        if (dir != null && !Files.isDirectory(dir)) {
-            throw new IOException("cannot write model " + target + ": folder " + dir + " does not exist");
-        }
-        Path temp;
-        try {
-            temp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
-        } catch (IOException e) {
-            throw new IOException("cannot write model " + target + ": " + e.getMessage(), e);
-        }
+        Path temp = AtomicFiles.createTempBeside(target, "model");
         boolean done = false;
         try {
             try (OutputStream file = Files.newOutputStream(temp); ZipOutputStream zip = new ZipOutputStream(file)) {
@@ -129,7 +119,7 @@ public final class ModelFile {
                 bytes.writeTo(zip);
                 zip.closeEntry();
             }
-            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            AtomicFiles.commit(temp, target);
             done = true;
         } finally {
             if (!done) {

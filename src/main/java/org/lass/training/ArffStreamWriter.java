@@ -6,13 +6,12 @@ import java.io.OutputStream;
 import java.io.OutputStreamWriter;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.zip.GZIPOutputStream;
 import org.lass.features.FeatureSchema;
 import org.lass.model.ArffInfo;
+import org.lass.model.AtomicFiles;
 import org.lass.model.ModelInfo;
 
 /**
@@ -49,20 +48,7 @@ public final class ArffStreamWriter implements AutoCloseable {
     public ArffStreamWriter(Path target, FeatureSchema schema, ModelInfo info) throws IOException {
         this.target = target;
         this.schema = schema;
-        Path dir = target.toAbsolutePath().getParent();
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new IOException("cannot write ARFF " + target + ": folder " + dir + " does not exist");
-        }
-        if (Files.isDirectory(target)) {
-            throw new IOException("cannot write ARFF " + target + ": it is a folder");
-        }
-        try {
-            temp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
-        } catch (AccessDeniedException e) {
-            throw new IOException("cannot write ARFF " + target + ": folder " + dir + " is not writable", e);
-        } catch (IOException e) {
-            throw new IOException("cannot write ARFF " + target + ": " + e.getMessage(), e);
-        }
+        this.temp = AtomicFiles.createTempBeside(target, "ARFF");
         Writer w = null;
         try {
             OutputStream file = Files.newOutputStream(temp);
@@ -170,7 +156,7 @@ public final class ArffStreamWriter implements AutoCloseable {
         finished = true;
         try {
             out.close();
-            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            AtomicFiles.commit(temp, target);
         } catch (IOException e) {
             Files.deleteIfExists(temp);
             throw new IOException("cannot write ARFF " + target + ": " + e.getMessage(), e);

@@ -2,11 +2,8 @@ package org.lass.training;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.Writer;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.time.Instant;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -18,6 +15,7 @@ import java.util.zip.GZIPInputStream;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.model.ArffInfo;
+import org.lass.model.AtomicFiles;
 import org.lass.model.ConstantClassifier;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
@@ -573,15 +571,6 @@ public final class Trainer {
     }
 
     private static void writeAtomically(Path target, String text) throws IOException {
-        Path dir = target.toAbsolutePath().getParent();
-        Path temp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
-        try {
-            try (Writer w = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
-                w.write(text);
-            }
-            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-        } finally {
-            Files.deleteIfExists(temp);
-        }
+        AtomicFiles.writeString(target, text, "training report");
     }
 }

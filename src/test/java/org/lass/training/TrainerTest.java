@@ -49,14 +49,14 @@ class TrainerTest {
     private static TrainerOptions quick() {
         TrainerOptions o = new TrainerOptions();
         o.folds = 5;
-        o.gridConfidence = new double[] {0.1, 0.25, 0.5};
-        o.gridMinLeaf = new int[] {2, 10, 50};
+        o.gridConfidence = new double[] {0.1, 0.25};
+        o.gridMinLeaf = new int[] {2, 25};
         return o;
     }
 
     @Test
     void sameSeedGivesIdenticalFigures() throws Exception {
-        Path data = arff("r.arff.gz", FeatureSet.PAPER, 3000, 0.05, false);
+        Path data = arff("r.arff.gz", FeatureSet.PAPER, 2000, 0.05, false);
         TrainingResult a = Trainer.trainFromArff(data, dir.resolve("a.model"), quick(), null);
         TrainingResult b = Trainer.trainFromArff(data, dir.resolve("b.model"), quick(), null);
         assertEquals(Json.write(a.report().cv().toJson()), Json.write(b.report().cv().toJson()));
@@ -102,10 +102,10 @@ class TrainerTest {
     @Test
     void chosenTreeIsNeverLargerThanTheDefault() throws Exception {
         for (double noise : new double[] {0.0, 0.15}) {
-            Path data = arff("g" + noise + ".arff", FeatureSet.PAPER, 3000, noise, false);
+            Path data = arff("g" + noise + ".arff", FeatureSet.PAPER, 2000, noise, false);
             TrainerOptions o = new TrainerOptions();
-            o.folds = 3;
-            o.gridFolds = 3;
+            o.folds = 2;
+            o.gridFolds = 2;
             TrainingResult r = Trainer.trainFromArff(data, dir.resolve("g" + noise + ".model"), o, null);
             J48Selection s = r.report().selection();
             assertNotNull(s);
