@@ -16,8 +16,9 @@ import org.lass.metrics.ImageIo;
 /**
  * Opens the preview window on a scene, renders it, and takes screenshots with {@link Robot}: the
  * image area in the image view ({@code screen-image.png}), the rendered image from the display
- * buffer ({@code rendered.png}), the image area in a heatmap view ({@code screen-heatmap.png}) and
- * the whole window in that view ({@code window-heatmap.png}). Then it closes the window and
+ * buffer ({@code rendered.png}), the whole window ({@code window-image.png}), then in a heatmap
+ * view the image area ({@code screen-heatmap.png}), the model's view image ({@code view-heatmap.png})
+ * and the whole window ({@code window-heatmap.png}). Then it closes the window and
  * returns without {@code System.exit}, so the JVM ending on its own shows that no thread was
  * left behind. Used by the real-window test and for the screenshots in {@code docs/}.
  *
@@ -87,6 +88,7 @@ public final class PreviewScreenshotMain {
             settle(robot);
             ImageIo.writePng(model.displayImage(), out.resolve("rendered.png"));
             ImageIo.writePng(capture(robot, window.viewAreaOnScreen()), out.resolve("screen-image.png"));
+            ImageIo.writePng(capture(robot, window.windowOnScreen()), out.resolve("window-image.png"));
 
             window.setView(view);
             window.fitToView();

@@ -1,0 +1,123 @@
+package org.lass.gui;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.lass.cli.Main;
+
+import picocli.CommandLine;
+
+/** {@code lass preview} flags: checked before any window opens, one-line errors, exit codes. */
+class PreviewCommandTest {
+    @TempDir
+    Path folder;
+
+    private record Run(int code, String out, String err) {
+    }
+
+    private static Run lass(String... args) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+                new PrintStream(err, true, StandardCharsets.UTF_8));
+        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    }
+
+    private static PreviewCommand parsed(String... args) {
+        PreviewCommand command = new PreviewCommand();
+        new CommandLine(command).parseArgs(args);
+        return command;
+    }
+
+    @Test
+    void flagsBecomeARequest() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 1);
+        PreviewCommand.PreparedPreview prepared = parsed(scene.toString(), "--policy", "oracle", "--threshold", "0.02",
+                "-aa", "0", "2", "-resolution", "40", "30", "-threads", "1").prepare();
+        PreviewRequest request = prepared.request();
+        assertEquals(scene, request.scene());
+        assertEquals("oracle", request.policy().policyName());
+        assertEquals(0.02, request.policy().threshold());
+        assertArrayEquals(new int[] {0, 2}, request.antiAliasing());
+        assertArrayEquals(new int[] {40, 30}, request.resolution());
+        assertEquals(1, request.threads());
+        assertNull(prepared.reference());
+
+        PreviewCommand.PreparedPreview noScene = parsed().prepare();
+        assertNull(noScene.request(), "without a scene nothing renders until one is opened");
+        assertEquals("contrast", noScene.template().policy().policyName());
+
+        PreviewCommand.PreparedPreview training = parsed(scene.toString(), "--train", "m.model").prepare();
+        assertEquals("full", training.request().policy().policyName());
+        assertTrue(training.request().policy().note().contains("--train m.model"));
+    }
+
+    @Test
+    void badFlagsAreUsageErrors() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 1);
+        String[][] cases = {
+            {"--policy", "sharpest"},
+            {"--policy", "full", "--adaptive", "m.model"},
+            {"--train", "m.model", "--adaptive", "m.model"},
+            {"--cutoff", "1.5"},
+            {"--threshold", "-0.1"},
+            {"-aa", "2", "0"},
+            {"-resolution", "0", "10"},
+            {folder.resolve("missing.sc").toString()},
+        };
+        for (String[] flags : cases) {
+            String[] args = new String[flags.length + 2];
+            args[0] = "preview";
+            args[1] = flags[0].startsWith("-") ? scene.toString() : "--threshold=0.1";
+            System.arraycopy(flags, 0, args, 2, flags.length);
+            Run run = lass(args);
+            assertEquals(2, run.code(), String.join(" ", args) + " -> " + run.err());
+            assertTrue(run.err().startsWith("lass: error: "), run.err());
+            assertEquals(1, run.err().strip().lines().count(), run.err());
+        }
+        assertTrue(lass("preview", "--policy", "sharpest").err().contains("unknown policy 'sharpest'"));
+    }
+
+    @Test
+    void unreadableInputsFailInOneLine() {
+        Run reference = lass("preview", "--reference", folder.resolve("ref.png").toString());
+        assertEquals(1, reference.code(), reference.err());
+        assertTrue(reference.err().contains("ref.png"), reference.err());
+        Run model = lass("preview", "--adaptive", folder.resolve("m.model").toString());
+        assertEquals(1, model.code(), model.err());
+        assertTrue(model.err().contains("m.model"), model.err());
+        assertEquals(1, model.err().strip().lines().count(), model.err());
+        assertThrows(java.io.IOException.class,
+                () -> parsed("--reference", folder.resolve("ref.png").toString()).prepare());
+    }
+
+    @Test
+    void withoutADisplayThePreviewSaysSo() throws Exception {
+        Assumptions.assumeTrue(System.getenv("DISPLAY") == null, "a DISPLAY is set: this would open a window");
+        Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 1);
+        Run run = lass("preview", scene.toString());
+        assertEquals(1, run.code(), run.err());
+        assertTrue(run.err().contains("needs a display"), run.err());
+    }
+
+    @Test
+    void helpListsTheFlags() {
+        Run run = lass("preview", "--help");
+        assertEquals(0, run.code());
+        for (String flag : new String[] {"--adaptive", "--train", "--policy", "-aa", "-resolution", "--reference",
+            "--threshold", "--cutoff"}) {
+            assertTrue(run.out().contains(flag), flag + " missing from:\n" + run.out());
+        }
+    }
+}
