@@ -4,7 +4,7 @@
 image {
   resolution 800 450
   aa 0 2
-  filter box
+  filter gaussian
 }
 
 trace-depths {

@@ -21,6 +21,13 @@ public final class Main {
     /** Exit code of a usage error (bad flag or value). */
     public static final int EXIT_USAGE = 2;
 
+    /** Weka's linear-algebra library logs a warning per missing native back end; lass does not use them. */
+    private static final java.util.logging.Logger NETLIB_LOG = java.util.logging.Logger.getLogger("com.github.fommil");
+
+    static {
+        NETLIB_LOG.setLevel(java.util.logging.Level.OFF);
+    }
+
     private Main() {
     }
 

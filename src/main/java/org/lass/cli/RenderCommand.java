@@ -1,6 +1,10 @@
 package org.lass.cli;
 
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.util.concurrent.Callable;
+
+import org.lass.sampling.LassSampler;
 
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.ImageFile;
@@ -25,6 +29,9 @@ public final class RenderCommand implements Callable<Integer> {
     @Mixin
     RenderFlags flags = new RenderFlags();
 
+    @Mixin
+    LassFlags lassFlags = new LassFlags();
+
     private final Io io;
 
     public RenderCommand(Io io) {
@@ -48,24 +55,40 @@ public final class RenderCommand implements Callable<Integer> {
     public Result execute() {
         SunflowLog.install().verbosity(flags.verbosity).stream(io.err())
                 .progress(flags.progress || System.console() != null);
+        LassSampler.register();
+        LassRun lass = new LassRun(lassFlags);
+        lass.validate(flags);
         RenderOptions options = flags.toRenderOptions().validate();
         ImageFile output = flags.output == null || flags.buildOnly ? null : ImageFile.create(flags.output);
+        boolean done = false;
         try {
             LoadedScene scene = SceneLoader.load(flags.scene);
             scene.apply(options);
             if (flags.buildOnly) {
                 io.out().println("built " + scene.file() + " (sha256 " + scene.contentHash() + ")");
+                done = true;
                 return null;
+            }
+            RenderOptions lassOptions = lass.prepare(scene, io.err());
+            if (lassOptions != null) {
+                scene.apply(lassOptions);
             }
             CapturingDisplay display = new CapturingDisplay(output == null ? null : output.display());
             RenderStats stats = Renderer.render(scene, display);
             RenderSummary summary = RenderSummary.of(scene, stats);
+            lass.finish(display, summary, io.out(), io.err());
             if (output != null) {
                 output.commit();
                 summary.add("output", output.target().toString());
             }
+            done = true;
             return new Result(scene, display, stats, summary);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e.getMessage(), e);
         } finally {
+            if (!done) {
+                lass.abort();
+            }
             if (output != null) {
                 output.close();
             }
