@@ -12,6 +12,15 @@ import java.util.Locale;
 
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.RenderSession;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.RenderStats;
+import org.lass.scene.Renderer;
+import org.lass.scene.SceneLoader;
+import org.lass.scene.SceneSettings;
 
 /**
  * Opens the preview window on a scene, renders it, and takes screenshots with {@link Robot}: the
@@ -20,11 +29,13 @@ import org.lass.metrics.ImageIo;
  * view the image area ({@code screen-heatmap.png}), the model's view image ({@code view-heatmap.png})
  * and the whole window ({@code window-heatmap.png}). Then it closes the window and
  * returns without {@code System.exit}, so the JVM ending on its own shows that no thread was
- * left behind. Used by the real-window test and for the screenshots in {@code docs/}.
+ * left behind. With {@code --attached} the render runs on the main thread through
+ * {@link PreviewWindow#attach} (as {@code lass render --preview} would) and what the caller's
+ * display captured is written as {@code captured.png}. Used by the real-window test and for the screenshots in {@code docs/}.
  *
  * <pre>
  * PreviewScreenshotMain SCENE OUTDIR [-resolution W H] [-aa MIN MAX] [--policy NAME]
- *                       [--view samples|levels|error] [--reference FILE] [-threads N]
+ *                       [--view samples|levels|error] [--reference FILE] [-threads N] [--attached]
  * </pre>
  * Exit code 0 on success; on failure a one-line message and a non-zero exit.
  */
@@ -52,6 +63,7 @@ public final class PreviewScreenshotMain {
         String policy = "contrast";
         PreviewModel.View view = PreviewModel.View.SAMPLES;
         Path referencePath = null;
+        boolean attached = false;
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "-resolution" -> resolution = new int[] {parse(args, ++i), parse(args, ++i)};
@@ -59,6 +71,7 @@ public final class PreviewScreenshotMain {
                 case "-threads" -> threads = parse(args, ++i);
                 case "--policy" -> policy = value(args, ++i);
                 case "--reference" -> referencePath = Path.of(value(args, ++i));
+                case "--attached" -> attached = true;
                 case "--view" -> view = PreviewModel.View.valueOf(value(args, ++i).toUpperCase(Locale.ROOT));
                 default -> positional.add(args[i]);
             }
@@ -74,8 +87,9 @@ public final class PreviewScreenshotMain {
         Robot robot = new Robot();
         PreviewRequest request = new PreviewRequest(scene, PolicyChoice.named(policy, PolicyChoice.DEFAULT_THRESHOLD),
                 resolution, aa, threads);
-        PreviewWindow window = PreviewWindow.open(request, null, reference,
-                referencePath == null ? null : referencePath.getFileName().toString());
+        String referenceName = referencePath == null ? null : referencePath.getFileName().toString();
+        PreviewWindow window = attached ? renderAttached(request, out, reference, referenceName)
+                : PreviewWindow.open(request, null, reference, referenceName);
         try {
             if (!window.awaitRender(RENDER_TIMEOUT_MILLIS)) {
                 throw new IllegalStateException("the render did not finish within " + RENDER_TIMEOUT_MILLIS + " ms");
@@ -104,6 +118,49 @@ public final class PreviewScreenshotMain {
             throw new IllegalStateException("the window did not close within 30 s");
         }
         System.out.println("screenshots written to " + out);
+    }
+
+    /**
+     * Renders as a command-line render with {@code --preview} would: the caller's own session and
+     * render call, the window only attached; writes what the caller's display captured as
+     * {@code captured.png}.
+     */
+    private static PreviewWindow renderAttached(PreviewRequest request, Path out, ImageBuffer reference,
+            String referenceName) throws IOException {
+        LassSampler.register();
+        LoadedScene scene = SceneLoader.load(request.scene());
+        RenderOptions options = new RenderOptions().sampler(LassSampler.NAME);
+        if (request.resolution() != null) {
+            options.resolution(request.resolution()[0], request.resolution()[1]);
+        }
+        if (request.antiAliasing() != null) {
+            options.antiAliasing(request.antiAliasing()[0], request.antiAliasing()[1]);
+        }
+        if (request.threads() != null) {
+            options.threads(request.threads());
+        }
+        scene.apply(options);
+        SceneSettings settings = scene.settings();
+        RenderSession session = new RenderSession(request.policy().policyName(),
+                request.policy().factory(settings.aaMin(), settings.aaMax())).register();
+        scene.apply(new RenderOptions().parameter(RenderSession.OPTION, session.id()));
+        PreviewWindow window = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
+        CapturingDisplay display = new CapturingDisplay(window.display());
+        try {
+            RenderStats stats = Renderer.render(scene, display);
+            window.renderFinished(stats);
+        } catch (RuntimeException e) {
+            window.renderFailed(PreviewRenderer.oneLine(e));
+        } finally {
+            session.unregister();
+        }
+        ImageBuffer captured = ImageBuffer.linear(display.width(), display.height());
+        float[] rgb = display.rgbPixels();
+        for (int p = 0; p < display.width() * display.height(); p++) {
+            captured.setRgb(p % display.width(), p / display.width(), rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
+        }
+        ImageIo.writePng(captured.toDisplayImage(), out.resolve("captured.png"));
+        return window;
     }
 
     private static BufferedImage capture(Robot robot, Rectangle area) {

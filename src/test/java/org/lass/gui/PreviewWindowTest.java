@@ -117,16 +117,15 @@ class PreviewWindowTest {
         }
     }
 
-    @Test
-    void windowShowsTheRenderAtOneToOneAndTheHeatmapView() throws Exception {
-        Path scene = GuiTestScenes.spheres(folder, 64, 48, 0, 0);
-        Path out = Files.createDirectories(folder.resolve("shots"));
-        Path log = folder.resolve("child.log");
+    /** Runs the screenshot main in a child JVM on the display; returns its output. */
+    private String runChild(Path scene, Path out, String... extra) throws Exception {
+        Path log = folder.resolve("child-" + out.getFileName() + ".log");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        ProcessBuilder builder = new ProcessBuilder(java, "-Xmx512m", "-Djava.awt.headless=false",
+        List<String> command = new ArrayList<>(List.of(java, "-Xmx512m", "-Djava.awt.headless=false",
                 "-cp", System.getProperty("java.class.path"), PreviewScreenshotMain.class.getName(),
-                scene.toString(), out.toString(), "-resolution", "64", "48", "-aa", "0", "2", "-threads", "2",
-                "--view", "samples");
+                scene.toString(), out.toString(), "-resolution", "64", "48", "-aa", "0", "2", "-threads", "2"));
+        command.addAll(List.of(extra));
+        ProcessBuilder builder = new ProcessBuilder(command);
         builder.environment().put("DISPLAY", display);
         builder.redirectErrorStream(true).redirectOutput(log.toFile());
         Process child = builder.start();
@@ -136,7 +135,11 @@ class PreviewWindowTest {
                     + " (a thread left running?); output:\n" + read(log));
         }
         assertEquals(0, child.exitValue(), "preview JVM failed; output:\n" + read(log));
+        return read(log);
+    }
 
+    /** The image area shows the display buffer at 1:1, and the heatmap view what the model drew. */
+    private static void checkScreenshots(Path out) throws IOException {
         BufferedImage rendered = ImageIo.readImage(out.resolve("rendered.png"));
         BufferedImage shot = ImageIo.readImage(out.resolve("screen-image.png"));
         assertEquals(64, rendered.getWidth());
@@ -144,8 +147,9 @@ class PreviewWindowTest {
         assertEquals(rendered.getWidth(), shot.getWidth());
         assertEquals(rendered.getHeight(), shot.getHeight());
         Difference image = Difference.of(shot, rendered);
-        // At 1:1 without interpolation on a 24-bit X server, the screen holds the very bytes; the
-        // bounds leave room for a colour-managed or 16-bit screen, not for scaling.
+        // At 1:1 without interpolation on a 24-bit X server the screen holds the very bytes; the
+        // bounds leave room for a colour-managed or 16-bit screen, not for scaling or an offset
+        // (a one-pixel shift of this image leaves only about 95% of pixels within 8/255).
         assertTrue(image.meanAbs < 2.0 / 255, "mean abs difference " + image.meanAbs * 255 + "/255");
         assertTrue(image.fractionWithin8 >= 0.99, "pixels within 8/255: " + image.fractionWithin8);
 
@@ -155,10 +159,42 @@ class PreviewWindowTest {
         assertEquals(heatmapView.getHeight(), heatmapShot.getHeight());
         Difference heatmap = Difference.of(heatmapShot, heatmapView);
         assertTrue(heatmap.meanAbs < 2.0 / 255, "heatmap on screen vs model: " + heatmap.meanAbs * 255 + "/255");
+        assertTrue(heatmap.fractionWithin8 >= 0.99, "heatmap pixels within 8/255: " + heatmap.fractionWithin8);
         Difference changed = Difference.of(heatmapShot, rendered);
         assertTrue(changed.meanAbs > 20.0 / 255, "the heatmap view should look unlike the image, mean abs difference "
                 + changed.meanAbs * 255 + "/255");
         assertTrue(Files.size(out.resolve("window-heatmap.png")) > 0);
+    }
+
+    @Test
+    void windowShowsTheRenderAtOneToOneAndTheHeatmapView() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 64, 48, 0, 0);
+        Path out = Files.createDirectories(folder.resolve("own"));
+        String output = runChild(scene, out, "--view", "samples");
+        assertTrue(output.contains("status: done"), output);
+        checkScreenshots(out);
+    }
+
+    @Test
+    void attachedWindowShowsACallersRenderAndTheErrorView() throws Exception {
+        Path scene = GuiTestScenes.spheres(folder, 64, 48, 0, 0);
+        Path out = Files.createDirectories(folder.resolve("attached"));
+        BufferedImage grey = new BufferedImage(64, 48, BufferedImage.TYPE_INT_RGB);
+        for (int y = 0; y < 48; y++) {
+            for (int x = 0; x < 64; x++) {
+                grey.setRGB(x, y, 0x808080);
+            }
+        }
+        Path reference = folder.resolve("grey.png");
+        ImageIo.writePng(grey, reference);
+        String output = runChild(scene, out, "--attached", "--reference", reference.toString(), "--view", "error");
+        assertTrue(output.contains("status: done"), output);
+        assertTrue(output.contains("PSNR"), output);
+        checkScreenshots(out);
+        // What the caller's own display captured is what the window shows.
+        Difference same = Difference.of(ImageIo.readImage(out.resolve("captured.png")),
+                ImageIo.readImage(out.resolve("rendered.png")));
+        assertEquals(0, same.meanAbs);
     }
 
     /** Per-channel absolute differences over the area both images share (top-left aligned). */
