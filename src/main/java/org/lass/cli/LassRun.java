@@ -74,7 +74,7 @@ final class LassRun {
                 + LassSampler.NAME + " sampler");
         }
         if (f.policy != null) {
-            Policies.factory(f.policy, LabelKind.MEAN, 0.1); // names the valid policies on a bad one
+            parse(() -> Policies.factory(f.policy, LabelKind.MEAN, 0.1)); // names the valid policies on a bad one
         }
         label = f.label == null ? LabelKind.MEAN : parse(() -> LabelKind.parse(f.label));
         threshold = f.threshold == null ? 0.1 : f.threshold;
@@ -243,6 +243,7 @@ final class LassRun {
             if (flags.heatmap != null && session != null) {
                 int max = 1 << (2 * Math.max(0, settings.aaMax()));
                 Heatmap.of(session.samplesPerPixel(), settings.width(), settings.height(), "primary samples / pixel")
+                    .withScale(Math.max(1, Math.min(8, 640 / Math.max(1, settings.width()))))
                     .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
                     .writePng(flags.heatmap);
                 summary.add("heatmap", flags.heatmap.toString());

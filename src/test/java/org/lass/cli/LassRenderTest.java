@@ -1,0 +1,169 @@
+package org.lass.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * lass's render flags through the command line: policies against stock renders, training a model on
+ * a small scene and rendering with it, and the errors of bad flags, models and paths.
+ */
+class LassRenderTest {
+    static final String GLASS = MainTest.PROJECT.resolve("scenes/glass.sc").toString();
+    static final String EDGES = MainTest.EDGES;
+    static final String[] SMALL = {"-resolution", "48", "36", "-aa", "0", "2", "-filter", "gaussian", "-v", "0"};
+
+    @TempDir
+    static Path shared;
+    static Path model;
+    static Path reference;
+    static MainTest.Run training;
+
+    @TempDir
+    Path folder;
+
+    /** One model, trained once for the tests that use it: J48, extended features, T = 0.02. */
+    @BeforeAll
+    static void trainModel() {
+        model = shared.resolve("glass-j48.model");
+        reference = shared.resolve("full.png");
+        training = MainTest.run(concat(new String[] {"render", GLASS, "--train", model.toString(), "--features",
+            "extended", "--threshold", "0.02", "--folds", "3", "-o", reference.toString()}, SMALL));
+    }
+
+    static String[] concat(String[] a, String... b) {
+        return Stream.concat(Stream.of(a), Stream.of(b)).toArray(String[]::new);
+    }
+
+    static double number(String text, String label) {
+        Matcher m = Pattern.compile("(?m)^" + Pattern.quote(label) + ":\\s+([0-9.]+|inf)").matcher(text);
+        assertTrue(m.find(), "no '" + label + "' line in:\n" + text);
+        return m.group(1).equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(m.group(1));
+    }
+
+    static int[] pixels(Path png) throws IOException {
+        BufferedImage image = ImageIO.read(png.toFile());
+        return image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
+    }
+
+    @Test
+    void trainingWritesModelReportAndFullDepthImage() throws IOException {
+        assertEquals(0, training.code(), training.err());
+        assertTrue(Files.size(model) > 100);
+        assertTrue(Files.exists(Path.of(model + ".json")));
+        assertTrue(training.err().contains("accuracy alone hides the class imbalance"), training.err());
+        // No temporary ARFF is left beside the model.
+        try (Stream<Path> files = Files.list(shared)) {
+            assertEquals(List.of(), files.filter(p -> p.getFileName().toString().contains(".arff")).toList());
+        }
+        // The training image is the full-depth render: equal to Sunflow's aa 2 2.
+        Path stock = folder.resolve("stock.png");
+        MainTest.Run r = MainTest.run("render", GLASS, "-resolution", "48", "36", "-aa", "2", "2", "-filter",
+            "gaussian", "-v", "0", "-o", stock.toString());
+        assertEquals(0, r.code(), r.err());
+        assertArrayEquals(pixels(stock), pixels(reference));
+    }
+
+    @Test
+    void learnedRenderTakesFewerSamplesAndStaysCloseToFullDepth() throws IOException {
+        MainTest.Run compiled = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+            "--reference", reference.toString(), "--heatmap", folder.resolve("h.png").toString(), "-o",
+            folder.resolve("compiled.png").toString()}, SMALL));
+        assertEquals(0, compiled.code(), compiled.err());
+        assertTrue(compiled.out().contains("compiled J48"), compiled.out());
+        double samples = number(compiled.out(), "grid samples/pixel");
+        double psnr = number(compiled.out(), "PSNR");
+        double fullSamples = number(training.out(), "grid samples/pixel");
+        assertTrue(samples < 0.8 * fullSamples, "learned " + samples + " vs full " + fullSamples);
+        // Measured 40+ dB on this scene; a policy refining at random would fall well below 30.
+        assertTrue(psnr > 33, "PSNR " + psnr);
+        assertTrue(Files.size(folder.resolve("h.png")) > 0);
+
+        MainTest.Run weka = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+            "--backend", "weka", "-o", folder.resolve("weka.png").toString()}, SMALL));
+        assertEquals(0, weka.code(), weka.err());
+        assertEquals(samples, number(weka.out(), "grid samples/pixel"));
+        assertArrayEquals(pixels(folder.resolve("compiled.png")), pixels(folder.resolve("weka.png")),
+            "compiled and Weka back ends must give the same image");
+    }
+
+    @Test
+    void contrastPolicyEqualsStockAndOracleIsCheaperThanFull() throws IOException {
+        Path stock = folder.resolve("stock.png");
+        Path lass = folder.resolve("lass.png");
+        assertEquals(0, MainTest.run(concat(new String[] {"render", EDGES, "-o", stock.toString()}, SMALL)).code());
+        MainTest.Run r = MainTest.run(concat(new String[] {"render", EDGES, "--policy", "contrast", "-o",
+            lass.toString(), "--reference", stock.toString()}, SMALL));
+        assertEquals(0, r.code(), r.err());
+        assertArrayEquals(pixels(stock), pixels(lass));
+        assertEquals(Double.POSITIVE_INFINITY, number(r.out(), "PSNR"));
+        MainTest.Run oracle = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "oracle", "--threshold",
+            "0.02", "--reference", reference.toString()}, SMALL));
+        assertEquals(0, oracle.code(), oracle.err());
+        assertTrue(number(oracle.out(), "grid samples/pixel") < number(training.out(), "grid samples/pixel"));
+        assertTrue(oracle.out().contains("oracle look-ahead"), oracle.out());
+    }
+
+    @Test
+    void badLassFlagsGiveOneLineAndExitCode() throws IOException {
+        Path corrupt = folder.resolve("corrupt.model");
+        Files.write(corrupt, new byte[] {1, 2, 3, 4, 5});
+        Path truncated = folder.resolve("truncated.model");
+        byte[] bytes = Files.readAllBytes(model);
+        Files.write(truncated, java.util.Arrays.copyOf(bytes, bytes.length / 2));
+        String[][] usage = {
+            {"render", EDGES, "--policy", "magic"},
+            {"render", EDGES, "--train", folder.resolve("m.model").toString(), "-aa", "0", "0"},
+            {"render", EDGES, "--train", folder.resolve("no/such/dir/m.model").toString()},
+            {"render", EDGES, "--train", folder.resolve("m.model").toString(), "--classifier", "weka.classifiers.Nope"},
+            {"render", EDGES, "--train", folder.resolve("m.model").toString(), "--classifier", "j48 -Q banana"},
+            {"render", EDGES, "--adaptive", model.toString(), "--cutoff", "1.5"},
+            {"render", EDGES, "--adaptive", model.toString(), "--train", folder.resolve("m.model").toString()},
+            {"render", EDGES, "--policy", "full", "-sampler", "bucket"},
+            {"render", EDGES, "--heatmap", folder.resolve("h.jpg").toString()},
+        };
+        for (String[] args : usage) {
+            MainTest.Run r = MainTest.run(concat(args, "-resolution", "32", "24", "-v", "0"));
+            assertEquals(2, r.code(), String.join(" ", args) + "\n" + r.err());
+            assertOneErrorLine(r, args);
+        }
+        String[][] failures = {
+            {"render", EDGES, "--adaptive", folder.resolve("missing.model").toString()},
+            {"render", EDGES, "--adaptive", corrupt.toString()},
+            {"render", EDGES, "--adaptive", truncated.toString()},
+            {"render", EDGES, "--adaptive", model.toString(), "-aa", "0", "3"},
+            {"render", EDGES, "--adaptive", model.toString(), "--features", "paper"},
+        };
+        for (String[] args : failures) {
+            MainTest.Run r = MainTest.run(concat(args, "-resolution", "32", "24", "-v", "0"));
+            assertTrue(r.code() != 0, String.join(" ", args));
+            assertOneErrorLine(r, args);
+        }
+        try (Stream<Path> files = Files.list(folder)) {
+            assertFalse(files.anyMatch(p -> p.getFileName().toString().startsWith("m.model")), "no partial model");
+        }
+    }
+
+    private static void assertOneErrorLine(MainTest.Run r, String[] args) {
+        List<String> lines = r.err().lines().filter(l -> !l.isBlank()).toList();
+        assertEquals(1, lines.size(), String.join(" ", args) + "\n" + r.err());
+        assertTrue(lines.get(0).startsWith("lass: error: "), lines.get(0));
+        assertFalse(r.err().contains("\tat "), "stack trace for " + String.join(" ", args));
+    }
+
+}
