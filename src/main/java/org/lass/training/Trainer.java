@@ -2,6 +2,7 @@ package org.lass.training;
 
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Instant;
@@ -11,6 +12,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Random;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ForkJoinPool;
+import java.util.stream.IntStream;
 import java.util.zip.GZIPInputStream;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
@@ -29,6 +33,7 @@ import weka.classifiers.trees.J48;
 import weka.core.DenseInstance;
 import weka.core.Instance;
 import weka.core.Instances;
+import weka.core.OptionHandler;
 import weka.core.Utils;
 import weka.core.converters.ArffLoader;
 
@@ -58,10 +63,53 @@ public final class Trainer {
     public static TrainingResult trainFromArff(Path arff, Path modelOut, TrainerOptions opts, ModelInfo partialInfo)
         throws IOException {
         opts.validate();
+        ForkJoinPool pool = new ForkJoinPool(opts.threads);
+        try {
+            return pool.submit(() -> {
+                try {
+                    return train(arff, modelOut, opts, partialInfo);
+                } catch (IOException e) {
+                    throw new UncheckedIOException(e);
+                }
+            }).get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IOException("training interrupted", e);
+        } catch (ExecutionException e) {
+            Throwable cause = original(e.getCause());
+            if (cause instanceof IOException io) {
+                throw io;
+            }
+            if (cause instanceof RuntimeException r) {
+                throw r;
+            }
+            if (cause instanceof Error err) {
+                throw err;
+            }
+            throw new IllegalStateException(cause);
+        } finally {
+            pool.shutdown();
+        }
+    }
+
+    /** The exception thrown in the pool, without the wrappers added by ForkJoinTask and by us. */
+    private static Throwable original(Throwable t) {
+        while (t.getCause() != null && (t.getClass() == t.getCause().getClass() || t.getClass() == RuntimeException.class
+            || t instanceof UncheckedIOException)) {
+            t = t.getCause();
+        }
+        return t;
+    }
+
+    private static TrainingResult train(Path arff, Path modelOut, TrainerOptions opts, ModelInfo partialInfo)
+        throws IOException {
         long start = System.nanoTime();
         List<String> warnings = new ArrayList<>();
         Spec spec = parseClassifier(opts.classifier);
 
+        if (!Files.isRegularFile(arff)) {
+            throw new IOException("ARFF file not found: " + arff);
+        }
         ModelInfo fromArff = ArffInfo.read(arff);
         ModelInfo known = partialInfo == null ? fromArff : partialInfo.mergedWith(fromArff, "the caller", "the ARFF");
         LoadedData loaded = load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet());
@@ -194,9 +242,22 @@ public final class Trainer {
         String optionText = String.join(" ", options);
         Classifier classifier;
         try {
-            classifier = AbstractClassifier.forName(className, options.clone());
-        } catch (Exception e) {
-            throw new IllegalArgumentException("bad options for " + className + " '" + optionText + "': " + e.getMessage());
+            // Instantiated directly: Weka's forName would scan the class path for a matching scheme.
+            classifier = (Classifier) c.getDeclaredConstructor().newInstance();
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            throw new IllegalArgumentException("cannot create classifier " + className + ": " + e);
+        }
+        if (options.length > 0) {
+            if (!(classifier instanceof OptionHandler handler)) {
+                throw new IllegalArgumentException(className + " takes no options, got '" + optionText + "'");
+            }
+            try {
+                String[] rest = options.clone();
+                handler.setOptions(rest);
+                Utils.checkForRemainingOptions(rest);
+            } catch (Exception e) {
+                throw new IllegalArgumentException("bad options for " + className + " '" + optionText + "': " + e.getMessage());
+            }
         }
         boolean plainJ48 = c == J48.class && options.length == 0;
         return new Spec(classifier, plainJ48, spec.trim());
@@ -401,25 +462,35 @@ public final class Trainer {
         Instances shuffled = new Instances(data);
         shuffled.randomize(new Random(seed));
         shuffled.stratify(folds);
+        // Folds train in parallel; their predictions are joined in fold order, so figures do not depend on threads.
+        double[][][] perFold = new double[folds][][];
+        IntStream.range(0, folds).parallel().forEach(fold -> {
+            Instances train = shuffled.trainCV(folds, fold);
+            Instances test = shuffled.testCV(folds, fold);
+            Classifier c = build(template, train, balance);
+            double[][] out = new double[3][test.numInstances()];
+            for (int i = 0; i < test.numInstances(); i++) {
+                Instance x = test.instance(i);
+                try {
+                    out[0][i] = c.distributionForInstance(x)[1];
+                } catch (Exception e) {
+                    throw new IllegalStateException("classifier failed during cross-validation: " + e.getMessage(), e);
+                }
+                out[1][i] = x.classValue();
+                out[2][i] = x.weight();
+            }
+            perFold[fold] = out;
+        });
         int n = shuffled.numInstances();
         double[] probability = new double[n];
         boolean[] refine = new boolean[n];
         double[] weight = new double[n];
         int at = 0;
-        for (int fold = 0; fold < folds; fold++) {
-            Instances train = shuffled.trainCV(folds, fold);
-            Instances test = shuffled.testCV(folds, fold);
-            Classifier c = build(template, train, balance);
-            for (int i = 0; i < test.numInstances(); i++) {
-                Instance x = test.instance(i);
-                try {
-                    probability[at] = c.distributionForInstance(x)[1];
-                } catch (Exception e) {
-                    throw new IllegalStateException("classifier failed during cross-validation: " + e.getMessage(), e);
-                }
-                refine[at] = x.classValue() == 1;
-                weight[at] = x.weight();
-                at++;
+        for (double[][] fold : perFold) {
+            for (int i = 0; i < fold[0].length; i++, at++) {
+                probability[at] = fold[0][i];
+                refine[at] = fold[1][i] == 1;
+                weight[at] = fold[2][i];
             }
         }
         return CvFigures.of(folds, probability, refine, weight, cutoff, cutoffs);
@@ -441,18 +512,21 @@ public final class Trainer {
         if (!hasDefault) {
             points.add(new double[] {DEFAULT_CONFIDENCE, DEFAULT_MIN_LEAF});
         }
-        List<J48Selection.Row> rows = new ArrayList<>();
-        J48Selection.Row defaultRow = null;
-        double best = -1;
-        for (double[] p : points) {
+        J48Selection.Row[] evaluated = new J48Selection.Row[points.size()];
+        IntStream.range(0, points.size()).parallel().forEach(i -> {
+            double[] p = points.get(i);
             J48 template = j48(p[0], (int) p[1]);
             CvFigures f = crossValidate(template, sample, folds, opts.seed, opts.balance, opts.cutoff, new double[0]);
             J48 tree = treeOf(build(template, sample, opts.balance));
-            J48Selection.Row row = new J48Selection.Row(p[0], (int) p[1], f.f1(), (int) tree.measureTreeSize(),
+            evaluated[i] = new J48Selection.Row(p[0], (int) p[1], f.f1(), (int) tree.measureTreeSize(),
                 (int) tree.measureNumLeaves());
-            rows.add(row);
+        });
+        List<J48Selection.Row> rows = List.of(evaluated);
+        J48Selection.Row defaultRow = null;
+        double best = -1;
+        for (J48Selection.Row row : rows) {
             best = Math.max(best, row.f1());
-            if (p[0] == DEFAULT_CONFIDENCE && p[1] == DEFAULT_MIN_LEAF) {
+            if (row.confidence() == DEFAULT_CONFIDENCE && row.minLeaf() == DEFAULT_MIN_LEAF) {
                 defaultRow = row;
             }
         }

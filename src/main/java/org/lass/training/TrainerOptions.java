@@ -34,9 +34,11 @@ public final class TrainerOptions {
     /** J48 selection grid: minimum instances per leaf (J48 -M, each at least 1). */
     public int[] gridMinLeaf = {2, 5, 10, 25, 50, 100};
     /** J48 selection runs on a subsample of at most this many instances. */
-    public int gridMaxInstances = 20_000;
+    public int gridMaxInstances = 10_000;
     /** Cross-validation folds of the J48 selection. */
-    public int gridFolds = 5;
+    public int gridFolds = 3;
+    /** Threads for cross-validation folds and grid points (results do not depend on it). */
+    public int threads = Math.max(1, Runtime.getRuntime().availableProcessors());
 
     /** Throws {@link IllegalArgumentException} naming the first bad setting. */
     public TrainerOptions validate() {
@@ -54,6 +56,9 @@ public final class TrainerOptions {
         }
         if (gridMaxInstances < 2) {
             throw new IllegalArgumentException("gridMaxInstances must be at least 2, got " + gridMaxInstances);
+        }
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be at least 1, got " + threads);
         }
         if (balance == null) {
             throw new IllegalArgumentException("balance must be none, weight or cost");
@@ -91,6 +96,6 @@ public final class TrainerOptions {
             + ", seed=" + seed + ", maxInstances=" + maxInstances + ", balance=" + balance.id()
             + ", cutoff=" + cutoff + ", cutoffs=" + Arrays.toString(cutoffs) + ", f1Tolerance=" + f1Tolerance
             + ", gridConfidence=" + Arrays.toString(gridConfidence) + ", gridMinLeaf=" + Arrays.toString(gridMinLeaf)
-            + ", gridMaxInstances=" + gridMaxInstances + ", gridFolds=" + gridFolds + ")";
+            + ", gridMaxInstances=" + gridMaxInstances + ", gridFolds=" + gridFolds + ", threads=" + threads + ")";
     }
 }

@@ -57,8 +57,13 @@ class TrainerTest {
     @Test
     void sameSeedGivesIdenticalFigures() throws Exception {
         Path data = arff("r.arff.gz", FeatureSet.PAPER, 2000, 0.05, false);
-        TrainingResult a = Trainer.trainFromArff(data, dir.resolve("a.model"), quick(), null);
-        TrainingResult b = Trainer.trainFromArff(data, dir.resolve("b.model"), quick(), null);
+        TrainingResult a;
+        TrainerOptions oneThread = quick();
+        oneThread.threads = 1;
+        TrainerOptions twoThreads = quick();
+        twoThreads.threads = 2;
+        a = Trainer.trainFromArff(data, dir.resolve("a.model"), twoThreads, null);
+        TrainingResult b = Trainer.trainFromArff(data, dir.resolve("b.model"), oneThread, null);
         assertEquals(Json.write(a.report().cv().toJson()), Json.write(b.report().cv().toJson()));
         assertEquals(Json.write(a.report().selection().toJson()), Json.write(b.report().selection().toJson()));
         // Better than refining everything (F1 = 2p / (1 + p) for a refine share p).
@@ -210,9 +215,10 @@ class TrainerTest {
         Path empty = arff("empty.arff", FeatureSet.PAPER, 0, 0, false);
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
             () -> Trainer.trainFromArff(empty, dir.resolve("e.model"), quick(), null));
-        assertTrue(e.getMessage().contains("holds no instances"), e.getMessage());
-        assertThrows(java.io.IOException.class,
+        assertTrue(e.getMessage().startsWith("ARFF ") && e.getMessage().contains("holds no instances"), e.getMessage());
+        java.io.IOException missing = assertThrows(java.io.IOException.class,
             () -> Trainer.trainFromArff(dir.resolve("missing.arff"), dir.resolve("e.model"), quick(), null));
+        assertTrue(missing.getMessage().startsWith("ARFF file not found: "), missing.getMessage());
         Path iris = dir.resolve("iris.arff");
         Files.writeString(iris, "@relation iris\n@attribute a numeric\n@attribute class {x,y}\n@data\n1,x\n");
         IllegalArgumentException notLass = assertThrows(IllegalArgumentException.class,
