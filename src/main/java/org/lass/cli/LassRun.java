@@ -147,6 +147,15 @@ final class LassRun {
         }
     }
 
+    /** The session of this render once prepared (null for Sunflow's own samplers). */
+    RenderSession session() {
+        return session;
+    }
+
+    ImageBuffer referenceImage() {
+        return referenceImage;
+    }
+
     /** Whether this render uses lass's sampler (and so a session). */
     boolean active() {
         return flags.usesLassSampler();

@@ -4,7 +4,10 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.concurrent.Callable;
 
+import org.lass.gui.PreviewWindow;
 import org.lass.sampling.LassSampler;
+import org.lass.scene.TeeDisplay;
+import org.sunflow.core.Display;
 
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.ImageFile;
@@ -73,8 +76,29 @@ public final class RenderCommand implements Callable<Integer> {
             if (lassOptions != null) {
                 scene.apply(lassOptions);
             }
-            CapturingDisplay display = new CapturingDisplay(output == null ? null : output.display());
-            RenderStats stats = Renderer.render(scene, display);
+            PreviewWindow window = null;
+            if (lassFlags.preview) {
+                PreviewWindow.requireDisplay();
+                window = PreviewWindow.attach(scene.file().getFileName().toString(), lass.session(),
+                    lass.referenceImage(), lassFlags.reference == null ? null : lassFlags.reference.toString());
+            }
+            Display forward = output == null ? null : output.display();
+            if (window != null) {
+                forward = forward == null ? window.display() : new TeeDisplay(forward, window.display());
+            }
+            CapturingDisplay display = new CapturingDisplay(forward);
+            RenderStats stats;
+            try {
+                stats = Renderer.render(scene, display);
+            } catch (RuntimeException e) {
+                if (window != null) {
+                    window.renderFailed(Main.oneLine(e.getMessage()));
+                }
+                throw e;
+            }
+            if (window != null) {
+                window.renderFinished(stats);
+            }
             RenderSummary summary = RenderSummary.of(scene, stats);
             lass.finish(display, summary, io.out(), io.err());
             if (output != null) {
@@ -82,9 +106,16 @@ public final class RenderCommand implements Callable<Integer> {
                 summary.add("output", output.target().toString());
             }
             done = true;
+            if (window != null) {
+                io.err().println("close the preview window to finish");
+                window.awaitClosed();
+            }
             return new Result(scene, display, stats, summary);
         } catch (IOException e) {
             throw new UncheckedIOException(e.getMessage(), e);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return null;
         } finally {
             if (!done) {
                 lass.abort();
