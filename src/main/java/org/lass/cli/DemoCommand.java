@@ -6,30 +6,50 @@ import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /**
- * {@code lass demo}: renders the gumbo-and-teapot scene into {@code out/demo/} and writes the
- * printed summary beside the image. Paths are relative to the lass folder (system property
- * {@code lass.home}, set by the launcher; the working folder otherwise).
+ * {@code lass demo}: the whole pipeline on the gumbo-and-teapot scene at a modest resolution. A
+ * full-depth training render (the reference), training a J48 on the extended features, a render
+ * with the learned policy, and Sunflow's own adaptive render, each compared with the reference;
+ * a table of time, samples per pixel and PSNR, and the images, in {@code out/demo/}. Paths are
+ * relative to the lass folder (system property {@code lass.home}, set by the launcher).
  */
 @Command(name = "demo", mixinStandardHelpOptions = true, separator = " ",
-        description = "Render the demo scene into out/demo/ and write its summary.")
+        description = "Train on the demo scene, render it with the learned policy and with Sunflow's contrast rule, "
+                + "compare both with the full-depth reference; results in out/demo/.")
 public final class DemoCommand implements Callable<Integer> {
     /** The demo scene, relative to the lass folder. */
     static final String SCENE = "scenes/gumbo_teapot.sc";
 
-    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "2",
+    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "0",
             description = "Sunflow log verbosity 0..4. Default: ${DEFAULT-VALUE}.")
     int verbosity;
 
     @Option(names = "-threads", paramLabel = "N", defaultValue = "0",
             description = "Render threads, 0 for one per core. Default: ${DEFAULT-VALUE}.")
     int threads;
+
+    @Option(names = "-resolution", arity = "2", paramLabel = "N",
+            description = "Image width and height. Default: 400 225.")
+    int[] resolution = {400, 225};
+
+    @Option(names = "--threshold", paramLabel = "T", defaultValue = "0.02",
+            description = "Label threshold of the trained model. Default: ${DEFAULT-VALUE}.")
+    double threshold;
+
+    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
+            description = "Cutoff of the learned policy. Default: ${DEFAULT-VALUE}.")
+    double cutoff;
 
     private final Io io;
 
@@ -41,22 +61,89 @@ public final class DemoCommand implements Callable<Integer> {
         return Path.of(System.getProperty("lass.home", ".")).toAbsolutePath().normalize();
     }
 
+    /** One line of the demo's table. */
+    record Line(String method, double seconds, double samples, String psnr, String visible) {
+    }
+
     @Override
     public Integer call() throws IOException {
         Path home = home();
-        Path outFolder = home.resolve("out/demo");
-        Files.createDirectories(outFolder);
-        Path image = outFolder.resolve("gumbo_teapot.png");
-        RenderCommand render = new RenderCommand(io);
-        new CommandLine(render).parseArgs(home.resolve(SCENE).toString(),
-                "-resolution", "400", "225", "-aa", "0", "2", "-threads", Integer.toString(threads),
-                "-v", Integer.toString(verbosity), "-o", image.toString());
-        RenderCommand.Result result = render.execute();
-        String summary = result.summary().format();
-        writeAtomically(outFolder.resolve("summary.txt"), summary);
-        io.out().print(summary);
-        io.out().println("wrote " + image + " and " + outFolder.resolve("summary.txt"));
+        Path out = home.resolve("out/demo");
+        Files.createDirectories(out);
+        String scene = home.resolve(SCENE).toString();
+        Path reference = out.resolve("reference.png");
+        Path model = out.resolve("gumbo_teapot-j48.model");
+        String[] common = {"-resolution", Integer.toString(resolution[0]), Integer.toString(resolution[1]),
+            "-aa", "0", "2", "-threads", Integer.toString(threads), "-v", Integer.toString(verbosity)};
+        List<Line> lines = new ArrayList<>();
+
+        io.err().println("[demo] 1/4 full-depth render, streaming training instances, training J48 ...");
+        String full = render(concat(new String[] {scene, "--train", model.toString(), "--features", "extended",
+            "--threshold", Double.toString(threshold), "--folds", "5", "--max-instances", "150000",
+            "-o", reference.toString()}, common));
+        lines.add(line("full depth (aa 2 2, reference)", full, null));
+
+        io.err().println("[demo] 2/4 learned policy ...");
+        String learned = render(concat(new String[] {scene, "--adaptive", model.toString(), "--cutoff",
+            Double.toString(cutoff), "--reference", reference.toString(), "--heatmap",
+            out.resolve("learned-heatmap.png").toString(), "-o", out.resolve("learned.png").toString()}, common));
+        lines.add(line("lass learned (J48, cutoff " + cutoff + ")", learned, learned));
+
+        io.err().println("[demo] 3/4 Sunflow's own adaptive sampler (contrast 0.1) ...");
+        String stock = render(concat(new String[] {scene, "-sampler", "bucket", "-contrast", "0.1",
+            "--reference", reference.toString(), "-o", out.resolve("sunflow-contrast.png").toString()}, common));
+        lines.add(line("Sunflow bucket, contrast 0.1", stock, stock));
+
+        io.err().println("[demo] 4/4 Sunflow's rule through lass's sampler, for its heatmap ...");
+        String heat = render(concat(new String[] {scene, "--policy", "contrast", "--heatmap",
+            out.resolve("sunflow-contrast-heatmap.png").toString()}, common));
+        io.err().println("[demo] contrast policy samples/pixel " + value(heat, "grid samples/pixel"));
+
+        StringBuilder table = new StringBuilder();
+        table.append(String.format(Locale.ROOT, "lass demo: %s at %dx%d, aa 0 2, %s%n%n", SCENE, resolution[0],
+            resolution[1], "PSNR against the full-depth render"));
+        table.append(String.format(Locale.ROOT, "%-38s %9s %12s %9s %14s%n", "method", "time s", "samples/px", "PSNR dB",
+            "visible px"));
+        for (Line l : lines) {
+            table.append(String.format(Locale.ROOT, "%-38s %9.2f %12.3f %9s %14s%n", l.method(), l.seconds(), l.samples(),
+                l.psnr(), l.visible()));
+        }
+        table.append(String.format(Locale.ROOT, "%nTimes are single renders on this machine (see ./lass bench for medians"
+            + " and curves); the full-depth time includes streaming the training instances, not training.%n"));
+        table.append("Images: ").append(out).append(" (reference.png, learned.png, sunflow-contrast.png, *-heatmap.png)\n");
+        writeAtomically(out.resolve("summary.txt"), table.toString());
+        io.out().print(table);
         return 0;
+    }
+
+    private String render(String[] args) {
+        RenderCommand render = new RenderCommand(io);
+        new CommandLine(render).parseArgs(args);
+        RenderCommand.Result result = render.execute();
+        return result.summary().format();
+    }
+
+    private static String[] concat(String[] a, String[] b) {
+        String[] r = new String[a.length + b.length];
+        System.arraycopy(a, 0, r, 0, a.length);
+        System.arraycopy(b, 0, r, a.length, b.length);
+        return r;
+    }
+
+    private static Line line(String method, String summary, String metrics) {
+        double seconds = Double.parseDouble(value(summary, "wall time").replace(" s", ""));
+        double samples = Double.parseDouble(value(summary, "primary samples/pixel"));
+        String psnr = metrics == null ? "(ref)" : value(metrics, "PSNR").replace(" dB", "");
+        String visible = metrics == null ? "" : value(metrics, "visible errors").replaceFirst(" pixels.*", "");
+        return new Line(method, seconds, samples, psnr, visible);
+    }
+
+    static String value(String summary, String label) {
+        Matcher m = Pattern.compile("(?m)^" + Pattern.quote(label) + ":\\s+(.*)$").matcher(summary);
+        if (!m.find()) {
+            throw new IllegalStateException("no '" + label + "' in the render summary");
+        }
+        return m.group(1).trim();
     }
 
     static void writeAtomically(Path target, String text) throws IOException {
