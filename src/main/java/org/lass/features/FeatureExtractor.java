@@ -7,7 +7,9 @@ import org.lass.grid.SampleGrid;
 /**
  * Computes a node's features from its four corner samples, into a caller-owned array (no
  * allocation). Every value written is finite: non-finite radiance is mapped by
- * {@link DisplayColour} and the object-space features are bounded.
+ * {@link DisplayColour#encodeFast} (the display transform through a table: the features are a
+ * function of the samples that training and rendering compute alike) and the object-space
+ * features are bounded.
  */
 public final class FeatureExtractor {
     private final FeatureSchema schema;
@@ -47,7 +49,7 @@ public final class FeatureExtractor {
                 Math.max(Math.max(contrast(g, c00, c11), contrast(g, c01, c10)),
                     Math.max(contrast(g, c01, c11), contrast(g, c10, c11))));
             // Sunflow's threshold doubles per level, so divide the measure by 2^level to compare across levels.
-            out[16] = clamp(contrast / (float) Math.pow(2, node.level), 0, 1e6f);
+            out[16] = clamp(Math.scalb(contrast, -node.level), 0, 1e6f);
             double maxDiff = 0;
             for (int a = 0; a < 4; a++) {
                 for (int b = a + 1; b < 4; b++) {
@@ -64,9 +66,9 @@ public final class FeatureExtractor {
     }
 
     private static int putColour(SampleGrid g, int i, double[] out, int at) {
-        out[at] = DisplayColour.encode(g.red[i]);
-        out[at + 1] = DisplayColour.encode(g.green[i]);
-        out[at + 2] = DisplayColour.encode(g.blue[i]);
+        out[at] = DisplayColour.encodeFast(g.red[i]);
+        out[at + 1] = DisplayColour.encodeFast(g.green[i]);
+        out[at + 2] = DisplayColour.encodeFast(g.blue[i]);
         return DisplayColour.isFinite(g.red[i], g.green[i], g.blue[i]) ? 0 : 1;
     }
 

@@ -25,6 +25,34 @@ public final class DisplayColour {
         return v >= 1f ? 1f : (v > 0f ? v : 0f);
     }
 
+    private static final int TABLE_SIZE = 4096;
+    private static final float[] TABLE = new float[TABLE_SIZE + 2];
+
+    static {
+        for (int i = 0; i <= TABLE_SIZE; i++) {
+            TABLE[i] = encode((float) i / TABLE_SIZE);
+        }
+        TABLE[TABLE_SIZE + 1] = 1f;
+    }
+
+    /**
+     * {@link #encode} through a 4096-step table with linear interpolation, for the per-node
+     * features where twelve {@code Math.pow} calls per decision would cost more than the model;
+     * within 2e-4 of {@link #encode}. Labels and metrics use the exact {@link #encode}.
+     */
+    public static float encodeFast(float linear) {
+        if (!(linear > 0f)) {
+            return 0f;
+        }
+        if (linear >= 1f) {
+            return 1f;
+        }
+        float x = linear * TABLE_SIZE;
+        int i = (int) x;
+        float t = x - i;
+        return TABLE[i] + t * (TABLE[i + 1] - TABLE[i]);
+    }
+
     public static boolean isFinite(float r, float g, float b) {
         return Float.isFinite(r) && Float.isFinite(g) && Float.isFinite(b);
     }

@@ -26,8 +26,10 @@ final class BucketRefiner {
     private final Node node = new Node();
     private final int topLevel;
     private final FullDepthStore replay;
+    private static final int TIMING_STRIDE = 16;
     private SampleGrid grid;
     private SampleGrid fullDepth;
+    private long decisions;
 
     BucketRefiner(SamplerSettings settings, Scene scene, RefinePolicy policy, int[] samplesPerPixel,
                   FullDepthStore replay) {
@@ -146,9 +148,16 @@ final class BucketRefiner {
             int slot = level - topLevel;
             node.set(g, x, y, step, level, threshold);
             counters.nodesVisited[slot]++;
-            long t0 = System.nanoTime();
-            boolean split = policy.refine(node);
-            counters.policyNanos += System.nanoTime() - t0;
+            boolean split;
+            // Time one decision in TIMING_STRIDE and scale: an unbiased estimate of the policy's
+            // share that does not itself cost two clock reads per node.
+            if ((decisions++ & (TIMING_STRIDE - 1)) == 0) {
+                long t0 = System.nanoTime();
+                split = policy.refine(node);
+                counters.policyNanos += (System.nanoTime() - t0) * TIMING_STRIDE;
+            } else {
+                split = policy.refine(node);
+            }
             if (split) {
                 counters.nodesRefined[slot]++;
                 int half = step >> 1;

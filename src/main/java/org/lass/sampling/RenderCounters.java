@@ -14,6 +14,7 @@ public final class RenderCounters {
     public long fullDepthSamples;
     /** Samples whose radiance was NaN or infinite. */
     public long nonFiniteSamples;
+    /** Time in the policy, estimated from one decision in sixteen (scaled), summed over threads. */
     public long policyNanos;
     public long buckets;
 
