@@ -64,8 +64,8 @@ public final class BenchRunner {
         public String[] classifiers = {"nb", "j48"};
         public FeatureSet[] featureSets = {FeatureSet.PAPER, FeatureSet.EXTENDED};
         public LabelKind[] labels = {LabelKind.MEAN, LabelKind.MSE};
-        public int trainMaxInstances = 200_000;
-        public int trainFolds = 5;
+        public int trainMaxInstances = 100_000;
+        public int trainFolds = 3;
         public long seed = 1;
 
         void validate() {
@@ -219,9 +219,11 @@ public final class BenchRunner {
                 }
             }
         }
+        headToHead(trained, variants);
         // Contrast replays share the recorded pass: their images equal the stock renders (a check).
         Run replayedContrast = Run.lass(scene, grid, new RenderSession("contrast", s -> new ContrastPolicy())
             .replayFrom(store));
+        heatmap("sunflow-contrast-0.1", replayedContrast);
         notes.put("lass contrast replay vs stock contrast 0.1 (PSNR, must be inf)",
             ErrorMetrics.compare(replayedContrast.image(), stockContrastImage).psnrText());
         writeResults();
@@ -229,6 +231,68 @@ public final class BenchRunner {
     }
 
     private ImageBuffer stockContrastImage;
+
+    /**
+     * The comparison that matters: the cheapest learned point (model and cutoff, from the replays)
+     * whose PSNR reaches Sunflow's contrast 0.1, rendered for real alternately with Sunflow's own
+     * contrast 0.1 render; medians of wall time and their ratio.
+     */
+    private void headToHead(Map<String, TrainingResult> trained, Map<String, Variant> variants) throws IOException {
+        BenchRow contrast = null;
+        for (BenchRow r : rows) {
+            if (r.method().equals("sunflow-contrast") && r.settings().endsWith("contrast 0.1")) {
+                contrast = r;
+            }
+        }
+        BenchRow best = null;
+        for (BenchRow r : rows) {
+            if (r.method().startsWith("learned ") && !r.rendered() && contrast != null && r.psnr() >= contrast.psnr()
+                && (best == null || r.primarySamplesPerPixel() < best.primarySamplesPerPixel())) {
+                best = r;
+            }
+        }
+        if (best == null) {
+            notes.put("head to head", "no learned point reached the PSNR of Sunflow's contrast 0.1");
+            return;
+        }
+        String id = best.method().substring("learned ".length());
+        double cut = Double.parseDouble(best.settings().substring("cutoff ".length()));
+        ModelFile model = trained.get(id).model();
+        Variant v = variants.get(id.substring(id.indexOf('-') + 1));
+        RefineClassifier backend = model.backend(true);
+        int n = Math.max(3, 2 * config.repeats - 1);
+        progress("head to head: " + best.method() + " at cutoff " + trim(cut) + " against Sunflow's contrast 0.1, "
+            + n + " alternated renders each");
+        double[] learnedSeconds = new double[n];
+        double[] stockSeconds = new double[n];
+        Run learnedRun = null;
+        Run stockRun = null;
+        for (int i = 0; i < n; i++) {
+            stockRun = Run.stock(scene, grid, config.aaMin, config.aaMax, 0.1f);
+            stockSeconds[i] = stockRun.wallSeconds();
+            learnedRun = Run.lass(scene, grid, new RenderSession("learned",
+                LearnedPolicy.factory(FeatureSchema.of(v.featureSet()), backend, cut)));
+            learnedSeconds[i] = learnedRun.wallSeconds();
+        }
+        Arrays.sort(learnedSeconds);
+        Arrays.sort(stockSeconds);
+        double l = learnedSeconds[n / 2];
+        double c = stockSeconds[n / 2];
+        BenchRow lr = row(best.method(), best.settings() + " (head to head)", learnedRun, true,
+            best.trainingSeconds(), best.modelSize());
+        rows.add(new BenchRow(lr.method(), lr.settings(), true, lr.primarySamplesPerPixel(), lr.totalRays(), l,
+            lr.trainingSeconds(), lr.policyShare(), lr.rmse(), lr.psnr(), lr.visibleErrorPixels(), lr.modelSize()));
+        BenchRow sr = row("sunflow-contrast", "aa " + config.aaMin + " " + config.aaMax + ", contrast 0.1 (head to head)",
+            stockRun, true, Double.NaN, "");
+        rows.add(new BenchRow(sr.method(), sr.settings(), true, sr.primarySamplesPerPixel(), sr.totalRays(), c,
+            Double.NaN, Double.NaN, sr.rmse(), sr.psnr(), sr.visibleErrorPixels(), ""));
+        heatmap("learned-best", learnedRun);
+        notes.put("head to head (medians of " + n + " alternated renders)", String.format(Locale.ROOT,
+            "%s at cutoff %s: %.2f dB with %.3f samples/px in %.2f s; Sunflow contrast 0.1: %.2f dB with %.3f samples/px"
+                + " in %.2f s; ratio samples %.3f, wall time %.3f; model share of render time %.2f%%",
+            best.method(), trim(cut), lr.psnr(), lr.primarySamplesPerPixel(), l, sr.psnr(), sr.primarySamplesPerPixel(),
+            c, lr.primarySamplesPerPixel() / sr.primarySamplesPerPixel(), l / c, 100 * lr.policyShare()));
+    }
 
     private interface Render {
         Run render();

@@ -44,10 +44,10 @@ public final class BenchCommand implements Callable<Integer> {
         description = "Timed renders per main point (median quoted). Default: ${DEFAULT-VALUE}.")
     int repeats;
 
-    @Option(names = "--folds", defaultValue = "5", description = "Cross-validation folds when training. Default: ${DEFAULT-VALUE}.")
+    @Option(names = "--folds", defaultValue = "3", description = "Cross-validation folds when training. Default: ${DEFAULT-VALUE}.")
     int folds;
 
-    @Option(names = "--max-instances", defaultValue = "200000",
+    @Option(names = "--max-instances", defaultValue = "100000",
         description = "Instances the trainer keeps (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
     int maxInstances;
 
