@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Trains the shipped models: J48 and NaiveBayes, extended features, T = 0.1 and 0.02, aa 0 2,
+# for every shipped scene, into models/ (each with its JSON report). Run from the lass folder.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+train() {
+    local scene="$1" name="$2" w="$3" h="$4"
+    for t in 0.1 0.02; do
+        for c in j48 nb; do
+            ./lass render "scenes/$scene" -resolution "$w" "$h" -aa 0 2 -filter gaussian -v 0 \
+                --train "models/$name-$c-t$t.model" --classifier "$c" --features extended --threshold "$t" \
+                --folds 5 --max-instances 150000
+        done
+    done
+}
+train gumbo_teapot.sc gumbo_teapot 400 225
+train edges.sc edges 160 120
+train textured_plane.sc textured_plane 160 120
+train glass.sc glass 160 120
+train spheres.java spheres 160 120
+train still_life.sc still_life 400 225
