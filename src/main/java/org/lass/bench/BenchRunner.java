@@ -2,10 +2,8 @@ package org.lass.bench;
 
 import java.io.IOException;
 import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.LinkedHashMap;
@@ -20,6 +18,7 @@ import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
+import org.lass.model.AtomicFiles;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.RefineClassifier;
@@ -347,19 +346,9 @@ public final class BenchRunner {
         for (BenchRow r : rows) {
             csv.append(r.toCsv()).append('\n');
         }
-        writeAtomically(config.out.resolve("results.csv"), csv.toString());
+        AtomicFiles.writeString(config.out.resolve("results.csv"), csv.toString(), "results");
         SpeedErrorChart.write(rows, config.scene.getFileName().toString(), config.out.resolve("speed-vs-error.png"));
-        writeAtomically(config.out.resolve("README.md"), BenchReport.markdown(config, rows, notes));
-    }
-
-    static void writeAtomically(Path target, String text) throws IOException {
-        Path tmp = Files.createTempFile(target.toAbsolutePath().getParent(), "." + target.getFileName(), ".tmp");
-        try {
-            Files.writeString(tmp, text, StandardCharsets.UTF_8);
-            Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-        } finally {
-            Files.deleteIfExists(tmp);
-        }
+        AtomicFiles.writeString(config.out.resolve("README.md"), BenchReport.markdown(config, rows, notes), "bench report");
     }
 
     private void progress(String what) {

@@ -29,7 +29,7 @@ public record Run(ImageBuffer image, RenderStats stats, RenderSession session, i
             scene.apply(o);
             CapturingDisplay display = new CapturingDisplay();
             RenderStats stats = Renderer.render(scene, display);
-            return new Run(image(display), stats, session, session.samplesPerPixel());
+            return new Run(display.toLinearImage(), stats, session, session.samplesPerPixel());
         } finally {
             session.unregister();
         }
@@ -41,20 +41,7 @@ public record Run(ImageBuffer image, RenderStats stats, RenderSession session, i
         scene.apply(g.options("bucket", contrast));
         CapturingDisplay display = new CapturingDisplay();
         RenderStats stats = Renderer.render(scene, display);
-        return new Run(image(display), stats, null, null);
-    }
-
-    public static ImageBuffer image(CapturingDisplay display) {
-        ImageBuffer b = ImageBuffer.linear(display.width(), display.height());
-        float[] rgb = display.rgbPixels();
-        float[] alpha = display.alphaPixels();
-        for (int y = 0, p = 0; y < display.height(); y++) {
-            for (int x = 0; x < display.width(); x++, p++) {
-                b.setRgb(x, y, rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
-                b.setAlpha(x, y, alpha[p]);
-            }
-        }
-        return b;
+        return new Run(display.toLinearImage(), stats, null, null);
     }
 
     public double primarySamplesPerPixel() {

@@ -95,7 +95,7 @@ public final class BenchCommand implements Callable<Integer> {
                 maxInstances, folder.resolve("paper-table"), io.err());
             String md = PaperTable.markdown(entries);
             Files.createDirectories(folder);
-            DemoCommand.writeAtomically(folder.resolve("paper-table.md"), md);
+            org.lass.model.AtomicFiles.writeString(folder.resolve("paper-table.md"), md, "paper table");
             io.out().print(md);
             return 0;
         }

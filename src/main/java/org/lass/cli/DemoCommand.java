@@ -1,17 +1,16 @@
 package org.lass.cli;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+
+import org.lass.model.AtomicFiles;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -111,7 +110,7 @@ public final class DemoCommand implements Callable<Integer> {
         table.append(String.format(Locale.ROOT, "%nTimes are single renders on this machine (see ./lass bench for medians"
             + " and curves); the full-depth time includes streaming the training instances, not training.%n"));
         table.append("Images: ").append(out).append(" (reference.png, learned.png, sunflow-contrast.png, *-heatmap.png)\n");
-        writeAtomically(out.resolve("summary.txt"), table.toString());
+        AtomicFiles.writeString(out.resolve("summary.txt"), table.toString(), "demo summary");
         io.out().print(table);
         return 0;
     }
@@ -144,19 +143,5 @@ public final class DemoCommand implements Callable<Integer> {
             throw new IllegalStateException("no '" + label + "' in the render summary");
         }
         return m.group(1).trim();
-    }
-
-    static void writeAtomically(Path target, String text) throws IOException {
-        Path temporary = Files.createTempFile(target.toAbsolutePath().getParent(), "." + target.getFileName(), ".tmp");
-        try {
-            Files.writeString(temporary, text, StandardCharsets.UTF_8);
-            try {
-                Files.move(temporary, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(temporary, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-        } finally {
-            Files.deleteIfExists(temporary);
-        }
     }
 }

@@ -240,7 +240,7 @@ final class LassRun {
                 describeSession(summary);
             }
             if (referenceImage != null) {
-                ImageBuffer test = referenceImage.isLinear() ? toBuffer(display) : asWritten(display);
+                ImageBuffer test = referenceImage.isLinear() ? display.toLinearImage() : display.toWrittenImage();
                 ErrorReport report = ErrorMetrics.compare(test, referenceImage);
                 summary.add("reference", flags.reference.toString());
                 summary.add("RMSE", String.format(Locale.ROOT, "%.6f", report.rmse()));
@@ -312,31 +312,5 @@ final class LassRun {
             m = Math.max(m, v);
         }
         return m;
-    }
-
-    static ImageBuffer toBuffer(CapturingDisplay display) {
-        ImageBuffer b = ImageBuffer.linear(display.width(), display.height());
-        float[] rgb = display.rgbPixels();
-        for (int y = 0, p = 0; y < display.height(); y++) {
-            for (int x = 0; x < display.width(); x++, p++) {
-                b.setRgb(x, y, rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
-            }
-        }
-        return b;
-    }
-
-    /** The pixels as Sunflow's PNG writer stores them (colour divided by alpha, sRGB, 8 bits). */
-    static ImageBuffer asWritten(CapturingDisplay display) {
-        ImageBuffer b = ImageBuffer.displayReferred(display.width(), display.height());
-        float[] rgb = display.rgbPixels();
-        float[] alpha = display.alphaPixels();
-        for (int y = 0, p = 0; y < display.height(); y++) {
-            for (int x = 0; x < display.width(); x++, p++) {
-                int argb = new org.sunflow.image.Color(rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2])
-                    .mul(1.0f / alpha[p]).toNonLinear().toRGBA(alpha[p]);
-                b.setRgb(x, y, ((argb >> 16) & 0xff) / 255f, ((argb >> 8) & 0xff) / 255f, (argb & 0xff) / 255f);
-            }
-        }
-        return b;
     }
 }

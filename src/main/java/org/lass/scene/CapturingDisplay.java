@@ -1,5 +1,7 @@
 package org.lass.scene;
 
+import org.lass.metrics.ImageBuffer;
+
 import org.sunflow.core.Display;
 import org.sunflow.image.Color;
 
@@ -120,5 +122,33 @@ public final class CapturingDisplay implements Display {
     /** A copy of all pixels' alpha, row by row from the top. */
     public synchronized float[] alphaPixels() {
         return alpha.clone();
+    }
+
+    /** The pixels as a linear-radiance image with alpha. */
+    public synchronized ImageBuffer toLinearImage() {
+        ImageBuffer b = ImageBuffer.linear(width, height);
+        for (int y = 0, p = 0; y < height; y++) {
+            for (int x = 0; x < width; x++, p++) {
+                b.setRgb(x, y, rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
+                b.setAlpha(x, y, alpha[p]);
+            }
+        }
+        return b;
+    }
+
+    /**
+     * The pixels as Sunflow's PNG writer stores them (colour divided by alpha, sRGB, 8 bits), for
+     * comparing with an 8-bit reference image.
+     */
+    public synchronized ImageBuffer toWrittenImage() {
+        ImageBuffer b = ImageBuffer.displayReferred(width, height);
+        for (int y = 0, p = 0; y < height; y++) {
+            for (int x = 0; x < width; x++, p++) {
+                int argb = new Color(rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]).mul(1.0f / alpha[p]).toNonLinear()
+                    .toRGBA(alpha[p]);
+                b.setRgb(x, y, ((argb >> 16) & 0xff) / 255f, ((argb >> 8) & 0xff) / 255f, (argb & 0xff) / 255f);
+            }
+        }
+        return b;
     }
 }
