@@ -185,7 +185,12 @@ final class BucketRefiner {
             return;
         }
         if (fullDepth != null) {
+            float filledAlpha = grid.alpha[i];
+            boolean wasFilled = grid.state[i] == SampleGrid.FILLED;
             grid.copySample(fullDepth, i, i);
+            if (wasFilled && settings.samplesPerPoint > 1) {
+                grid.alpha[i] = retracedAlpha(filledAlpha, fullDepth.alpha[i]);
+            }
         } else {
             trace(grid, i);
         }
@@ -193,6 +198,21 @@ final class BucketRefiner {
         if (!Float.isFinite(grid.red[i]) || !Float.isFinite(grid.green[i]) || !Float.isFinite(grid.blue[i])) {
             counters.nonFiniteSamples++;
         }
+    }
+
+    /**
+     * The alpha Sunflow gives a filled point traced with several rays per point, from its filled
+     * alpha and the alpha of the same point traced fresh (hits / n): the hits added one by one to
+     * the filled value, then scaled, in Sunflow's float order.
+     */
+    private float retracedAlpha(float filledAlpha, float freshAlpha) {
+        int n = settings.samplesPerPoint;
+        int hits = Math.round(freshAlpha * n);
+        float a = filledAlpha;
+        for (int k = 0; k < hits; k++) {
+            a += 1f;
+        }
+        return a * (float) (1.0 / n);
     }
 
     /** Traces grid point i as Sunflow's bucket sampler would. */
@@ -209,7 +229,9 @@ final class BucketRefiner {
             float r = 0f;
             float gr = 0f;
             float b = 0f;
-            float a = 0f;
+            // Sunflow resets the colour of a filled point it traces, but not its coverage: the rays'
+            // hits add to the interpolated alpha (BucketRenderer.ImageSample.add). Mirror that.
+            float a = g.state[i] == SampleGrid.FILLED ? g.alpha[i] : 0f;
             double inv = 1.0 / n;
             for (int k = 0; k < n; k++) {
                 ShadingState state;
