@@ -1,0 +1,166 @@
+package org.lass.hard;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.lass.cli.Main;
+import org.lass.metrics.ImageBuffer;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.RenderSession;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.Renderer;
+import org.lass.scene.SceneLoader;
+
+/** The hard scenes and what their tests share: in-process CLI runs, PNG pixels, summary figures. */
+final class Hard {
+    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    static final Path SCENES = PROJECT.resolve("scenes/hard");
+    static final Path BROKEN = PROJECT.resolve("src/test/resources/scenes");
+    /** Label threshold of every oracle render and trained model of the hard suite. */
+    static final String THRESHOLD = "0.05";
+
+    private Hard() {
+    }
+
+    /**
+     * A hard scene and the error bounds its oracle and learned renders must keep against the full
+     * render. Renders are deterministic, so the measured figures (docs/robustness.md) are the same
+     * on every machine; each bound leaves a margin beyond the measured value.
+     *
+     * @param oracleMinPsnr lowest accepted PSNR of the oracle (T = 0.05) against full, in dB
+     * @param learnedMinPsnr lowest accepted PSNR of the learned policy (its own model, cutoff 0.5)
+     * @param maxVisibleShare largest accepted share of pixels with a visible error, either policy
+     */
+    record Scene(String file, double oracleMinPsnr, double learnedMinPsnr, double maxVisibleShare) {
+        Path path() {
+            return SCENES.resolve(file);
+        }
+
+        String name() {
+            return file.substring(0, file.lastIndexOf('.'));
+        }
+
+        @Override
+        public String toString() {
+            return file;
+        }
+    }
+
+    static Path scene(String file) {
+        return SCENES.resolve(file);
+    }
+
+    /** Exit code, standard output and standard error of one in-process run. */
+    record Run(int code, String out, String err) {
+        /** The command's one error line (fails unless there is exactly one, without a stack trace). */
+        String errorLine() {
+            List<String> lines = err.lines().filter(l -> !l.isBlank()).toList();
+            assertEquals(1, lines.size(), "one error line expected:\n" + err);
+            assertTrue(lines.get(0).startsWith("lass: error: "), lines.get(0));
+            assertFalse(err.contains("\tat "), "stack trace:\n" + err);
+            return lines.get(0);
+        }
+
+        Run ok() {
+            assertEquals(0, code, err);
+            return this;
+        }
+    }
+
+    static Run cli(String... args) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
+            new PrintStream(err, true, StandardCharsets.UTF_8));
+        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    }
+
+    /** {@code lass render SCENE ARGS... -v 0}. */
+    static Run render(Path scene, String... args) {
+        return cli(Stream.concat(Stream.of("render", scene.toString()), Stream.concat(Stream.of(args), Stream.of("-v", "0")))
+            .toArray(String[]::new));
+    }
+
+    /** A figure from the render summary, e.g. {@code grid samples/pixel}; "inf" is infinity. */
+    static double number(String summary, String label) {
+        Matcher m = Pattern.compile("(?m)^" + Pattern.quote(label) + ":\\s+(-?[0-9.]+|inf)").matcher(summary);
+        assertTrue(m.find(), "no '" + label + "' line in:\n" + summary);
+        return m.group(1).equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(m.group(1));
+    }
+
+    static int[] pixels(Path png) throws IOException {
+        BufferedImage image = ImageIO.read(png.toFile());
+        return image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
+    }
+
+    static List<Path> filesIn(Path folder) throws IOException {
+        try (Stream<Path> files = Files.list(folder)) {
+            return files.sorted().toList();
+        }
+    }
+
+    /** Renders the scene with its own settings plus {@code options}, by lass's sampler and the session. */
+    static CapturingDisplay renderLass(LoadedScene scene, RenderSession session, RenderOptions options) {
+        LassSampler.register();
+        session.register();
+        try {
+            scene.apply(options.sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id()));
+            CapturingDisplay display = new CapturingDisplay();
+            Renderer.render(scene, display);
+            return display;
+        } finally {
+            session.unregister();
+        }
+    }
+
+    static LoadedScene load(Path file) {
+        return SceneLoader.load(file);
+    }
+
+    /** The captured pixels as a linear image (colour and alpha as Sunflow handed them over). */
+    static ImageBuffer image(CapturingDisplay display) {
+        ImageBuffer b = ImageBuffer.linear(display.width(), display.height());
+        float[] rgb = display.rgbPixels();
+        float[] alpha = display.alphaPixels();
+        for (int y = 0, p = 0; y < display.height(); y++) {
+            for (int x = 0; x < display.width(); x++, p++) {
+                b.setRgb(x, y, rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
+                b.setAlpha(x, y, alpha[p]);
+            }
+        }
+        return b;
+    }
+
+    /**
+     * Copies of two images with every pixel that is non-finite in either set to black in both, so
+     * that an error measure sees only the pixels both renders could compute.
+     */
+    static ImageBuffer[] finiteOnly(ImageBuffer a, ImageBuffer b) {
+        ImageBuffer ca = ImageBuffer.linear(a.width(), a.height());
+        ImageBuffer cb = ImageBuffer.linear(a.width(), a.height());
+        for (int y = 0; y < a.height(); y++) {
+            for (int x = 0; x < a.width(); x++) {
+                if (a.isFinite(x, y) && b.isFinite(x, y)) {
+                    ca.setRgb(x, y, a.rgb(x, y, 0), a.rgb(x, y, 1), a.rgb(x, y, 2));
+                    cb.setRgb(x, y, b.rgb(x, y, 0), b.rgb(x, y, 1), b.rgb(x, y, 2));
+                }
+            }
+        }
+        return new ImageBuffer[] {ca, cb};
+    }
+}
