@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.lass.bench.BenchRunner;
+import org.lass.bench.Calibration;
 import org.lass.bench.PaperTable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -57,11 +58,25 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--paper-table", description = "Write the paper's Figure 1 table (NB, DT, NB+, DT+ at depths 1 and 2) instead.")
     boolean paperTable;
 
+    @Option(names = "--calibration", description = "Compare quality across the shipped scenes at one setting: Sunflow's "
+        + "contrast 0.1 against each scene's T = 0.02 model in models/ (see scripts/train-models.sh).")
+    boolean calibration;
+
     @Option(names = "--micro", description = "Run the JMH micro benchmark of one refine query (Weka against compiled J48).")
     boolean micro;
 
     @Option(names = "--model", paramLabel = "MODEL", description = "With --micro: a lass J48 model to query (default: a synthetic tree).")
     Path model;
+
+    /** The shipped scenes and the resolutions their models were trained at (scripts/train-models.sh). */
+    static final String[][] CALIBRATION_SCENES = {
+        {"gumbo_teapot.sc", "gumbo_teapot", "400", "225"},
+        {"still_life.sc", "still_life", "400", "225"},
+        {"edges.sc", "edges", "160", "120"},
+        {"textured_plane.sc", "textured_plane", "160", "120"},
+        {"glass.sc", "glass", "160", "120"},
+        {"spheres.java", "spheres", "160", "120"},
+    };
 
     private final Io io;
 
@@ -82,8 +97,23 @@ public final class BenchCommand implements Callable<Integer> {
             org.openjdk.jmh.Main.main(args.toArray(new String[0]));
             return 0;
         }
+        if (calibration) {
+            Path home = DemoCommand.home();
+            List<Calibration.SceneSpec> specs = new ArrayList<>();
+            for (String[] s : CALIBRATION_SCENES) {
+                specs.add(new Calibration.SceneSpec(home.resolve("scenes").resolve(s[0]),
+                    home.resolve("models").resolve(s[1] + "-j48-t0.02.model"), Integer.parseInt(s[2]),
+                    Integer.parseInt(s[3])));
+            }
+            String md = Calibration.markdown(Calibration.run(specs, io.err()));
+            Path folder = out != null ? out : home.resolve("out/bench");
+            Files.createDirectories(folder);
+            org.lass.model.AtomicFiles.writeString(folder.resolve("calibration.md"), md, "calibration table");
+            io.out().print(md);
+            return 0;
+        }
         if (scene == null) {
-            throw new UsageException("bench needs a SCENE (or --micro)");
+            throw new UsageException("bench needs a SCENE (or --micro, or --calibration)");
         }
         if (!Files.isRegularFile(scene)) {
             throw new UsageException("scene file not found: " + scene);

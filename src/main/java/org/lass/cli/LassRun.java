@@ -4,7 +4,9 @@ import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashMap;
 import java.util.Locale;
+import java.util.Map;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
@@ -13,6 +15,8 @@ import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
+import org.lass.model.AtomicFiles;
+import org.lass.model.Json;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.RefineClassifier;
@@ -27,6 +31,7 @@ import org.lass.sampling.TrainingObserver;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
+import org.lass.scene.RenderStats;
 import org.lass.scene.RenderSummary;
 import org.lass.scene.SceneSettings;
 import org.lass.training.ArffStreamWriter;
@@ -234,7 +239,8 @@ final class LassRun {
     }
 
     /** After a successful render: lines for the summary, training, heatmap, reference metrics. */
-    void finish(CapturingDisplay display, RenderSummary summary, PrintStream out, PrintStream err) throws IOException {
+    void finish(CapturingDisplay display, RenderStats stats, RenderSummary summary, PrintStream out, PrintStream err)
+        throws IOException {
         try {
             if (session != null) {
                 describeSession(summary);
@@ -264,7 +270,11 @@ final class LassRun {
                     trainingObserver.instances(), trainingObserver.positives(), trainingObserver.nonFiniteCorners()));
                 try {
                     TrainingResult result = Trainer.trainFromArff(arffPath, flags.train, trainerOptions, null);
+                    addDumpFigures(Path.of(result.report().reportPath()), stats);
                     err.print(result.report().toText());
+                    err.printf(Locale.ROOT, "Dump           %d instances in %.1f s of full-depth rendering (%.0f instances/s)%n",
+                        trainingObserver.instances(), stats.wallTimeSeconds(),
+                        trainingObserver.instances() / Math.max(1e-9, stats.wallTimeSeconds()));
                     summary.add("model", flags.train + " (report " + result.report().reportPath() + ")");
                     if (!temporaryArff) {
                         summary.add("arff", arffPath.toString());
@@ -280,6 +290,33 @@ final class LassRun {
                 session.unregister();
             }
         }
+    }
+
+    /** Adds the training render's figures (time to dump the instances) to the JSON report. */
+    @SuppressWarnings("unchecked")
+    private void addDumpFigures(Path report, RenderStats stats) throws IOException {
+        Map<String, Object> json = (Map<String, Object>) Json.parse(Files.readString(report));
+        Map<String, Object> dump = new LinkedHashMap<>();
+        dump.put("scene", settingsText());
+        dump.put("renderMillis", stats.wallTimeNanos() / 1_000_000);
+        dump.put("instances", trainingObserver.instances());
+        dump.put("refine", trainingObserver.positives());
+        dump.put("instancesPerSecond", trainingObserver.instances() / Math.max(1e-9, stats.wallTimeSeconds()));
+        dump.put("nonFiniteCorners", trainingObserver.nonFiniteCorners());
+        long[] perLevel = trainingObserver.instancesPerLevel();
+        Map<String, Object> levels = new LinkedHashMap<>();
+        for (int level = 0; level < perLevel.length; level++) {
+            if (perLevel[level] > 0) {
+                levels.put(Integer.toString(level), perLevel[level]);
+            }
+        }
+        dump.put("instancesPerLevel", levels);
+        json.put("dump", dump);
+        AtomicFiles.writeString(report, Json.write(json) + "\n", "training report");
+    }
+
+    private String settingsText() {
+        return settings.width() + "x" + settings.height() + ", aa " + settings.aaMin() + " " + settings.aaMax();
     }
 
     private void describeSession(RenderSummary summary) {

@@ -100,7 +100,7 @@ public final class RenderCommand implements Callable<Integer> {
                 window.renderFinished(stats);
             }
             RenderSummary summary = RenderSummary.of(scene, stats);
-            lass.finish(display, summary, io.out(), io.err());
+            lass.finish(display, stats, summary, io.out(), io.err());
             if (output != null) {
                 output.commit();
                 summary.add("output", output.target().toString());

@@ -142,7 +142,10 @@ class LassRenderTest {
             assertEquals(2, r.code(), String.join(" ", args) + "\n" + r.err());
             assertOneErrorLine(r, args);
         }
+        Path noClass = folder.resolve("noclass.model");
+        withoutClassAttribute(model, noClass);
         String[][] failures = {
+            {"render", EDGES, "--adaptive", noClass.toString()},
             {"render", EDGES, "--adaptive", folder.resolve("missing.model").toString()},
             {"render", EDGES, "--adaptive", corrupt.toString()},
             {"render", EDGES, "--adaptive", truncated.toString()},
@@ -156,6 +159,26 @@ class LassRenderTest {
         }
         try (Stream<Path> files = Files.list(folder)) {
             assertFalse(files.anyMatch(p -> p.getFileName().toString().startsWith("m.model")), "no partial model");
+        }
+    }
+
+    /** A copy of a model file whose stored header lacks the class attribute. */
+    static void withoutClassAttribute(Path model, Path target) throws IOException {
+        try (java.util.zip.ZipInputStream in = new java.util.zip.ZipInputStream(Files.newInputStream(model));
+             java.util.zip.ZipOutputStream out = new java.util.zip.ZipOutputStream(Files.newOutputStream(target))) {
+            for (java.util.zip.ZipEntry e; (e = in.getNextEntry()) != null; ) {
+                byte[] bytes = in.readAllBytes();
+                if (e.getName().equals("header.arff")) {
+                    String text = new String(bytes, java.nio.charset.StandardCharsets.UTF_8);
+                    bytes = text.replaceAll("(?m)^@attribute refine .*$", "")
+                        .getBytes(java.nio.charset.StandardCharsets.UTF_8);
+                    assertFalse(text.equals(new String(bytes, java.nio.charset.StandardCharsets.UTF_8)),
+                        "header.arff has no class attribute line to remove");
+                }
+                out.putNextEntry(new java.util.zip.ZipEntry(e.getName()));
+                out.write(bytes);
+                out.closeEntry();
+            }
         }
     }
 
