@@ -1,0 +1,195 @@
+package org.lass.hard;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Function;
+import java.util.zip.ZipEntry;
+import java.util.zip.ZipOutputStream;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+
+/**
+ * The one table of bad input, through the command line as a user meets it: each case gives one
+ * line starting {@code lass: error:} that names the problem, the expected exit code (1 failure,
+ * 2 usage), no stack trace, and leaves no file behind in the output folder.
+ */
+@Timeout(value = 30, unit = TimeUnit.SECONDS)
+class BadInputTest {
+    static final String EDGES = Hard.PROJECT.resolve("scenes/edges.sc").toString();
+    static final String[] SMALL = {"-resolution", "32", "24", "-v", "0"};
+
+    /** Files the cases read: broken models and ARFFs, a paper-feature model, odd scene files. */
+    @TempDir
+    static Path fixtures;
+
+    /** Where each case would write its output; must stay empty. */
+    @TempDir
+    Path out;
+
+    /**
+     * One bad input.
+     *
+     * @param name what is wrong
+     * @param code expected exit code
+     * @param args the command line, given the fixture and output folders
+     * @param fragments text the error line must contain
+     */
+    record Case(String name, int code, Function<Path, String[]> args, String... fragments) {
+        @Override
+        public String toString() {
+            return name;
+        }
+    }
+
+    static Path fixture(String name) {
+        return fixtures.resolve(name);
+    }
+
+    static String broken(String name) {
+        return Hard.BROKEN.resolve(name).toString();
+    }
+
+    private static String[] render(String scene, String... more) {
+        // The small size first: a repeated flag takes its last value, so a case's own flags win.
+        return HardScenesTest.concat(HardScenesTest.concat(new String[] {"render", scene}, SMALL), more);
+    }
+
+    @BeforeAll
+    static void writeFixtures() throws IOException {
+        Hard.Run training = Hard.cli(render(EDGES, "--train", fixture("paper.model").toString(), "--folds", "3",
+            "--no-select", "-aa", "0", "2", "--arff", fixture("paper.arff").toString()));
+        training.ok();
+        byte[] model = Files.readAllBytes(fixture("paper.model"));
+        Files.write(fixture("truncated.model"), java.util.Arrays.copyOf(model, model.length / 2));
+        Files.write(fixture("corrupt.model"), new byte[] {'P', 'K', 3, 4, 9, 9, 9, 9});
+        try (OutputStream file = Files.newOutputStream(fixture("empty-zip.model"));
+             ZipOutputStream zip = new ZipOutputStream(file)) {
+            zip.putNextEntry(new ZipEntry("readme.txt"));
+            zip.write("not a model".getBytes(StandardCharsets.UTF_8));
+        }
+        Files.writeString(fixture("other.arff"), "@relation x\n@attribute a numeric\n@attribute refine {no,yes}\n@data\n1,no\n");
+        Files.writeString(fixture("garbage.arff"), "this is not an ARFF file\n");
+        // A lass ARFF whose header lost a colour attribute.
+        List<String> lines = Files.readAllLines(fixture("paper.arff"));
+        Files.write(fixture("missing-attribute.arff"), lines.stream().filter(l -> !l.startsWith("@attribute c11_b")).toList());
+        Files.writeString(fixture("empty.sc"), "");
+        Files.writeString(fixture("scene.txt"), "image { resolution 32 24 }\n");
+        Files.createDirectory(fixture("folder.png"));
+        Files.copy(Hard.PROJECT.resolve("scenes/hard/empty.sc"), fixture("noise.sc"));
+    }
+
+    static List<Case> cases() {
+        return List.of(
+            // Scenes
+            new Case("malformed .sc", 1, o -> render(broken("malformed.sc"), "-o", o.resolve("x.png").toString()),
+                "malformed.sc, line 6"),
+            new Case("missing include", 1, o -> render(broken("missing_include.sc"), "-o", o.resolve("x.png").toString()),
+                "line 4", "no_such_part.sc", "not found"),
+            new Case("missing texture", 1, o -> render(broken("missing_texture.sc"), "-o", o.resolve("x.png").toString()),
+                "line 5", "no_such_texture.png", "not found"),
+            new Case("missing scene file", 1, o -> render(o.resolve("none.sc").toString()), "not found", "none.sc"),
+            new Case("unknown scene type", 1, o -> render(fixture("scene.txt").toString()), "unknown scene type", ".sc"),
+            new Case("empty .sc (no camera)", 1, o -> render(fixture("empty.sc").toString(), "-o",
+                o.resolve("x.png").toString()), "empty.sc", "camera"),
+            new Case(".java scene does not compile", 1, o -> render(broken("bad.java"), "-o", o.resolve("x.png").toString()),
+                "bad.java, line 5", "noSuchMethod"),
+            new Case(".java scene throws in build()", 1, o -> render(broken("throws.java"), "-o",
+                o.resolve("x.png").toString()), "throws.java", "build()", "line 4", "scene script gave up"),
+            // Names
+            new Case("unknown sampler", 2, o -> render(EDGES, "-sampler", "magic", "-o", o.resolve("x.png").toString()),
+                "magic", "bucket"),
+            new Case("unknown filter", 2, o -> render(EDGES, "-filter", "blurry"), "blurry", "gaussian"),
+            new Case("unknown bucket order", 2, o -> render(EDGES, "-bucket", "32", "zigzag"), "zigzag", "hilbert"),
+            new Case("unknown policy", 2, o -> render(EDGES, "--policy", "magic"), "magic", "full"),
+            new Case("unknown classifier", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--classifier", "weka.classifiers.Nope"), "weka.classifiers.Nope"),
+            new Case("unknown classifier (train)", 2, o -> new String[] {"train", fixture("paper.arff").toString(), "-o",
+                o.resolve("m.model").toString(), "--classifier", "nope"}, "nope"),
+            new Case("unknown back end", 2, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
+                "--backend", "gpu"), "gpu"),
+            new Case("unknown output format", 2, o -> render(EDGES, "-o", o.resolve("x.gif").toString()), "x.gif", ".png"),
+            new Case("heatmap not a PNG", 2, o -> render(EDGES, "--heatmap", o.resolve("h.jpg").toString()), "h.jpg"),
+            // Numbers
+            new Case("negative resolution", 2, o -> render(EDGES, "-resolution", "-3", "24"), "width", "-3"),
+            new Case("zero height", 2, o -> render(EDGES, "-resolution", "32", "0"), "height"),
+            new Case("absurd resolution", 2, o -> render(EDGES, "-resolution", "100000", "24"), "16384"),
+            new Case("aa above 5", 2, o -> render(EDGES, "-aa", "6", "6"), "-4", "5"),
+            new Case("aa below -4", 2, o -> render(EDGES, "-aa", "-5", "0"), "-4"),
+            new Case("aa min above max", 2, o -> render(EDGES, "-aa", "2", "1"), "min <= max"),
+            new Case("zero samples", 2, o -> render(EDGES, "-samples", "0"), "samples"),
+            new Case("negative threads", 2, o -> render(EDGES, "-threads", "-1"), "threads"),
+            new Case("negative contrast", 2, o -> render(EDGES, "-contrast", "-1"), "contrast"),
+            new Case("zero bucket size", 2, o -> render(EDGES, "-bucket", "0", "hilbert"), "bucket size"),
+            new Case("negative threshold", 2, o -> render(EDGES, "--policy", "oracle", "--threshold", "-0.1"), "--threshold"),
+            new Case("NaN threshold", 2, o -> render(EDGES, "--policy", "oracle", "--threshold", "NaN"), "--threshold", "NaN"),
+            new Case("cutoff above 1", 2, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
+                "--cutoff", "1.5"), "--cutoff", "1.5"),
+            new Case("not a number", 2, o -> render(EDGES, "-resolution", "wide", "24"), "wide"),
+            new Case("training at one depth", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "-aa", "0", "0"), "nothing to learn"),
+            // Output paths
+            new Case("output folder missing", 1, o -> render(EDGES, "-o", o.resolve("no/such/x.png").toString()),
+                "does not exist"),
+            new Case("output is a folder", 1, o -> render(EDGES, "-o", fixture("folder.png").toString()), "folder.png"),
+            new Case("model output folder missing", 2, o -> render(EDGES, "--train", o.resolve("no/m.model").toString()),
+                "does not exist"),
+            new Case("train output folder missing", 2, o -> new String[] {"train", fixture("paper.arff").toString(), "-o",
+                o.resolve("no/m.model").toString()}, "does not exist"),
+            // Models
+            new Case("missing model", 2, o -> render(EDGES, "--adaptive", o.resolve("none.model").toString()),
+                "not found", "none.model"),
+            new Case("truncated model", 1, o -> render(EDGES, "--adaptive", fixture("truncated.model").toString(),
+                "-o", o.resolve("x.png").toString()), "not a lass model file", "truncated.model"),
+            new Case("corrupt model", 1, o -> render(EDGES, "--adaptive", fixture("corrupt.model").toString()),
+                "not a lass model file", "corrupt.model"),
+            new Case("zip that is not a model", 1, o -> render(EDGES, "--adaptive", fixture("empty-zip.model").toString()),
+                "not a lass model file", "info.json"),
+            new Case("model of another feature set", 1, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
+                "--features", "extended", "-o", o.resolve("x.png").toString()), "paper", "extended"),
+            new Case("model of another depth", 1, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
+                "-aa", "0", "3"), "depth 2", "depth 3"),
+            new Case("model of another threshold", 1, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
+                "--threshold", "0.3"), "threshold"),
+            // ARFF
+            new Case("ARFF with a wrong header", 1, o -> new String[] {"train", fixture("other.arff").toString(), "-o",
+                o.resolve("m.model").toString()}, "not a lass ARFF", "level"),
+            new Case("ARFF missing an attribute", 1, o -> new String[] {"train", fixture("missing-attribute.arff").toString(),
+                "-o", o.resolve("m.model").toString()}, "missing-attribute.arff"),
+            new Case("not an ARFF file", 1, o -> new String[] {"train", fixture("garbage.arff").toString(), "-o",
+                o.resolve("m.model").toString()}, "not an ARFF file"),
+            new Case("missing ARFF", 2, o -> new String[] {"train", o.resolve("none.arff").toString(), "-o",
+                o.resolve("m.model").toString()}, "not found"),
+            // Reference images
+            new Case("missing reference", 2, o -> render(EDGES, "--reference", o.resolve("none.png").toString()),
+                "not found"),
+            new Case("reference of another size", 2, o -> render(EDGES, "--reference",
+                FineCheckerTexture.file(Hard.PROJECT).toString()), "256x256", "32x24"));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("cases")
+    void oneLineNonZeroExitNoFiles(Case c) throws IOException {
+        String[] args = c.args().apply(out);
+        Hard.Run r = Hard.cli(args);
+        String line = r.errorLine();
+        assertEquals(c.code(), r.code(), String.join(" ", args) + "\n" + r.err());
+        for (String fragment : c.fragments()) {
+            assertTrue(line.contains(fragment), "'" + fragment + "' in: " + line);
+        }
+        assertEquals("", r.out(), "no summary on failure");
+        assertEquals(List.of(), Hard.filesIn(out), "nothing written");
+        assertTrue(Hard.filesIn(fixtures).stream().noneMatch(p -> p.getFileName().toString().startsWith(".")),
+            "no temporary file left: " + Hard.filesIn(fixtures));
+    }
+}
