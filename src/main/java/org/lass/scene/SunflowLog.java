@@ -2,7 +2,11 @@ package org.lass.scene;
 
 import java.io.PrintStream;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 
 import me.tongfei.progressbar.ConsoleProgressBarConsumer;
@@ -29,7 +33,11 @@ public final class SunflowLog implements UserInterface {
 
     private static final SunflowLog INSTANCE = new SunflowLog();
 
+    /** Copies of one error or warning printed per load or render; further copies are dropped. */
+    static final int REPEATS_SHOWN = 3;
+
     private final List<Capture> captures = new CopyOnWriteArrayList<>();
+    private final Map<String, Integer> printed = new ConcurrentHashMap<>();
     private volatile int verbosity = DEFAULT_VERBOSITY;
     private volatile PrintStream stream = System.err;
     private volatile boolean progressEnabled;
@@ -79,6 +87,7 @@ public final class SunflowLog implements UserInterface {
     public static Capture capture() {
         install();
         Capture capture = new Capture();
+        INSTANCE.printed.clear();
         INSTANCE.captures.add(capture);
         return capture;
     }
@@ -95,7 +104,13 @@ public final class SunflowLog implements UserInterface {
             return;
         }
         if (level.ordinal() + 1 <= verbosity) {
-            stream.println(UI.formatOutput(module, level, message));
+            // Sunflow warns once per sample about NaN or infinite shading: show a few copies, not millions.
+            int copies = level.ordinal() <= UI.PrintLevel.WARN.ordinal()
+                    ? printed.merge(module + " " + message, 1, Integer::sum) : 1;
+            if (copies <= REPEATS_SHOWN) {
+                stream.println(UI.formatOutput(module, level, message)
+                        + (copies == REPEATS_SHOWN ? " (repeated; further copies not shown)" : ""));
+            }
         }
     }
 
@@ -141,14 +156,19 @@ public final class SunflowLog implements UserInterface {
     /** Errors and warnings collected between {@link SunflowLog#capture()} and {@link #close()}. */
     public static final class Capture implements AutoCloseable {
         private final List<Message> messages = new ArrayList<>();
+        private final Set<Message> seen = new HashSet<>();
 
+        /** Keeps each distinct message once: a render can warn once per sample. */
         private synchronized void add(UI.PrintLevel level, UI.Module module, String text) {
             if (level == UI.PrintLevel.ERROR || level == UI.PrintLevel.WARN) {
-                messages.add(new Message(level, module, text));
+                Message message = new Message(level, module, text);
+                if (seen.add(message)) {
+                    messages.add(message);
+                }
             }
         }
 
-        /** Every error and warning captured so far, in order. */
+        /** Every distinct error and warning captured so far, in order of first appearance. */
         public synchronized List<Message> messages() {
             return List.copyOf(messages);
         }
