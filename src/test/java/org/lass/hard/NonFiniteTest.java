@@ -66,6 +66,18 @@ class NonFiniteTest {
         assertFalse(clean.out().contains("non-finite samples"), clean.out());
     }
 
+    /** Sunflow warns once per non-finite sample; at the default verbosity lass shows a few copies only. */
+    @Test
+    void repeatedWarningsAreShownAFewTimes() {
+        Hard.Run r = Hard.cli("render", SCENE.toString(), "--policy", "full");
+        r.ok();
+        long nan = r.err().lines().filter(l -> l.contains("NaN shading sample")).count();
+        long inf = r.err().lines().filter(l -> l.contains("Inf shading sample")).count();
+        assertTrue(nan >= 1 && nan <= 3 && inf >= 1 && inf <= 3, r.err());
+        assertTrue(r.err().contains("further copies not shown"), r.err());
+        assertTrue(r.err().lines().count() <= 6, r.err());
+    }
+
     @Test
     void trainingMapsNonFiniteCornersToFiniteFeatures() throws IOException {
         training.ok();
