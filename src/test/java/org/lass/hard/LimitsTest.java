@@ -181,6 +181,26 @@ class LimitsTest {
         }
     }
 
+    /**
+     * Sunflow's irradiance cache is filled in render order: on one thread the order is fixed, so
+     * renders repeat and lass's contrast policy (same visiting order as Sunflow's sampler) gives
+     * Sunflow's bytes. With two threads the image depends on bucket timing (not asserted: it is
+     * Sunflow's behaviour and only usually differs), and full at {@code -aa 0 D} samples in another
+     * order than stock at {@code -aa D D}, so those two differ too.
+     */
+    @Test
+    void irradianceCacheRepeatsOnOneThread() throws IOException {
+        Path scene = Hard.scene("irr_cache.sc");
+        Hard.render(scene, "-threads", "1", "-o", png("a").toString()).ok();
+        Hard.render(scene, "-threads", "1", "-o", png("b").toString()).ok();
+        assertSameImage(png("a"), png("b"), "stock on one thread");
+        Hard.render(scene, "-threads", "1", "--policy", "contrast", "-o", png("c").toString()).ok();
+        assertSameImage(png("a"), png("c"), "contrast against stock on one thread");
+        Hard.render(scene, "-threads", "1", "--policy", "oracle", "-o", png("d").toString()).ok();
+        Hard.render(scene, "-threads", "1", "--policy", "oracle", "-o", png("e").toString()).ok();
+        assertSameImage(png("d"), png("e"), "oracle on one thread");
+    }
+
     @Test
     void threadCountZeroMeansOnePerCoreAndChangesNothing() throws IOException {
         Hard.render(GLASS, "--policy", "oracle", "-threads", "0", "-o", png("t0").toString()).ok();
