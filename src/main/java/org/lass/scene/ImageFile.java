@@ -55,6 +55,9 @@ public final class ImageFile implements AutoCloseable {
         if (!Files.isWritable(folder)) {
             throw new SceneException("cannot write " + target + ": folder " + folder + " is not writable");
         }
+        if (Files.isDirectory(target)) {
+            throw new SceneException("cannot write " + target + ": it is a folder");
+        }
         try {
             Path temporary = Files.createTempFile(folder, "." + name + ".", ".tmp." + extension);
             return new ImageFile(target, temporary);

@@ -19,7 +19,7 @@ import org.junit.jupiter.api.io.TempDir;
  * times the heap runs in a forked JVM with a small {@code -Xmx}.
  */
 class StreamingMemoryTest {
-    private static final int HEAP_MB = 96;
+    private static final int HEAP_MB = 64;
 
     @TempDir
     Path folder;
