@@ -58,7 +58,13 @@ public final class BenchRunner {
         public int threads = 0;
         public int repeats = 3;
         public float[] contrasts = {0.4f, 0.2f, 0.1f, 0.05f, 0.025f, 0.0125f};
+        /** Label thresholds of the mean label (summed RGB change of the node's mean). */
         public double[] thresholds = {0.1, 0.02};
+        /**
+         * Thresholds of the mse label: a mean squared error per channel, so on the scale of the
+         * square of a per-channel difference (0.03^2 and 0.01^2).
+         */
+        public double[] mseThresholds = {0.001, 0.0001};
         public double[] cutoffs = {0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05};
         public String[] classifiers = {"nb", "j48"};
         public FeatureSet[] featureSets = {FeatureSet.PAPER, FeatureSet.EXTENDED};
@@ -127,7 +133,7 @@ public final class BenchRunner {
                 if (fs == FeatureSet.PAPER && label == LabelKind.MSE) {
                     continue; // the paper's features with the paper's label only
                 }
-                for (double t : config.thresholds) {
+                for (double t : label == LabelKind.MSE ? config.mseThresholds : config.thresholds) {
                     Variant v = new Variant(fs, label, t);
                     ModelInfo info = ModelInfo.builder().featureSet(fs).labelKind(label).aaDepths(config.aaMin, depth)
                         .threshold(t).trainingScene(config.scene.toString(), scene.contentHash()).build();
@@ -174,6 +180,9 @@ public final class BenchRunner {
         Map<String, TrainingResult> trained = new LinkedHashMap<>();
         for (Variant v : variants.values()) {
             for (String classifier : config.classifiers) {
+                if (classifier.equals("nb") && v.label() == LabelKind.MSE) {
+                    continue; // NB is compared with J48 on the paper's label; keeps the run affordable
+                }
                 String id = classifier + "-" + v.id();
                 progress("training " + id);
                 TrainerOptions opts = new TrainerOptions();
@@ -202,6 +211,9 @@ public final class BenchRunner {
                     LearnedPolicy.factory(FeatureSchema.of(v.featureSet()), backend, cut)).replayFrom(store));
                 rows.add(row(method, "cutoff " + trim(cut), r, false, trainSeconds, size));
             }
+            if (id.startsWith("nb-") && !id.equals("nb-extended-mean-t0.02")) {
+                continue; // one NB render shows the Weka query path's cost; the rest are replayed
+            }
             rows.add(timed(method, "cutoff 0.5", () -> Run.lass(scene, grid, new RenderSession("learned",
                 LearnedPolicy.factory(FeatureSchema.of(v.featureSet()), backend, 0.5))), "learned-" + id,
                 size, trainSeconds));
@@ -209,7 +221,9 @@ public final class BenchRunner {
 
         // 5. The oracle at each threshold and label, replayed.
         for (LabelKind label : config.labels) {
-            for (double t : new double[] {0.2, 0.1, 0.05, 0.02, 0.01, 0.005}) {
+            double[] sweep = label == LabelKind.MSE ? new double[] {3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5}
+                : new double[] {0.2, 0.1, 0.05, 0.02, 0.01, 0.005};
+            for (double t : sweep) {
                 Run r = Run.lass(scene, grid, new RenderSession("oracle", s -> new OraclePolicy(label, t))
                     .replayFrom(store));
                 rows.add(row("oracle " + label.id(), "T " + trim(t), r, false, Double.NaN, ""));

@@ -33,8 +33,12 @@ public final class CompiledJ48Backend implements RefineClassifier {
     }
 
     private static final String CLASS_NAME = "LassCompiledJ48";
-    /** Tree nodes emitted into one method before the rest goes into further methods. */
-    private static final int NODES_PER_METHOD = 1500;
+    /**
+     * Tree nodes emitted into one method before the rest goes into further methods. HotSpot does not
+     * JIT-compile methods over 8000 bytes of bytecode (HugeMethodLimit); a node takes about 15, so
+     * larger chunks would leave big trees interpreted and slower than Weka itself.
+     */
+    private static final int NODES_PER_METHOD = 200;
     /** Nesting depth of ifs in one method before the rest goes into further methods. */
     private static final int DEPTH_PER_METHOD = 48;
 
