@@ -3,6 +3,9 @@ package org.lass.gui;
 import java.nio.file.Path;
 import java.util.Objects;
 
+import org.lass.sampling.LassSampler;
+import org.lass.scene.RenderOptions;
+
 /**
  * One render the preview window runs: the scene, the policy and the overrides of the scene's own
  * settings ({@code null} keeps the scene's value).
@@ -29,5 +32,20 @@ public record PreviewRequest(Path scene, PolicyChoice policy, int[] resolution, 
     /** The same settings on another scene. */
     public PreviewRequest withScene(Path other) {
         return new PreviewRequest(other, policy, resolution, antiAliasing, threads);
+    }
+
+    /** The overrides this request asks for, rendering with lass's sampler. */
+    public RenderOptions renderOptions() {
+        RenderOptions options = new RenderOptions().sampler(LassSampler.NAME);
+        if (resolution != null) {
+            options.resolution(resolution[0], resolution[1]);
+        }
+        if (antiAliasing != null) {
+            options.antiAliasing(antiAliasing[0], antiAliasing[1]);
+        }
+        if (threads != null) {
+            options.threads(threads);
+        }
+        return options;
     }
 }

@@ -129,17 +129,7 @@ public final class PreviewScreenshotMain {
             String referenceName) throws IOException {
         LassSampler.register();
         LoadedScene scene = SceneLoader.load(request.scene());
-        RenderOptions options = new RenderOptions().sampler(LassSampler.NAME);
-        if (request.resolution() != null) {
-            options.resolution(request.resolution()[0], request.resolution()[1]);
-        }
-        if (request.antiAliasing() != null) {
-            options.antiAliasing(request.antiAliasing()[0], request.antiAliasing()[1]);
-        }
-        if (request.threads() != null) {
-            options.threads(request.threads());
-        }
-        scene.apply(options);
+        scene.apply(request.renderOptions());
         SceneSettings settings = scene.settings();
         RenderSession session = new RenderSession(request.policy().policyName(),
                 request.policy().factory(settings.aaMin(), settings.aaMax())).register();
