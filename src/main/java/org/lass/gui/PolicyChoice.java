@@ -18,13 +18,22 @@ import org.lass.sampling.PolicyFactory;
  * @param threshold the oracle's label threshold T
  * @param cutoff the learned policy's probability cutoff
  */
-public record PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff) {
+public record PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff,
+        LabelKind label) {
     /** Label threshold when none is given (DESIGN.md). */
     public static final double DEFAULT_THRESHOLD = 0.1;
     /** Probability cutoff of the learned policy when none is given. */
     public static final double DEFAULT_CUTOFF = 0.5;
 
+    /** A choice with the paper's {@code mean} label. */
+    public PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff) {
+        this(policyName, model, trainTarget, threshold, cutoff, LabelKind.MEAN);
+    }
+
     public PolicyChoice {
+        if (label == null) {
+            label = LabelKind.MEAN;
+        }
         if (!(threshold >= 0) || Double.isInfinite(threshold)) {
             throw new IllegalArgumentException("--threshold must be a finite number >= 0, got " + threshold);
         }
@@ -33,8 +42,13 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
         if (model == null && trainTarget == null) {
             // Fails now, with the list of names, for an unknown policy.
-            Policies.factory(policyName, LabelKind.MEAN, threshold);
+            Policies.factory(policyName, label, threshold);
         }
+    }
+
+    /** A built-in policy with the oracle's label kind: full, contrast or oracle. */
+    public static PolicyChoice named(String name, double threshold, LabelKind label) {
+        return new PolicyChoice(name, null, null, threshold, DEFAULT_CUTOFF, label);
     }
 
     /** A built-in policy: full, contrast or oracle. */
@@ -67,7 +81,7 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
             model.checkFits(minDepth, maxDepth, null, null, null);
             return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff);
         }
-        return Policies.factory(policyName, LabelKind.MEAN, threshold);
+        return Policies.factory(policyName, label, threshold);
     }
 
     /** A short description for the title bar. */
@@ -77,7 +91,7 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
                     + " (cutoff " + cutoff + ")";
         }
         if (policyName.equals("oracle")) {
-            return "oracle (T " + threshold + ")";
+            return "oracle (" + label.id() + " label, T " + threshold + ")";
         }
         return policyName;
     }

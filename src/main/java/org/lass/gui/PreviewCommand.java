@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
+import org.lass.features.LabelKind;
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
 import org.lass.model.ModelFile;
@@ -68,6 +69,10 @@ public final class PreviewCommand implements Callable<Integer> {
             description = "Reference image (PNG) of the same size: enables the error view and PSNR. Default: none.")
     Path reference;
 
+    @Option(names = "--label", paramLabel = "KIND", defaultValue = "mean",
+            description = "Label of the oracle policy: mean or mse. Default: ${DEFAULT-VALUE}.")
+    String label;
+
     @Option(names = "--threshold", paramLabel = "T", defaultValue = "0.1",
             description = "Label threshold of the oracle policy (summed |RGB| difference). Default: ${DEFAULT-VALUE}.")
     double threshold;
@@ -119,6 +124,7 @@ public final class PreviewCommand implements Callable<Integer> {
         if (verbosity < 0 || verbosity > 4) {
             throw usage("-v must be 0..4, got " + verbosity);
         }
+        labelKind();
         if (!(threshold >= 0) || Double.isInfinite(threshold)) {
             throw usage("--threshold must be a finite number >= 0, got " + threshold);
         }
@@ -145,7 +151,8 @@ public final class PreviewCommand implements Callable<Integer> {
             } else if (policy != null && policy.train != null) {
                 choice = PolicyChoice.training(policy.train, threshold);
             } else {
-                choice = PolicyChoice.named(policy != null && policy.name != null ? policy.name : "contrast", threshold);
+                choice = PolicyChoice.named(policy != null && policy.name != null ? policy.name : "contrast", threshold,
+                        labelKind());
             }
         } catch (IllegalArgumentException e) {
             throw usage(e.getMessage());
@@ -155,6 +162,14 @@ public final class PreviewCommand implements Callable<Integer> {
                 antiAliasing, threads);
         PreviewRequest first = scene == null ? null : template;
         return new PreparedPreview(first, template, referenceImage);
+    }
+
+    private LabelKind labelKind() {
+        try {
+            return LabelKind.parse(label);
+        } catch (IllegalArgumentException e) {
+            throw usage(e.getMessage());
+        }
     }
 
     private CommandLine.ParameterException usage(String message) {

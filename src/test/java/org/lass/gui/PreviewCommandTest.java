@@ -49,6 +49,9 @@ class PreviewCommandTest {
         assertEquals(scene, request.scene());
         assertEquals("oracle", request.policy().policyName());
         assertEquals(0.02, request.policy().threshold());
+        assertEquals(org.lass.features.LabelKind.MEAN, request.policy().label());
+        assertEquals(org.lass.features.LabelKind.MSE, parsed(scene.toString(), "--policy", "oracle", "--label", "mse")
+                .prepare().request().policy().label());
         assertArrayEquals(new int[] {0, 2}, request.antiAliasing());
         assertArrayEquals(new int[] {40, 30}, request.resolution());
         assertEquals(1, request.threads());
@@ -72,6 +75,7 @@ class PreviewCommandTest {
             {"--train", "m.model", "--adaptive", "m.model"},
             {"--cutoff", "1.5"},
             {"--threshold", "-0.1"},
+            {"--label", "median"},
             {"-aa", "2", "0"},
             {"-resolution", "0", "10"},
             {folder.resolve("missing.sc").toString()},
