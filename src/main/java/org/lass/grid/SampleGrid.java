@@ -74,6 +74,16 @@ public final class SampleGrid {
         return state[i] == SAMPLED;
     }
 
+    /** Index of the first grid point that was not traced, or -1 when all were (a full-depth grid). */
+    public int firstUnsampled() {
+        for (int i = 0; i < state.length; i++) {
+            if (state[i] != SAMPLED) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
     /** Whether the slot holds a colour (sampled or filled). */
     public boolean hasColour(int i) {
         return state[i] != EMPTY;

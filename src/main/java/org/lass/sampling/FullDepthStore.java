@@ -14,10 +14,8 @@ public final class FullDepthStore implements BucketObserver {
 
     @Override
     public void bucketDone(int sequence, BucketGeometry bucket, SampleGrid grid) {
-        for (int i = 0; i < grid.size(); i++) {
-            if (!grid.isSampled(i)) {
-                throw new IllegalStateException("a full-depth store must record a full render");
-            }
+        if (grid.firstUnsampled() >= 0) {
+            throw new IllegalStateException("a full-depth store must record a full render");
         }
         grids.put(key(bucket.x0(), bucket.y0()), grid);
     }

@@ -45,10 +45,10 @@ public final class TrainingObserver implements BucketObserver {
     @Override
     public void bucketDone(int sequence, BucketGeometry bucket, SampleGrid grid) throws IOException {
         SamplerSettings s = bucket.settings();
-        for (int i = 0; i < grid.size(); i++) {
-            if (!grid.isSampled(i)) {
-                throw new IllegalStateException("training needs a full-depth render: grid point " + i + " was not sampled");
-            }
+        int unsampled = grid.firstUnsampled();
+        if (unsampled >= 0) {
+            throw new IllegalStateException("training needs a full-depth render: grid point " + unsampled
+                + " was not sampled");
         }
         int width = schema.size() + 1;
         Rows rows = new Rows(width);
