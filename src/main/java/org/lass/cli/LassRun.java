@@ -104,20 +104,31 @@ final class LassRun {
             if (f.arff != null) {
                 requireWritableTarget(f.arff, "--arff");
             }
-            trainerOptions = new TrainerOptions();
-            trainerOptions.classifier = f.classifier;
-            trainerOptions.folds = f.folds;
-            trainerOptions.seed = f.seed;
-            trainerOptions.maxInstances = f.maxInstances;
-            trainerOptions.balance = parse(() -> Balance.parse(f.balance));
-            trainerOptions.selectJ48 = !f.noSelect;
-            trainerOptions.cutoff = f.cutoff;
-            parse(trainerOptions::validate);
-            parse(() -> Trainer.parseClassifier(f.classifier));
+            trainerOptions = trainerOptions(f.classifier, f.folds, f.seed, f.maxInstances, f.balance, !f.noSelect,
+                f.cutoff);
         }
         if (f.adaptive != null && !Files.isRegularFile(f.adaptive)) {
             throw new UsageException("model file not found: " + f.adaptive);
         }
+    }
+
+    /**
+     * Trainer settings from command-line values, checked (classifier name and options included);
+     * shared by {@code render --train} and {@code train}. Bad values are usage errors.
+     */
+    static TrainerOptions trainerOptions(String classifier, int folds, long seed, int maxInstances, String balance,
+                                         boolean selectJ48, double cutoff) {
+        TrainerOptions opts = new TrainerOptions();
+        opts.classifier = classifier;
+        opts.folds = folds;
+        opts.seed = seed;
+        opts.maxInstances = maxInstances;
+        opts.balance = parse(() -> Balance.parse(balance));
+        opts.selectJ48 = selectJ48;
+        opts.cutoff = cutoff;
+        parse(opts::validate);
+        parse(() -> Trainer.parseClassifier(classifier));
+        return opts;
     }
 
     private interface Check<T> {

@@ -4,7 +4,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.lass.model.ModelFile;
-import org.lass.training.Balance;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
@@ -81,20 +80,7 @@ public final class TrainCommand implements Callable<Integer> {
         if (!Files.isRegularFile(arff)) {
             throw new UsageException("ARFF file not found: " + arff);
         }
-        TrainerOptions opts = new TrainerOptions();
-        opts.classifier = classifier;
-        opts.folds = folds;
-        opts.seed = seed;
-        opts.maxInstances = maxInstances;
-        opts.selectJ48 = !noSelect;
-        opts.cutoff = cutoff;
-        try {
-            opts.balance = Balance.parse(balance);
-            opts.validate();
-            Trainer.parseClassifier(classifier);
-        } catch (IllegalArgumentException e) {
-            throw new UsageException(e.getMessage());
-        }
+        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, !noSelect, cutoff);
         TrainingResult result = Trainer.trainFromArff(arff, output, opts, null);
         io.out().print(result.report().toText());
         io.out().println("wrote " + output + " and " + result.report().reportPath());
