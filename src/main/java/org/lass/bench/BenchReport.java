@@ -43,7 +43,7 @@ final class BenchReport {
     static String comparison(List<BenchRow> rows) {
         BenchRow contrast = null;
         for (BenchRow r : rows) {
-            if (r.method().equals("sunflow-contrast") && r.settings().endsWith("contrast 0.1")) {
+            if (r.isSunflowDefault()) {
                 contrast = r;
             }
         }

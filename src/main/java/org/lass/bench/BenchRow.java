@@ -11,6 +11,15 @@ public record BenchRow(String method, String settings, boolean rendered, double 
     public static final String CSV_HEADER = "method,settings,source,primary_samples_per_pixel,total_rays,"
         + "wall_seconds,training_seconds,policy_share,rmse,psnr,visible_error_pixels,model_size";
 
+    /** Whether this is Sunflow's own sampler at its default contrast 0.1, the point others are compared with. */
+    public boolean isSunflowDefault() {
+        return isSunflowDefault(method, settings);
+    }
+
+    static boolean isSunflowDefault(String method, String settings) {
+        return "sunflow-contrast".equals(method) && settings.endsWith("contrast 0.1");
+    }
+
     public String source() {
         return rendered ? "rendered" : "replayed";
     }

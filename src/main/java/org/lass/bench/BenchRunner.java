@@ -253,7 +253,7 @@ public final class BenchRunner {
     private void headToHead(Map<String, TrainingResult> trained, Map<String, Variant> variants) throws IOException {
         BenchRow contrast = null;
         for (BenchRow r : rows) {
-            if (r.method().equals("sunflow-contrast") && r.settings().endsWith("contrast 0.1")) {
+            if (r.isSunflowDefault()) {
                 contrast = r;
             }
         }
@@ -326,7 +326,7 @@ public final class BenchRunner {
         }
         Arrays.sort(seconds);
         double median = seconds[seconds.length / 2];
-        if ("sunflow-contrast".equals(method) && settings.endsWith("contrast 0.1")) {
+        if (BenchRow.isSunflowDefault(method, settings)) {
             stockContrastImage = first.image();
         }
         if (heatmapName != null) {
