@@ -20,6 +20,15 @@ public interface RefineClassifier {
     /** An instance for the calling thread's exclusive use (may be {@code this} when reentrant). */
     RefineClassifier copyForThread();
 
+    /**
+     * True when the model is a regression of the node's label score: {@link #probabilityOfRefine}
+     * then returns the predicted score (at least 0, not bounded by 1) and the policy compares it
+     * with a score threshold instead of a probability cutoff.
+     */
+    default boolean predictsScore() {
+        return false;
+    }
+
     /** Number of features expected in {@link #probabilityOfRefine}. */
     int featureCount();
 

@@ -71,8 +71,8 @@ public final class TrainingObserver implements BucketObserver {
         }
         node.set(grid, x, y, step, s.levelOf(step), contrast);
         nonFinite[0] += extractor.extract(node, features);
-        boolean refine = NodeLabel.refine(label, threshold, node);
-        rows.add(features, refine);
+        double score = NodeLabel.score(label, node);
+        rows.add(features, score);
         int half = step >> 1;
         visit(s, grid, node, x, y, half, contrast * 2, extractor, features, rows, nonFinite);
         visit(s, grid, node, x + half, y, half, contrast * 2, extractor, features, rows, nonFinite);
@@ -95,8 +95,9 @@ public final class TrainingObserver implements BucketObserver {
         double[] features = new double[schema.size()];
         for (int at = 0; at + width <= rows.length; at += width) {
             System.arraycopy(rows, at, features, 0, schema.size());
-            boolean refine = rows[at + schema.size()] > 0.5;
-            sink.accept(features, refine);
+            double score = rows[at + schema.size()];
+            boolean refine = score > threshold;
+            sink.accept(features, score, refine);
             instances++;
             if (refine) {
                 positives++;
@@ -141,12 +142,12 @@ public final class TrainingObserver implements BucketObserver {
             this.data = new double[width * 256];
         }
 
-        void add(double[] features, boolean refine) {
+        void add(double[] features, double score) {
             if (size + width > data.length) {
                 data = Arrays.copyOf(data, data.length * 2);
             }
             System.arraycopy(features, 0, data, size, width - 1);
-            data[size + width - 1] = refine ? 1 : 0;
+            data[size + width - 1] = score;
             size += width;
         }
 

@@ -85,6 +85,11 @@ public final class ArffStreamWriter implements AutoCloseable {
         w.write("@data\n");
     }
 
+    /** Appends one instance from a sampler's {@link org.lass.sampling.InstanceSink} call. */
+    public void write(double[] features, double score, boolean refine) throws IOException {
+        write(features, refine);
+    }
+
     /**
      * Appends one instance.
      *

@@ -90,7 +90,7 @@ class NonFiniteTest {
         LoadedScene scene = Hard.load(SCENE);
         FeatureSchema schema = FeatureSchema.of(FeatureSet.EXTENDED);
         long[] rows = {0};
-        TrainingObserver observer = new TrainingObserver(schema, LabelKind.MSE, 0.05, (features, refine) -> {
+        TrainingObserver observer = new TrainingObserver(schema, LabelKind.MSE, 0.05, (features, score, refine) -> {
             for (double v : features) {
                 assertTrue(Double.isFinite(v), "feature " + v);
             }

@@ -141,7 +141,7 @@ class PolicyBehaviourTest {
         for (int threads = 1; threads <= 2; threads++) {
             List<String> lines = new ArrayList<>();
             TrainingObserver obs = new TrainingObserver(FeatureSchema.of(FeatureSet.EXTENDED), LabelKind.MEAN, 0.05,
-                (f, r) -> lines.add(java.util.Arrays.toString(f) + r));
+                (f, score, r) -> lines.add(java.util.Arrays.toString(f) + score + r));
             render(TestScenes.spheres(W, H), new RenderSession("full", st -> new FullPolicy()).addObserver(obs), 0, 2,
                 "gaussian", threads);
             assertEquals(0, obs.pendingBuckets());
