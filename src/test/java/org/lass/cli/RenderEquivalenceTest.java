@@ -31,7 +31,7 @@ class RenderEquivalenceTest {
     Path folder;
 
     @ParameterizedTest
-    @ValueSource(strings = {"edges.sc", "textured_plane.sc"})
+    @ValueSource(strings = {"edges.sc", "textured_plane.sc", "interior.sc"})
     void lassRenderEqualsSunflowsBucketSampler(String sceneName) throws Exception {
         Path scene = SCENES.resolve(sceneName);
         Path lassPng = folder.resolve("lass.png");

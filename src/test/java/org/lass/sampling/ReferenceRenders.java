@@ -45,7 +45,10 @@ final class ReferenceRenders {
         new Case("glass.sc", 50, 35, 0, 2, 0.05f, "gaussian", false, 1, "contrast", 0),
         new Case("textured_plane.sc", 40, 30, 0, 2, 0.1f, "box", false, 2, "contrast", 0),
         new Case("textured_plane.sc", 40, 30, 0, 2, 0.05f, "triangle", true, 2, "contrast", 0),
-        new Case("textured_plane.sc", 40, 30, 2, 2, 0.1f, "triangle", true, 1, "full", 0));
+        new Case("textured_plane.sc", 40, 30, 2, 2, 0.1f, "triangle", true, 1, "full", 0),
+        // The bench scene with an area light, glossy samples, fake GI, instanced boxes and two textures.
+        new Case("interior.sc", 48, 27, 2, 2, 0.1f, "gaussian", false, 2, "full", 0),
+        new Case("interior.sc", 48, 27, 0, 2, 0.1f, "gaussian", true, 2, "contrast", 0));
 
     private ReferenceRenders() {
     }
