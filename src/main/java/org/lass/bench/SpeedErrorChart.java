@@ -16,7 +16,6 @@ import java.util.Map;
 import java.util.function.ToDoubleFunction;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.JFreeChart;
-import org.jfree.chart.axis.LogAxis;
 import org.jfree.chart.plot.PlotOrientation;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
@@ -62,7 +61,8 @@ public final class SpeedErrorChart {
         ImageIo.writePng(image, target);
     }
 
-    private static JFreeChart chart(List<BenchRow> rows, String title, String xLabel, ToDoubleFunction<BenchRow> cost) {
+    /** One panel: PSNR against {@code cost} on a log axis labelled with plain numbers. */
+    static JFreeChart chart(List<BenchRow> rows, String title, String xLabel, ToDoubleFunction<BenchRow> cost) {
         Map<String, List<BenchRow>> families = new LinkedHashMap<>();
         for (BenchRow r : rows) {
             if (Double.isFinite(r.psnr()) && cost.applyAsDouble(r) > 0) {
@@ -94,7 +94,7 @@ public final class SpeedErrorChart {
         plot.setBackgroundPaint(Color.WHITE);
         plot.setDomainGridlinePaint(new Color(0xdd, 0xdd, 0xdd));
         plot.setRangeGridlinePaint(new Color(0xdd, 0xdd, 0xdd));
-        LogAxis x = new LogAxis(xLabel);
+        PlainLogAxis x = new PlainLogAxis(xLabel);
         x.setSmallestValue(1e-3);
         plot.setDomainAxis(x);
         XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, true);
