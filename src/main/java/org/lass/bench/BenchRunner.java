@@ -13,6 +13,7 @@ import java.util.Map;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
@@ -21,17 +22,20 @@ import org.lass.metrics.ImageIo;
 import org.lass.model.AtomicFiles;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.ContrastPolicy;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.OraclePolicy;
+import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.TrainingObserver;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneLoader;
 import org.lass.training.ArffStreamWriter;
+import org.lass.training.Balance;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
@@ -58,17 +62,16 @@ public final class BenchRunner {
         public int threads = 0;
         public int repeats = 3;
         public float[] contrasts = {0.4f, 0.2f, 0.1f, 0.05f, 0.025f, 0.0125f};
-        /** Label thresholds of the mean label (summed RGB change of the node's mean). */
-        public double[] thresholds = {0.1, 0.02};
-        /**
-         * Thresholds of the mse label: a mean squared error per channel, so on the scale of the
-         * square of a per-channel difference (0.03^2 and 0.01^2).
-         */
-        public double[] mseThresholds = {0.001, 0.0001};
+        /** Cutoffs on P(refine) swept for class models. */
         public double[] cutoffs = {0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05};
-        public String[] classifiers = {"nb", "j48"};
-        public FeatureSet[] featureSets = {FeatureSet.PAPER, FeatureSet.EXTENDED};
-        public LabelKind[] labels = {LabelKind.MEAN, LabelKind.MSE};
+        /** Level-0 score thresholds swept for score models (and the oracle), each scaled by levelScale^level. */
+        public double[] scoreThresholds = {0.2, 0.1, 0.07, 0.05, 0.035, 0.025, 0.018, 0.012, 0.008, 0.005};
+        /** The label threshold's factor per level of the class labels, score decisions and the oracle. */
+        public double levelScale = LabelRule.DEFAULT_LEVEL_SCALE;
+        /** The level-0 threshold of the class labels. */
+        public double classThreshold = 0.05;
+        /** The models to train and sweep (see {@link #fullMatrix} and {@link #quickMatrix}). */
+        public List<ModelSpec> models = fullMatrix(LabelRule.DEFAULT_LEVEL_SCALE, 0.05);
         public int trainMaxInstances = 100_000;
         public int trainFolds = 3;
         public long seed = 1;
@@ -88,6 +91,40 @@ public final class BenchRunner {
                 throw new IllegalArgumentException("repeats must be at least 1");
             }
         }
+    }
+
+    /**
+     * Every feature set with the three main kinds (J48 on class labels, REPTree on the score
+     * unweighted and error-weighted), the ensembles, M5P, an unbalanced J48 and naive Bayes on the
+     * context features, and the paper's own rule (paper features, J48, T 0.1, one threshold for all
+     * levels) as the baseline the project started from.
+     */
+    public static List<ModelSpec> fullMatrix(double levelScale, double classThreshold) {
+        List<ModelSpec> m = new ArrayList<>();
+        for (FeatureSet fs : FeatureSet.values()) {
+            Variant cls = new Variant(fs, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
+            Variant score = new Variant(fs, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
+            m.add(new ModelSpec("j48", Balance.WEIGHT, cls));
+            m.add(new ModelSpec("reptree", Balance.NONE, score));
+            m.add(new ModelSpec("reptree", Balance.ERROR, score));
+        }
+        Variant cls = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
+        Variant score = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
+        m.add(new ModelSpec("j48", Balance.NONE, cls));
+        m.add(new ModelSpec("nb", Balance.WEIGHT, cls));
+        m.add(new ModelSpec("rf", Balance.NONE, score));
+        m.add(new ModelSpec("boost", Balance.NONE, score));
+        m.add(new ModelSpec("m5p", Balance.NONE, score));
+        m.add(new ModelSpec("j48", Balance.WEIGHT,
+            new Variant(FeatureSet.PAPER, LabelKind.MEAN, 0.1, LabelRule.PAPER_LEVEL_SCALE, ModelTarget.CLASS)));
+        return m;
+    }
+
+    /** The best of each kind: J48 on class labels and REPTree on the score, context features. */
+    public static List<ModelSpec> quickMatrix(double levelScale, double classThreshold) {
+        Variant cls = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
+        Variant score = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
+        return List.of(new ModelSpec("j48", Balance.WEIGHT, cls), new ModelSpec("reptree", Balance.NONE, score));
     }
 
     private final Config config;
@@ -127,23 +164,18 @@ public final class BenchRunner {
         store = new FullDepthStore();
         RenderSession full = new RenderSession("full", s -> new FullPolicy()).addObserver(store);
         Map<String, ArffStreamWriter> writers = new LinkedHashMap<>();
-        Map<String, Variant> variants = new LinkedHashMap<>();
-        for (FeatureSet fs : config.featureSets) {
-            for (LabelKind label : config.labels) {
-                if (fs == FeatureSet.PAPER && label == LabelKind.MSE) {
-                    continue; // the paper's features with the paper's label only
-                }
-                for (double t : label == LabelKind.MSE ? config.mseThresholds : config.thresholds) {
-                    Variant v = new Variant(fs, label, t);
-                    ModelInfo info = ModelInfo.builder().featureSet(fs).labelKind(label).aaDepths(config.aaMin, depth)
-                        .threshold(t).trainingScene(config.scene.toString(), scene.contentHash()).build();
-                    ArffStreamWriter w = new ArffStreamWriter(work.resolve(v.id() + ".arff.gz"), FeatureSchema.of(fs),
-                        info);
-                    writers.put(v.id(), w);
-                    variants.put(v.id(), v);
-                    full.addObserver(new TrainingObserver(FeatureSchema.of(fs), label, t, w::write));
-                }
+        for (ModelSpec spec : config.models) {
+            Variant v = spec.variant();
+            if (writers.containsKey(v.id())) {
+                continue;
             }
+            ModelInfo info = ModelInfo.builder().featureSet(v.featureSet()).labelKind(v.label())
+                .aaDepths(config.aaMin, depth).threshold(v.threshold()).levelScale(v.levelScale()).target(v.target())
+                .trainingScene(config.scene.toString(), scene.contentHash()).build();
+            ArffStreamWriter w = new ArffStreamWriter(work.resolve(v.id() + ".arff.gz"), FeatureSchema.of(v.featureSet()),
+                info, v.target());
+            writers.put(v.id(), w);
+            full.addObserver(new TrainingObserver(FeatureSchema.of(v.featureSet()), v.rule(), w::write));
         }
         Run fullRun;
         long dumpStart = System.nanoTime();
@@ -160,6 +192,10 @@ public final class BenchRunner {
         reference = fullRun.image();
         ImageIo.writePng(reference.toDisplayImage(), config.out.resolve("reference.png"));
         notes.put("full-depth pass with training sets", String.format(Locale.ROOT, "%.1f s", dumpSeconds));
+        if (scene.usesOrderDependentCache()) {
+            notes.put("warning", "the scene uses an order-dependent shading cache (irradiance cache): replayed rows and"
+                + " context-ordered renders are not exact");
+        }
 
         // 2. Real renders of the main points, alternated and repeated: medians of wall time.
         progress("timed renders: uniform aa d d, Sunflow's contrast sweep");
@@ -173,66 +209,69 @@ public final class BenchRunner {
                 trim(c)), () -> Run.stock(scene, grid, config.aaMin, depth, c), "contrast-" + trim(c), "",
                 Double.NaN));
         }
+        BenchRow contrast = rows.stream().filter(BenchRow::isSunflowDefault).findFirst().orElseThrow();
 
         // 3. Train the models.
         Path models = config.out.resolve("models");
         Files.createDirectories(models);
         Map<String, TrainingResult> trained = new LinkedHashMap<>();
-        for (Variant v : variants.values()) {
-            for (String classifier : config.classifiers) {
-                if (classifier.equals("nb") && v.label() == LabelKind.MSE) {
-                    continue; // NB is compared with J48 on the paper's label; keeps the run affordable
-                }
-                String id = classifier + "-" + v.id();
-                progress("training " + id);
-                TrainerOptions opts = new TrainerOptions();
-                opts.classifier = classifier;
-                opts.maxInstances = config.trainMaxInstances;
-                opts.folds = config.trainFolds;
-                opts.seed = config.seed;
-                TrainingResult r = Trainer.trainFromArff(work.resolve(v.id() + ".arff.gz"),
-                    models.resolve(id + ".model"), opts, null);
-                trained.put(id, r);
-            }
+        for (ModelSpec spec : config.models) {
+            progress("training " + spec.id());
+            TrainerOptions opts = new TrainerOptions();
+            opts.classifier = spec.classifier();
+            opts.balance = spec.balance();
+            opts.maxInstances = config.trainMaxInstances;
+            opts.folds = config.trainFolds;
+            opts.seed = config.seed;
+            TrainingResult r = Trainer.trainFromArff(work.resolve(spec.variant().id() + ".arff.gz"),
+                models.resolve(spec.id() + ".model"), opts, null);
+            trained.put(spec.id(), r);
         }
 
-        // 4. Learned policy: cutoff sweeps replayed, the default cutoff rendered.
-        for (Map.Entry<String, TrainingResult> e : trained.entrySet()) {
-            String id = e.getKey();
-            ModelFile model = e.getValue().model();
-            Variant v = variants.get(id.substring(id.indexOf('-') + 1));
-            RefineClassifier backend = model.backend(true);
-            double trainSeconds = e.getValue().report().totalMillis() / 1000.0;
-            String size = modelSize(e.getValue().report().modelSize());
-            String method = "learned " + id;
-            progress("replaying " + method + " over " + config.cutoffs.length + " cutoffs");
-            for (double cut : config.cutoffs) {
-                Run r = Run.lass(scene, grid, new RenderSession("learned",
-                    LearnedPolicy.factory(FeatureSchema.of(v.featureSet()), backend, cut)).replayFrom(store));
-                rows.add(row(method, "cutoff " + trim(cut), r, false, trainSeconds, size));
+        // 4. Learned policy: the sweep of each model replayed; the cheapest point reaching Sunflow's
+        // contrast 0.1 PSNR rendered once for its wall time and policy share.
+        for (ModelSpec spec : config.models) {
+            TrainingResult result = trained.get(spec.id());
+            RefineClassifier backend = result.model().backend(true);
+            double trainSeconds = result.report().totalMillis() / 1000.0;
+            String size = modelSize(result.report().modelSize());
+            String method = "learned " + spec.id();
+            boolean score = backend.predictsScore();
+            double[] sweep = score ? config.scoreThresholds : config.cutoffs;
+            progress("replaying " + method + " (" + backend.describe() + ") over " + sweep.length
+                + (score ? " score thresholds" : " cutoffs"));
+            List<BenchRow> replayed = new ArrayList<>();
+            for (double cut : sweep) {
+                Run r = Run.lass(scene, grid, new RenderSession("learned", policy(spec, backend, cut)).replayFrom(store));
+                BenchRow row = row(method, setting(score, cut), r, false, trainSeconds, size);
+                rows.add(row);
+                replayed.add(row);
             }
-            if (id.startsWith("nb-") && !id.equals("nb-extended-mean-t0.02")) {
-                continue; // one NB render shows the Weka query path's cost; the rest are replayed
-            }
-            rows.add(timed(method, "cutoff 0.5", () -> Run.lass(scene, grid, new RenderSession("learned",
-                LearnedPolicy.factory(FeatureSchema.of(v.featureSet()), backend, 0.5))), "learned-" + id,
-                size, trainSeconds));
-        }
-
-        // 5. The oracle at each threshold and label, replayed.
-        for (LabelKind label : config.labels) {
-            double[] sweep = label == LabelKind.MSE ? new double[] {3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5}
-                : new double[] {0.2, 0.1, 0.05, 0.02, 0.01, 0.005};
-            for (double t : sweep) {
-                Run r = Run.lass(scene, grid, new RenderSession("oracle", s -> new OraclePolicy(label, t))
-                    .replayFrom(store));
-                rows.add(row("oracle " + label.id(), "T " + trim(t), r, false, Double.NaN, ""));
-                if (label == LabelKind.MEAN && (t == 0.1 || t == 0.02)) {
-                    heatmap("oracle-" + label.id() + "-t" + trim(t), r);
+            BenchRow cheapest = cheapestReaching(replayed, contrast.psnr());
+            if (cheapest != null) {
+                double cut = cutOf(cheapest);
+                progress("rendering " + method + " at " + cheapest.settings() + " for its wall time");
+                Run r = Run.lass(scene, grid, new RenderSession("learned", policy(spec, backend, cut)));
+                rows.add(row(method, cheapest.settings() + " (timed)", r, true, trainSeconds, size));
+                if (spec.variant().featureSet() == FeatureSet.CONTEXT && spec.classifier().equals("j48")
+                    && spec.balance() == Balance.WEIGHT) {
+                    heatmap("learned-" + spec.id(), r);
                 }
             }
         }
-        headToHead(trained, variants);
+
+        // 5. The oracle at each threshold, with the paper's one threshold and with the level scale, replayed.
+        for (double scale : new double[] {LabelRule.PAPER_LEVEL_SCALE, config.levelScale}) {
+            for (double t : config.scoreThresholds) {
+                LabelRule rule = new LabelRule(LabelKind.MEAN, t, scale);
+                Run r = Run.lass(scene, grid, new RenderSession("oracle", s -> new OraclePolicy(rule)).replayFrom(store));
+                rows.add(row("oracle mean f" + trim(scale), "T " + trim(t), r, false, Double.NaN, ""));
+                if (t == 0.05) {
+                    heatmap("oracle-mean-f" + trim(scale) + "-t" + trim(t), r);
+                }
+            }
+        }
+        headToHead(trained, contrast);
         // Contrast replays share the recorded pass: their images equal the stock renders (a check).
         Run replayedContrast = Run.lass(scene, grid, new RenderSession("contrast", s -> new ContrastPolicy())
             .replayFrom(store));
@@ -243,23 +282,42 @@ public final class BenchRunner {
         return rows;
     }
 
+    private PolicyFactory policy(ModelSpec spec, RefineClassifier backend, double cut) {
+        return LearnedPolicy.factory(FeatureSchema.of(spec.variant().featureSet()), backend, cut,
+            spec.variant().levelScale());
+    }
+
+    private static String setting(boolean score, double cut) {
+        return (score ? "threshold " : "cutoff ") + trim(cut);
+    }
+
+    private static double cutOf(BenchRow row) {
+        String s = row.settings();
+        String number = s.substring(s.indexOf(' ') + 1).split(" ")[0];
+        return Double.parseDouble(number);
+    }
+
+    private static BenchRow cheapestReaching(List<BenchRow> candidates, double psnr) {
+        BenchRow best = null;
+        for (BenchRow r : candidates) {
+            if (r.psnr() >= psnr && (best == null || r.primarySamplesPerPixel() < best.primarySamplesPerPixel())) {
+                best = r;
+            }
+        }
+        return best;
+    }
+
     private ImageBuffer stockContrastImage;
 
     /**
-     * The comparison that matters: the cheapest learned point (model and cutoff, from the replays)
-     * whose PSNR reaches Sunflow's contrast 0.1, rendered for real alternately with Sunflow's own
-     * contrast 0.1 render; medians of wall time and their ratio.
+     * The comparison that matters: the cheapest learned point (model and threshold, from the
+     * replays) whose PSNR reaches Sunflow's contrast 0.1, rendered for real alternately with
+     * Sunflow's own contrast 0.1 render; medians of wall time and their ratio.
      */
-    private void headToHead(Map<String, TrainingResult> trained, Map<String, Variant> variants) throws IOException {
-        BenchRow contrast = null;
-        for (BenchRow r : rows) {
-            if (r.isSunflowDefault()) {
-                contrast = r;
-            }
-        }
+    private void headToHead(Map<String, TrainingResult> trained, BenchRow contrast) throws IOException {
         BenchRow best = null;
         for (BenchRow r : rows) {
-            if (r.method().startsWith("learned ") && !r.rendered() && contrast != null && r.psnr() >= contrast.psnr()
+            if (r.method().startsWith("learned ") && !r.rendered() && r.psnr() >= contrast.psnr()
                 && (best == null || r.primarySamplesPerPixel() < best.primarySamplesPerPixel())) {
                 best = r;
             }
@@ -269,22 +327,21 @@ public final class BenchRunner {
             return;
         }
         String id = best.method().substring("learned ".length());
-        double cut = Double.parseDouble(best.settings().substring("cutoff ".length()));
-        ModelFile model = trained.get(id).model();
-        Variant v = variants.get(id.substring(id.indexOf('-') + 1));
-        RefineClassifier backend = model.backend(true);
+        double cut = cutOf(best);
+        ModelSpec spec = config.models.stream().filter(m -> m.id().equals(id)).findFirst().orElseThrow();
+        RefineClassifier backend = trained.get(id).model().backend(true);
         int n = Math.max(3, 2 * config.repeats - 1);
-        progress("head to head: " + best.method() + " at cutoff " + trim(cut) + " against Sunflow's contrast 0.1, "
+        progress("head to head: " + best.method() + " at " + best.settings() + " against Sunflow's contrast 0.1, "
             + n + " alternated renders each");
         double[] learnedSeconds = new double[n];
         double[] stockSeconds = new double[n];
+        double[] learnedPerSample = new double[n];
         Run learnedRun = null;
         Run stockRun = null;
         for (int i = 0; i < n; i++) {
             stockRun = Run.stock(scene, grid, config.aaMin, config.aaMax, 0.1f);
             stockSeconds[i] = stockRun.wallSeconds();
-            learnedRun = Run.lass(scene, grid, new RenderSession("learned",
-                LearnedPolicy.factory(FeatureSchema.of(v.featureSet()), backend, cut)));
+            learnedRun = Run.lass(scene, grid, new RenderSession("learned", policy(spec, backend, cut)));
             learnedSeconds[i] = learnedRun.wallSeconds();
         }
         Arrays.sort(learnedSeconds);
@@ -300,11 +357,14 @@ public final class BenchRunner {
         rows.add(new BenchRow(sr.method(), sr.settings(), true, sr.primarySamplesPerPixel(), sr.totalRays(), c,
             Double.NaN, Double.NaN, sr.rmse(), sr.psnr(), sr.visibleErrorPixels(), ""));
         heatmap("learned-best", learnedRun);
+        double sampleRatio = lr.primarySamplesPerPixel() / sr.primarySamplesPerPixel();
+        double timeRatio = l / c;
         notes.put("head to head (medians of " + n + " alternated renders)", String.format(Locale.ROOT,
-            "%s at cutoff %s: %.2f dB with %.3f samples/px in %.2f s; Sunflow contrast 0.1: %.2f dB with %.3f samples/px"
-                + " in %.2f s; ratio samples %.3f, wall time %.3f; model share of render time %.2f%%",
-            best.method(), trim(cut), lr.psnr(), lr.primarySamplesPerPixel(), l, sr.psnr(), sr.primarySamplesPerPixel(),
-            c, lr.primarySamplesPerPixel() / sr.primarySamplesPerPixel(), l / c, 100 * lr.policyShare()));
+            "%s at %s: %.2f dB with %.3f samples/px in %.2f s; Sunflow contrast 0.1: %.2f dB with %.3f samples/px"
+                + " in %.2f s; ratio samples %.3f, wall time %.3f (time per sample %.3f of Sunflow's); model and"
+                + " feature share of render time %.2f%%",
+            best.method(), best.settings(), lr.psnr(), lr.primarySamplesPerPixel(), l, sr.psnr(),
+            sr.primarySamplesPerPixel(), c, sampleRatio, timeRatio, timeRatio / sampleRatio, 100 * lr.policyShare()));
     }
 
     private interface Render {
@@ -390,10 +450,23 @@ public final class BenchRunner {
         return b.toString();
     }
 
-    /** A training-set variant: feature set, label and threshold. */
-    record Variant(FeatureSet featureSet, LabelKind label, double threshold) {
-        String id() {
-            return featureSet.id() + "-" + label.id() + "-t" + trim(threshold);
+    /** A training set: feature set, label rule and target (class or score). */
+    public record Variant(FeatureSet featureSet, LabelKind label, double threshold, double levelScale,
+                          ModelTarget target) {
+        public LabelRule rule() {
+            return new LabelRule(label, threshold, levelScale);
+        }
+
+        public String id() {
+            return featureSet.id() + "-" + label.id() + (target == ModelTarget.SCORE ? "-score"
+                : "-t" + trim(threshold) + "-f" + trim(levelScale));
+        }
+    }
+
+    /** One model of the bench: a classifier spec ({@code j48}, {@code reptree}, ...) and a weighting, on a training set. */
+    public record ModelSpec(String classifier, Balance balance, Variant variant) {
+        public String id() {
+            return classifier + "-" + balance.id() + "-" + variant.id();
         }
     }
 }

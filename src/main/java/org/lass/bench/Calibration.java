@@ -60,7 +60,7 @@ public final class Calibration {
                 new RenderSession("learned", LearnedPolicy.factory(model.schema(), model.backend(true), 0.5))
                     .replayFrom(store)), reference));
             points.add(point(name, "oracle, T 0.02", Run.lass(scene, grid,
-                new RenderSession("oracle", s -> new OraclePolicy(LabelKind.MEAN, 0.02)).replayFrom(store)), reference));
+                new RenderSession("oracle", s -> new OraclePolicy(new org.lass.features.LabelRule(LabelKind.MEAN, 0.02, org.lass.features.LabelRule.PAPER_LEVEL_SCALE))).replayFrom(store)), reference));
         }
         return points;
     }

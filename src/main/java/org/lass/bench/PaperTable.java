@@ -55,7 +55,7 @@ public final class PaperTable {
                 ArffStreamWriter w = new ArffStreamWriter(work.resolve("paper-d" + depth + "-t" + t + ".arff.gz"),
                     schema, info);
                 writers.add(w);
-                full.addObserver(new TrainingObserver(schema, LabelKind.MEAN, t, w::write));
+                full.addObserver(new TrainingObserver(schema, new org.lass.features.LabelRule(LabelKind.MEAN, t, org.lass.features.LabelRule.PAPER_LEVEL_SCALE), w::write));
             }
             try {
                 Run.lass(scene, new Run.Grid(width, height, 0, depth, filter, 0), full);

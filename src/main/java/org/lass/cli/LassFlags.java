@@ -17,6 +17,11 @@ public final class LassFlags {
         description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: 0.1.")
     Double threshold;
 
+    @Option(names = "--level-scale", paramLabel = "F",
+        description = "Label threshold's factor per level: a node at level k needs refinement when its score exceeds "
+            + "T*F^k (1: the paper's one threshold; 2: Sunflow's doubling per level). Default: 2.")
+    Double levelScale;
+
     @Option(names = "--label", paramLabel = "KIND",
         description = "Label: mean (the paper's: change of the node's mean colour) or mse (mean squared change "
             + "of its fill). Default: mean.")
@@ -66,9 +71,11 @@ public final class LassFlags {
         description = "Render with the learned policy of a lass model file (or a Weka .model with --arff's header).")
     Path adaptive;
 
-    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
-        description = "With --adaptive: refine when the model's probability of refine is at least P. Default: ${DEFAULT-VALUE}.")
-    double cutoff;
+    @Option(names = "--cutoff", paramLabel = "P",
+        description = "With --adaptive: refine when the model's probability of refine is at least P (default 0.5); "
+            + "for a model of the label score, when the predicted score is at least P*F^level (default: the model's "
+            + "label threshold T and level scale F).")
+    Double cutoff;
 
     @Option(names = "--backend", paramLabel = "NAME", defaultValue = "auto",
         description = "With --adaptive: auto (compiled for J48, Weka otherwise), weka or compiled. Default: ${DEFAULT-VALUE}.")

@@ -10,6 +10,7 @@ import java.util.Map;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
@@ -57,6 +58,8 @@ final class LassRun {
     private FeatureSet featureSet;
     private LabelKind label;
     private double threshold;
+    private LabelRule rule;
+    private double cutoff;
     private TrainerOptions trainerOptions;
     private SceneSettings settings;
     private ImageBuffer referenceImage;
@@ -79,17 +82,27 @@ final class LassRun {
                 + LassSampler.NAME + " sampler");
         }
         if (f.policy != null) {
-            parse(() -> Policies.factory(f.policy, LabelKind.MEAN, 0.1)); // names the valid policies on a bad one
+            // names the valid policies on a bad one
+            parse(() -> Policies.factory(f.policy, new LabelRule(LabelKind.MEAN, 0.1, LabelRule.DEFAULT_LEVEL_SCALE)));
         }
         label = f.label == null ? LabelKind.MEAN : parse(() -> LabelKind.parse(f.label));
         threshold = f.threshold == null ? 0.1 : f.threshold;
         if (!(threshold >= 0) || Double.isInfinite(threshold)) {
             throw new UsageException("--threshold must be a finite number >= 0, got " + f.threshold);
         }
+        double scale = f.levelScale == null ? LabelRule.DEFAULT_LEVEL_SCALE : f.levelScale;
+        rule = parse(() -> new LabelRule(label, threshold, scale));
         featureSet = f.features == null ? null : parse(() -> FeatureSet.parse(f.features));
-        if (!(f.cutoff >= 0 && f.cutoff <= 1)) {
-            throw new UsageException("--cutoff must be in [0, 1], got " + f.cutoff);
+        if (f.cutoff != null && !(f.cutoff >= 0) || f.cutoff != null && Double.isInfinite(f.cutoff)) {
+            throw new UsageException("--cutoff must be a finite number >= 0, got " + f.cutoff);
         }
+        if (f.cutoff != null && f.adaptive == null && f.train == null) {
+            throw new UsageException("--cutoff needs --adaptive MODEL (or --train, for the report's headline figures)");
+        }
+        if (f.cutoff != null && f.train != null && f.cutoff > 1) {
+            throw new UsageException("--cutoff must be in [0, 1] with --train, got " + f.cutoff);
+        }
+        cutoff = f.cutoff == null ? 0.5 : f.cutoff;
         if (!f.backend.equals("auto") && !f.backend.equals("weka") && !f.backend.equals("compiled")) {
             throw new UsageException("unknown --backend '" + f.backend + "' (expected auto, weka or compiled)");
         }
@@ -105,7 +118,7 @@ final class LassRun {
                 requireWritableTarget(f.arff, "--arff");
             }
             trainerOptions = trainerOptions(f.classifier, f.folds, f.seed, f.maxInstances, f.balance, !f.noSelect,
-                f.cutoff);
+                cutoff);
         }
         if (f.adaptive != null && !Files.isRegularFile(f.adaptive)) {
             throw new UsageException("model file not found: " + f.adaptive);
@@ -211,7 +224,7 @@ final class LassRun {
             }
             ModelInfo info = trainingInfo(scene);
             arffWriter = new ArffStreamWriter(arffPath, schema, info);
-            trainingObserver = new TrainingObserver(schema, label, threshold, arffWriter::write);
+            trainingObserver = new TrainingObserver(schema, rule, arffWriter::write);
             session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(trainingObserver);
         } else if (flags.adaptive != null) {
             model = ModelFile.load(flags.adaptive);
@@ -224,10 +237,18 @@ final class LassRun {
                 throw new UsageException("--backend compiled needs a J48 model; " + flags.adaptive + " holds "
                     + model.info().classifierClass());
             }
-            session = new RenderSession("learned", LearnedPolicy.factory(model.schema(), backend, flags.cutoff));
+            if (backend.predictsScore()) {
+                cutoff = flags.cutoff != null ? flags.cutoff
+                    : model.info().threshold() != null ? model.info().threshold() : 0.1;
+            } else if (cutoff > 1) {
+                throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+            }
+            double modelCutoff = cutoff;
+            session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
+                modelCutoff, model.info().levelScale())));
         } else {
             String policy = flags.policy == null ? "contrast" : flags.policy;
-            session = new RenderSession(policy, Policies.factory(policy, label, threshold));
+            session = new RenderSession(policy, Policies.factory(policy, rule));
         }
         session.register();
         LassSampler.register();
@@ -236,7 +257,7 @@ final class LassRun {
 
     private ModelInfo trainingInfo(LoadedScene scene) {
         return ModelInfo.builder().featureSet(featureSet).labelKind(label).aaDepths(settings.aaMin(), settings.aaMax())
-            .threshold(threshold).trainingScene(scene.file().toString(), scene.contentHash()).build();
+            .threshold(threshold).levelScale(rule.levelScale()).trainingScene(scene.file().toString(), scene.contentHash()).build();
     }
 
     /** The render failed or was cancelled: remove what was half-written. */
@@ -334,7 +355,8 @@ final class LassRun {
         RenderCounters c = session.counters();
         SamplerSettings s = session.settings();
         summary.add("policy", session.policyName() + (backend != null ? " (" + backend.describe() + ", cutoff "
-            + flags.cutoff + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold + ")" : ""));
+            + cutoff + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
+            + ", level scale " + rule.levelScale() + ")" : ""));
         summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", session.primarySamplesPerPixel()));
         StringBuilder levels = new StringBuilder();
         for (int i = 0; i < c.levels(); i++) {

@@ -5,11 +5,13 @@ import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 
 /**
- * Computes a node's features from its four corner samples, into a caller-owned array (no
- * allocation). Every value written is finite: non-finite radiance is mapped by
- * {@link DisplayColour#encodeFast} (the display transform through a table: the features are a
- * function of the samples that training and rendering compute alike) and the object-space
- * features are bounded.
+ * Computes a node's features from its four corner samples (and, for the context set, the samples
+ * a context-ordered refiner has traced before the decision: see {@link ContextFeatures}), into a
+ * caller-owned array (no allocation). Colours are the grid's display colours, encoded once per
+ * sample by {@link DisplayColour#encodeFast} (the display transform through a table: the features
+ * are a function of the samples that training and rendering compute alike). Every value written
+ * is finite: non-finite radiance is mapped by the encoding and the object-space features are
+ * bounded.
  */
 public final class FeatureExtractor {
     private final FeatureSchema schema;
@@ -35,7 +37,7 @@ public final class FeatureExtractor {
         nonFinite += putColour(g, c01, out, 4);
         nonFinite += putColour(g, c10, out, 7);
         nonFinite += putColour(g, c11, out, 10);
-        if (schema.featureSet() == FeatureSet.EXTENDED) {
+        if (schema.featureSet() != FeatureSet.PAPER) {
             boolean sameInstance = g.instance[c00] == g.instance[c01] && g.instance[c00] == g.instance[c10]
                 && g.instance[c00] == g.instance[c11];
             boolean sameShader = g.shader[c00] == g.shader[c01] && g.shader[c00] == g.shader[c10]
@@ -62,13 +64,21 @@ public final class FeatureExtractor {
             out[18] = clamp(g.alpha[c00], 0, 1) + clamp(g.alpha[c01], 0, 1) + clamp(g.alpha[c10], 0, 1)
                 + clamp(g.alpha[c11], 0, 1);
         }
+        if (schema.featureSet() == FeatureSet.CONTEXT) {
+            context.extract(node, out, CONTEXT_START);
+        }
         return nonFinite;
     }
 
+    /** Index of the first context feature (after the 13 paper and 6 extended ones). */
+    public static final int CONTEXT_START = 19;
+
+    private final ContextFeatures context = new ContextFeatures();
+
     private static int putColour(SampleGrid g, int i, double[] out, int at) {
-        out[at] = DisplayColour.encodeFast(g.red[i]);
-        out[at + 1] = DisplayColour.encodeFast(g.green[i]);
-        out[at + 2] = DisplayColour.encodeFast(g.blue[i]);
+        out[at] = g.displayRed[i];
+        out[at + 1] = g.displayGreen[i];
+        out[at + 2] = g.displayBlue[i];
         return DisplayColour.isFinite(g.red[i], g.green[i], g.blue[i]) ? 0 : 1;
     }
 

@@ -20,6 +20,11 @@ public final class FeatureSchema {
         "same_instance", "same_shader", "min_normal_dot", "contrast_scaled", "max_colour_diff", "alpha_count"
     };
 
+    private static final String[] CONTEXT_NAMES = {
+        "ctx_corner_dev", "ctx_ring_max_diff", "ctx_ring_change", "ctx_noise", "ctx_window_var",
+        "parent_gain_mean", "parent_gain_max", "sibling_share", "child_index"
+    };
+
     private final FeatureSet featureSet;
     private final List<String> names;
 
@@ -32,17 +37,30 @@ public final class FeatureSchema {
             n.add(c + "_g");
             n.add(c + "_b");
         }
-        if (featureSet == FeatureSet.EXTENDED) {
+        if (featureSet != FeatureSet.PAPER) {
             Collections.addAll(n, EXTENDED_NAMES);
+        }
+        if (featureSet == FeatureSet.CONTEXT) {
+            Collections.addAll(n, CONTEXT_NAMES);
         }
         this.names = Collections.unmodifiableList(n);
     }
 
     private static final FeatureSchema PAPER = new FeatureSchema(FeatureSet.PAPER);
     private static final FeatureSchema EXTENDED = new FeatureSchema(FeatureSet.EXTENDED);
+    private static final FeatureSchema CONTEXT = new FeatureSchema(FeatureSet.CONTEXT);
 
     public static FeatureSchema of(FeatureSet set) {
-        return set == FeatureSet.PAPER ? PAPER : EXTENDED;
+        return switch (set) {
+            case PAPER -> PAPER;
+            case EXTENDED -> EXTENDED;
+            case CONTEXT -> CONTEXT;
+        };
+    }
+
+    /** Position of a feature by name, or -1. */
+    public int indexOf(String name) {
+        return names.indexOf(name);
     }
 
     public FeatureSet featureSet() {

@@ -14,6 +14,11 @@ public final class Node {
     public int level;
     /** Sunflow's contrast threshold at this level (the base threshold doubled per level). */
     public float contrastThreshold;
+    /**
+     * Side of the coarsest nodes of the render, in subpixels: the spacing of the coarse grid that
+     * a context-ordered refiner traces before any decision. 0 when unknown.
+     */
+    public int topStep;
 
     public Node set(SampleGrid grid, int x, int y, int step, int level, float contrastThreshold) {
         this.grid = grid;
@@ -22,6 +27,12 @@ public final class Node {
         this.step = step;
         this.level = level;
         this.contrastThreshold = contrastThreshold;
+        return this;
+    }
+
+    /** Sets the coarse grid spacing (see {@link #topStep}). */
+    public Node topStep(int topStep) {
+        this.topStep = topStep;
         return this;
     }
 

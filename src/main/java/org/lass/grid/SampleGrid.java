@@ -34,6 +34,14 @@ public final class SampleGrid {
     public final float[] normalX;
     public final float[] normalY;
     public final float[] normalZ;
+    /**
+     * Display-referred colour of each sampled point ({@link DisplayColour#encodeFast}), set once when
+     * the point is sampled ({@link #encodeDisplay}) so that features read it instead of encoding
+     * the same sample again for every node that touches it. Undefined for filled points.
+     */
+    public final float[] displayRed;
+    public final float[] displayGreen;
+    public final float[] displayBlue;
     public final Instance[] instance;
     public final Shader[] shader;
     public final byte[] state;
@@ -57,6 +65,9 @@ public final class SampleGrid {
         normalX = new float[n];
         normalY = new float[n];
         normalZ = new float[n];
+        displayRed = new float[n];
+        displayGreen = new float[n];
+        displayBlue = new float[n];
         instance = new Instance[n];
         shader = new Shader[n];
         state = new byte[n];
@@ -84,6 +95,19 @@ public final class SampleGrid {
         return -1;
     }
 
+    /** Sets the display-referred colour of slot i from its linear colour (call once it is sampled). */
+    public void encodeDisplay(int i) {
+        displayRed[i] = DisplayColour.encodeFast(red[i]);
+        displayGreen[i] = DisplayColour.encodeFast(green[i]);
+        displayBlue[i] = DisplayColour.encodeFast(blue[i]);
+    }
+
+    /** Summed absolute difference of the display colours of slots a and b. */
+    public float displayDistance(int a, int b) {
+        return Math.abs(displayRed[a] - displayRed[b]) + Math.abs(displayGreen[a] - displayGreen[b])
+            + Math.abs(displayBlue[a] - displayBlue[b]);
+    }
+
     /** Whether the slot holds a colour (sampled or filled). */
     public boolean hasColour(int i) {
         return state[i] != EMPTY;
@@ -98,6 +122,9 @@ public final class SampleGrid {
         normalX[to] = source.normalX[from];
         normalY[to] = source.normalY[from];
         normalZ[to] = source.normalZ[from];
+        displayRed[to] = source.displayRed[from];
+        displayGreen[to] = source.displayGreen[from];
+        displayBlue[to] = source.displayBlue[from];
         instance[to] = source.instance[from];
         shader[to] = source.shader[from];
         state[to] = source.state[from];

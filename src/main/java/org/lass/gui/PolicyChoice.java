@@ -42,7 +42,7 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
         if (model == null && trainTarget == null) {
             // Fails now, with the list of names, for an unknown policy.
-            Policies.factory(policyName, label, threshold);
+            Policies.factory(policyName, rule());
         }
     }
 
@@ -79,9 +79,14 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
     public PolicyFactory factory(int minDepth, int maxDepth) {
         if (model != null) {
             model.checkFits(minDepth, maxDepth, null, null, null);
-            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff);
+            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff, model.info().levelScale());
         }
-        return Policies.factory(policyName, label, threshold);
+        return Policies.factory(policyName, rule());
+    }
+
+    /** The oracle's label rule: Sunflow's doubling of the threshold per level, as the CLI's default. */
+    private org.lass.features.LabelRule rule() {
+        return new org.lass.features.LabelRule(label, threshold, org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE);
     }
 
     /** A short description for the title bar. */

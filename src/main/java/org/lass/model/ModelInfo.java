@@ -26,6 +26,7 @@ public final class ModelInfo {
     private final Integer aaMinDepth;
     private final Integer aaMaxDepth;
     private final Double threshold;
+    private final Double levelScale;
     private final String classifierClass;
     private final String classifierOptions;
     private final String trainingScene;
@@ -44,6 +45,7 @@ public final class ModelInfo {
         aaMinDepth = b.aaMinDepth;
         aaMaxDepth = b.aaMaxDepth;
         threshold = b.threshold;
+        levelScale = b.levelScale;
         classifierClass = b.classifierClass;
         classifierOptions = b.classifierOptions;
         trainingScene = b.trainingScene;
@@ -68,6 +70,7 @@ public final class ModelInfo {
         b.aaMinDepth = aaMinDepth;
         b.aaMaxDepth = aaMaxDepth;
         b.threshold = threshold;
+        b.levelScale = levelScale;
         b.classifierClass = classifierClass;
         b.classifierOptions = classifierOptions;
         b.trainingScene = trainingScene;
@@ -103,6 +106,14 @@ public final class ModelInfo {
     /** Label threshold T. */
     public Double threshold() {
         return threshold;
+    }
+
+    /**
+     * The label threshold's factor per level ({@link org.lass.features.LabelRule}): 1 (the paper's
+     * one threshold) for models written before the field existed and for imported models.
+     */
+    public double levelScale() {
+        return levelScale == null ? org.lass.features.LabelRule.PAPER_LEVEL_SCALE : levelScale;
     }
 
     public String classifierClass() {
@@ -175,6 +186,9 @@ public final class ModelInfo {
         m.put("aaMinDepth", aaMinDepth);
         m.put("aaMaxDepth", aaMaxDepth);
         m.put("threshold", threshold);
+        if (levelScale != null) {
+            m.put("levelScale", levelScale);
+        }
         m.put("classifierClass", classifierClass);
         m.put("classifierOptions", classifierOptions);
         m.put("trainingScene", trainingScene);
@@ -210,6 +224,11 @@ public final class ModelInfo {
             throw new IllegalArgumentException("metadata field threshold is not a number");
         }
         b.threshold = t == null ? null : ((Number) t).doubleValue();
+        Object scale = m.get("levelScale");
+        if (scale != null && !(scale instanceof Number n && n.doubleValue() > 0 && Double.isFinite(n.doubleValue()))) {
+            throw new IllegalArgumentException("metadata field levelScale is not a positive number");
+        }
+        b.levelScale = scale == null ? null : ((Number) scale).doubleValue();
         b.classifierClass = string(m, "classifierClass");
         b.classifierOptions = string(m, "classifierOptions");
         b.trainingScene = string(m, "trainingScene");
@@ -292,6 +311,7 @@ public final class ModelInfo {
         private Integer aaMinDepth;
         private Integer aaMaxDepth;
         private Double threshold;
+        private Double levelScale;
         private String classifierClass;
         private String classifierOptions;
         private String trainingScene;
@@ -321,6 +341,11 @@ public final class ModelInfo {
         public Builder aaDepths(Integer min, Integer max) {
             aaMinDepth = min;
             aaMaxDepth = max;
+            return this;
+        }
+
+        public Builder levelScale(Double v) {
+            levelScale = v;
             return this;
         }
 

@@ -25,6 +25,7 @@ final class BucketRefiner {
     private final IntersectionState istate = new IntersectionState();
     private final Node node = new Node();
     private final int topLevel;
+    private final boolean context;
     private final FullDepthStore replay;
     private static final int TIMING_STRIDE = 16;
     private SampleGrid grid;
@@ -40,6 +41,8 @@ final class BucketRefiner {
         this.samplesPerPixel = samplesPerPixel;
         this.topLevel = settings.levelOf(settings.maxStep);
         this.counters = new RenderCounters(topLevel, settings.decisionLevels());
+        this.context = policy.wantsContext();
+        node.topStep(settings.maxStep);
     }
 
     RenderCounters counters() {
@@ -89,6 +92,14 @@ final class BucketRefiner {
             counters.fullDepthSamples += fullDepth.size();
         }
         policy.beginBucket(policy.needsFullDepth() ? fullDepth : null);
+        if (context && s.maxStep > s.minStep) {
+            // The coarse grid first: every top-level node's corners, which the nodes take anyway.
+            for (int y = 0; y < gh; y += s.maxStep) {
+                for (int x = 0; x < gw; x += s.maxStep) {
+                    take(x + y * gw);
+                }
+            }
+        }
 
         for (int x = 0; x < gw - 1; x += s.maxStep) {
             for (int y = 0; y < gh - 1; y += s.maxStep) {
@@ -147,6 +158,7 @@ final class BucketRefiner {
             int level = settings.levelOf(step);
             int slot = level - topLevel;
             node.set(g, x, y, step, level, threshold);
+            node.topStep = settings.maxStep;
             counters.nodesVisited[slot]++;
             boolean split;
             // Time one decision in TIMING_STRIDE and scale: an unbiased estimate of the policy's
@@ -162,6 +174,14 @@ final class BucketRefiner {
                 counters.nodesRefined[slot]++;
                 int half = step >> 1;
                 float next = threshold * 2;
+                if (context) {
+                    // The five new points before any child is decided: the children's context.
+                    take(i00 + half);
+                    take(i00 + half * g.width);
+                    take(i00 + half + half * g.width);
+                    take(i10 + half * g.width);
+                    take(i01 + half);
+                }
                 refine(x, y, half, next);
                 refine(x + half, y, half, next);
                 refine(x, y + half, half, next);
@@ -279,6 +299,7 @@ final class BucketRefiner {
                 g.alpha[i] = state.getInstance() == null ? 0 : 1;
             }
         }
+        g.encodeDisplay(i);
         g.state[i] = SampleGrid.SAMPLED;
     }
 

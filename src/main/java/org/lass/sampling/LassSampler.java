@@ -3,6 +3,7 @@ package org.lass.sampling;
 import java.util.ArrayList;
 import java.util.List;
 import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
 import org.sunflow.PluginRegistry;
 import org.sunflow.core.BucketOrder;
 import org.sunflow.core.Display;
@@ -64,7 +65,8 @@ public final class LassSampler implements ImageSampler {
         String policy = options.getString("lass.policy", "contrast");
         LabelKind label = LabelKind.parse(options.getString("lass.label", "mean"));
         double threshold = options.getFloat("lass.threshold", 0.1f);
-        return new RenderSession(policy, Policies.factory(policy, label, threshold));
+        double levelScale = options.getFloat("lass.levelscale", (float) LabelRule.DEFAULT_LEVEL_SCALE);
+        return new RenderSession(policy, Policies.factory(policy, new LabelRule(label, threshold, levelScale)));
     }
 
     @Override

@@ -1,23 +1,21 @@
 package org.lass.sampling;
 
-import org.lass.features.LabelKind;
-import org.lass.features.NodeLabel;
+import org.lass.features.LabelRule;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 
 /**
  * Refines exactly where the node's label is "refine": the bound no classifier using these labels
- * can beat. Labels are computed on the bucket's full-depth samples.
+ * can beat. Labels are computed on the bucket's full-depth samples, thresholds per level by the
+ * {@link LabelRule}.
  */
 public final class OraclePolicy implements RefinePolicy {
-    private final LabelKind label;
-    private final double threshold;
+    private final LabelRule rule;
     private final Node fullNode = new Node();
     private SampleGrid fullDepth;
 
-    public OraclePolicy(LabelKind label, double threshold) {
-        this.label = label;
-        this.threshold = threshold;
+    public OraclePolicy(LabelRule rule) {
+        this.rule = rule;
     }
 
     @Override
@@ -38,6 +36,6 @@ public final class OraclePolicy implements RefinePolicy {
     @Override
     public boolean refine(Node node) {
         fullNode.set(fullDepth, node.x, node.y, node.step, node.level, node.contrastThreshold);
-        return NodeLabel.refine(label, threshold, fullNode);
+        return rule.refine(fullNode);
     }
 }

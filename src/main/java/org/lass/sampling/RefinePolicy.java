@@ -24,6 +24,17 @@ public interface RefinePolicy {
         return false;
     }
 
+    /**
+     * Whether decisions read samples beyond the node's corners. When true, the refiner traces the
+     * bucket's coarse grid (every corner of a top-level node) before the first decision, and a
+     * refined node's five new points before deciding any of its children. Those samples are taken
+     * anyway, so the cost is unchanged; only the order of tracing differs from Sunflow's, which
+     * changes no sample value unless the scene uses an order-dependent cache (irradiance cache).
+     */
+    default boolean wantsContext() {
+        return false;
+    }
+
     /** Called before the first decision in a bucket; {@code fullDepth} is null unless needed. */
     default void beginBucket(SampleGrid fullDepth) {
     }

@@ -6,7 +6,7 @@ import java.util.HashMap;
 import java.util.Map;
 import org.lass.features.FeatureExtractor;
 import org.lass.features.FeatureSchema;
-import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
 import org.lass.features.NodeLabel;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
@@ -20,8 +20,7 @@ import org.lass.grid.SampleGrid;
  */
 public final class TrainingObserver implements BucketObserver {
     private final FeatureSchema schema;
-    private final LabelKind label;
-    private final double threshold;
+    private final LabelRule rule;
     private final InstanceSink sink;
     private final ThreadLocal<FeatureExtractor> extractors;
     private final Map<Integer, double[]> waiting = new HashMap<>();
@@ -31,13 +30,9 @@ public final class TrainingObserver implements BucketObserver {
     private long nonFiniteCorners;
     private final long[] instancesPerLevel = new long[16];
 
-    public TrainingObserver(FeatureSchema schema, LabelKind label, double threshold, InstanceSink sink) {
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw new IllegalArgumentException("label threshold must be a finite number >= 0, got " + threshold);
-        }
+    public TrainingObserver(FeatureSchema schema, LabelRule rule, InstanceSink sink) {
         this.schema = schema;
-        this.label = label;
-        this.threshold = threshold;
+        this.rule = rule;
         this.sink = sink;
         this.extractors = ThreadLocal.withInitial(() -> new FeatureExtractor(schema));
     }
@@ -69,9 +64,9 @@ public final class TrainingObserver implements BucketObserver {
         if (step <= s.minStep) {
             return;
         }
-        node.set(grid, x, y, step, s.levelOf(step), contrast);
+        node.set(grid, x, y, step, s.levelOf(step), contrast).topStep(s.maxStep);
         nonFinite[0] += extractor.extract(node, features);
-        double score = NodeLabel.score(label, node);
+        double score = NodeLabel.score(rule.kind(), node);
         rows.add(features, score);
         int half = step >> 1;
         visit(s, grid, node, x, y, half, contrast * 2, extractor, features, rows, nonFinite);
@@ -96,7 +91,7 @@ public final class TrainingObserver implements BucketObserver {
         for (int at = 0; at + width <= rows.length; at += width) {
             System.arraycopy(rows, at, features, 0, schema.size());
             double score = rows[at + schema.size()];
-            boolean refine = score > threshold;
+            boolean refine = rule.refine(score, (int) features[0]);
             sink.accept(features, score, refine);
             instances++;
             if (refine) {

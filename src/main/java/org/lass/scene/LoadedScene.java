@@ -45,6 +45,11 @@ public final class LoadedScene {
         return SceneSettings.read(api);
     }
 
+    /** See {@link SceneSettings#usesOrderDependentCache}. */
+    public boolean usesOrderDependentCache() {
+        return SceneSettings.usesOrderDependentCache(api);
+    }
+
     @Override
     public String toString() {
         return "LoadedScene(" + file + ")";

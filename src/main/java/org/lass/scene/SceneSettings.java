@@ -51,6 +51,16 @@ public record SceneSettings(int width, int height, int aaMin, int aaMax, int sam
                 options.getInt("threads", d.threads()));
     }
 
+    /**
+     * Whether the scene's global illumination engine keeps a shading cache filled in render order
+     * (Sunflow's irradiance cache, {@code gi.engine irr-cache}): sample values then depend on the
+     * tracing order, so replays and context-ordered renders are not exact.
+     */
+    public static boolean usesOrderDependentCache(SunflowAPI api) {
+        Options options = lookupOptions(api);
+        return options != null && "irr-cache".equals(options.getString("gi.engine", null));
+    }
+
     private static Options lookupOptions(SunflowAPI api) {
         try {
             Method lookup = SunflowAPI.class.getDeclaredMethod("lookupOptions", String.class);

@@ -67,6 +67,7 @@ class HardPropertiesTest {
                 g.instance[i] = INSTANCES[instance[i]];
                 g.shader[i] = SHADERS[shader[i]];
                 g.state[i] = SampleGrid.SAMPLED;
+                g.encodeDisplay(i);
             }
             return g;
         }
@@ -249,6 +250,7 @@ class HardPropertiesTest {
         g.blue[i] = v;
         g.alpha[i] = g.alpha[i] == 0 ? 1 : g.alpha[i];
         g.state[i] = SampleGrid.SAMPLED;
+        g.encodeDisplay(i);
     }
 
     // --- features
