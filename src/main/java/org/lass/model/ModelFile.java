@@ -74,7 +74,7 @@ public final class ModelFile {
         }
         Instances h = new Instances(header, 0);
         WekaSchema.check(h, FeatureSchema.of(info.featureSet()));
-        return new ModelFile(classifier, h, info, null);
+        return new ModelFile(classifier, h, withTarget(info, h, "model metadata"), null);
     }
 
     public Classifier classifier() {
@@ -176,6 +176,11 @@ public final class ModelFile {
                     + info.featureSet().id() + " feature set: " + mismatch);
             }
             header.setClassIndex(header.numAttributes() - 1);
+            try {
+                info = withTarget(info, header, "model file " + file);
+            } catch (IllegalArgumentException e) {
+                throw new ModelFileException(e.getMessage());
+            }
             Object model;
             try (InputStream in = zip.getInputStream(modelEntry);
                  ObjectInputStream objects = new ObjectInputStream(new BufferedInputStream(in))) {
@@ -195,6 +200,27 @@ public final class ModelFile {
         } catch (IOException e) {
             throw new ModelFileException("cannot read model file " + file + ": " + e.getMessage(), e);
         }
+    }
+
+    /**
+     * The metadata with its target filled from the header (files written before the field existed
+     * hold class models and say nothing); a target contradicting the header is an error.
+     */
+    private static ModelInfo withTarget(ModelInfo info, Instances header, String what) {
+        ModelTarget fromHeader = ModelTarget.of(header);
+        if (info.target() == null) {
+            return info.toBuilder().target(fromHeader).build();
+        }
+        if (info.target() != fromHeader) {
+            throw new IllegalArgumentException(what + " says target " + info.target().id() + " but its header's last attribute is '"
+                + header.attribute(header.numAttributes() - 1).name() + "' (target " + fromHeader.id() + ")");
+        }
+        return info;
+    }
+
+    /** What the model predicts (class or score), from its header. */
+    public ModelTarget target() {
+        return info.target();
     }
 
     private static String readText(ZipFile zip, ZipEntry entry) throws IOException {
@@ -237,10 +263,13 @@ public final class ModelFile {
     }
 
     /**
-     * A query back end: with {@code preferCompiled}, a J48 (plain, or inside a
-     * {@link CostSensitiveClassifier} that reweights rather than minimising expected cost)
-     * compiled with Janino, and a {@link ConstantClassifier} as a constant; otherwise, and for
-     * every other classifier, the {@link WekaBackend}.
+     * A query back end: with {@code preferCompiled}, a J48, REPTree, RandomForest or
+     * AdditiveRegression over REPTrees (plain, or inside a {@link CostSensitiveClassifier} that
+     * reweights rather than minimising expected cost) compiled with Janino, and a
+     * {@link ConstantClassifier} as a constant; otherwise, for every other classifier, and for a
+     * tree ensemble whose structure the compiler does not handle, the {@link WekaBackend}. For a
+     * score model ({@link ModelTarget#SCORE}) the back end {@linkplain RefineClassifier#predictsScore()
+     * predicts the score}.
      */
     public RefineClassifier backend(boolean preferCompiled) {
         if (preferCompiled) {
@@ -250,6 +279,14 @@ public final class ModelFile {
             }
             if (c instanceof J48 j48) {
                 return CompiledJ48Backend.compile(j48, header);
+            }
+            if (CompiledTreesBackend.handles(c)) {
+                try {
+                    return CompiledTreesBackend.compile(c, header);
+                } catch (IllegalArgumentException unsupported) {
+                    // A structure the compiler does not reproduce (e.g. nominal splits): Weka answers instead.
+                    return new WekaBackend(classifier, header);
+                }
             }
             if (c instanceof ConstantClassifier constant) {
                 return new ConstantBackend(constant.probabilityOfRefine(), header.numAttributes() - 1);
@@ -293,12 +330,20 @@ public final class ModelFile {
                     + WekaSchema.firstMismatch(arffHeader, FeatureSchema.of(FeatureSet.PAPER)));
             }
             WekaSchema.check(arffHeader, FeatureSchema.of(set));
+            arffHeader.setClassIndex(arffHeader.numAttributes() - 1);
+            boolean score = ModelTarget.of(arffHeader) == ModelTarget.SCORE;
+            ModelInfo comments = ArffInfo.read(arff);
+            Double threshold = comments == null ? null : comments.threshold();
+            if (score && threshold == null) {
+                throw new IllegalArgumentException("score ARFF " + arff + " does not give its label threshold"
+                    + " (no lass-info comment): cannot count refine instances");
+            }
             Instance row;
             while ((row = loader.getNextInstance(arffHeader)) != null) {
                 if (row.classIsMissing()) {
                     continue;
                 }
-                if ((int) row.classValue() == 1) {
+                if (score ? row.classValue() > threshold : (int) row.classValue() == 1) {
                     yes++;
                 } else {
                     no++;
@@ -316,6 +361,7 @@ public final class ModelFile {
         ModelInfo fromComments = ArffInfo.read(arff);
         ModelInfo info = ModelInfo.builder()
             .featureSet(set)
+            .target(ModelTarget.of(arffHeader))
             .classifier(classifier.getClass().getName(), options(classifier))
             .instances(no, yes)
             .wekaVersion(weka.core.Version.VERSION)

@@ -23,6 +23,7 @@ public final class ModelInfo {
 
     private final FeatureSet featureSet;
     private final LabelKind labelKind;
+    private final ModelTarget target;
     private final Integer aaMinDepth;
     private final Integer aaMaxDepth;
     private final Double threshold;
@@ -41,6 +42,7 @@ public final class ModelInfo {
     private ModelInfo(Builder b) {
         featureSet = b.featureSet;
         labelKind = b.labelKind;
+        target = b.target;
         aaMinDepth = b.aaMinDepth;
         aaMaxDepth = b.aaMaxDepth;
         threshold = b.threshold;
@@ -65,6 +67,7 @@ public final class ModelInfo {
         Builder b = new Builder();
         b.featureSet = featureSet;
         b.labelKind = labelKind;
+        b.target = target;
         b.aaMinDepth = aaMinDepth;
         b.aaMaxDepth = aaMaxDepth;
         b.threshold = threshold;
@@ -88,6 +91,14 @@ public final class ModelInfo {
 
     public LabelKind labelKind() {
         return labelKind;
+    }
+
+    /**
+     * What the model predicts: the class (P(refine)) or the label score. Model files written before
+     * the field existed hold class models; {@link ModelFile#load} fills it from the header.
+     */
+    public ModelTarget target() {
+        return target;
     }
 
     /** Sunflow's {@code aa} minimum depth of the training render. */
@@ -172,6 +183,7 @@ public final class ModelInfo {
         m.put("origin", origin);
         m.put("featureSet", featureSet == null ? null : featureSet.id());
         m.put("labelKind", labelKind == null ? null : labelKind.id());
+        m.put("target", target == null ? null : target.id());
         m.put("aaMinDepth", aaMinDepth);
         m.put("aaMaxDepth", aaMaxDepth);
         m.put("threshold", threshold);
@@ -201,6 +213,8 @@ public final class ModelInfo {
         b.featureSet = fs == null ? null : FeatureSet.parse(fs);
         String lk = string(m, "labelKind");
         b.labelKind = lk == null ? null : LabelKind.parse(lk);
+        String target = string(m, "target");
+        b.target = target == null ? null : ModelTarget.parse(target);
         Long min = integer(m, "aaMinDepth");
         Long max = integer(m, "aaMaxDepth");
         b.aaMinDepth = min == null ? null : min.intValue();
@@ -289,6 +303,7 @@ public final class ModelInfo {
     public static final class Builder {
         private FeatureSet featureSet;
         private LabelKind labelKind;
+        private ModelTarget target;
         private Integer aaMinDepth;
         private Integer aaMaxDepth;
         private Double threshold;
@@ -314,6 +329,11 @@ public final class ModelInfo {
 
         public Builder labelKind(LabelKind v) {
             labelKind = v;
+            return this;
+        }
+
+        public Builder target(ModelTarget v) {
+            target = v;
             return this;
         }
 

@@ -6,7 +6,9 @@ import weka.core.DenseInstance;
 import weka.core.Instances;
 
 /**
- * Queries any Weka classifier through {@code distributionForInstance}. Each backend owns one
+ * Queries any Weka classifier through {@code distributionForInstance} (class models: P(yes)) or
+ * {@code classifyInstance} (score models, a numeric class: the predicted score, negative
+ * predictions raised to 0). Each backend owns one
  * {@link DenseInstance} (bound to the header) whose value array is overwritten per query, so a
  * backend is for one thread only; {@link #copyForThread()} gives another thread its own instance
  * and its own copy of the classifier (Weka does not promise that classifiers are reentrant).
@@ -19,6 +21,7 @@ public final class WekaBackend implements RefineClassifier {
     private final DenseInstance instance;
     private final int featureCount;
     private final int yesIndex;
+    private final boolean score;
 
     /**
      * @param classifier a trained classifier
@@ -36,8 +39,9 @@ public final class WekaBackend implements RefineClassifier {
         // DenseInstance keeps the array it is given, so writing into `values` updates the instance.
         this.instance = new DenseInstance(1.0, values);
         this.instance.setDataset(this.header);
-        int yes = header.classAttribute().indexOfValue(org.lass.features.FeatureSchema.CLASS_YES);
-        if (yes < 0) {
+        this.score = header.classAttribute().isNumeric();
+        int yes = score ? -1 : header.classAttribute().indexOfValue(org.lass.features.FeatureSchema.CLASS_YES);
+        if (!score && yes < 0) {
             throw new IllegalArgumentException("class attribute has no value 'yes'");
         }
         this.yesIndex = yes;
@@ -47,6 +51,9 @@ public final class WekaBackend implements RefineClassifier {
     public double probabilityOfRefine(double[] features) {
         System.arraycopy(features, 0, values, 0, featureCount);
         try {
+            if (score) {
+                return Math.max(0.0, classifier.classifyInstance(instance));
+            }
             return classifier.distributionForInstance(instance)[yesIndex];
         } catch (Exception e) {
             throw new IllegalStateException("Weka classifier " + classifier.getClass().getName() + " failed: " + e, e);
@@ -63,6 +70,11 @@ public final class WekaBackend implements RefineClassifier {
     }
 
     @Override
+    public boolean predictsScore() {
+        return score;
+    }
+
+    @Override
     public int featureCount() {
         return featureCount;
     }
@@ -73,6 +85,6 @@ public final class WekaBackend implements RefineClassifier {
 
     @Override
     public String describe() {
-        return "Weka " + classifier.getClass().getSimpleName();
+        return "Weka " + classifier.getClass().getSimpleName() + (score ? " (score)" : "");
     }
 }

@@ -7,18 +7,31 @@ import org.lass.features.FeatureSet;
 import weka.core.Attribute;
 import weka.core.Instances;
 
-/** Turns a {@link FeatureSchema} into a Weka header and checks Weka headers against a schema. */
+/**
+ * Turns a {@link FeatureSchema} into a Weka header and checks Weka headers against a schema. The
+ * last attribute is the target: the nominal class {@code refine {no,yes}} or the numeric label
+ * score {@value #SCORE_NAME} ({@link ModelTarget}).
+ */
 public final class WekaSchema {
+    /** Name of the numeric target attribute of score ARFFs and regression models. */
+    public static final String SCORE_NAME = "label_score";
+
     private WekaSchema() {
     }
 
     /** An empty Weka header: the schema's numeric features in order, then the nominal class {no, yes}. */
     public static Instances header(FeatureSchema schema) {
+        return header(schema, ModelTarget.CLASS);
+    }
+
+    /** An empty Weka header: the schema's numeric features in order, then the target attribute. */
+    public static Instances header(FeatureSchema schema, ModelTarget target) {
         ArrayList<Attribute> attributes = new ArrayList<>();
         for (String name : schema.names()) {
             attributes.add(new Attribute(name));
         }
-        attributes.add(new Attribute(FeatureSchema.CLASS_NAME, List.of(FeatureSchema.CLASS_NO, FeatureSchema.CLASS_YES)));
+        attributes.add(target == ModelTarget.SCORE ? new Attribute(SCORE_NAME)
+            : new Attribute(FeatureSchema.CLASS_NAME, List.of(FeatureSchema.CLASS_NO, FeatureSchema.CLASS_YES)));
         Instances header = new Instances(schema.relationName(), attributes, 0);
         header.setClassIndex(attributes.size() - 1);
         return header;
@@ -27,7 +40,7 @@ public final class WekaSchema {
     /**
      * The first way {@code header} differs from {@code schema}, as a sentence, or {@code null} when
      * it fits: same numeric features in the same order, and a last attribute {@code refine} with
-     * values {@code no, yes} in that order. The relation name is not compared (Weka filters rename it).
+     * values {@code no, yes} in that order, or the numeric {@value #SCORE_NAME}. The relation name is not compared (Weka filters rename it).
      */
     public static String firstMismatch(Instances header, FeatureSchema schema) {
         List<String> names = schema.names();
@@ -49,15 +62,20 @@ public final class WekaSchema {
                 + "' (next missing: '" + names.get(header.numAttributes()) + "')";
         }
         if (header.numAttributes() == names.size()) {
-            return "header lacks the class attribute '" + FeatureSchema.CLASS_NAME + "' {no,yes}";
+            return "header lacks the class attribute '" + FeatureSchema.CLASS_NAME + "' {no,yes} (or the score '"
+                + SCORE_NAME + "' numeric)";
         }
         Attribute cls = header.attribute(names.size());
-        if (!cls.name().equals(FeatureSchema.CLASS_NAME)) {
+        boolean score = cls.name().equals(SCORE_NAME);
+        if (!cls.name().equals(FeatureSchema.CLASS_NAME) && !score) {
             return "attribute " + (names.size() + 1) + " is '" + cls.name() + "', expected the class attribute '"
-                + FeatureSchema.CLASS_NAME + "'";
+                + FeatureSchema.CLASS_NAME + "' (or the score '" + SCORE_NAME + "')";
         }
-        if (!cls.isNominal() || cls.numValues() != 2 || !cls.value(0).equals(FeatureSchema.CLASS_NO)
-            || !cls.value(1).equals(FeatureSchema.CLASS_YES)) {
+        if (score && !cls.isNumeric()) {
+            return "score attribute '" + SCORE_NAME + "' must be numeric, found " + Attribute.typeToString(cls);
+        }
+        if (!score && (!cls.isNominal() || cls.numValues() != 2 || !cls.value(0).equals(FeatureSchema.CLASS_NO)
+            || !cls.value(1).equals(FeatureSchema.CLASS_YES))) {
             return "class attribute '" + FeatureSchema.CLASS_NAME + "' must be nominal {no,yes}, found "
                 + Attribute.typeToString(cls) + (cls.isNominal() ? " " + values(cls) : "");
         }
@@ -67,7 +85,7 @@ public final class WekaSchema {
         }
         if (header.classIndex() >= 0 && header.classIndex() != names.size()) {
             return "class index is set to attribute '" + header.classAttribute().name() + "', expected '"
-                + FeatureSchema.CLASS_NAME + "'";
+                + cls.name() + "'";
         }
         return null;
     }

@@ -50,4 +50,29 @@ public final class SyntheticData {
         }
         return data;
     }
+
+    /**
+     * The known score: how far the corner contrast exceeds a level-dependent bar, halved at level
+     * 1, plus small noise; zero for most nodes (like real label scores).
+     */
+    public static double score(double[] f, double noise, Random random) {
+        double contrast = Math.abs(f[1] - f[10]) + Math.abs(f[5] - f[8]);
+        double s = Math.max(0, contrast - (f[0] == 0 ? 0.9 : 1.1)) * (f[0] == 0 ? 1.0 : 0.5);
+        return Math.max(0, s + noise * (random.nextDouble() - 0.5));
+    }
+
+    /** {@code n} score instances (target {@code label_score}), unit weights. */
+    public static Instances scoreInstances(FeatureSet set, int n, double noise, long seed) {
+        FeatureSchema schema = FeatureSchema.of(set);
+        Instances data = WekaSchema.header(schema, ModelTarget.SCORE);
+        Random random = new Random(seed);
+        for (int i = 0; i < n; i++) {
+            double[] f = features(schema, random);
+            double[] v = new double[schema.size() + 1];
+            System.arraycopy(f, 0, v, 0, f.length);
+            v[schema.size()] = score(f, noise, random);
+            data.add(new DenseInstance(1.0, v));
+        }
+        return data;
+    }
 }
