@@ -13,12 +13,18 @@ import org.lass.features.FeatureSchema;
 import org.lass.model.ArffInfo;
 import org.lass.model.AtomicFiles;
 import org.lass.model.ModelInfo;
+import org.lass.model.ModelTarget;
+import org.lass.model.WekaSchema;
 
 /**
  * Streams training instances to an ARFF file as they are made, never holding them in memory.
  * The header comes from the {@link FeatureSchema}; a path ending in {@code .gz} is gzip-compressed.
  * The file appears only on a successful {@link #close()} (written to a temp file in the same
  * folder, then renamed); {@link #abort()} or a failure deletes the temp file.
+ *
+ * <p>The target ({@link ModelTarget}) is the nominal class {@code refine {no,yes}} or the node's
+ * numeric label score {@code label_score} (for regression models; "refine" is then "score above
+ * the label threshold"). Either way the file is a plain ARFF the Weka Explorer reads.
  *
  * <p>Numbers are written with {@link Double#toString} (integral values without ".0"), which Weka
  * reads back to the same double, so the trainer sees exactly the values the sampler will query
@@ -28,6 +34,7 @@ public final class ArffStreamWriter implements AutoCloseable {
     private final Path target;
     private final Path temp;
     private final FeatureSchema schema;
+    private final ModelTarget modelTarget;
     private final Writer out;
     private final StringBuilder line = new StringBuilder(256);
     private long countNo;
@@ -46,8 +53,28 @@ public final class ArffStreamWriter implements AutoCloseable {
      * @throws IOException naming the path when the folder is missing or not writable
      */
     public ArffStreamWriter(Path target, FeatureSchema schema, ModelInfo info) throws IOException {
+        this(target, schema, info, ModelTarget.CLASS);
+    }
+
+    /**
+     * Opens {@code target} for instances whose target is {@code modelTarget}: the class
+     * ({@link ModelTarget#CLASS}, as the other constructors) or the label score
+     * ({@link ModelTarget#SCORE}). {@code info} (may be {@code null}) is written as a
+     * {@code % lass-info} comment with the target; the trainer needs its threshold for score ARFFs.
+     *
+     * @throws IOException naming the path when the folder is missing or not writable
+     */
+    public ArffStreamWriter(Path target, FeatureSchema schema, ModelInfo info, ModelTarget modelTarget) throws IOException {
+        if (modelTarget == null) {
+            throw new IllegalArgumentException("the ARFF target must be class or score");
+        }
+        if (info != null && info.target() != null && info.target() != modelTarget) {
+            throw new IllegalArgumentException("metadata says target " + info.target().id() + ", writer was asked for "
+                + modelTarget.id());
+        }
         this.target = target;
         this.schema = schema;
+        this.modelTarget = modelTarget;
         this.temp = AtomicFiles.createTempBeside(target, "ARFF");
         Writer w = null;
         try {
@@ -74,30 +101,56 @@ public final class ArffStreamWriter implements AutoCloseable {
     private void writeHeader(Writer w, ModelInfo info) throws IOException {
         w.write("% lass training instances: one line per sample-grid node of a full-depth render\n");
         if (info != null) {
-            w.write(ArffInfo.commentLine(info.toBuilder().featureSet(schema.featureSet()).build()));
+            w.write(ArffInfo.commentLine(info.toBuilder().featureSet(schema.featureSet()).target(modelTarget).build()));
             w.write('\n');
         }
         w.write("@relation " + schema.relationName() + "\n\n");
         for (String name : schema.names()) {
             w.write("@attribute " + name + " numeric\n");
         }
-        w.write("@attribute " + FeatureSchema.CLASS_NAME + " {" + FeatureSchema.CLASS_NO + "," + FeatureSchema.CLASS_YES + "}\n\n");
+        if (modelTarget == ModelTarget.SCORE) {
+            w.write("@attribute " + WekaSchema.SCORE_NAME + " numeric\n\n");
+        } else {
+            w.write("@attribute " + FeatureSchema.CLASS_NAME + " {" + FeatureSchema.CLASS_NO + "," + FeatureSchema.CLASS_YES + "}\n\n");
+        }
         w.write("@data\n");
     }
 
-    /** Appends one instance from a sampler's {@link org.lass.sampling.InstanceSink} call. */
+    /**
+     * Appends one instance from a sampler's {@link org.lass.sampling.InstanceSink} call: a class
+     * ARFF writes {@code refine}, a score ARFF writes {@code score} (and counts {@code refine}).
+     *
+     * @throws IllegalArgumentException for a wrong length, a non-finite feature (naming it), or a
+     *     score that is negative or not finite in a score ARFF
+     */
     public void write(double[] features, double score, boolean refine) throws IOException {
-        write(features, refine);
+        if (modelTarget == ModelTarget.SCORE && !(score >= 0 && score < Double.POSITIVE_INFINITY)) {
+            throw new IllegalArgumentException("label score is " + score + " (must be finite and at least 0)");
+        }
+        append(features, score, refine);
     }
 
     /**
-     * Appends one instance.
+     * Appends one instance of a class ARFF.
      *
      * @param features the node's features, {@code schema.size()} finite values
      * @param refine its label
      * @throws IllegalArgumentException for a wrong length or a non-finite value (naming the feature)
+     * @throws IllegalStateException for a score ARFF (it needs the score)
      */
     public void write(double[] features, boolean refine) throws IOException {
+        if (modelTarget == ModelTarget.SCORE) {
+            throw new IllegalStateException("ARFF " + target + " has the label score as its target: write(features, score, refine)");
+        }
+        append(features, Double.NaN, refine);
+    }
+
+    /** What this writer's instances predict. */
+    public ModelTarget modelTarget() {
+        return modelTarget;
+    }
+
+    private void append(double[] features, double score, boolean refine) throws IOException {
         if (finished) {
             throw new IllegalStateException("ARFF writer for " + target + " is closed");
         }
@@ -113,7 +166,12 @@ public final class ArffStreamWriter implements AutoCloseable {
             appendNumber(line, v);
             line.append(',');
         }
-        line.append(refine ? FeatureSchema.CLASS_YES : FeatureSchema.CLASS_NO).append('\n');
+        if (modelTarget == ModelTarget.SCORE) {
+            appendNumber(line, score);
+        } else {
+            line.append(refine ? FeatureSchema.CLASS_YES : FeatureSchema.CLASS_NO);
+        }
+        line.append('\n');
         try {
             out.append(line);
         } catch (IOException e) {

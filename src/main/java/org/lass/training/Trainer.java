@@ -18,23 +18,33 @@ import java.util.stream.IntStream;
 import java.util.zip.GZIPInputStream;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
+import org.lass.features.LabelKind;
 import org.lass.model.ArffInfo;
 import org.lass.model.AtomicFiles;
 import org.lass.model.ConstantClassifier;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.model.ModelSizes;
+import org.lass.model.ModelTarget;
 import org.lass.model.WekaSchema;
 import weka.classifiers.AbstractClassifier;
 import weka.classifiers.Classifier;
 import weka.classifiers.CostMatrix;
 import weka.classifiers.bayes.NaiveBayes;
+import weka.classifiers.meta.AdditiveRegression;
 import weka.classifiers.meta.CostSensitiveClassifier;
+import weka.classifiers.meta.LogitBoost;
 import weka.classifiers.trees.J48;
+import weka.classifiers.trees.M5P;
+import weka.classifiers.trees.REPTree;
+import weka.classifiers.trees.RandomForest;
+import weka.core.Capabilities;
 import weka.core.DenseInstance;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.OptionHandler;
 import weka.core.Utils;
+import weka.core.WeightedInstancesHandler;
 import weka.core.converters.ArffLoader;
 
 /**
@@ -43,11 +53,22 @@ import weka.core.converters.ArffLoader;
  * chooses J48's size by cross-validation, cross-validates the final configuration with figures
  * weighted to the true class proportions, trains on all kept data and writes the model file and
  * its JSON report.
+ *
+ * <p>A score ARFF (target {@code label_score}, see {@link ModelTarget}) trains a regression of the
+ * label score. Its loading keeps every node whose score exceeds {@value #SCORE_KEEP_FRACTION} of
+ * the label threshold T (the informative ones) and a seeded reservoir sample of the rest, each
+ * reweighted to its true total; its report gives cross-validated correlation, RMSE and MAE and,
+ * at T, the classification figures of "predicted score >= T" against "score > T", comparable
+ * with a class model's at its cutoff.
  */
 public final class Trainer {
     /** The J48 defaults (-C 0.25 -M 2) the selection never exceeds in size. */
     public static final double DEFAULT_CONFIDENCE = 0.25;
     public static final int DEFAULT_MIN_LEAF = 2;
+    /** Score ARFFs: nodes whose score exceeds this share of T are all kept; the rest are sampled. */
+    public static final double SCORE_KEEP_FRACTION = 0.1;
+    /** Score models: the report's cutoff table, as multiples of T. */
+    static final double[] SCORE_CUTOFF_FACTORS = {0.25, 0.5, 1, 2, 4};
 
     private Trainer() {
     }
@@ -105,24 +126,51 @@ public final class Trainer {
         throws IOException {
         long start = System.nanoTime();
         List<String> warnings = new ArrayList<>();
-        Spec spec = parseClassifier(opts.classifier);
 
         if (!Files.isRegularFile(arff)) {
             throw new IOException("ARFF file not found: " + arff);
         }
         ModelInfo fromArff = ArffInfo.read(arff);
         ModelInfo known = partialInfo == null ? fromArff : partialInfo.mergedWith(fromArff, "the caller", "the ARFF");
-        LoadedData loaded = load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet());
+        ModelTarget target = targetOf(arff);
+        if (known != null && known.target() != null && known.target() != target) {
+            throw new IllegalArgumentException("the metadata says target " + known.target().id() + " but ARFF " + arff
+                + " has the " + target.id() + " target '" + target.attributeName() + "'");
+        }
+        Spec spec = parseClassifier(opts.classifier, target);
+        Labels labels = Labels.of(target, known, opts.balance, arff);
+        LoadedData loaded = load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet(),
+            labels.score() ? labels.threshold() : null);
         if (loaded.skippedMissingClass > 0) {
             warnings.add(loaded.skippedMissingClass + " instances without a class value were skipped");
         }
 
         Classifier finalModel;
         CvFigures cv = null;
+        RegressionFigures regression = null;
         J48Selection selection = null;
         long trainMillis;
         Instances data = loaded.data;
-        if (loaded.totalYes == 0 || loaded.totalNo == 0) {
+        if (labels.score()) {
+            long t0 = System.nanoTime();
+            finalModel = build(spec.template, data, opts.balance, labels);
+            trainMillis = (System.nanoTime() - t0) / 1_000_000;
+            int folds = Math.min(opts.folds, data.numInstances());
+            if (folds < opts.folds) {
+                warnings.add("only " + data.numInstances() + " instances: " + folds + "-fold cross-validation");
+            }
+            if (folds >= 2) {
+                ScoreCv both = crossValidateScore(spec.template, data, folds, opts.seed, opts.balance, labels);
+                cv = both.classification();
+                regression = both.regression();
+                if (loaded.totalYes > 0 && cv.recall() == 0) {
+                    warnings.add("the model predicts a score >= T = " + labels.threshold()
+                        + " for none of the refine instances in cross-validation");
+                }
+            } else {
+                warnings.add("too few instances for cross-validation");
+            }
+        } else if (loaded.totalYes == 0 || loaded.totalNo == 0) {
             boolean allYes = loaded.totalNo == 0;
             warnings.add("the training data hold only refine=" + (allYes ? "yes" : "no") + " instances"
                 + (allYes ? "" : " (a flat scene?)") + ": the model " + (allYes ? "always" : "never")
@@ -137,17 +185,17 @@ public final class Trainer {
                 selection = selectJ48(data, opts);
                 template = j48(selection.chosenConfidence(), selection.chosenMinLeaf());
                 t0 = System.nanoTime();
-                finalModel = build(template, data, opts.balance);
+                finalModel = build(template, data, opts.balance, labels);
                 trainMillis = (System.nanoTime() - t0) / 1_000_000;
                 selection = checkNotLargerThanDefault(selection, finalModel, data, opts);
                 if (selection.note() != null && selection.note().startsWith("replaced")) {
                     template = j48(DEFAULT_CONFIDENCE, DEFAULT_MIN_LEAF);
                     t0 = System.nanoTime();
-                    finalModel = build(template, data, opts.balance);
+                    finalModel = build(template, data, opts.balance, labels);
                     trainMillis = (System.nanoTime() - t0) / 1_000_000;
                 }
             } else {
-                finalModel = build(template, data, opts.balance);
+                finalModel = build(template, data, opts.balance, labels);
                 trainMillis = (System.nanoTime() - t0) / 1_000_000;
             }
             int folds = Math.min(opts.folds, data.numInstances());
@@ -155,7 +203,7 @@ public final class Trainer {
                 warnings.add("only " + data.numInstances() + " instances: " + folds + "-fold cross-validation");
             }
             if (folds >= 2) {
-                cv = crossValidate(template, data, folds, opts.seed, opts.balance, opts.cutoff, opts.cutoffs);
+                cv = crossValidate(template, data, folds, opts.seed, opts.balance, labels, opts.cutoff, opts.cutoffs);
                 if (cv.recall() == 0) {
                     warnings.add("the model finds none of the refine instances at cutoff " + opts.cutoff
                         + " in cross-validation");
@@ -177,10 +225,16 @@ public final class Trainer {
             cvInfo.put("recall", cv.recall());
             cvInfo.put("f1", cv.f1());
             cvInfo.put("neverRefineAccuracy", cv.neverRefineAccuracy());
+            if (regression != null) {
+                cvInfo.put("correlation", regression.correlation());
+                cvInfo.put("rmse", regression.rmse());
+                cvInfo.put("mae", regression.mae());
+            }
         }
         ModelInfo base = known == null ? ModelInfo.builder().build() : known;
         ModelInfo info = base.toBuilder()
             .featureSet(loaded.featureSet)
+            .target(target)
             .classifier(finalModel.getClass().getName(), ModelFile.options(finalModel))
             .instances(loaded.totalNo, loaded.totalYes)
             .crossValidation(cvInfo)
@@ -191,9 +245,10 @@ public final class Trainer {
         ModelFile model = ModelFile.of(finalModel, header, info).save(modelOut);
         Path reportPath = modelOut.resolveSibling(modelOut.getFileName() + ".json");
         long kept = loaded.keptNo + loaded.keptYes;
-        TrainingReport report = new TrainingReport(arff.toString(), loaded.featureSet.id(), opts.toString(),
+        TrainingReport report = new TrainingReport(arff.toString(), loaded.featureSet.id(), target.id(),
+            labels.score() ? labels.threshold() : null, opts.toString(),
             finalModel.getClass().getName(), ModelFile.options(finalModel), loaded.totalNo, loaded.totalYes,
-            loaded.keptNo, loaded.keptYes, loaded.skippedMissingClass, cv, selection, modelSize(finalModel, header),
+            loaded.keptNo, loaded.keptYes, loaded.skippedMissingClass, cv, regression, selection, modelSize(finalModel, header),
             trainMillis, kept / Math.max(trainMillis / 1000.0, 1e-3), (System.nanoTime() - start) / 1_000_000,
             List.copyOf(warnings), modelOut.toString(), reportPath.toString());
         writeAtomically(reportPath, report.toJsonText());
@@ -206,12 +261,29 @@ public final class Trainer {
     public record Spec(Classifier template, boolean plainJ48, String text) {
     }
 
-    /**
-     * Parses {@code j48}, {@code nb}, either with Weka options, or a Weka class name with options.
-     *
-     * @throws IllegalArgumentException naming the unknown class or the bad options
-     */
+    /** Options of the short names when none are given: fixed, fast settings (no grid search). */
+    static final String REPTREE_DEFAULTS = "-M 20";
+    static final String FOREST_DEFAULTS = "-I 30 -depth 12 -M 5 -num-slots 1";
+    static final String M5P_DEFAULTS = "-M 20";
+    static final String BOOST_SCORE_DEFAULTS = "-S 0.5 -I 20 -W " + REPTree.class.getName() + " -- -M 20 -L 6";
+    static final String BOOST_CLASS_DEFAULTS = "-I 20 -W " + REPTree.class.getName() + " -- -M 20 -L 6";
+
+    /** As {@link #parseClassifier(String, ModelTarget)} for a class ARFF. */
     public static Spec parseClassifier(String spec) {
+        return parseClassifier(spec, ModelTarget.CLASS);
+    }
+
+    /**
+     * Parses a classifier for an ARFF with the given target: {@code j48}, {@code nb} (class),
+     * {@code reptree}, {@code rf} (RandomForest; class or score), {@code m5p} (score),
+     * {@code boost} (AdditiveRegression over REPTree for a score, LogitBoost over REPTree for a
+     * class), each optionally followed by Weka options (without them: fixed fast defaults), or a
+     * Weka class name with options.
+     *
+     * @throws IllegalArgumentException naming the unknown class, the bad options, or a classifier
+     *     that cannot predict this target
+     */
+    public static Spec parseClassifier(String spec, ModelTarget target) {
         String[] parts;
         try {
             parts = Utils.splitOptions(spec.trim());
@@ -219,21 +291,40 @@ public final class Trainer {
             throw new IllegalArgumentException("cannot parse classifier '" + spec + "': " + e.getMessage());
         }
         if (parts.length == 0) {
-            throw new IllegalArgumentException("classifier must be given (j48, nb or a Weka class name)");
+            throw new IllegalArgumentException("classifier must be given (" + NAMES + " or a Weka class name)");
         }
         String name = parts[0];
         String[] options = new String[parts.length - 1];
         System.arraycopy(parts, 1, options, 0, options.length);
-        String className = switch (name.toLowerCase(java.util.Locale.ROOT)) {
+        String lower = name.toLowerCase(java.util.Locale.ROOT);
+        String className = switch (lower) {
             case "j48" -> J48.class.getName();
             case "nb", "naivebayes" -> NaiveBayes.class.getName();
+            case "reptree" -> REPTree.class.getName();
+            case "m5p" -> M5P.class.getName();
+            case "rf", "randomforest" -> RandomForest.class.getName();
+            case "boost" -> target == ModelTarget.SCORE ? AdditiveRegression.class.getName() : LogitBoost.class.getName();
             default -> name;
         };
+        if (options.length == 0) {
+            String defaults = switch (lower) {
+                case "reptree" -> REPTREE_DEFAULTS;
+                case "m5p" -> M5P_DEFAULTS;
+                case "rf", "randomforest" -> FOREST_DEFAULTS;
+                case "boost" -> target == ModelTarget.SCORE ? BOOST_SCORE_DEFAULTS : BOOST_CLASS_DEFAULTS;
+                default -> "";
+            };
+            try {
+                options = Utils.splitOptions(defaults);
+            } catch (Exception e) {
+                throw new IllegalStateException(e);
+            }
+        }
         Class<?> c;
         try {
             c = Class.forName(className);
         } catch (ClassNotFoundException | LinkageError e) {
-            throw new IllegalArgumentException("unknown classifier '" + name + "' (expected j48, nb or a Weka class name"
+            throw new IllegalArgumentException("unknown classifier '" + name + "' (expected " + NAMES + " or a Weka class name"
                 + " such as weka.classifiers.trees.RandomForest)");
         }
         if (!Classifier.class.isAssignableFrom(c)) {
@@ -259,8 +350,87 @@ public final class Trainer {
                 throw new IllegalArgumentException("bad options for " + className + " '" + optionText + "': " + e.getMessage());
             }
         }
+        checkTarget(classifier, name, target);
         boolean plainJ48 = c == J48.class && options.length == 0;
         return new Spec(classifier, plainJ48, spec.trim());
+    }
+
+    private static final String NAMES = "j48, nb, reptree, m5p, rf, boost";
+
+    /** Refuses a classifier that cannot learn the target (Weka's capabilities say which class types it handles). */
+    private static void checkTarget(Classifier classifier, String name, ModelTarget target) {
+        Capabilities caps = classifier.getCapabilities();
+        if (target == ModelTarget.SCORE && !caps.handles(Capabilities.Capability.NUMERIC_CLASS)) {
+            throw new IllegalArgumentException("classifier '" + name + "' predicts a class, but this ARFF's target is the"
+                + " numeric label score '" + WekaSchema.SCORE_NAME + "': use reptree, m5p, rf or boost, or write a class ARFF"
+                + " (--target class)");
+        }
+        if (target == ModelTarget.CLASS && !caps.handles(Capabilities.Capability.NOMINAL_CLASS)) {
+            throw new IllegalArgumentException("classifier '" + name + "' predicts a number, but this ARFF's target is the"
+                + " class '" + FeatureSchema.CLASS_NAME + "': use j48, nb, reptree, rf or boost, or write a score ARFF"
+                + " (--target score)");
+        }
+    }
+
+    /** The target of a lass ARFF, from its last attribute. */
+    static ModelTarget targetOf(Path arff) throws IOException {
+        try (InputStream in = open(arff)) {
+            ArffLoader loader = new ArffLoader();
+            Instances structure;
+            try {
+                loader.setSource(in);
+                structure = loader.getStructure();
+            } catch (IOException | RuntimeException e) {
+                throw new IllegalArgumentException("not an ARFF file: " + arff + " (" + e.getMessage() + ")");
+            }
+            ModelTarget target = ModelTarget.of(structure);
+            if (target == null) {
+                FeatureSet set = WekaSchema.featureSetOf(structure);
+                throw new IllegalArgumentException("ARFF " + arff + " is not a lass ARFF: " + WekaSchema.firstMismatch(structure,
+                    FeatureSchema.of(set == null ? FeatureSet.PAPER : set)));
+            }
+            return target;
+        }
+    }
+
+    /**
+     * How the trainer reads an instance's label: the class, or "score > T" for score ARFFs; and
+     * the label kind for error weights.
+     */
+    record Labels(ModelTarget target, double threshold, LabelKind kind) {
+        static final Labels CLASS = new Labels(ModelTarget.CLASS, Double.NaN, null);
+
+        static Labels of(ModelTarget target, ModelInfo known, Balance balance, Path arff) {
+            Double threshold = known == null ? null : known.threshold();
+            LabelKind kind = known == null ? null : known.labelKind();
+            if (target == ModelTarget.CLASS) {
+                if (balance == Balance.ERROR) {
+                    throw new IllegalArgumentException("balance error weighs nodes by their label score, which a class ARFF"
+                        + " does not hold: write a score ARFF (--target score)");
+                }
+                return new Labels(ModelTarget.CLASS, threshold == null ? Double.NaN : threshold, kind);
+            }
+            if (threshold == null) {
+                throw new IllegalArgumentException("score ARFF " + arff + " does not give its label threshold T (no lass-info"
+                    + " comment, none from the caller): cannot tell refine nodes");
+            }
+            if (balance == Balance.COST) {
+                throw new IllegalArgumentException("balance cost needs a class target (Weka's cost-sensitive classifier);"
+                    + " for a score ARFF use none, weight or error");
+            }
+            if (balance == Balance.ERROR && kind == null) {
+                throw new IllegalArgumentException("balance error needs the label kind (mean or mse) of score ARFF " + arff);
+            }
+            return new Labels(target, threshold, kind);
+        }
+
+        boolean score() {
+            return target == ModelTarget.SCORE;
+        }
+
+        boolean yes(Instance x) {
+            return score() ? x.classValue() > threshold : x.classValue() == 1;
+        }
     }
 
     static J48 j48(double confidence, int minLeaf) {
@@ -285,13 +455,26 @@ public final class Trainer {
      * @param expected the feature set the caller expects, or {@code null} to take the ARFF's
      */
     public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected) throws IOException {
+        return load(arff, maxInstances, seed, expected, null);
+    }
+
+    /**
+     * As {@link #load(Path, int, long, FeatureSet)}; for a score ARFF ({@code threshold} = its label
+     * threshold T, required) the kept stratum is the nodes with score above
+     * {@link #SCORE_KEEP_FRACTION} T, the sampled one the rest, and the counts are of score > T.
+     */
+    public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected, Double threshold)
+        throws IOException {
         if (!Files.isRegularFile(arff)) {
             throw new IOException("ARFF file not found: " + arff);
         }
         Random random = new Random(seed);
+        // Class ARFFs: yes and no. Score ARFFs: "yes" holds the nodes above the keep share of T, "no" the rest.
         Reservoir yes = new Reservoir(maxInstances, random);
         Reservoir no = new Reservoir(maxInstances, random);
         long skipped = 0;
+        long scoreYes = 0;
+        boolean score;
         Instances structure;
         FeatureSet set;
         try (InputStream in = open(arff)) {
@@ -313,13 +496,21 @@ public final class Trainer {
             }
             structure.setClassIndex(structure.numAttributes() - 1);
             int classIndex = structure.classIndex();
+            score = structure.classAttribute().isNumeric();
+            if (score && threshold == null) {
+                throw new IllegalArgumentException("score ARFF " + arff + " needs its label threshold T to be loaded");
+            }
+            double keepAbove = score ? SCORE_KEEP_FRACTION * threshold : 0.5;
             Instance row;
             try {
                 while ((row = loader.getNextInstance(structure)) != null) {
                     double[] values = row.toDoubleArray();
                     if (Utils.isMissingValue(values[classIndex])) {
                         skipped++;
-                    } else if (values[classIndex] == 1) {
+                    } else if (score && values[classIndex] > threshold) {
+                        scoreYes++;
+                        yes.offer(values);
+                    } else if (values[classIndex] > keepAbove) {
                         yes.offer(values);
                     } else {
                         no.offer(values);
@@ -351,6 +542,15 @@ public final class Trainer {
         }
         for (double[] v : keptNo) {
             data.add(new DenseInstance(noWeight, v));
+        }
+        if (score) {
+            // Counts of the label (score > T), as for class ARFFs.
+            long keptScoreYes = 0;
+            for (int i = 0; i < data.numInstances(); i++) {
+                keptScoreYes += data.instance(i).classValue() > threshold ? 1 : 0;
+            }
+            long all = totalYes + totalNo;
+            return new LoadedData(data, set, all - scoreYes, scoreYes, data.numInstances() - keptScoreYes, keptScoreYes, skipped);
         }
         return new LoadedData(data, set, totalNo, totalYes, keepNo, keepYes, skipped);
     }
@@ -397,13 +597,17 @@ public final class Trainer {
 
     // ---------------------------------------------------------------- training and CV
 
-    /** Trains a fresh copy of {@code template} on {@code data} with the given class balance. */
+    /** Trains a fresh copy of {@code template} on class data with the given class balance. */
     public static Classifier build(Classifier template, Instances data, Balance balance) {
+        return build(template, data, balance, Labels.CLASS);
+    }
+
+    static Classifier build(Classifier template, Instances data, Balance balance, Labels labels) {
         try {
-            Instances train = reweighted(data, balance);
+            Instances train = reweighted(data, balance, labels);
             Classifier c = AbstractClassifier.makeCopy(template);
-            if (balance == Balance.COST) {
-                double[] totals = classWeights(data);
+            if (balance == Balance.COST && !labels.score()) {
+                double[] totals = classWeights(data, labels);
                 CostMatrix costs = new CostMatrix(2);
                 costs.setCell(0, 1, 1.0);
                 costs.setCell(1, 0, totals[1] > 0 ? totals[0] / totals[1] : 1.0);
@@ -413,6 +617,10 @@ public final class Trainer {
                 wrapper.setMinimizeExpectedCost(false);
                 c = wrapper;
             }
+            if (!(c instanceof WeightedInstancesHandler) && !unitWeights(train)) {
+                // Weka's way for learners that ignore weights (M5P): a seeded resample in proportion to them.
+                train = train.resampleWithWeights(new Random(RESAMPLE_SEED));
+            }
             c.buildClassifier(train);
             return c;
         } catch (Exception e) {
@@ -420,12 +628,27 @@ public final class Trainer {
         }
     }
 
+    private static final long RESAMPLE_SEED = 1;
+
+    private static boolean unitWeights(Instances data) {
+        for (int i = 0; i < data.numInstances(); i++) {
+            if (data.instance(i).weight() != 1.0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** Total weight per class (index 0 = no, 1 = yes). */
     static double[] classWeights(Instances data) {
+        return classWeights(data, Labels.CLASS);
+    }
+
+    static double[] classWeights(Instances data, Labels labels) {
         double[] w = new double[2];
         for (int i = 0; i < data.numInstances(); i++) {
             Instance x = data.instance(i);
-            w[(int) x.classValue()] += x.weight();
+            w[labels.yes(x) ? 1 : 0] += x.weight();
         }
         return w;
     }
@@ -435,7 +658,36 @@ public final class Trainer {
      * meaning); with {@link Balance#WEIGHT} each class then carries half of it.
      */
     static Instances reweighted(Instances data, Balance balance) {
-        double[] w = classWeights(data);
+        return reweighted(data, balance, Labels.CLASS);
+    }
+
+    /**
+     * As {@link #reweighted(Instances, Balance)}; for score data "the classes" are score > T and the
+     * rest; with {@link Balance#ERROR} each instance's weight is multiplied by its normalised
+     * error weight ({@link ErrorWeights}) before the total is rescaled.
+     */
+    static Instances reweighted(Instances data, Balance balance, Labels labels) {
+        if (balance == Balance.ERROR) {
+            int n = data.numInstances();
+            double[] raw = new double[n];
+            double[] base = new double[n];
+            for (int i = 0; i < n; i++) {
+                Instance x = data.instance(i);
+                raw[i] = ErrorWeights.raw(labels.kind(), x.value(0), x.classValue());
+                base[i] = x.weight();
+            }
+            double[] error = ErrorWeights.normalised(raw, base);
+            double total = 0;
+            for (int i = 0; i < n; i++) {
+                total += base[i] * error[i];
+            }
+            Instances copy = new Instances(data, n);
+            for (int i = 0; i < n; i++) {
+                copy.add(new DenseInstance(base[i] * error[i] * n / total, data.instance(i).toDoubleArray()));
+            }
+            return copy;
+        }
+        double[] w = classWeights(data, labels);
         double n = data.numInstances();
         double[] factor = new double[2];
         if (balance == Balance.WEIGHT && w[0] > 0 && w[1] > 0) {
@@ -447,7 +699,7 @@ public final class Trainer {
         Instances copy = new Instances(data, data.numInstances());
         for (int i = 0; i < data.numInstances(); i++) {
             Instance x = data.instance(i);
-            DenseInstance y = new DenseInstance(x.weight() * factor[(int) x.classValue()], x.toDoubleArray());
+            DenseInstance y = new DenseInstance(x.weight() * factor[labels.yes(x) ? 1 : 0], x.toDoubleArray());
             copy.add(y);
         }
         return copy;
@@ -459,20 +711,51 @@ public final class Trainer {
      */
     public static CvFigures crossValidate(Classifier template, Instances data, int folds, long seed, Balance balance,
                                           double cutoff, double[] cutoffs) {
+        return crossValidate(template, data, folds, seed, balance, Labels.CLASS, cutoff, cutoffs);
+    }
+
+    /** Out-of-fold figures of a score model: the regression, and the classification "predicted >= T" against "score > T". */
+    record ScoreCv(RegressionFigures regression, CvFigures classification) {
+    }
+
+    /**
+     * Seeded k-fold cross-validation of a score model (folds are not stratified: the class is
+     * numeric); each fold trains with the balance and is evaluated with the data's own weights.
+     */
+    static ScoreCv crossValidateScore(Classifier template, Instances data, int folds, long seed, Balance balance,
+                                      Labels labels) {
+        double[][] out = outOfFold(template, data, folds, seed, balance, labels);
+        int n = out[0].length;
+        boolean[] refine = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            refine[i] = out[1][i] > labels.threshold();
+        }
+        double[] cutoffs = new double[SCORE_CUTOFF_FACTORS.length];
+        for (int i = 0; i < cutoffs.length; i++) {
+            cutoffs[i] = SCORE_CUTOFF_FACTORS[i] * labels.threshold();
+        }
+        return new ScoreCv(RegressionFigures.of(folds, out[0], out[1], out[2]),
+            CvFigures.of(folds, out[0], refine, out[2], labels.threshold(), cutoffs));
+    }
+
+    /** Predictions (P(yes) or the score), actual targets and weights of every instance, out of fold, in fold order. */
+    private static double[][] outOfFold(Classifier template, Instances data, int folds, long seed, Balance balance,
+                                        Labels labels) {
         Instances shuffled = new Instances(data);
         shuffled.randomize(new Random(seed));
-        shuffled.stratify(folds);
-        // Folds train in parallel; their predictions are joined in fold order, so figures do not depend on threads.
+        if (!labels.score()) {
+            shuffled.stratify(folds);
+        }
         double[][][] perFold = new double[folds][][];
         IntStream.range(0, folds).parallel().forEach(fold -> {
             Instances train = shuffled.trainCV(folds, fold);
             Instances test = shuffled.testCV(folds, fold);
-            Classifier c = build(template, train, balance);
+            Classifier c = build(template, train, balance, labels);
             double[][] out = new double[3][test.numInstances()];
             for (int i = 0; i < test.numInstances(); i++) {
                 Instance x = test.instance(i);
                 try {
-                    out[0][i] = c.distributionForInstance(x)[1];
+                    out[0][i] = labels.score() ? c.classifyInstance(x) : c.distributionForInstance(x)[1];
                 } catch (Exception e) {
                     throw new IllegalStateException("classifier failed during cross-validation: " + e.getMessage(), e);
                 }
@@ -482,18 +765,27 @@ public final class Trainer {
             perFold[fold] = out;
         });
         int n = shuffled.numInstances();
-        double[] probability = new double[n];
-        boolean[] refine = new boolean[n];
-        double[] weight = new double[n];
+        double[][] joined = new double[3][n];
         int at = 0;
         for (double[][] fold : perFold) {
             for (int i = 0; i < fold[0].length; i++, at++) {
-                probability[at] = fold[0][i];
-                refine[at] = fold[1][i] == 1;
-                weight[at] = fold[2][i];
+                for (int k = 0; k < 3; k++) {
+                    joined[k][at] = fold[k][i];
+                }
             }
         }
-        return CvFigures.of(folds, probability, refine, weight, cutoff, cutoffs);
+        return joined;
+    }
+
+    static CvFigures crossValidate(Classifier template, Instances data, int folds, long seed, Balance balance,
+                                   Labels labels, double cutoff, double[] cutoffs) {
+        double[][] out = outOfFold(template, data, folds, seed, balance, labels);
+        int n = out[0].length;
+        boolean[] refine = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            refine[i] = out[1][i] == 1;
+        }
+        return CvFigures.of(folds, out[0], refine, out[2], cutoff, cutoffs);
     }
 
     // ---------------------------------------------------------------- J48 selection
@@ -622,7 +914,9 @@ public final class Trainer {
     /**
      * Size of a model. J48: {@code leaves} and {@code treeSize} (nodes). NaiveBayes with normal
      * estimators: {@code parameters} = per class and feature a mean and a standard deviation, one
-     * shared precision per feature, and one prior per class. Constant: one parameter.
+     * shared precision per feature, and one prior per class. Constant: one parameter. REPTree,
+     * RandomForest, AdditiveRegression, M5P: see {@link ModelSizes#trees}. All:
+     * {@code serializedBytes}.
      */
     public static Map<String, Object> modelSize(Classifier c, Instances header) {
         Map<String, Object> m = new LinkedHashMap<>();
@@ -639,8 +933,13 @@ public final class Trainer {
         } else if (c instanceof ConstantClassifier) {
             m.put("parameters", 1L);
         } else {
-            m.put("size", "not measured for " + c.getClass().getSimpleName());
+            Map<String, Object> trees = ModelSizes.trees(c, header);
+            if (trees.isEmpty()) {
+                m.put("size", "not measured for " + c.getClass().getSimpleName());
+            }
+            m.putAll(trees);
         }
+        m.put("serializedBytes", ModelSizes.serializedBytes(c));
         return m;
     }
 

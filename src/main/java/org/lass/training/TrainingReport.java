@@ -10,18 +10,23 @@ import org.lass.model.Json;
  * What the trainer did and how good the model is. {@link #toJson()} is written beside the model
  * as {@code <model>.json}; {@link #toText()} is printed.
  *
+ * @param target {@code class} or {@code score} (what the model predicts)
+ * @param threshold the label threshold T of a score model (its classification figures are at T), else {@code null}
  * @param countsNo instances labelled "no" in the ARFF
  * @param countsYes instances labelled "yes" in the ARFF
  * @param keptNo negatives kept after subsampling (each standing for {@code countsNo / keptNo})
  * @param keptYes positives kept (all, unless they alone exceed the limit)
- * @param cv cross-validation of the final configuration, {@code null} for single-class data
+ * @param cv cross-validation of the final configuration, {@code null} for single-class data; for a
+ *     score model the classification "predicted score >= T" against "score > T"
+ * @param regression cross-validated regression figures of a score model, else {@code null}
  * @param selection J48 selection, or {@code null} when it did not run
  * @param modelSize size measures of the final model (J48: leaves and tree size; NaiveBayes: parameters)
  * @param trainMillis time to build the final model on the kept data
  */
-public record TrainingReport(String arff, String featureSet, String options, String classifierClass,
-                             String classifierOptions, long countsNo, long countsYes, long keptNo, long keptYes,
-                             long skippedMissingClass, CvFigures cv, J48Selection selection,
+public record TrainingReport(String arff, String featureSet, String target, Double threshold, String options,
+                             String classifierClass, String classifierOptions, long countsNo, long countsYes, long keptNo,
+                             long keptYes, long skippedMissingClass, CvFigures cv, RegressionFigures regression,
+                             J48Selection selection,
                              Map<String, Object> modelSize, long trainMillis, double instancesPerSecond,
                              long totalMillis, List<String> warnings, String modelPath, String reportPath) {
 
@@ -29,6 +34,8 @@ public record TrainingReport(String arff, String featureSet, String options, Str
         Map<String, Object> m = new LinkedHashMap<>();
         m.put("arff", arff);
         m.put("featureSet", featureSet);
+        m.put("target", target);
+        m.put("threshold", threshold);
         m.put("options", options);
         m.put("classifierClass", classifierClass);
         m.put("classifierOptions", classifierOptions);
@@ -40,6 +47,7 @@ public record TrainingReport(String arff, String featureSet, String options, Str
         counts.put("skippedMissingClass", skippedMissingClass);
         m.put("instances", counts);
         m.put("crossValidation", cv == null ? null : cv.toJson());
+        m.put("regression", regression == null ? null : regression.toJson());
         m.put("j48Selection", selection == null ? null : selection.toJson());
         m.put("modelSize", modelSize);
         m.put("trainMillis", trainMillis);
@@ -59,12 +67,13 @@ public record TrainingReport(String arff, String featureSet, String options, Str
     /** The printed form. */
     public String toText() {
         StringBuilder b = new StringBuilder();
-        b.append("Training data  ").append(arff).append(" (").append(featureSet).append(" features)\n");
+        b.append("Training data  ").append(arff).append(" (").append(featureSet).append(" features, target ").append(target)
+            .append(threshold == null ? "" : ", label threshold T = " + trim(threshold)).append(")\n");
         b.append(String.format(Locale.ROOT, "  instances    no %,d  yes %,d  (refine share %.2f%%)%n", countsNo, countsYes,
             100.0 * countsYes / Math.max(1, countsNo + countsYes)));
         if (keptNo != countsNo || keptYes != countsYes) {
-            b.append(String.format(Locale.ROOT, "  kept         no %,d  yes %,d  (negatives subsampled and reweighted)%n",
-                keptNo, keptYes));
+            b.append(String.format(Locale.ROOT, "  kept         no %,d  yes %,d  (%s subsampled and reweighted)%n",
+                keptNo, keptYes, threshold == null ? "negatives" : "nodes with score below T/10"));
         }
         if (skippedMissingClass > 0) {
             b.append(String.format(Locale.ROOT, "  skipped      %,d instances without a class value%n", skippedMissingClass));
@@ -82,9 +91,17 @@ public record TrainingReport(String arff, String featureSet, String options, Str
                 b.append("  note         ").append(selection.note()).append('\n');
             }
         }
+        if (regression != null) {
+            b.append(String.format(Locale.ROOT, "Cross-validation (%d folds, regression of the label score)%n",
+                regression.folds()));
+            b.append(String.format(Locale.ROOT, "  correlation %.4f  RMSE %.5g  MAE %.5g  (mean score %.5g, predicted %.5g)%n",
+                regression.correlation(), regression.rmse(), regression.mae(), regression.meanActual(),
+                regression.meanPredicted()));
+        }
         if (cv != null) {
-            b.append(String.format(Locale.ROOT, "Cross-validation (%d folds, refine when P(refine) >= %s)%n", cv.folds(),
-                trim(cv.cutoff())));
+            b.append(String.format(Locale.ROOT, regression != null
+                    ? "Cross-validation (%d folds, refine when predicted score >= %s = T)%n"
+                    : "Cross-validation (%d folds, refine when P(refine) >= %s)%n", cv.folds(), trim(cv.cutoff())));
             b.append(String.format(Locale.ROOT, "  refine class precision %.4f  recall %.4f  F1 %.4f  kappa %.4f%n",
                 cv.precision(), cv.recall(), cv.f1(), cv.kappa()));
             b.append(String.format(Locale.ROOT,
@@ -93,9 +110,11 @@ public record TrainingReport(String arff, String featureSet, String options, Str
             b.append("  confusion (weighted to the true class totals)   predicted no   predicted yes\n");
             b.append(String.format(Locale.ROOT, "    actual no  %30.1f %15.1f%n", cv.confusion()[0][0], cv.confusion()[0][1]));
             b.append(String.format(Locale.ROOT, "    actual yes %30.1f %15.1f%n", cv.confusion()[1][0], cv.confusion()[1][1]));
-            b.append("  cutoff  precision  recall  nodes refined\n");
+            b.append(regression != null ? "  score cutoff  precision  recall  nodes refined\n"
+                : "  cutoff  precision  recall  nodes refined\n");
             for (CvFigures.AtCutoff a : cv.byCutoff()) {
-                b.append(String.format(Locale.ROOT, "  %6s  %9.4f  %6.4f  %12.2f%%%n", trim(a.cutoff()), a.precision(),
+                b.append(String.format(Locale.ROOT, regression != null ? "  %12s  %9.4f  %6.4f  %12.2f%%%n"
+                    : "  %6s  %9.4f  %6.4f  %12.2f%%%n", trim(a.cutoff()), a.precision(),
                     a.recall(), 100 * a.refinedShare()));
             }
         }
