@@ -28,8 +28,14 @@ public final class LassFlags {
     Path train;
 
     @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
-        description = "With --train: j48, nb, or 'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
+        description = "With --train: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
+            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
     String classifier;
+
+    @Option(names = "--target", paramLabel = "WHAT",
+        description = "With --train: what the model predicts, class (refine yes/no) or score (the label score, a "
+            + "regression; refine when it exceeds a threshold). Default: class.")
+    String target;
 
     @Option(names = "--features", paramLabel = "SET",
         description = "With --train: paper (level and corner colours) or extended (plus instance, shader, normals, "
@@ -49,8 +55,9 @@ public final class LassFlags {
     long seed;
 
     @Option(names = "--balance", paramLabel = "HOW", defaultValue = "weight",
-        description = "With --train: class balance, none, weight (instance weights) or cost (Weka's cost-sensitive "
-            + "wrapper). Default: ${DEFAULT-VALUE}.")
+        description = "With --train: class balance, none, weight (instance weights), cost (Weka's cost-sensitive "
+            + "wrapper; class target) or error (weights by the squared error a skipped node leaves; score target). "
+            + "Default: ${DEFAULT-VALUE}.")
     String balance;
 
     @Option(names = "--max-instances", paramLabel = "N", defaultValue = "400000",

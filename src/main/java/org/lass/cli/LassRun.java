@@ -19,6 +19,7 @@ import org.lass.model.AtomicFiles;
 import org.lass.model.Json;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
@@ -58,6 +59,7 @@ final class LassRun {
     private LabelKind label;
     private double threshold;
     private TrainerOptions trainerOptions;
+    private ModelTarget target = ModelTarget.CLASS;
     private SceneSettings settings;
     private ImageBuffer referenceImage;
 
@@ -104,8 +106,11 @@ final class LassRun {
             if (f.arff != null) {
                 requireWritableTarget(f.arff, "--arff");
             }
+            target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
             trainerOptions = trainerOptions(f.classifier, f.folds, f.seed, f.maxInstances, f.balance, !f.noSelect,
-                f.cutoff);
+                f.cutoff, target);
+        } else if (f.target != null) {
+            throw new UsageException("--target is a training option: use it with --train");
         }
         if (f.adaptive != null && !Files.isRegularFile(f.adaptive)) {
             throw new UsageException("model file not found: " + f.adaptive);
@@ -118,6 +123,12 @@ final class LassRun {
      */
     static TrainerOptions trainerOptions(String classifier, int folds, long seed, int maxInstances, String balance,
                                          boolean selectJ48, double cutoff) {
+        return trainerOptions(classifier, folds, seed, maxInstances, balance, selectJ48, cutoff, ModelTarget.CLASS);
+    }
+
+    /** As above, for training data with the given target (the classifier and the balance must suit it). */
+    static TrainerOptions trainerOptions(String classifier, int folds, long seed, int maxInstances, String balance,
+                                         boolean selectJ48, double cutoff, ModelTarget target) {
         TrainerOptions opts = new TrainerOptions();
         opts.classifier = classifier;
         opts.folds = folds;
@@ -127,7 +138,14 @@ final class LassRun {
         opts.selectJ48 = selectJ48;
         opts.cutoff = cutoff;
         parse(opts::validate);
-        parse(() -> Trainer.parseClassifier(classifier));
+        parse(() -> Trainer.parseClassifier(classifier, target));
+        if (opts.balance == Balance.ERROR && target != ModelTarget.SCORE) {
+            throw new UsageException("--balance error weighs nodes by their label score: it needs the score target"
+                + " (--target score when rendering, or a score ARFF)");
+        }
+        if (opts.balance == Balance.COST && target == ModelTarget.SCORE) {
+            throw new UsageException("--balance cost needs the class target; for score models use none, weight or error");
+        }
         return opts;
     }
 
@@ -210,7 +228,7 @@ final class LassRun {
                 temporaryArff = true;
             }
             ModelInfo info = trainingInfo(scene);
-            arffWriter = new ArffStreamWriter(arffPath, schema, info);
+            arffWriter = new ArffStreamWriter(arffPath, schema, info, target);
             trainingObserver = new TrainingObserver(schema, label, threshold, arffWriter::write);
             session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(trainingObserver);
         } else if (flags.adaptive != null) {
@@ -221,7 +239,8 @@ final class LassRun {
             backend = model.backend(compiled);
             if (flags.backend.equals("compiled") && !backend.describe().toLowerCase(Locale.ROOT).contains("compiled")
                 && !backend.describe().toLowerCase(Locale.ROOT).contains("constant")) {
-                throw new UsageException("--backend compiled needs a J48 model; " + flags.adaptive + " holds "
+                throw new UsageException("--backend compiled needs a J48, REPTree, RandomForest or AdditiveRegression"
+                    + " (over REPTrees) model; " + flags.adaptive + " holds "
                     + model.info().classifierClass());
             }
             session = new RenderSession("learned", LearnedPolicy.factory(model.schema(), backend, flags.cutoff));
@@ -236,7 +255,7 @@ final class LassRun {
 
     private ModelInfo trainingInfo(LoadedScene scene) {
         return ModelInfo.builder().featureSet(featureSet).labelKind(label).aaDepths(settings.aaMin(), settings.aaMax())
-            .threshold(threshold).trainingScene(scene.file().toString(), scene.contentHash()).build();
+            .threshold(threshold).target(target).trainingScene(scene.file().toString(), scene.contentHash()).build();
     }
 
     /** The render failed or was cancelled: remove what was half-written. */

@@ -4,6 +4,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.lass.model.ModelFile;
+import org.lass.model.ModelTarget;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
@@ -26,7 +27,8 @@ public final class TrainCommand implements Callable<Integer> {
     Path output;
 
     @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
-        description = "j48, nb, or 'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
+        description = "j48, nb, reptree, rf, boost (class or score ARFF), m5p (score ARFF), or "
+            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
     String classifier;
 
     @Option(names = "--folds", paramLabel = "K", defaultValue = "10", description = "Cross-validation folds. Default: ${DEFAULT-VALUE}.")
@@ -36,7 +38,8 @@ public final class TrainCommand implements Callable<Integer> {
     long seed;
 
     @Option(names = "--balance", paramLabel = "HOW", defaultValue = "weight",
-        description = "none, weight or cost. Default: ${DEFAULT-VALUE}.")
+        description = "none, weight, cost (class ARFF) or error (score ARFF: weights by the squared error a skipped "
+            + "node leaves). Default: ${DEFAULT-VALUE}.")
     String balance;
 
     @Option(names = "--max-instances", paramLabel = "N", defaultValue = "400000",
@@ -80,7 +83,10 @@ public final class TrainCommand implements Callable<Integer> {
         if (!Files.isRegularFile(arff)) {
             throw new UsageException("ARFF file not found: " + arff);
         }
-        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, !noSelect, cutoff);
+        // The ARFF's header says what the model predicts (class or score); options are checked against it.
+        ModelTarget target = Trainer.targetOf(arff);
+        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, !noSelect, cutoff,
+            target);
         TrainingResult result = Trainer.trainFromArff(arff, output, opts, null);
         io.out().print(result.report().toText());
         io.out().println("wrote " + output + " and " + result.report().reportPath());

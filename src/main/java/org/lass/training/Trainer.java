@@ -372,8 +372,12 @@ public final class Trainer {
         }
     }
 
-    /** The target of a lass ARFF, from its last attribute. */
-    static ModelTarget targetOf(Path arff) throws IOException {
+    /**
+     * The target of a lass ARFF, from its last attribute.
+     *
+     * @throws IllegalArgumentException when the file is not an ARFF or its last attribute is no lass target
+     */
+    public static ModelTarget targetOf(Path arff) throws IOException {
         try (InputStream in = open(arff)) {
             ArffLoader loader = new ArffLoader();
             Instances structure;

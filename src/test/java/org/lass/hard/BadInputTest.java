@@ -83,6 +83,10 @@ class BadInputTest {
         // A lass ARFF whose header lost a colour attribute.
         List<String> lines = Files.readAllLines(fixture("paper.arff"));
         Files.write(fixture("missing-attribute.arff"), lines.stream().filter(l -> !l.startsWith("@attribute c11_b")).toList());
+        // The same instances as a score ARFF (the label score instead of the class).
+        Files.write(fixture("score.arff"), lines.stream().map(l -> l.startsWith("@attribute refine")
+            ? "@attribute label_score numeric" : l.replace("\"target\": \"class\"", "\"target\": \"score\"")
+            .replaceAll(",no$", ",0").replaceAll(",yes$", ",0.5")).toList());
         Files.writeString(fixture("empty.sc"), "");
         Files.writeString(fixture("scene.txt"), "image { resolution 32 24 }\n");
         Files.createDirectory(fixture("folder.png"));
@@ -116,6 +120,23 @@ class BadInputTest {
                 "--classifier", "weka.classifiers.Nope"), "weka.classifiers.Nope"),
             new Case("unknown classifier (train)", 2, o -> new String[] {"train", fixture("paper.arff").toString(), "-o",
                 o.resolve("m.model").toString(), "--classifier", "nope"}, "nope"),
+            new Case("unknown target", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--target", "regression"), "regression", "class or score"),
+            new Case("target without --train", 2, o -> render(EDGES, "--target", "score"), "--target", "--train"),
+            new Case("class classifier for a score target", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--target", "score", "--classifier", "j48"), "j48", "predicts a class"),
+            new Case("score classifier for a class target", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--classifier", "m5p"), "m5p", "predicts a number"),
+            new Case("error balance for a class target", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--balance", "error"), "--balance error", "score"),
+            new Case("cost balance for a score target", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--target", "score", "--classifier", "reptree", "--balance", "cost"), "--balance cost"),
+            new Case("unknown balance", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--balance", "fair"), "fair", "error"),
+            new Case("class classifier on a score ARFF (train)", 2, o -> new String[] {"train", fixture("score.arff").toString(),
+                "-o", o.resolve("m.model").toString(), "--classifier", "nb"}, "nb", "label score"),
+            new Case("error balance on a class ARFF (train)", 2, o -> new String[] {"train", fixture("paper.arff").toString(),
+                "-o", o.resolve("m.model").toString(), "--balance", "error"}, "--balance error"),
             new Case("unknown back end", 2, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
                 "--backend", "gpu"), "gpu"),
             new Case("unknown output format", 2, o -> render(EDGES, "-o", o.resolve("x.gif").toString()), "x.gif", ".png"),
