@@ -52,7 +52,8 @@ public final class BenchCommand implements Callable<Integer> {
         description = "Instances the trainer keeps (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
     int maxInstances;
 
-    @Option(names = "--quick", description = "Fewer variants: extended features, mean label, J48 only.")
+    @Option(names = "--quick", description = "The best of each kind only: J48 on class labels and REPTree on the label "
+        + "score, context features (default: every feature set x model kind x weighting).")
     boolean quick;
 
     @Option(names = "--paper-table", description = "Write the paper's Figure 1 table (NB, DT, NB+, DT+ at depths 1 and 2) instead.")
@@ -142,9 +143,7 @@ public final class BenchCommand implements Callable<Integer> {
         c.trainFolds = folds;
         c.trainMaxInstances = maxInstances;
         if (quick) {
-            c.classifiers = new String[] {"j48"};
-            c.featureSets = new org.lass.features.FeatureSet[] {org.lass.features.FeatureSet.EXTENDED};
-            c.labels = new org.lass.features.LabelKind[] {org.lass.features.LabelKind.MEAN};
+            c.models = BenchRunner.quickMatrix(c.levelScale, c.classThreshold);
         }
         new BenchRunner(c, io.err()).run();
         io.out().println("wrote " + folder.resolve("README.md") + ", results.csv, speed-vs-error.png, heatmaps/");
