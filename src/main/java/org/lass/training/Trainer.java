@@ -140,7 +140,7 @@ public final class Trainer {
         Spec spec = parseClassifier(opts.classifier, target);
         Labels labels = Labels.of(target, known, opts.balance, arff);
         LoadedData loaded = load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet(),
-            labels.score() ? labels.threshold() : null);
+            labels.score() ? labels.threshold() : null, labels.levelScale());
         if (loaded.skippedMissingClass > 0) {
             warnings.add(loaded.skippedMissingClass + " instances without a class value were skipped");
         }
@@ -401,18 +401,19 @@ public final class Trainer {
      * How the trainer reads an instance's label: the class, or "score > T" for score ARFFs; and
      * the label kind for error weights.
      */
-    record Labels(ModelTarget target, double threshold, LabelKind kind) {
-        static final Labels CLASS = new Labels(ModelTarget.CLASS, Double.NaN, null);
+    record Labels(ModelTarget target, double threshold, LabelKind kind, double levelScale) {
+        static final Labels CLASS = new Labels(ModelTarget.CLASS, Double.NaN, null, 1.0);
 
         static Labels of(ModelTarget target, ModelInfo known, Balance balance, Path arff) {
             Double threshold = known == null ? null : known.threshold();
             LabelKind kind = known == null ? null : known.labelKind();
+            double scale = known == null ? org.lass.features.LabelRule.PAPER_LEVEL_SCALE : known.levelScale();
             if (target == ModelTarget.CLASS) {
                 if (balance == Balance.ERROR) {
                     throw new IllegalArgumentException("balance error weighs nodes by their label score, which a class ARFF"
                         + " does not hold: write a score ARFF (--target score)");
                 }
-                return new Labels(ModelTarget.CLASS, threshold == null ? Double.NaN : threshold, kind);
+                return new Labels(ModelTarget.CLASS, threshold == null ? Double.NaN : threshold, kind, scale);
             }
             if (threshold == null) {
                 throw new IllegalArgumentException("score ARFF " + arff + " does not give its label threshold T (no lass-info"
@@ -425,7 +426,12 @@ public final class Trainer {
             if (balance == Balance.ERROR && kind == null) {
                 throw new IllegalArgumentException("balance error needs the label kind (mean or mse) of score ARFF " + arff);
             }
-            return new Labels(target, threshold, kind);
+            return new Labels(target, threshold, kind, scale);
+        }
+
+        /** The score's divisor at a node's level: the label threshold there is T times this. */
+        double levelFactor(double level) {
+            return levelScale == 1.0 ? 1.0 : Math.pow(levelScale, level);
         }
 
         boolean score() {
@@ -433,8 +439,12 @@ public final class Trainer {
         }
 
         boolean yes(Instance x) {
-            return score() ? x.classValue() > threshold : x.classValue() == 1;
+            return score() ? x.classValue() > threshold * levelFactor(x.value(0)) : x.classValue() == 1;
         }
+    }
+
+    private static double levelFactor(double levelScale, double level) {
+        return levelScale == 1.0 ? 1.0 : Math.pow(levelScale, level);
     }
 
     static J48 j48(double confidence, int minLeaf) {
@@ -459,16 +469,23 @@ public final class Trainer {
      * @param expected the feature set the caller expects, or {@code null} to take the ARFF's
      */
     public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected) throws IOException {
-        return load(arff, maxInstances, seed, expected, null);
+        return load(arff, maxInstances, seed, expected, null, 1.0);
+    }
+
+    /** As {@link #load(Path, int, long, FeatureSet, Double, double)} with one threshold for every level. */
+    public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected, Double threshold)
+        throws IOException {
+        return load(arff, maxInstances, seed, expected, threshold, 1.0);
     }
 
     /**
      * As {@link #load(Path, int, long, FeatureSet)}; for a score ARFF ({@code threshold} = its label
      * threshold T, required) the kept stratum is the nodes with score above
-     * {@link #SCORE_KEEP_FRACTION} T, the sampled one the rest, and the counts are of score > T.
+     * {@link #SCORE_KEEP_FRACTION} T, the sampled one the rest, and the counts are of score > T;
+     * T is scaled by {@code levelScale^level} (feature 0) as the label rule does.
      */
-    public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected, Double threshold)
-        throws IOException {
+    public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected, Double threshold,
+                                  double levelScale) throws IOException {
         if (!Files.isRegularFile(arff)) {
             throw new IOException("ARFF file not found: " + arff);
         }
@@ -505,16 +522,17 @@ public final class Trainer {
                 throw new IllegalArgumentException("score ARFF " + arff + " needs its label threshold T to be loaded");
             }
             double keepAbove = score ? SCORE_KEEP_FRACTION * threshold : 0.5;
+            double scaleBase = levelScale;
             Instance row;
             try {
                 while ((row = loader.getNextInstance(structure)) != null) {
                     double[] values = row.toDoubleArray();
                     if (Utils.isMissingValue(values[classIndex])) {
                         skipped++;
-                    } else if (score && values[classIndex] > threshold) {
+                    } else if (score && values[classIndex] > threshold * levelFactor(scaleBase, values[0])) {
                         scoreYes++;
                         yes.offer(values);
-                    } else if (values[classIndex] > keepAbove) {
+                    } else if (values[classIndex] > keepAbove * (score ? levelFactor(scaleBase, values[0]) : 1)) {
                         yes.offer(values);
                     } else {
                         no.offer(values);
@@ -551,7 +569,8 @@ public final class Trainer {
             // Counts of the label (score > T), as for class ARFFs.
             long keptScoreYes = 0;
             for (int i = 0; i < data.numInstances(); i++) {
-                keptScoreYes += data.instance(i).classValue() > threshold ? 1 : 0;
+                keptScoreYes += data.instance(i).classValue() > threshold * levelFactor(levelScale,
+                    data.instance(i).value(0)) ? 1 : 0;
             }
             long all = totalYes + totalNo;
             return new LoadedData(data, set, all - scoreYes, scoreYes, data.numInstances() - keptScoreYes, keptScoreYes, skipped);
@@ -764,6 +783,12 @@ public final class Trainer {
                     throw new IllegalStateException("classifier failed during cross-validation: " + e.getMessage(), e);
                 }
                 out[1][i] = x.classValue();
+                if (labels.score()) {
+                    // Scores relative to their level's threshold factor, so one T and one set of cutoffs apply.
+                    double f = labels.levelFactor(x.value(0));
+                    out[0][i] /= f;
+                    out[1][i] /= f;
+                }
                 out[2][i] = x.weight();
             }
             perFold[fold] = out;

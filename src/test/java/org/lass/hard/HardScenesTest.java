@@ -162,9 +162,9 @@ class HardScenesTest {
     void oracleAndLearnedStayWithinMeasuredBounds(Hard.Scene s) throws IOException {
         LoadedScene scene = Hard.load(s.path());
         ImageBuffer full = Hard.image(Hard.renderLass(scene, new RenderSession("full",
-            Policies.factory("full", LabelKind.MEAN, 0)), new RenderOptions()));
+            Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))), new RenderOptions()));
         RenderSession oracleSession = new RenderSession("oracle",
-            Policies.factory("oracle", LabelKind.MEAN, Double.parseDouble(Hard.THRESHOLD)));
+            Policies.factory("oracle", new org.lass.features.LabelRule(LabelKind.MEAN, Double.parseDouble(Hard.THRESHOLD), 1.0)));
         ImageBuffer oracle = Hard.image(Hard.renderLass(scene, oracleSession, new RenderOptions()));
         ModelFile modelFile = ModelFile.load(model(s));
         RenderSession learnedSession = new RenderSession("learned",

@@ -90,13 +90,13 @@ class NonFiniteTest {
         LoadedScene scene = Hard.load(SCENE);
         FeatureSchema schema = FeatureSchema.of(FeatureSet.EXTENDED);
         long[] rows = {0};
-        TrainingObserver observer = new TrainingObserver(schema, LabelKind.MSE, 0.05, (features, score, refine) -> {
+        TrainingObserver observer = new TrainingObserver(schema, new org.lass.features.LabelRule(LabelKind.MSE, 0.05, 1.0), (features, score, refine) -> {
             for (double v : features) {
                 assertTrue(Double.isFinite(v), "feature " + v);
             }
             rows[0]++;
         });
-        Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", LabelKind.MEAN, 0))
+        Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0)))
             .addObserver(observer), new RenderOptions());
         assertTrue(observer.nonFiniteCorners() > 0);
         assertEquals(Long.parseLong(m.group(3)), observer.nonFiniteCorners(), "the MEAN and MSE runs see the same corners");
@@ -137,7 +137,7 @@ class NonFiniteTest {
         scene.apply(new RenderOptions().sampler("bucket").antiAliasing(2, 2));
         CapturingDisplay stock = new CapturingDisplay();
         Renderer.render(scene, stock);
-        CapturingDisplay full = Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", LabelKind.MEAN, 0)),
+        CapturingDisplay full = Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))),
             new RenderOptions().antiAliasing(0, 2));
         assertArrayEquals(stock.rgbPixels(), full.rgbPixels(), "NaN for NaN, bit for bit");
         ImageBuffer image = Hard.image(full);
@@ -170,9 +170,9 @@ class NonFiniteTest {
     void errorReportCountsNonFinitePixels() {
         LoadedScene scene = Hard.load(SCENE);
         ImageBuffer full = Hard.image(Hard.renderLass(scene, new RenderSession("full",
-            Policies.factory("full", LabelKind.MEAN, 0)), new RenderOptions()));
+            Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))), new RenderOptions()));
         ImageBuffer oracle = Hard.image(Hard.renderLass(scene, new RenderSession("oracle",
-            Policies.factory("oracle", LabelKind.MEAN, 0.05)), new RenderOptions()));
+            Policies.factory("oracle", new org.lass.features.LabelRule(LabelKind.MEAN, 0.05, 1.0))), new RenderOptions()));
         ErrorReport report = ErrorMetrics.compare(oracle, full);
         long either = 0;
         for (int y = 0; y < full.height(); y++) {

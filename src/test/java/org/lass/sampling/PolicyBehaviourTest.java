@@ -81,7 +81,7 @@ class PolicyBehaviourTest {
         };
         TestScenes.Capture[] images = new TestScenes.Capture[2];
         for (int run = 0; run < 2; run++) {
-            RenderSession session = new RenderSession("oracle", st -> new OraclePolicy(LabelKind.MEAN, threshold));
+            RenderSession session = new RenderSession("oracle", st -> new OraclePolicy(new org.lass.features.LabelRule(LabelKind.MEAN, threshold, 1.0)));
             if (run == 0) {
                 session.addObserver(checker);
             }
@@ -140,7 +140,7 @@ class PolicyBehaviourTest {
         List<List<String>> streams = new ArrayList<>();
         for (int threads = 1; threads <= 2; threads++) {
             List<String> lines = new ArrayList<>();
-            TrainingObserver obs = new TrainingObserver(FeatureSchema.of(FeatureSet.EXTENDED), LabelKind.MEAN, 0.05,
+            TrainingObserver obs = new TrainingObserver(FeatureSchema.of(FeatureSet.EXTENDED), new org.lass.features.LabelRule(LabelKind.MEAN, 0.05, 1.0),
                 (f, score, r) -> lines.add(java.util.Arrays.toString(f) + score + r));
             render(TestScenes.spheres(W, H), new RenderSession("full", st -> new FullPolicy()).addObserver(obs), 0, 2,
                 "gaussian", threads);

@@ -200,7 +200,7 @@ class ScoreTrainerTest {
         assertTrue(r.report().options().contains("balance=error"));
         assertTrue(r.report().regression().correlation() > 0.2, "correlation " + r.report().regression().correlation());
         // Training weights: mean 1 relative to the loaded weights, larger for large-error level-0 nodes.
-        Trainer.Labels labels = new Trainer.Labels(ModelTarget.SCORE, T, LabelKind.MSE);
+        Trainer.Labels labels = new Trainer.Labels(ModelTarget.SCORE, T, LabelKind.MSE, 1.0);
         Instances loaded = Trainer.load(data, 400_000, 1, FeatureSet.PAPER, T).data();
         Instances weighted = Trainer.reweighted(loaded, Balance.ERROR, labels);
         double sum = 0;
