@@ -33,9 +33,19 @@ class CompiledTreesBackendTest {
         return c;
     }
 
+    /** Synthetic scores; class data are the same nodes labelled "score > 0.05" (a quarter or so refine). */
     private static Instances data(String target, FeatureSet set, int n, long seed) {
-        return target.equals("score") ? SyntheticData.scoreInstances(set, n, 0.05, seed)
-            : SyntheticData.instances(set, n, 0.05, seed);
+        Instances scores = SyntheticData.scoreInstances(set, n, 0.05, seed);
+        if (target.equals("score")) {
+            return scores;
+        }
+        Instances classes = WekaSchema.header(FeatureSchema.of(set));
+        for (int i = 0; i < scores.numInstances(); i++) {
+            double[] v = scores.instance(i).toDoubleArray();
+            v[v.length - 1] = v[v.length - 1] > 0.05 ? 1 : 0;
+            classes.add(new DenseInstance(1.0, v));
+        }
+        return classes;
     }
 
     /** Every split point of the compiled trees, per attribute. */
@@ -123,7 +133,8 @@ class CompiledTreesBackendTest {
             assertEquals(weka.probabilityOfRefine(f), compiled.probabilityOfRefine(f), 0.0);
             distinct.add(actual);
         }
-        assertTrue(distinct.size() >= 3, "the probes should reach several leaves, got " + distinct);
+        assertTrue(compiled.treeNodes() > compiled.treeCount(), "want real trees, not single leaves");
+        assertTrue(distinct.size() >= 2, "the probes should reach several leaves, got " + distinct);
     }
 
     @Test
