@@ -95,8 +95,8 @@ public final class BenchRunner {
 
     /**
      * Every feature set with the three main kinds (J48 on class labels, REPTree on the score
-     * unweighted and error-weighted), the ensembles, M5P, an unbalanced J48 and naive Bayes on the
-     * context features, and the paper's own rule (paper features, J48, T 0.1, one threshold for all
+     * unweighted and error-weighted), the ensembles (random forest, boosted REPTrees) and an
+     * unbalanced J48 on the context features, and the paper's own rule (paper features, J48, T 0.1, one threshold for all
      * levels) as the baseline the project started from.
      */
     public static List<ModelSpec> fullMatrix(double levelScale, double classThreshold) {
@@ -104,18 +104,16 @@ public final class BenchRunner {
         for (FeatureSet fs : FeatureSet.values()) {
             Variant cls = new Variant(fs, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
             Variant score = new Variant(fs, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
-            m.add(new ModelSpec("j48", Balance.WEIGHT, cls));
+            m.add(new ModelSpec(J48, Balance.WEIGHT, cls));
             m.add(new ModelSpec("reptree", Balance.NONE, score));
             m.add(new ModelSpec("reptree", Balance.ERROR, score));
         }
         Variant cls = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
         Variant score = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
-        m.add(new ModelSpec("j48", Balance.NONE, cls));
-        m.add(new ModelSpec("nb", Balance.WEIGHT, cls));
+        m.add(new ModelSpec(J48, Balance.NONE, cls));
         m.add(new ModelSpec("rf", Balance.NONE, score));
         m.add(new ModelSpec("boost", Balance.NONE, score));
-        m.add(new ModelSpec("m5p", Balance.NONE, score));
-        m.add(new ModelSpec("j48", Balance.WEIGHT,
+        m.add(new ModelSpec(J48, Balance.WEIGHT,
             new Variant(FeatureSet.PAPER, LabelKind.MEAN, 0.1, LabelRule.PAPER_LEVEL_SCALE, ModelTarget.CLASS)));
         return m;
     }
@@ -124,8 +122,14 @@ public final class BenchRunner {
     public static List<ModelSpec> quickMatrix(double levelScale, double classThreshold) {
         Variant cls = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
         Variant score = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
-        return List.of(new ModelSpec("j48", Balance.WEIGHT, cls), new ModelSpec("reptree", Balance.NONE, score));
+        return List.of(new ModelSpec(J48, Balance.WEIGHT, cls), new ModelSpec("reptree", Balance.NONE, score));
     }
+
+    /**
+     * The bench's J48: fixed parameters (leaves of at least 25 weighted instances) instead of the
+     * trainer's cross-validated C/M grid, which cost a minute per model for no better curve.
+     */
+    static final String J48 = "j48 -C 0.25 -M 25";
 
     private final Config config;
     private final PrintStream log;
@@ -253,7 +257,7 @@ public final class BenchRunner {
                 progress("rendering " + method + " at " + cheapest.settings() + " for its wall time");
                 Run r = Run.lass(scene, grid, new RenderSession("learned", policy(spec, backend, cut)));
                 rows.add(row(method, cheapest.settings() + " (timed)", r, true, trainSeconds, size));
-                if (spec.variant().featureSet() == FeatureSet.CONTEXT && spec.classifier().equals("j48")
+                if (spec.variant().featureSet() == FeatureSet.CONTEXT && spec.classifier().equals(J48)
                     && spec.balance() == Balance.WEIGHT) {
                     heatmap("learned-" + spec.id(), r);
                 }
@@ -466,7 +470,7 @@ public final class BenchRunner {
     /** One model of the bench: a classifier spec ({@code j48}, {@code reptree}, ...) and a weighting, on a training set. */
     public record ModelSpec(String classifier, Balance balance, Variant variant) {
         public String id() {
-            return classifier + "-" + balance.id() + "-" + variant.id();
+            return classifier.split(" ")[0] + "-" + balance.id() + "-" + variant.id();
         }
     }
 }

@@ -42,7 +42,8 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
         if (model == null && trainTarget == null) {
             // Fails now, with the list of names, for an unknown policy.
-            Policies.factory(policyName, rule());
+            Policies.factory(policyName, new org.lass.features.LabelRule(label, threshold,
+                org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE));
         }
     }
 

@@ -263,7 +263,7 @@ public final class Trainer {
 
     /** Options of the short names when none are given: fixed, fast settings (no grid search). */
     static final String REPTREE_DEFAULTS = "-M 20";
-    static final String FOREST_DEFAULTS = "-I 30 -depth 12 -M 5 -num-slots 1";
+    static final String FOREST_DEFAULTS = "-I 10 -depth 8 -M 20 -num-slots 1";
     static final String M5P_DEFAULTS = "-M 20";
     static final String BOOST_SCORE_DEFAULTS = "-S 0.5 -I 20 -W " + REPTree.class.getName() + " -- -M 20 -L 6";
     static final String BOOST_CLASS_DEFAULTS = "-I 20 -W " + REPTree.class.getName() + " -- -M 20 -L 6";

@@ -73,7 +73,8 @@ class HardPropertiesTest {
         }
 
         Node node() {
-            return new Node().set(grid(), 0, 0, step, level, 0.1f);
+            // A top-level node: its own corners are the coarse grid, so context features are defined.
+            return new Node().set(grid(), 0, 0, step, level, 0.1f).topStep(step);
         }
 
         /** The same node mirrored or transposed: slot (x, y) takes the values of {@code source(x, y)}. */

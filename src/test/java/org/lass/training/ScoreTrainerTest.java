@@ -129,8 +129,8 @@ class ScoreTrainerTest {
         assertEquals(20.0, ((REPTree) Trainer.parseClassifier("reptree").template()).getMinNum());
         assertEquals(5.0, ((REPTree) Trainer.parseClassifier("reptree -M 5").template()).getMinNum());
         RandomForest rf = (RandomForest) Trainer.parseClassifier("rf", ModelTarget.SCORE).template();
-        assertEquals(30, rf.getNumIterations());
-        assertEquals(12, rf.getMaxDepth());
+        assertEquals(10, rf.getNumIterations());
+        assertEquals(8, rf.getMaxDepth());
         assertInstanceOf(AdditiveRegression.class, Trainer.parseClassifier("boost", ModelTarget.SCORE).template());
         assertInstanceOf(weka.classifiers.meta.LogitBoost.class, Trainer.parseClassifier("boost", ModelTarget.CLASS).template());
         assertInstanceOf(M5P.class, Trainer.parseClassifier("m5p", ModelTarget.SCORE).template());
