@@ -163,8 +163,8 @@ class LearnedContextTest {
 
     @Test
     void contextModelsTakeFewerSamplesThanFullWithBoundedError() {
-        // Measured at 96x54 (full depth 18.4 samples/px): score model at threshold 0.025 about 9.3 samples/px at
-        // 46 dB, J48 at cutoff 0.3 about 8.6 at 44 dB; the bounds leave room for a different but sound model.
+        // Measured at 96x54 (full depth 18.55 samples/px): score model at threshold 0.025 8.43 samples/px at 44.2 dB,
+        // J48 at cutoff 0.3 7.68 at 44.1 dB; the bounds leave room for a different but sound model.
         RenderSession byScore = new RenderSession("learned",
             LearnedPolicy.factory(SCHEMA, score.model().backend(true), 0.025, RULE.levelScale())).replayFrom(store);
         ErrorReport scoreError = ErrorMetrics.compare(render(byScore).toLinearImage(), reference);
@@ -175,9 +175,9 @@ class LearnedContextTest {
             + " samples/px %.2f dB", fullSamples, byScore.primarySamplesPerPixel(), scoreError.psnr(),
             byClass.primarySamplesPerPixel(), classError.psnr());
         System.out.println("LearnedContextTest measured: " + measured);
-        assertTrue(byScore.primarySamplesPerPixel() < 0.75 * fullSamples, measured);
-        assertTrue(byClass.primarySamplesPerPixel() < 0.75 * fullSamples, measured);
-        assertTrue(scoreError.psnr() > 40, measured);
-        assertTrue(classError.psnr() > 38, measured);
+        assertTrue(byScore.primarySamplesPerPixel() < 0.6 * fullSamples, measured);
+        assertTrue(byClass.primarySamplesPerPixel() < 0.6 * fullSamples, measured);
+        assertTrue(scoreError.psnr() > 41, measured);
+        assertTrue(classError.psnr() > 41, measured);
     }
 }
