@@ -14,7 +14,8 @@ public final class LassFlags {
     String policy;
 
     @Option(names = "--threshold", paramLabel = "T",
-        description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: 0.1.")
+        description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: 0.1 "
+            + "(0.05 with --learn).")
     Double threshold;
 
     @Option(names = "--level-scale", paramLabel = "F",
@@ -33,18 +34,18 @@ public final class LassFlags {
     Path train;
 
     @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
-        description = "With --train: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
-            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
+        description = "With --train or --learn: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
+            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE} (with --learn: fixed -C 0.25 -M 25).")
     String classifier;
 
     @Option(names = "--target", paramLabel = "WHAT",
-        description = "With --train: what the model predicts, class (refine yes/no) or score (the label score, a "
+        description = "With --train or --learn: what the model predicts, class (refine yes/no) or score (the label score, a "
             + "regression; refine when it exceeds a threshold). Default: class.")
     String target;
 
     @Option(names = "--features", paramLabel = "SET",
-        description = "With --train: paper (level and corner colours) or extended (plus instance, shader, normals, "
-            + "contrast, alpha). Default: paper.")
+        description = "With --train or --learn: paper (level and corner colours), extended (plus instance, shader, "
+            + "normals, contrast, alpha) or context (plus the neighbourhood). Default: paper (context with --learn).")
     String features;
 
     @Option(names = "--arff", paramLabel = "FILE",
@@ -56,36 +57,51 @@ public final class LassFlags {
     int folds;
 
     @Option(names = "--seed", paramLabel = "S", defaultValue = "1",
-        description = "With --train: seed of cross-validation and subsampling. Default: ${DEFAULT-VALUE}.")
+        description = "With --train or --learn: seed of cross-validation and subsampling. Default: ${DEFAULT-VALUE}.")
     long seed;
 
     @Option(names = "--balance", paramLabel = "HOW", defaultValue = "weight",
-        description = "With --train: class balance, none, weight (instance weights), cost (Weka's cost-sensitive "
+        description = "With --train or --learn: class balance, none, weight (instance weights), cost (Weka's cost-sensitive "
             + "wrapper; class target) or error (weights by the squared error a skipped node leaves; score target). "
             + "Default: ${DEFAULT-VALUE}.")
     String balance;
 
-    @Option(names = "--max-instances", paramLabel = "N", defaultValue = "400000",
-        description = "With --train: most instances Weka loads (all positives, a weighted sample of negatives). "
-            + "Default: ${DEFAULT-VALUE}.")
-    int maxInstances;
+    @Option(names = "--max-instances", paramLabel = "N",
+        description = "With --train or --learn: most instances Weka loads (all positives, a weighted sample of "
+            + "negatives). Default: 400000 (--train), 100000 (--learn).")
+    Integer maxInstances;
 
     @Option(names = "--no-select", description = "With --train and j48: keep Weka's default pruning instead of choosing "
         + "the smallest tree within 0.2 F1 points of the best.")
     boolean noSelect;
+
+    @Option(names = "--learn",
+        description = "Learn inside the render: a share of the buckets (a lattice over the image) at full depth, "
+            + "a fixed-parameter model trained on their nodes in memory, then the other buckets with it.")
+    boolean learn;
+
+    @Option(names = "--learn-share", paramLabel = "F",
+        description = "With --learn: share of the buckets rendered at full depth for training, in (0, 1). "
+            + "Default: 0.1 (one bucket in ten).")
+    Double learnShare;
+
+    @Option(names = "--save-model", paramLabel = "MODEL",
+        description = "With --learn: write the trained model (a lass model file, for --adaptive).")
+    Path saveModel;
 
     @Option(names = "--adaptive", paramLabel = "MODEL",
         description = "Render with the learned policy of a lass model file (or a Weka .model with --arff's header).")
     Path adaptive;
 
     @Option(names = "--cutoff", paramLabel = "P",
-        description = "With --adaptive: refine when the model's probability of refine is at least P (default 0.5); "
+        description = "With --adaptive or --learn: refine when the model's probability of refine is at least P "
+            + "(default: the model's own, else 0.5; with --learn " + LassRun.LEARN_CUTOFF_TEXT + "); "
             + "for a model of the label score, when the predicted score is at least P*F^level (default: the model's "
             + "label threshold T and level scale F).")
     Double cutoff;
 
     @Option(names = "--backend", paramLabel = "NAME", defaultValue = "auto",
-        description = "With --adaptive: auto (compiled for J48, Weka otherwise), weka or compiled. Default: ${DEFAULT-VALUE}.")
+        description = "With --adaptive or --learn: auto (compiled for J48, Weka otherwise), weka or compiled. Default: ${DEFAULT-VALUE}.")
     String backend;
 
     @Option(names = "--heatmap", paramLabel = "FILE.png",
@@ -101,6 +117,6 @@ public final class LassFlags {
 
     /** Whether any flag needs lass's own sampler. */
     boolean usesLassSampler() {
-        return policy != null || train != null || adaptive != null || heatmap != null;
+        return policy != null || train != null || adaptive != null || learn || heatmap != null;
     }
 }

@@ -24,7 +24,10 @@ import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
+import org.lass.sampling.LearnBuckets;
+import org.lass.sampling.LearnPlan;
 import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.PhaseStats;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.RenderSession;
@@ -38,6 +41,7 @@ import org.lass.scene.RenderSummary;
 import org.lass.scene.SceneSettings;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Balance;
+import org.lass.training.InstanceSample;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
@@ -48,6 +52,13 @@ import org.lass.training.TrainingResult;
  * reference. Flags are checked before anything is rendered, so a bad one costs nothing.
  */
 final class LassRun {
+    /** {@code --learn}'s defaults: label threshold, cutoff on P(refine), instances kept in memory (docs/design.md). */
+    static final double LEARN_THRESHOLD = 0.05;
+    static final double LEARN_CUTOFF = 0.4;
+    static final String LEARN_CUTOFF_TEXT = "0.4";
+    static final int LEARN_MAX_INSTANCES = 100_000;
+    static final int TRAIN_MAX_INSTANCES = 400_000;
+
     private final LassFlags flags;
     private RenderSession session;
     private ArffStreamWriter arffWriter;
@@ -65,6 +76,11 @@ final class LassRun {
     private ModelTarget target = ModelTarget.CLASS;
     private SceneSettings settings;
     private ImageBuffer referenceImage;
+    private double learnShare;
+    private int learnBuckets;
+    private int totalBuckets;
+    private volatile InstanceSample learnSample;
+    private Trainer.FixedTraining learned;
 
     LassRun(LassFlags flags) {
         this.flags = flags;
@@ -76,6 +92,23 @@ final class LassRun {
         if (f.train != null && f.adaptive != null) {
             throw new UsageException("--train and --adaptive cannot be used together: train first, then render with the model");
         }
+        if (f.learn && (f.train != null || f.adaptive != null)) {
+            throw new UsageException("--learn trains inside the render: it cannot be combined with "
+                + (f.train != null ? "--train" : "--adaptive") + " (--save-model keeps the model it trains)");
+        }
+        if (f.learn && f.policy != null) {
+            throw new UsageException("--policy cannot be combined with --learn (full-depth buckets, then learned ones)");
+        }
+        if (!f.learn && f.learnShare != null) {
+            throw new UsageException("--learn-share needs --learn");
+        }
+        if (!f.learn && f.saveModel != null) {
+            throw new UsageException("--save-model needs --learn (--train writes its model itself)");
+        }
+        if (f.learnShare != null && !(f.learnShare > 0 && f.learnShare < 1)) {
+            throw new UsageException("--learn-share must be in (0, 1), got " + f.learnShare);
+        }
+        learnShare = f.learnShare == null ? LearnBuckets.DEFAULT_SHARE : f.learnShare;
         if (f.policy != null && (f.train != null || f.adaptive != null)) {
             throw new UsageException("--policy cannot be combined with --train (always full) or --adaptive (always learned)");
         }
@@ -88,7 +121,7 @@ final class LassRun {
             parse(() -> Policies.factory(f.policy, new LabelRule(LabelKind.MEAN, 0.1, LabelRule.DEFAULT_LEVEL_SCALE)));
         }
         label = f.label == null ? LabelKind.MEAN : parse(() -> LabelKind.parse(f.label));
-        threshold = f.threshold == null ? 0.1 : f.threshold;
+        threshold = f.threshold != null ? f.threshold : f.learn ? LEARN_THRESHOLD : 0.1;
         if (!(threshold >= 0) || Double.isInfinite(threshold)) {
             throw new UsageException("--threshold must be a finite number >= 0, got " + f.threshold);
         }
@@ -98,13 +131,14 @@ final class LassRun {
         if (f.cutoff != null && !(f.cutoff >= 0) || f.cutoff != null && Double.isInfinite(f.cutoff)) {
             throw new UsageException("--cutoff must be a finite number >= 0, got " + f.cutoff);
         }
-        if (f.cutoff != null && f.adaptive == null && f.train == null) {
-            throw new UsageException("--cutoff needs --adaptive MODEL (or --train, for the report's headline figures)");
+        if (f.cutoff != null && f.adaptive == null && f.train == null && !f.learn) {
+            throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
+                + " figures)");
         }
         if (f.cutoff != null && f.train != null && f.cutoff > 1) {
             throw new UsageException("--cutoff must be in [0, 1] with --train, got " + f.cutoff);
         }
-        cutoff = f.cutoff == null ? 0.5 : f.cutoff;
+        cutoff = f.cutoff != null ? f.cutoff : f.learn ? LEARN_CUTOFF : 0.5;
         if (!f.backend.equals("auto") && !f.backend.equals("weka") && !f.backend.equals("compiled")) {
             throw new UsageException("unknown --backend '" + f.backend + "' (expected auto, weka or compiled)");
         }
@@ -120,10 +154,25 @@ final class LassRun {
                 requireWritableTarget(f.arff, "--arff");
             }
             target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
-            trainerOptions = trainerOptions(f.classifier, f.folds, f.seed, f.maxInstances, f.balance, !f.noSelect,
-                cutoff, target);
+            trainerOptions = trainerOptions(f.classifier, f.folds, f.seed,
+                f.maxInstances == null ? TRAIN_MAX_INSTANCES : f.maxInstances, f.balance, !f.noSelect, cutoff, target);
+        } else if (f.learn) {
+            target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
+            if (target == ModelTarget.CLASS && cutoff > 1) {
+                throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+            }
+            if (target == ModelTarget.SCORE && f.cutoff == null) {
+                cutoff = threshold;
+            }
+            // Checks classifier, balance and instance limit as training would; the cutoff here is the report's only.
+            trainerOptions = trainerOptions(f.classifier, f.folds, f.seed,
+                f.maxInstances == null ? LEARN_MAX_INSTANCES : f.maxInstances, f.balance, false, 0.5, target);
+            featureSet = featureSet == null ? FeatureSet.CONTEXT : featureSet;
+            if (f.saveModel != null) {
+                requireWritableTarget(f.saveModel, "--save-model");
+            }
         } else if (f.target != null) {
-            throw new UsageException("--target is a training option: use it with --train");
+            throw new UsageException("--target is a training option: use it with --train or --learn");
         }
         if (f.adaptive != null && !Files.isRegularFile(f.adaptive)) {
             throw new UsageException("model file not found: " + f.adaptive);
@@ -244,6 +293,8 @@ final class LassRun {
             arffWriter = new ArffStreamWriter(arffPath, schema, info, target);
             trainingObserver = new TrainingObserver(schema, rule, arffWriter::write);
             session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(trainingObserver);
+        } else if (flags.learn) {
+            prepareLearning(scene);
         } else if (flags.adaptive != null) {
             model = ModelFile.load(flags.adaptive);
             model.checkFits(settings.aaMin(), settings.aaMax(), featureSet, flags.label == null ? null : label,
@@ -259,6 +310,8 @@ final class LassRun {
             if (backend.predictsScore()) {
                 cutoff = flags.cutoff != null ? flags.cutoff
                     : model.info().threshold() != null ? model.info().threshold() : 0.1;
+            } else if (flags.cutoff == null && model.info().cutoff() != null) {
+                cutoff = model.info().cutoff();
             } else if (cutoff > 1) {
                 throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
             }
@@ -272,6 +325,40 @@ final class LassRun {
         session.register();
         LassSampler.register();
         return new RenderOptions().sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id());
+    }
+
+    /**
+     * {@code --learn}: the session renders the lattice's buckets at full depth into an in-memory
+     * sample, trains with fixed parameters between the phases, and renders the rest with the model.
+     */
+    private void prepareLearning(LoadedScene scene) {
+        if (settings.aaMax() <= 0 || settings.aaMax() <= settings.aaMin()) {
+            throw new UsageException("nothing to learn at -aa " + settings.aaMin() + " " + settings.aaMax()
+                + ": --learn needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
+        }
+        int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
+        int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
+        totalBuckets = bucketsX * bucketsY;
+        learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);
+        if (learnBuckets == 0) {
+            throw new UsageException("--learn-share " + learnShare + " leaves no training bucket in a " + settings.width()
+                + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets): give a larger share or image");
+        }
+        FeatureSchema schema = FeatureSchema.of(featureSet);
+        ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
+        learnSample = new InstanceSample(trainerOptions.maxInstances, trainerOptions.seed, target == ModelTarget.SCORE,
+            threshold, rule.levelScale());
+        trainingObserver = new TrainingObserver(schema, rule, (features, score, refine) ->
+            learnSample.accept(features, score, refine));
+        boolean compiled = !flags.backend.equals("weka");
+        LearnPlan plan = new LearnPlan(learnShare, trainingObserver, grid -> {
+            learned = Trainer.trainFixed(learnSample, flags.classifier, trainerOptions.balance, info);
+            learnSample = null;
+            model = learned.model();
+            backend = model.backend(compiled);
+            return LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale());
+        });
+        session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
     }
 
     private ModelInfo trainingInfo(LoadedScene scene) {
@@ -314,6 +401,10 @@ final class LassRun {
                     .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
                     .writePng(flags.heatmap);
                 summary.add("heatmap", flags.heatmap.toString());
+            }
+            if (learned != null && flags.saveModel != null) {
+                model = model.save(flags.saveModel);
+                summary.add("model", flags.saveModel.toString());
             }
             if (arffWriter != null) {
                 arffWriter.close();
@@ -378,6 +469,9 @@ final class LassRun {
             + cutoff + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
             + ", level scale " + rule.levelScale() + ")" : ""));
         summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", session.primarySamplesPerPixel()));
+        if (flags.learn) {
+            describeLearning(s, summary);
+        }
         StringBuilder levels = new StringBuilder();
         for (int i = 0; i < c.levels(); i++) {
             if (i > 0) {
@@ -394,6 +488,41 @@ final class LassRun {
         if (c.nonFiniteSamples > 0) {
             summary.add("non-finite samples", Long.toString(c.nonFiniteSamples));
         }
+    }
+
+    /** The split of a {@code --learn} render: full-depth buckets, training, adaptive buckets. */
+    private void describeLearning(SamplerSettings s, RenderSummary summary) {
+        PhaseStats full = session.fullDepthPhase();
+        PhaseStats adaptive = session.adaptivePhase();
+        if (full != null) {
+            summary.add("full-depth buckets", String.format(Locale.ROOT, "%d of %d (share %s), %.2f s, %.3f samples/pixel",
+                full.buckets(), totalBuckets, trimmed(learnShare), full.seconds(), full.samplesPerPixel(s)));
+        }
+        if (learned != null) {
+            Trainer.LoadedData d = learned.data();
+            summary.add("training", String.format(Locale.ROOT, "%.2f s, %s on %d of %d instances (%d refine), no"
+                    + " cross-validation", session.learnNanos() / 1e9, classifierText(), d.data().numInstances(),
+                d.totalNo() + d.totalYes(), d.totalYes()));
+            if (learned.constant()) {
+                summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
+            }
+        }
+        if (adaptive != null) {
+            summary.add("adaptive buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", adaptive.buckets(),
+                adaptive.seconds(), adaptive.samplesPerPixel(s)));
+        }
+    }
+
+    private String classifierText() {
+        String options = model.info().classifierOptions();
+        String name = model.info().classifierClass();
+        name = name.substring(name.lastIndexOf('.') + 1);
+        return options == null || options.isBlank() ? name : name + " " + options;
+    }
+
+    private static String trimmed(double v) {
+        String text = String.format(Locale.ROOT, "%.4f", v);
+        return text.replaceAll("0+$", "").replaceAll("\\.$", "");
     }
 
     private static int maxOf(int[] values) {

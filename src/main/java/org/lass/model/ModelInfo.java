@@ -28,6 +28,7 @@ public final class ModelInfo {
     private final Integer aaMaxDepth;
     private final Double threshold;
     private final Double levelScale;
+    private final Double cutoff;
     private final String classifierClass;
     private final String classifierOptions;
     private final String trainingScene;
@@ -48,6 +49,7 @@ public final class ModelInfo {
         aaMaxDepth = b.aaMaxDepth;
         threshold = b.threshold;
         levelScale = b.levelScale;
+        cutoff = b.cutoff;
         classifierClass = b.classifierClass;
         classifierOptions = b.classifierOptions;
         trainingScene = b.trainingScene;
@@ -74,6 +76,7 @@ public final class ModelInfo {
         b.aaMaxDepth = aaMaxDepth;
         b.threshold = threshold;
         b.levelScale = levelScale;
+        b.cutoff = cutoff;
         b.classifierClass = classifierClass;
         b.classifierOptions = classifierOptions;
         b.trainingScene = trainingScene;
@@ -125,6 +128,15 @@ public final class ModelInfo {
      */
     public double levelScale() {
         return levelScale == null ? org.lass.features.LabelRule.PAPER_LEVEL_SCALE : levelScale;
+    }
+
+    /**
+     * The cutoff on P(refine) the model was made for (a render that learned its model records the
+     * one it rendered with); {@code --adaptive} uses it when no {@code --cutoff} is given. Null
+     * (0.5 applies) for models trained by {@code train} and for score models.
+     */
+    public Double cutoff() {
+        return cutoff;
     }
 
     public String classifierClass() {
@@ -201,6 +213,9 @@ public final class ModelInfo {
         if (levelScale != null) {
             m.put("levelScale", levelScale);
         }
+        if (cutoff != null) {
+            m.put("cutoff", cutoff);
+        }
         m.put("classifierClass", classifierClass);
         m.put("classifierOptions", classifierOptions);
         m.put("trainingScene", trainingScene);
@@ -243,6 +258,11 @@ public final class ModelInfo {
             throw new IllegalArgumentException("metadata field levelScale is not a positive number");
         }
         b.levelScale = scale == null ? null : ((Number) scale).doubleValue();
+        Object cut = m.get("cutoff");
+        if (cut != null && !(cut instanceof Number n && n.doubleValue() >= 0 && n.doubleValue() <= 1)) {
+            throw new IllegalArgumentException("metadata field cutoff is not a number in [0, 1]");
+        }
+        b.cutoff = cut == null ? null : ((Number) cut).doubleValue();
         b.classifierClass = string(m, "classifierClass");
         b.classifierOptions = string(m, "classifierOptions");
         b.trainingScene = string(m, "trainingScene");
@@ -327,6 +347,7 @@ public final class ModelInfo {
         private Integer aaMaxDepth;
         private Double threshold;
         private Double levelScale;
+        private Double cutoff;
         private String classifierClass;
         private String classifierOptions;
         private String trainingScene;
@@ -366,6 +387,12 @@ public final class ModelInfo {
 
         public Builder levelScale(Double v) {
             levelScale = v;
+            return this;
+        }
+
+        /** The cutoff on P(refine) the model was made for, in [0, 1] (class models). */
+        public Builder cutoff(Double v) {
+            cutoff = v;
             return this;
         }
 

@@ -58,6 +58,11 @@ public final class LassSampler implements ImageSampler {
         UI.printInfo(Module.BCKT, "  * Subpixel jitter:    %s", settings.useJitter ? "on" : "off");
         UI.printInfo(Module.BCKT, "  * Refine policy:      %s", session.policyName());
         UI.printInfo(Module.BCKT, "  * Pixel filter:       %s", settings.filterName);
+        LearnPlan plan = session.learnPlan();
+        if (plan != null) {
+            UI.printInfo(Module.BCKT, "  * Learning:           %d of %d buckets at full depth first (share %s)",
+                LearnBuckets.count(bucketsX, bucketsY, plan.share()), bucketsX * bucketsY, plan.share());
+        }
         return true;
     }
 
@@ -80,11 +85,100 @@ public final class LassSampler implements ImageSampler {
         int buckets = bucketCoords.length / 2;
         UI.taskStart("Rendering", 0, buckets);
         long start = System.nanoTime();
+        Progress progress = new Progress();
+        Throwable failure;
+        LearnPlan plan = session.learnPlan();
+        if (plan == null) {
+            int[] all = new int[buckets];
+            for (int b = 0; b < buckets; b++) {
+                all[b] = b;
+            }
+            PhaseResult only = runPhase(all, session.policyFactory(), session.observers(), display, samplesPerPixel,
+                total, threadCount, progress);
+            failure = only.failure;
+        } else {
+            failure = renderLearning(plan, display, samplesPerPixel, total, threadCount, progress);
+        }
+        UI.taskStop();
+        session.finished(System.nanoTime() - start);
+        display.imageEnd();
+        if (failure != null) {
+            throw new RenderFailure("render failed: " + failure.getMessage(), failure);
+        }
+    }
+
+    /**
+     * The two phases of a {@link LearnPlan}: the chosen buckets in bucket order with the session's
+     * policy and the plan's observer (sequence = position among the chosen), the learner on this
+     * thread, then the other buckets in bucket order with the learned policy.
+     */
+    private Throwable renderLearning(LearnPlan plan, Display display, int[] samplesPerPixel, RenderCounters total,
+                                     int threadCount, Progress progress) {
+        SamplerSettings s = settings;
+        int bucketsX = (s.imageWidth + s.bucketSize - 1) / s.bucketSize;
+        int bucketsY = (s.imageHeight + s.bucketSize - 1) / s.bucketSize;
+        boolean[] chosen = LearnBuckets.select(bucketsX, bucketsY, plan.share());
+        int buckets = bucketCoords.length / 2;
+        int[] positionInPhase = new int[buckets];
+        List<Integer> first = new ArrayList<>();
+        List<Integer> rest = new ArrayList<>();
+        for (int b = 0; b < buckets; b++) {
+            boolean full = chosen[bucketCoords[2 * b] + bucketCoords[2 * b + 1] * bucketsX];
+            positionInPhase[b] = full ? first.size() : rest.size();
+            (full ? first : rest).add(b);
+        }
+        if (first.isEmpty()) {
+            return new IllegalStateException("the learning share " + plan.share() + " leaves no full-depth bucket in "
+                + bucketsX + "x" + bucketsY);
+        }
+        List<BucketObserver> firstObservers = new ArrayList<>(session.observers());
+        BucketObserver training = plan.observer();
+        firstObservers.add((sequence, geometry, grid) -> training.bucketDone(positionInPhase[sequence], geometry, grid));
+        PhaseResult full = runPhase(toArray(first), session.policyFactory(), firstObservers, display, samplesPerPixel,
+            total, threadCount, progress);
+        if (full.failure != null || session.isCancelled() || UI.taskCanceled()) {
+            session.learned(full.stats, 0, null);
+            return full.failure;
+        }
+        long t0 = System.nanoTime();
+        PolicyFactory learned;
+        try {
+            UI.printInfo(Module.BCKT, "lass: learning from %d full-depth buckets ...", first.size());
+            learned = plan.learner().learn(s);
+        } catch (Exception | LinkageError e) {
+            session.learned(full.stats, System.nanoTime() - t0, null);
+            return e;
+        }
+        long learnNanos = System.nanoTime() - t0;
+        PhaseResult adaptive = runPhase(toArray(rest), learned, session.observers(), display, samplesPerPixel, total,
+            threadCount, progress);
+        session.learned(full.stats, learnNanos, adaptive.stats);
+        return adaptive.failure;
+    }
+
+    private static int[] toArray(List<Integer> list) {
+        int[] a = new int[list.size()];
+        for (int i = 0; i < a.length; i++) {
+            a[i] = list.get(i);
+        }
+        return a;
+    }
+
+    private record PhaseResult(PhaseStats stats, Throwable failure) {
+    }
+
+    /** Renders the given buckets (indices into the bucket order) on the render threads; returns when all are done. */
+    private PhaseResult runPhase(int[] buckets, PolicyFactory policies, List<BucketObserver> observers, Display display,
+                                 int[] samplesPerPixel, RenderCounters total, int threadCount, Progress progress) {
+        SamplerSettings s = settings;
+        long start = System.nanoTime();
+        RenderCounters phase = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());
         List<Worker> workers = new ArrayList<>();
-        Dispatcher dispatcher = new Dispatcher(buckets);
+        Dispatcher dispatcher = new Dispatcher(buckets, progress);
         for (int t = 0; t < threadCount; t++) {
-            RefinePolicy policy = session.policyFactory().create(s);
-            Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay()), display, dispatcher);
+            RefinePolicy policy = policies.create(s);
+            Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay()), display,
+                dispatcher, observers);
             w.setPriority(scene.getThreadPriority());
             workers.add(w);
             w.start();
@@ -101,35 +195,48 @@ public final class LassSampler implements ImageSampler {
                 UI.printError(Module.BCKT, "Bucket processing was interrupted");
             }
             scene.accumulateStats(w.refiner.intersectionState());
-            total.add(w.refiner.counters());
+            phase.add(w.refiner.counters());
             if (failure == null && w.failure != null) {
                 failure = w.failure;
             }
         }
-        UI.taskStop();
-        session.finished(System.nanoTime() - start);
-        display.imageEnd();
-        if (failure != null) {
-            throw new RenderFailure("render failed: " + failure.getMessage(), failure);
+        total.add(phase);
+        long pixels = 0;
+        for (int b : buckets) {
+            int x0 = bucketCoords[2 * b] * s.bucketSize;
+            int y0 = bucketCoords[2 * b + 1] * s.bucketSize;
+            pixels += (long) Math.min(s.bucketSize, s.imageWidth - x0) * Math.min(s.bucketSize, s.imageHeight - y0);
+        }
+        return new PhaseResult(new PhaseStats(buckets.length, pixels, phase, System.nanoTime() - start), failure);
+    }
+
+    /** Buckets done over all phases, for Sunflow's progress display. */
+    private static final class Progress {
+        private int done;
+
+        synchronized void advance() {
+            UI.taskUpdate(done++);
         }
     }
 
-    /** Hands out bucket indices in order; stops when cancelled or when a worker failed. */
+    /** Hands out a phase's bucket indices in order; stops when cancelled or when a worker failed. */
     private final class Dispatcher {
-        private final int buckets;
+        private final int[] buckets;
+        private final Progress progress;
         private int next;
         private volatile boolean stop;
 
-        Dispatcher(int buckets) {
+        Dispatcher(int[] buckets, Progress progress) {
             this.buckets = buckets;
+            this.progress = progress;
         }
 
         synchronized int nextBucket() {
-            if (stop || next >= buckets || session.isCancelled() || UI.taskCanceled()) {
+            if (stop || next >= buckets.length || session.isCancelled() || UI.taskCanceled()) {
                 return -1;
             }
-            UI.taskUpdate(next);
-            return next++;
+            progress.advance();
+            return buckets[next++];
         }
 
         void stop() {
@@ -142,14 +249,17 @@ public final class LassSampler implements ImageSampler {
         private final BucketRefiner refiner;
         private final Display display;
         private final Dispatcher dispatcher;
+        private final List<BucketObserver> observers;
         private volatile Throwable failure;
 
-        Worker(int threadId, BucketRefiner refiner, Display display, Dispatcher dispatcher) {
+        Worker(int threadId, BucketRefiner refiner, Display display, Dispatcher dispatcher,
+               List<BucketObserver> observers) {
             super("lass-bucket-" + threadId);
             this.threadId = threadId;
             this.refiner = refiner;
             this.display = display;
             this.dispatcher = dispatcher;
+            this.observers = observers;
         }
 
         @Override
@@ -157,7 +267,7 @@ public final class LassSampler implements ImageSampler {
             try {
                 for (int b; !isInterrupted() && (b = dispatcher.nextBucket()) >= 0; ) {
                     refiner.renderBucket(display, bucketCoords[2 * b], bucketCoords[2 * b + 1], b, threadId,
-                        session.observers());
+                        observers);
                 }
             } catch (Throwable t) {
                 failure = t;

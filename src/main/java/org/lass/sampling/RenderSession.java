@@ -28,6 +28,10 @@ public final class RenderSession {
     private volatile int[] samplesPerPixel;
     private volatile long renderNanos;
     private volatile int threads;
+    private volatile LearnPlan learnPlan;
+    private volatile PhaseStats fullDepthPhase;
+    private volatile PhaseStats adaptivePhase;
+    private volatile long learnNanos;
 
     public RenderSession(String policyName, PolicyFactory policyFactory) {
         this.id = "session-" + NEXT_ID.getAndIncrement();
@@ -82,6 +86,41 @@ public final class RenderSession {
 
     FullDepthStore replay() {
         return replay;
+    }
+
+    /**
+     * Renders in two phases: the plan's share of buckets with this session's policy (full depth)
+     * and the plan's observer, then its learner, then the rest with the learned policy.
+     */
+    public RenderSession learnFirst(LearnPlan plan) {
+        this.learnPlan = plan;
+        return this;
+    }
+
+    /** The learning plan, or null for a one-phase render. */
+    public LearnPlan learnPlan() {
+        return learnPlan;
+    }
+
+    void learned(PhaseStats fullDepth, long learnNanos, PhaseStats adaptive) {
+        this.fullDepthPhase = fullDepth;
+        this.learnNanos = learnNanos;
+        this.adaptivePhase = adaptive;
+    }
+
+    /** A learning render's first phase (full-depth buckets), or null. */
+    public PhaseStats fullDepthPhase() {
+        return fullDepthPhase;
+    }
+
+    /** A learning render's second phase (the buckets rendered with the learned policy), or null. */
+    public PhaseStats adaptivePhase() {
+        return adaptivePhase;
+    }
+
+    /** Wall time of a learning render's learner (training), between the phases. */
+    public long learnNanos() {
+        return learnNanos;
     }
 
     /** Asks a running render to stop after its current buckets. */

@@ -40,7 +40,7 @@ public final class SamplerSettings {
     public SamplerSettings(Options options, int imageWidth, int imageHeight) {
         this.imageWidth = imageWidth;
         this.imageHeight = imageHeight;
-        bucketSize = clamp(options.getInt("bucket.size", 32), 16, 512);
+        bucketSize = clampBucketSize(options.getInt("bucket.size", 32));
         bucketOrder = options.getString("bucket.order", "hilbert");
         minDepth = clamp(options.getInt("aa.min", 0), -4, 5);
         maxDepth = clamp(options.getInt("aa.max", 0), minDepth, 5);
@@ -79,6 +79,11 @@ public final class SamplerSettings {
     /** Number of levels at which nodes are decided (from the coarsest down to one above the finest). */
     public int decisionLevels() {
         return Integer.numberOfTrailingZeros(maxStep) - Integer.numberOfTrailingZeros(minStep);
+    }
+
+    /** The bucket size the sampler uses for a requested {@code bucket.size} (Sunflow's clamp to [16, 512]). */
+    public static int clampBucketSize(int requested) {
+        return clamp(requested, 16, 512);
     }
 
     private static int clamp(int v, int lo, int hi) {

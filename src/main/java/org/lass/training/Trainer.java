@@ -255,6 +255,75 @@ public final class Trainer {
         return new TrainingResult(model, report);
     }
 
+    // ---------------------------------------------------------------- fixed-parameter training
+
+    /**
+     * J48's fixed parameters when no selection runs: pruning confidence 0.25 (Weka's default) and
+     * at least 25 (weighted) instances per leaf, the bench's J48 since the feature and model study
+     * (docs/design.md: context features, class labels at T 0.05, level scale 2, 0.73x the samples
+     * of Sunflow's contrast 0.1 at its PSNR), where the cross-validated C/M grid cost a minute per
+     * model for no better curve.
+     */
+    public static final double FIXED_CONFIDENCE = 0.25;
+    public static final int FIXED_MIN_LEAF = 25;
+
+    /**
+     * What {@link #trainFixed} made.
+     *
+     * @param model the trained model with its metadata (not saved)
+     * @param data the kept instances and the true counts
+     * @param constant whether the data held a single class and the model always or never refines
+     * @param warnings what the caller should tell the user
+     * @param trainMillis time to build the classifier (data preparation included)
+     */
+    public record FixedTraining(ModelFile model, LoadedData data, boolean constant, List<String> warnings,
+                                long trainMillis) {
+    }
+
+    /**
+     * Trains in seconds: no cross-validation and no selection grid. A plain {@code j48} gets
+     * {@link #FIXED_CONFIDENCE} and {@link #FIXED_MIN_LEAF}; other specs their own (fixed) options.
+     * Class data of a single class give a {@link ConstantClassifier} (never or always refine), as
+     * {@link #trainFromArff} does.
+     *
+     * @param info what is known of the data: feature set and target (required), label kind,
+     *     threshold T and level scale (required for a score target), depths, scene
+     * @throws IllegalArgumentException for a bad classifier or balance, or a sample without instances
+     */
+    public static FixedTraining trainFixed(InstanceSample sample, String classifier, Balance balance, ModelInfo info) {
+        long start = System.nanoTime();
+        if (info.featureSet() == null || info.target() == null) {
+            throw new IllegalArgumentException("fixed training needs the feature set and the target");
+        }
+        ModelTarget target = info.target();
+        Spec spec = parseClassifier(classifier, target);
+        Labels labels = Labels.of(target, info, balance, null);
+        Instances structure = WekaSchema.header(FeatureSchema.of(info.featureSet()), target);
+        LoadedData loaded = sample.toData(structure, info.featureSet(), "the training buckets");
+        List<String> warnings = new ArrayList<>();
+        Classifier model;
+        boolean constant = false;
+        if (!labels.score() && (loaded.totalYes == 0 || loaded.totalNo == 0)) {
+            boolean allYes = loaded.totalNo == 0;
+            warnings.add("the training data hold only refine=" + (allYes ? "yes" : "no") + " instances: the model "
+                + (allYes ? "always" : "never") + " refines");
+            model = new ConstantClassifier(allYes ? 1 : 0);
+            constant = true;
+        } else {
+            Classifier template = spec.plainJ48 ? j48(FIXED_CONFIDENCE, FIXED_MIN_LEAF) : spec.template;
+            model = build(template, loaded.data, balance, labels);
+        }
+        ModelInfo full = info.toBuilder()
+            .classifier(model.getClass().getName(), ModelFile.options(model))
+            .instances(loaded.totalNo, loaded.totalYes)
+            .wekaVersion(weka.core.Version.VERSION)
+            .createdAt(Instant.now().toString())
+            .origin(ModelInfo.ORIGIN_TRAINED)
+            .build();
+        ModelFile file = ModelFile.of(model, structure, full);
+        return new FixedTraining(file, loaded, constant, List.copyOf(warnings), (System.nanoTime() - start) / 1_000_000);
+    }
+
     // ---------------------------------------------------------------- classifier specs
 
     /** A parsed classifier spec: an untrained, configured classifier. */
@@ -489,13 +558,7 @@ public final class Trainer {
         if (!Files.isRegularFile(arff)) {
             throw new IOException("ARFF file not found: " + arff);
         }
-        Random random = new Random(seed);
-        // Class ARFFs: yes and no. Score ARFFs: "yes" holds the nodes above the keep share of T, "no" the rest.
-        Reservoir yes = new Reservoir(maxInstances, random);
-        Reservoir no = new Reservoir(maxInstances, random);
-        long skipped = 0;
-        long scoreYes = 0;
-        boolean score;
+        InstanceSample sample = null;
         Instances structure;
         FeatureSet set;
         try (InputStream in = open(arff)) {
@@ -516,106 +579,26 @@ public final class Trainer {
                 throw new IllegalArgumentException("ARFF " + arff + " does not fit the " + set.id() + " feature set: " + mismatch);
             }
             structure.setClassIndex(structure.numAttributes() - 1);
-            int classIndex = structure.classIndex();
-            score = structure.classAttribute().isNumeric();
+            boolean score = structure.classAttribute().isNumeric();
             if (score && threshold == null) {
                 throw new IllegalArgumentException("score ARFF " + arff + " needs its label threshold T to be loaded");
             }
-            double keepAbove = score ? SCORE_KEEP_FRACTION * threshold : 0.5;
-            double scaleBase = levelScale;
+            sample = new InstanceSample(maxInstances, seed, score, threshold, levelScale);
             Instance row;
             try {
                 while ((row = loader.getNextInstance(structure)) != null) {
-                    double[] values = row.toDoubleArray();
-                    if (Utils.isMissingValue(values[classIndex])) {
-                        skipped++;
-                    } else if (score && values[classIndex] > threshold * levelFactor(scaleBase, values[0])) {
-                        scoreYes++;
-                        yes.offer(values);
-                    } else if (values[classIndex] > keepAbove * (score ? levelFactor(scaleBase, values[0]) : 1)) {
-                        yes.offer(values);
-                    } else {
-                        no.offer(values);
-                    }
+                    sample.offer(row.toDoubleArray());
                 }
             } catch (IOException | RuntimeException e) {
                 throw new IllegalArgumentException("bad data in ARFF " + arff + ": " + e.getMessage());
             }
         }
-        long totalYes = yes.seen;
-        long totalNo = no.seen;
-        if (totalYes + totalNo == 0) {
-            throw new IllegalArgumentException("ARFF " + arff + " holds no instances");
-        }
-        long keepYes = totalYes;
-        long keepNo = totalNo;
-        if (totalYes + totalNo > maxInstances) {
-            // All positives while they leave room for at least a tenth of the limit in negatives.
-            keepNo = Math.max(maxInstances - totalYes, Math.min(totalNo, maxInstances / 10));
-            keepYes = Math.min(totalYes, maxInstances - keepNo);
-        }
-        Instances data = new Instances(structure, (int) (keepYes + keepNo));
-        List<double[]> keptYes = yes.take((int) keepYes, random);
-        List<double[]> keptNo = no.take((int) keepNo, random);
-        double yesWeight = keepYes == 0 ? 1 : (double) totalYes / keepYes;
-        double noWeight = keepNo == 0 ? 1 : (double) totalNo / keepNo;
-        for (double[] v : keptYes) {
-            data.add(new DenseInstance(yesWeight, v));
-        }
-        for (double[] v : keptNo) {
-            data.add(new DenseInstance(noWeight, v));
-        }
-        if (score) {
-            // Counts of the label (score > T), as for class ARFFs.
-            long keptScoreYes = 0;
-            for (int i = 0; i < data.numInstances(); i++) {
-                keptScoreYes += data.instance(i).classValue() > threshold * levelFactor(levelScale,
-                    data.instance(i).value(0)) ? 1 : 0;
-            }
-            long all = totalYes + totalNo;
-            return new LoadedData(data, set, all - scoreYes, scoreYes, data.numInstances() - keptScoreYes, keptScoreYes, skipped);
-        }
-        return new LoadedData(data, set, totalNo, totalYes, keepNo, keepYes, skipped);
+        return sample.toData(structure, set, "ARFF " + arff);
     }
 
     private static InputStream open(Path file) throws IOException {
         InputStream in = new java.io.BufferedInputStream(Files.newInputStream(file), 1 << 16);
         return file.getFileName().toString().endsWith(".gz") ? new GZIPInputStream(in, 1 << 16) : in;
-    }
-
-    /** Uniform sample of at most {@code capacity} items of a stream (Algorithm R). */
-    private static final class Reservoir {
-        final int capacity;
-        final Random random;
-        final List<double[]> items = new ArrayList<>();
-        long seen;
-
-        Reservoir(int capacity, Random random) {
-            this.capacity = capacity;
-            this.random = random;
-        }
-
-        void offer(double[] item) {
-            seen++;
-            if (items.size() < capacity) {
-                items.add(item);
-            } else {
-                long j = random.nextLong(seen);
-                if (j < capacity) {
-                    items.set((int) j, item);
-                }
-            }
-        }
-
-        /** A uniform subset of {@code count} of the kept items, in stream order when all are taken. */
-        List<double[]> take(int count, Random rnd) {
-            if (count >= items.size()) {
-                return items;
-            }
-            List<double[]> copy = new ArrayList<>(items);
-            Collections.shuffle(copy, rnd);
-            return copy.subList(0, count);
-        }
     }
 
     // ---------------------------------------------------------------- training and CV

@@ -1,0 +1,15 @@
+package org.lass.sampling;
+
+/**
+ * The step between the two phases of a render that learns ({@link LearnPlan}): called once on
+ * the rendering thread after the last full-depth bucket, it turns what the plan's observer kept
+ * into the policy of the remaining buckets.
+ */
+@FunctionalInterface
+public interface Learner {
+    /**
+     * @param settings the render's grid settings
+     * @return the policy factory of the adaptive buckets
+     */
+    PolicyFactory learn(SamplerSettings settings) throws Exception;
+}

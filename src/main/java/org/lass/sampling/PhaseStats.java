@@ -1,0 +1,20 @@
+package org.lass.sampling;
+
+/**
+ * What one phase of a learning render ({@link LearnPlan}) cost.
+ *
+ * @param buckets buckets rendered in the phase
+ * @param pixels image pixels those buckets cover
+ * @param counters the phase's counters, summed over threads
+ * @param nanos wall time of the phase
+ */
+public record PhaseStats(int buckets, long pixels, RenderCounters counters, long nanos) {
+    /** Primary samples (eye rays) per pixel of the phase's buckets, filter border included. */
+    public double samplesPerPixel(SamplerSettings settings) {
+        return pixels == 0 ? 0 : (double) counters.samplesTaken * settings.samplesPerPoint / pixels;
+    }
+
+    public double seconds() {
+        return nanos / 1e9;
+    }
+}
