@@ -68,7 +68,7 @@ public final class LassFlags {
 
     @Option(names = "--max-instances", paramLabel = "N",
         description = "With --train or --learn: most instances Weka loads (all positives, a weighted sample of "
-            + "negatives). Default: 400000 (--train), 100000 (--learn).")
+            + "negatives). Default: 400000 (--train), 20000 (--learn).")
     Integer maxInstances;
 
     @Option(names = "--no-select", description = "With --train and j48: keep Weka's default pruning instead of choosing "

@@ -56,7 +56,7 @@ final class LassRun {
     static final double LEARN_THRESHOLD = 0.05;
     static final double LEARN_CUTOFF = 0.4;
     static final String LEARN_CUTOFF_TEXT = "0.4";
-    static final int LEARN_MAX_INSTANCES = 100_000;
+    static final int LEARN_MAX_INSTANCES = 20_000;
     static final int TRAIN_MAX_INSTANCES = 400_000;
 
     private final LassFlags flags;
@@ -81,6 +81,7 @@ final class LassRun {
     private int totalBuckets;
     private volatile InstanceSample learnSample;
     private Trainer.FixedTraining learned;
+    private long compileNanos;
 
     LassRun(LassFlags flags) {
         this.flags = flags;
@@ -355,7 +356,9 @@ final class LassRun {
             learned = Trainer.trainFixed(learnSample, flags.classifier, trainerOptions.balance, info);
             learnSample = null;
             model = learned.model();
+            long compileStart = System.nanoTime();
             backend = model.backend(compiled);
+            compileNanos = System.nanoTime() - compileStart;
             return LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale());
         });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
@@ -500,8 +503,9 @@ final class LassRun {
         }
         if (learned != null) {
             Trainer.LoadedData d = learned.data();
-            summary.add("training", String.format(Locale.ROOT, "%.2f s, %s on %d of %d instances (%d refine), no"
-                    + " cross-validation", session.learnNanos() / 1e9, classifierText(), d.data().numInstances(),
+            summary.add("training", String.format(Locale.ROOT, "%.2f s (%.2f s building, %.2f s compiling), %s on %d of"
+                    + " %d instances (%d refine), no cross-validation", session.learnNanos() / 1e9,
+                learned.trainMillis() / 1e3, compileNanos / 1e9, classifierText(), d.data().numInstances(),
                 d.totalNo() + d.totalYes(), d.totalYes()));
             if (learned.constant()) {
                 summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
