@@ -9,7 +9,7 @@ package org.lass.sampling;
  * shortest vector (the most even spread), so neighbouring chosen buckets are about sqrt(N) apart.
  */
 public final class LearnBuckets {
-    /** Default share: one bucket in ten (measured on the bench scenes, see docs/design.md). */
+    /** Default share: one bucket in ten, as the issue suggests (other shares not measured yet; docs/design.md). */
     public static final double DEFAULT_SHARE = 0.1;
 
     private LearnBuckets() {
