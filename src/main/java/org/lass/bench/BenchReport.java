@@ -114,7 +114,7 @@ final class BenchReport {
             target, contrast.primarySamplesPerPixel(), contrast.wallSeconds()));
         md.append(String.format(Locale.ROOT, "Samples ratio: samples per pixel at that PSNR along the model's replayed"
             + " front over the contrast rule's. Time ratio: the model's cheapest swept point reaching that PSNR, rendered"
-            + " once, over Sunflow's median. Oracle gap: samples ratio minus the best oracle's (%s). Front 45-60 dB:"
+            + " once right after a Sunflow contrast 0.1 render, over that render's time. Oracle gap: samples ratio minus the best oracle's (%s). Front 45-60 dB:"
             + " the largest samples ratio to the contrast front where both reach the PSNR (at or below 1: on or below"
             + " the contrast front).%n%n", fmt(oracle, "%.3f")));
         md.append("| features | model | weighting | samples ratio | time ratio (PSNR) | oracle gap | policy share"
@@ -131,8 +131,10 @@ final class BenchReport {
             String rest = parts.length > 2 ? id.substring(parts[0].length() + parts[1].length() + 2) : "";
             double ratio = ratio(e.getValue(), target, contrast.primarySamplesPerPixel());
             BenchRow t = timed.get(method);
-            String time = t == null ? "n/a" : String.format(Locale.ROOT, "%.3f (%.2f dB)", t.wallSeconds()
-                / contrast.wallSeconds(), t.psnr());
+            double stock = Double.isFinite(t == null ? Double.NaN : t.pairedStockSeconds()) ? t.pairedStockSeconds()
+                : contrast.wallSeconds();
+            String time = t == null ? "n/a" : String.format(Locale.ROOT, "%.3f (%.2f dB)", t.wallSeconds() / stock,
+                t.psnr());
             String share = t == null ? "" : pct(t.policyShare());
             double worst = worstFrontRatio(e.getValue(), contrastFront, 45, 60);
             md.append(String.format(Locale.ROOT, "| %s | %s | %s | %s | %s | %s | %s | %s | %s |%n", rest, kind,

@@ -6,10 +6,19 @@ package org.lass.bench;
  */
 public record BenchRow(String method, String settings, boolean rendered, double primarySamplesPerPixel,
                        double totalRays, double wallSeconds, double trainingSeconds, double policyShare,
-                       double rmse, double psnr, long visibleErrorPixels, String modelSize) {
+                       double rmse, double psnr, long visibleErrorPixels, String modelSize,
+                       double pairedStockSeconds) {
+
+    /** A row without a paired stock render. */
+    public BenchRow(String method, String settings, boolean rendered, double primarySamplesPerPixel,
+                    double totalRays, double wallSeconds, double trainingSeconds, double policyShare,
+                    double rmse, double psnr, long visibleErrorPixels, String modelSize) {
+        this(method, settings, rendered, primarySamplesPerPixel, totalRays, wallSeconds, trainingSeconds, policyShare,
+            rmse, psnr, visibleErrorPixels, modelSize, Double.NaN);
+    }
 
     public static final String CSV_HEADER = "method,settings,source,primary_samples_per_pixel,total_rays,"
-        + "wall_seconds,training_seconds,policy_share,rmse,psnr,visible_error_pixels,model_size";
+        + "wall_seconds,training_seconds,policy_share,rmse,psnr,visible_error_pixels,model_size,paired_stock_seconds";
 
     /** Whether this is Sunflow's own sampler at its default contrast 0.1, the point others are compared with. */
     public boolean isSunflowDefault() {
@@ -27,7 +36,7 @@ public record BenchRow(String method, String settings, boolean rendered, double 
     public String toCsv() {
         return String.join(",", csv(method), csv(settings), source(), num(primarySamplesPerPixel), num(totalRays),
             num(wallSeconds), num(trainingSeconds), num(policyShare), num(rmse), num(psnr),
-            Long.toString(visibleErrorPixels), csv(modelSize));
+            Long.toString(visibleErrorPixels), csv(modelSize), num(pairedStockSeconds));
     }
 
     static String num(double v) {

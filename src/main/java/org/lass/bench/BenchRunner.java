@@ -254,9 +254,15 @@ public final class BenchRunner {
             BenchRow cheapest = cheapestReaching(replayed, contrast.psnr());
             if (cheapest != null) {
                 double cut = cutOf(cheapest);
-                progress("rendering " + method + " at " + cheapest.settings() + " for its wall time");
+                progress("rendering " + method + " at " + cheapest.settings() + ", paired with Sunflow's contrast 0.1,"
+                    + " for its wall time");
+                // Paired with a stock render right before it, so the ratio is measured side by side.
+                double stockSeconds = Run.stock(scene, grid, config.aaMin, config.aaMax, 0.1f).wallSeconds();
                 Run r = Run.lass(scene, grid, new RenderSession("learned", policy(spec, backend, cut)));
-                rows.add(row(method, cheapest.settings() + " (timed)", r, true, trainSeconds, size));
+                BenchRow t = row(method, cheapest.settings() + " (timed)", r, true, trainSeconds, size);
+                rows.add(new BenchRow(t.method(), t.settings(), true, t.primarySamplesPerPixel(), t.totalRays(),
+                    t.wallSeconds(), t.trainingSeconds(), t.policyShare(), t.rmse(), t.psnr(), t.visibleErrorPixels(),
+                    t.modelSize(), stockSeconds));
                 if (spec.variant().featureSet() == FeatureSet.CONTEXT && spec.classifier().equals(J48)
                     && spec.balance() == Balance.WEIGHT) {
                     heatmap("learned-" + spec.id(), r);
