@@ -22,6 +22,6 @@ if [ "${1:-}" = "--publish" ]; then
     for name in "$@"; do publish "$name"; done
     exit 0
 fi
-bench gumbo_teapot.sc 800 450
 bench still_life.sc 320 180
 bench interior.sc 640 360
+bench gumbo_teapot.sc 800 450
