@@ -17,14 +17,16 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /**
- * {@code lass demo}: the whole pipeline on the gumbo-and-teapot scene at a modest resolution. A
- * full-depth training render (the reference), training a J48 on the extended features, a render
- * with the learned policy, and Sunflow's own adaptive render, each compared with the reference;
- * a table of time, samples per pixel and PSNR, and the images, in {@code out/demo/}. Paths are
+ * {@code lass demo}: the user's question answered on the gumbo-and-teapot scene at a modest
+ * resolution: is a learned render, training included, cheaper than Sunflow's own adaptive render
+ * at the same quality? A full-depth render (the reference), a {@code --learn} render (a share of
+ * buckets at full depth, training, the rest learned) and Sunflow's contrast 0.1 render, each
+ * compared with the reference; a table of time, samples per pixel and PSNR, and the images, in
+ * {@code out/demo/}. Paths are
  * relative to the lass folder (system property {@code lass.home}, set by the launcher).
  */
 @Command(name = "demo", mixinStandardHelpOptions = true, separator = " ",
-        description = "Train on the demo scene, render it with the learned policy and with Sunflow's contrast rule, "
+        description = "Render the demo scene with --learn (training included) and with Sunflow's contrast rule, "
                 + "compare both with the full-depth reference; results in out/demo/.")
 public final class DemoCommand implements Callable<Integer> {
     /** The demo scene, relative to the lass folder. */
@@ -41,14 +43,6 @@ public final class DemoCommand implements Callable<Integer> {
     @Option(names = "-resolution", arity = "2", paramLabel = "N",
             description = "Image width and height. Default: 400 225.")
     int[] resolution = {400, 225};
-
-    @Option(names = "--threshold", paramLabel = "T", defaultValue = "0.02",
-            description = "Label threshold of the trained model. Default: ${DEFAULT-VALUE}.")
-    double threshold;
-
-    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
-            description = "Cutoff of the learned policy. Default: ${DEFAULT-VALUE}.")
-    double cutoff;
 
     private final Io io;
 
@@ -71,27 +65,27 @@ public final class DemoCommand implements Callable<Integer> {
         Files.createDirectories(out);
         String scene = home.resolve(SCENE).toString();
         Path reference = out.resolve("reference.png");
-        Path model = out.resolve("gumbo_teapot-j48.model");
+        Path model = out.resolve("gumbo_teapot-learned.model");
         String[] common = {"-resolution", Integer.toString(resolution[0]), Integer.toString(resolution[1]),
             "-aa", "0", "2", "-threads", Integer.toString(threads), "-v", Integer.toString(verbosity)};
         List<Line> lines = new ArrayList<>();
 
-        io.err().println("[demo] 1/4 full-depth render, streaming training instances, training J48 ...");
-        String full = render(concat(new String[] {scene, "--train", model.toString(), "--features", "extended",
-            "--threshold", Double.toString(threshold), "--folds", "5", "--max-instances", "150000",
-            "-o", reference.toString()}, common));
+        io.err().println("[demo] 1/4 full-depth render (the reference the others are measured against) ...");
+        String full = render(concat(new String[] {scene, "--policy", "full", "-o", reference.toString()}, common));
         lines.add(line("full depth (aa 2 2, reference)", full, null));
 
-        io.err().println("[demo] 2/4 learned policy ...");
-        String learned = render(concat(new String[] {scene, "--adaptive", model.toString(), "--cutoff",
-            Double.toString(cutoff), "--reference", reference.toString(), "--heatmap",
-            out.resolve("learned-heatmap.png").toString(), "-o", out.resolve("learned.png").toString()}, common));
-        lines.add(line("lass learned (J48, cutoff " + cutoff + ")", learned, learned));
+        io.err().println("[demo] 2/4 lass --learn: a share of buckets at full depth, training, the rest learned ...");
+        String learned = render(concat(new String[] {scene, "--learn", "--save-model", model.toString(),
+            "--reference", reference.toString(), "--heatmap", out.resolve("learned-heatmap.png").toString(),
+            "-o", out.resolve("learned.png").toString()}, common));
+        Line learnedLine = line("lass --learn (training included)", learned, learned);
+        lines.add(learnedLine);
 
         io.err().println("[demo] 3/4 Sunflow's own adaptive sampler (contrast 0.1) ...");
         String stock = render(concat(new String[] {scene, "-sampler", "bucket", "-contrast", "0.1",
             "--reference", reference.toString(), "-o", out.resolve("sunflow-contrast.png").toString()}, common));
-        lines.add(line("Sunflow bucket, contrast 0.1", stock, stock));
+        Line stockLine = line("Sunflow bucket, contrast 0.1", stock, stock);
+        lines.add(stockLine);
 
         io.err().println("[demo] 4/4 Sunflow's rule through lass's sampler, for its heatmap ...");
         String heat = render(concat(new String[] {scene, "--policy", "contrast", "--heatmap",
@@ -107,8 +101,14 @@ public final class DemoCommand implements Callable<Integer> {
             table.append(String.format(Locale.ROOT, "%-38s %9.2f %12.3f %9s %14s%n", l.method(), l.seconds(), l.samples(),
                 l.psnr(), l.visible()));
         }
+        table.append(String.format(Locale.ROOT, "%n--learn against Sunflow's contrast 0.1: %.3fx the samples, %.3fx the time"
+            + " (training and its full-depth buckets included), PSNR %s against %s dB.%n", learnedLine.samples()
+            / stockLine.samples(), learnedLine.seconds() / stockLine.seconds(), learnedLine.psnr(), stockLine.psnr()));
+        table.append("--learn's split: full-depth buckets ").append(value(learned, "full-depth buckets"))
+            .append("; training ").append(value(learned, "training")).append("; adaptive buckets ")
+            .append(value(learned, "adaptive buckets")).append('\n');
         table.append(String.format(Locale.ROOT, "%nTimes are single renders on this machine (see ./lass bench for medians"
-            + " and curves); the full-depth time includes streaming the training instances, not training.%n"));
+            + " and curves). The model --learn trained is in %s (use it with --adaptive).%n", model));
         table.append("Images: ").append(out).append(" (reference.png, learned.png, sunflow-contrast.png, *-heatmap.png)\n");
         AtomicFiles.writeString(out.resolve("summary.txt"), table.toString(), "demo summary");
         io.out().print(table);

@@ -35,7 +35,7 @@ public final class LassFlags {
 
     @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
         description = "With --train or --learn: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
-            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE} (with --learn: fixed -C 0.25 -M 25).")
+            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE} (fixed -C 0.25 -M 25 unless --select).")
     String classifier;
 
     @Option(names = "--target", paramLabel = "WHAT",
@@ -45,7 +45,7 @@ public final class LassFlags {
 
     @Option(names = "--features", paramLabel = "SET",
         description = "With --train or --learn: paper (level and corner colours), extended (plus instance, shader, "
-            + "normals, contrast, alpha) or context (plus the neighbourhood). Default: paper (context with --learn).")
+            + "normals, contrast, alpha) or context (plus the neighbourhood). Default: context.")
     String features;
 
     @Option(names = "--arff", paramLabel = "FILE",
@@ -71,8 +71,11 @@ public final class LassFlags {
             + "negatives). Default: 400000 (--train), 20000 (--learn).")
     Integer maxInstances;
 
-    @Option(names = "--no-select", description = "With --train and j48: keep Weka's default pruning instead of choosing "
-        + "the smallest tree within 0.2 F1 points of the best.")
+    @Option(names = "--select", description = "With --train and a plain j48: choose pruning confidence and leaf size by "
+        + "cross-validation (the smallest tree within 0.2 F1 points of the best) instead of the fixed -C 0.25 -M 25.")
+    boolean select;
+
+    @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")
     boolean noSelect;
 
     @Option(names = "--learn",

@@ -156,7 +156,7 @@ final class LassRun {
             }
             target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
             trainerOptions = trainerOptions(f.classifier, f.folds, f.seed,
-                f.maxInstances == null ? TRAIN_MAX_INSTANCES : f.maxInstances, f.balance, !f.noSelect, cutoff, target);
+                f.maxInstances == null ? TRAIN_MAX_INSTANCES : f.maxInstances, f.balance, f.select && !f.noSelect, cutoff, target);
         } else if (f.learn) {
             target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
             if (target == ModelTarget.CLASS && cutoff > 1) {
@@ -279,7 +279,7 @@ final class LassRun {
                 throw new UsageException("nothing to learn at -aa " + settings.aaMin() + " " + settings.aaMax()
                     + ": training needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
             }
-            FeatureSet fs = featureSet == null ? FeatureSet.PAPER : featureSet;
+            FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
             featureSet = fs;
             FeatureSchema schema = FeatureSchema.of(fs);
             if (flags.arff != null) {

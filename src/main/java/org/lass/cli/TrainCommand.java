@@ -46,7 +46,11 @@ public final class TrainCommand implements Callable<Integer> {
         description = "Most instances loaded (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
     int maxInstances;
 
-    @Option(names = "--no-select", description = "For j48: keep Weka's default pruning instead of the smallest good tree.")
+    @Option(names = "--select", description = "For a plain j48: choose pruning confidence and leaf size by cross-validation "
+        + "(the smallest tree within 0.2 F1 points of the best) instead of the fixed -C 0.25 -M 25.")
+    boolean select;
+
+    @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")
     boolean noSelect;
 
     @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
@@ -85,7 +89,7 @@ public final class TrainCommand implements Callable<Integer> {
         }
         // The ARFF's header says what the model predicts (class or score); options are checked against it.
         ModelTarget target = Trainer.targetOf(arff);
-        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, !noSelect, cutoff,
+        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, select && !noSelect, cutoff,
             target);
         TrainingResult result = Trainer.trainFromArff(arff, output, opts, null);
         io.out().print(result.report().toText());

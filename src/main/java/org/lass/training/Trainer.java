@@ -195,6 +195,10 @@ public final class Trainer {
                     trainMillis = (System.nanoTime() - t0) / 1_000_000;
                 }
             } else {
+                if (spec.plainJ48) {
+                    // No grid: the fixed parameters measured on the bench (docs/design.md).
+                    template = j48(FIXED_CONFIDENCE, FIXED_MIN_LEAF);
+                }
                 finalModel = build(template, data, opts.balance, labels);
                 trainMillis = (System.nanoTime() - t0) / 1_000_000;
             }
