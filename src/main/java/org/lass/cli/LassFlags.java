@@ -33,9 +33,10 @@ public final class LassFlags {
             + "MODEL (with its report MODEL.json).")
     Path train;
 
-    @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
+    @Option(names = "--classifier", paramLabel = "SPEC",
         description = "With --train or --learn: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
-            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE} (fixed -C 0.25 -M 25 unless --select).")
+            + "'weka.classifiers.CLASS OPTIONS'. Default: j48 with --train (fixed -C 0.25 -M 25 unless --select), "
+            + "reptree (-M 20) with --learn.")
     String classifier;
 
     @Option(names = "--target", paramLabel = "WHAT",

@@ -57,6 +57,9 @@ final class LassRun {
     static final double LEARN_CUTOFF = 0.4;
     static final String LEARN_CUTOFF_TEXT = "0.4";
     static final int LEARN_MAX_INSTANCES = 20_000;
+    /** {@code --learn}'s classifier: REPTree trained twice as fast as J48 and gave the better render (docs/design.md). */
+    static final String LEARN_CLASSIFIER = "reptree";
+    static final String TRAIN_CLASSIFIER = "j48";
     static final int TRAIN_MAX_INSTANCES = 400_000;
 
     private final LassFlags flags;
@@ -155,7 +158,7 @@ final class LassRun {
                 requireWritableTarget(f.arff, "--arff");
             }
             target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
-            trainerOptions = trainerOptions(f.classifier, f.folds, f.seed,
+            trainerOptions = trainerOptions(f.classifier != null ? f.classifier : TRAIN_CLASSIFIER, f.folds, f.seed,
                 f.maxInstances == null ? TRAIN_MAX_INSTANCES : f.maxInstances, f.balance, f.select && !f.noSelect, cutoff, target);
         } else if (f.learn) {
             target = f.target == null ? ModelTarget.CLASS : parse(() -> ModelTarget.parse(f.target));
@@ -166,7 +169,7 @@ final class LassRun {
                 cutoff = threshold;
             }
             // Checks classifier, balance and instance limit as training would; the cutoff here is the report's only.
-            trainerOptions = trainerOptions(f.classifier, f.folds, f.seed,
+            trainerOptions = trainerOptions(f.classifier != null ? f.classifier : LEARN_CLASSIFIER, f.folds, f.seed,
                 f.maxInstances == null ? LEARN_MAX_INSTANCES : f.maxInstances, f.balance, false, 0.5, target);
             featureSet = featureSet == null ? FeatureSet.CONTEXT : featureSet;
             if (f.saveModel != null) {
@@ -353,7 +356,7 @@ final class LassRun {
             learnSample.accept(features, score, refine));
         boolean compiled = !flags.backend.equals("weka");
         LearnPlan plan = new LearnPlan(learnShare, trainingObserver, grid -> {
-            learned = Trainer.trainFixed(learnSample, flags.classifier, trainerOptions.balance, info);
+            learned = Trainer.trainFixed(learnSample, trainerOptions.classifier, trainerOptions.balance, info);
             learnSample = null;
             model = learned.model();
             long compileStart = System.nanoTime();

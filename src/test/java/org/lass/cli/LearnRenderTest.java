@@ -110,12 +110,13 @@ class LearnRenderTest {
         double samples = LassRenderTest.number(out, "grid samples/pixel");
         double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
         double psnr = LassRenderTest.number(out, "PSNR");
-        // Measured: 8.50 of full depth's 20.82 samples per pixel (0.41) at 45.98 dB against it.
+        // Measured (REPTree, the default): 8.52 of full depth's 20.82 samples per pixel (0.41) at 45.55 dB against it.
+        System.out.println("LearnRenderTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
         assertTrue(samples < 0.55 * fullSamples, "learned " + samples + " vs full " + fullSamples);
         assertTrue(psnr > 42, "PSNR " + psnr);
         assertTrue(line(out, "full-depth buckets").startsWith("6 of 24 (share 0.25)"), out);
         assertTrue(line(out, "adaptive buckets").startsWith("18,"), out);
-        assertTrue(line(out, "training").contains("J48 -C 0.25 -M 25"), out);
+        assertTrue(line(out, "training").contains("REPTree -M 20"), out);
     }
 
     @Test
