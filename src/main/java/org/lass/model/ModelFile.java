@@ -6,7 +6,6 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.InputStreamReader;
-import java.io.ObjectInputStream;
 import java.io.ObjectOutputStream;
 import java.io.OutputStream;
 import java.io.StringReader;
@@ -32,7 +31,6 @@ import weka.classifiers.trees.J48;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.OptionHandler;
-import weka.core.SerializationHelper;
 import weka.core.Utils;
 import weka.core.converters.ArffLoader;
 
@@ -182,9 +180,15 @@ public final class ModelFile {
                 throw new ModelFileException(e.getMessage());
             }
             Object model;
-            try (InputStream in = zip.getInputStream(modelEntry);
-                 ObjectInputStream objects = new ObjectInputStream(new BufferedInputStream(in))) {
-                model = objects.readObject();
+            try (InputStream in = zip.getInputStream(modelEntry)) {
+                model = SafeObjects.readOne(new BufferedInputStream(in));
+            } catch (SafeObjects.RefusedClassException e) {
+                throw new ModelFileException("refused model file " + file + ": " + ENTRY_MODEL + " names class "
+                    + e.classname + ", which a lass model does not need (only Weka's classes and Java collections"
+                    + " are read)");
+            } catch (java.io.InvalidClassException e) {
+                throw new ModelFileException("refused model file " + file + ": " + ENTRY_MODEL + " exceeds the limits"
+                    + " of a model (" + e.getMessage() + ")");
             } catch (IOException | ClassNotFoundException | RuntimeException e) {
                 throw new ModelFileException("not a lass model file: " + file + " (cannot read " + ENTRY_MODEL + ": " + e + ")");
             }
@@ -309,8 +313,11 @@ public final class ModelFile {
             throw new NoSuchFileException(arff.toString(), null, "ARFF file not found");
         }
         Object[] objects;
-        try {
-            objects = SerializationHelper.readAll(wekaModel.toString());
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(wekaModel))) {
+            objects = SafeObjects.readAll(in);
+        } catch (SafeObjects.RefusedClassException e) {
+            throw new ModelFileException("refused Weka model file " + wekaModel + ": it names class " + e.classname
+                + ", which a Weka classifier does not need");
         } catch (Exception e) {
             throw new ModelFileException("not a Weka model file: " + wekaModel + " (" + e + ")");
         }
