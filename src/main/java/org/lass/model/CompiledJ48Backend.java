@@ -3,7 +3,6 @@ package org.lass.model;
 import java.lang.reflect.Field;
 import java.util.ArrayDeque;
 import java.util.Deque;
-import org.codehaus.janino.SimpleCompiler;
 import org.lass.features.FeatureSchema;
 import weka.classifiers.trees.J48;
 import weka.classifiers.trees.j48.BinC45Split;
@@ -33,12 +32,6 @@ public final class CompiledJ48Backend implements RefineClassifier {
     }
 
     private static final String CLASS_NAME = "LassCompiledJ48";
-    /**
-     * Tree nodes emitted into one method before the rest goes into further methods. HotSpot does not
-     * JIT-compile methods over 8000 bytes of bytecode (HugeMethodLimit); a node takes about 15, so
-     * larger chunks would leave big trees interpreted and slower than Weka itself.
-     */
-    private static final int NODES_PER_METHOD = 200;
     /** Nesting depth of ifs in one method before the rest goes into further methods. */
     private static final int DEPTH_PER_METHOD = 48;
 
@@ -61,7 +54,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
      *     (nominal splits), with the reason
      */
     public static CompiledJ48Backend compile(J48 j48, Instances header) {
-        return compile(j48, header, NODES_PER_METHOD);
+        return compile(j48, header, GeneratedJava.NODES_PER_METHOD);
     }
 
     /** As {@link #compile(J48, Instances)} with a given method size (tests exercise the splitting with small ones). */
@@ -75,11 +68,8 @@ public final class CompiledJ48Backend implements RefineClassifier {
         }
         Generator g = new Generator(header, yes, j48.getUseLaplace(), nodesPerMethod);
         String source = g.generate(root(j48));
-        SimpleCompiler compiler = new SimpleCompiler();
-        compiler.setParentClassLoader(CompiledJ48Backend.class.getClassLoader());
         try {
-            compiler.cook(source);
-            Class<?> c = compiler.getClassLoader().loadClass(CLASS_NAME);
+            Class<?> c = GeneratedJava.compile(source, CLASS_NAME);
             CompiledTree tree = (CompiledTree) c.getDeclaredConstructor().newInstance();
             return new CompiledJ48Backend(tree, source, header.numAttributes() - 1, g.nodes);
         } catch (Exception e) {
@@ -246,14 +236,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
         }
 
         private static String literal(double v) {
-            if (Double.isNaN(v)) {
-                return "Double.NaN";
-            }
-            if (Double.isInfinite(v)) {
-                return v > 0 ? "Double.POSITIVE_INFINITY" : "Double.NEGATIVE_INFINITY";
-            }
-            // Double.toString round-trips exactly; the D suffix keeps it a double literal.
-            return Double.toString(v) + "D";
+            return GeneratedJava.literal(v);
         }
     }
 }

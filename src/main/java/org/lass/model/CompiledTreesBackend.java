@@ -4,7 +4,6 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
-import org.codehaus.janino.SimpleCompiler;
 import weka.classifiers.Classifier;
 import weka.classifiers.meta.AdditiveRegression;
 import weka.classifiers.trees.REPTree;
@@ -39,8 +38,8 @@ public final class CompiledTreesBackend implements RefineClassifier {
     }
 
     private static final String CLASS_NAME = "LassCompiledTrees";
-    /** Tree nodes per generated method; see {@link CompiledJ48Backend} for why 200. */
-    static final int NODES_PER_METHOD = 200;
+    /** Tree nodes per generated method; see {@link GeneratedJava#NODES_PER_METHOD} for why 200. */
+    static final int NODES_PER_METHOD = GeneratedJava.NODES_PER_METHOD;
     /** Nesting depth of ifs in one method before the rest goes into further methods. */
     private static final int DEPTH_PER_METHOD = 48;
     /** Trees combined inline in one method; more go into group methods (8000-byte JIT limit). */
@@ -84,11 +83,8 @@ public final class CompiledTreesBackend implements RefineClassifier {
         WekaTrees.Model trees = WekaTrees.read(classifier, header);
         Generator g = new Generator(trees, nodesPerMethod, treesPerMethod);
         String source = g.generate();
-        SimpleCompiler compiler = new SimpleCompiler();
-        compiler.setParentClassLoader(CompiledTreesBackend.class.getClassLoader());
         try {
-            compiler.cook(source);
-            Class<?> c = compiler.getClassLoader().loadClass(CLASS_NAME);
+            Class<?> c = GeneratedJava.compile(source, CLASS_NAME);
             CompiledModel model = (CompiledModel) c.getDeclaredConstructor(double[].class, double[].class)
                 .newInstance(g.values0(), g.values1());
             return new CompiledTreesBackend(model, source, trees, header.numAttributes() - 1, g.nodes);
@@ -312,14 +308,7 @@ public final class CompiledTreesBackend implements RefineClassifier {
         }
 
         static String literal(double v) {
-            if (Double.isNaN(v)) {
-                return "Double.NaN";
-            }
-            if (Double.isInfinite(v)) {
-                return v > 0 ? "Double.POSITIVE_INFINITY" : "Double.NEGATIVE_INFINITY";
-            }
-            // Double.toString round-trips exactly; the D suffix keeps it a double literal.
-            return Double.toString(v) + "D";
+            return GeneratedJava.literal(v);
         }
     }
 }
