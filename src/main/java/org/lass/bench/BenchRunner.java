@@ -168,6 +168,9 @@ public final class BenchRunner {
         store = new FullDepthStore();
         RenderSession full = new RenderSession("full", s -> new FullPolicy()).addObserver(store);
         Map<String, ArffStreamWriter> writers = new LinkedHashMap<>();
+        // Variants that differ only in their target share one observer: features and scores are computed once.
+        Map<String, List<ArffStreamWriter>> byRule = new LinkedHashMap<>();
+        Map<String, Variant> ruleVariant = new LinkedHashMap<>();
         for (ModelSpec spec : config.models) {
             Variant v = spec.variant();
             if (writers.containsKey(v.id())) {
@@ -179,7 +182,18 @@ public final class BenchRunner {
             ArffStreamWriter w = new ArffStreamWriter(work.resolve(v.id() + ".arff.gz"), FeatureSchema.of(v.featureSet()),
                 info, v.target());
             writers.put(v.id(), w);
-            full.addObserver(new TrainingObserver(FeatureSchema.of(v.featureSet()), v.rule(), w::write));
+            String key = v.featureSet().id() + " " + v.rule();
+            byRule.computeIfAbsent(key, k -> new ArrayList<>()).add(w);
+            ruleVariant.putIfAbsent(key, v);
+        }
+        for (Map.Entry<String, List<ArffStreamWriter>> e : byRule.entrySet()) {
+            Variant v = ruleVariant.get(e.getKey());
+            List<ArffStreamWriter> sinks = e.getValue();
+            full.addObserver(new TrainingObserver(FeatureSchema.of(v.featureSet()), v.rule(), (features, score, refine) -> {
+                for (ArffStreamWriter w : sinks) {
+                    w.write(features, score, refine);
+                }
+            }));
         }
         Run fullRun;
         long dumpStart = System.nanoTime();
