@@ -132,7 +132,7 @@ final class LassRun {
         double scale = f.levelScale == null ? LabelRule.DEFAULT_LEVEL_SCALE : f.levelScale;
         rule = parse(() -> new LabelRule(label, threshold, scale));
         featureSet = f.features == null ? null : parse(() -> FeatureSet.parse(f.features));
-        if (f.cutoff != null && !(f.cutoff >= 0) || f.cutoff != null && Double.isInfinite(f.cutoff)) {
+        if (f.cutoff != null && !(f.cutoff >= 0 && f.cutoff < Double.POSITIVE_INFINITY)) {
             throw new UsageException("--cutoff must be a finite number >= 0, got " + f.cutoff);
         }
         if (f.cutoff != null && f.adaptive == null && f.train == null && !f.learn) {

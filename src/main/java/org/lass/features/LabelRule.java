@@ -34,7 +34,12 @@ public record LabelRule(LabelKind kind, double threshold, double levelScale) {
 
     /** The threshold at a level (level 0 is one pixel; negative for nodes larger than a pixel). */
     public double thresholdAt(int level) {
-        return levelScale == 1.0 ? threshold : threshold * Math.pow(levelScale, level);
+        return threshold * levelFactor(levelScale, level);
+    }
+
+    /** {@code levelScale^level}: the factor of the level-0 threshold at a level (exactly 1 for the paper's rule). */
+    public static double levelFactor(double levelScale, double level) {
+        return levelScale == 1.0 ? 1.0 : Math.pow(levelScale, level);
     }
 
     /** Whether a score at a level is above its threshold. */

@@ -16,7 +16,7 @@ import org.lass.grid.SampleGrid;
  * <li>{@link LabelKind#MSE}: the mean, over the node's grid points and the three channels, of the
  * squared difference between the bilinear fill and the full-depth sample.</li>
  * </ul>
- * The label is "refine" when the score exceeds the threshold T.
+ * The label is "refine" when the score exceeds the threshold of the node's level ({@link LabelRule}).
  */
 public final class NodeLabel {
     private NodeLabel() {
@@ -71,10 +71,6 @@ public final class NodeLabel {
         double meanG = (corner[1] + corner[4] + corner[7] + corner[10]) / 4;
         double meanB = (corner[2] + corner[5] + corner[8] + corner[11]) / 4;
         return Math.abs(meanR - sumR / n) + Math.abs(meanG - sumG / n) + Math.abs(meanB - sumB / n);
-    }
-
-    public static boolean refine(LabelKind kind, double threshold, Node node) {
-        return score(kind, node) > threshold;
     }
 
     private static void fill(SampleGrid g, int i, double[] out, int at) {

@@ -158,7 +158,6 @@ final class BucketRefiner {
             int level = settings.levelOf(step);
             int slot = level - topLevel;
             node.set(g, x, y, step, level, threshold);
-            node.topStep = settings.maxStep;
             counters.nodesVisited[slot]++;
             boolean split;
             // Time one decision in TIMING_STRIDE and scale: an unbiased estimate of the policy's

@@ -126,7 +126,7 @@ public final class InstanceSample {
     }
 
     private double levelFactor(double level) {
-        return levelScale == 1.0 ? 1.0 : Math.pow(levelScale, level);
+        return org.lass.features.LabelRule.levelFactor(levelScale, level);
     }
 
     /** Uniform sample of at most {@code capacity} items of a stream (Algorithm R). */

@@ -504,7 +504,7 @@ public final class Trainer {
 
         /** The score's divisor at a node's level: the label threshold there is T times this. */
         double levelFactor(double level) {
-            return levelScale == 1.0 ? 1.0 : Math.pow(levelScale, level);
+            return org.lass.features.LabelRule.levelFactor(levelScale, level);
         }
 
         boolean score() {
@@ -514,10 +514,6 @@ public final class Trainer {
         boolean yes(Instance x) {
             return score() ? x.classValue() > threshold * levelFactor(x.value(0)) : x.classValue() == 1;
         }
-    }
-
-    private static double levelFactor(double levelScale, double level) {
-        return levelScale == 1.0 ? 1.0 : Math.pow(levelScale, level);
     }
 
     static J48 j48(double confidence, int minLeaf) {

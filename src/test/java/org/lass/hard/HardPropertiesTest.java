@@ -139,7 +139,7 @@ class HardPropertiesTest {
         Node node = new Node().set(grid, 0, 0, step, 0, 0.1f);
         for (LabelKind kind : LabelKind.values()) {
             assertEquals(0.0, NodeLabel.score(kind, node), kind + " of a constant node");
-            assertTrue(!NodeLabel.refine(kind, 0, node), "a constant node never needs refining, even at T = 0");
+            assertTrue(!new org.lass.features.LabelRule(kind, 0, 1).refine(node), "a constant node never needs refining, even at T = 0");
         }
     }
 
