@@ -24,13 +24,13 @@ import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
-import org.lass.sampling.BucketObserver;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnBuckets;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.PhaseStats;
+import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.Policies;
 import org.lass.sampling.QualityMatch;
 import org.lass.sampling.RenderCounters;
@@ -45,7 +45,7 @@ import org.lass.scene.RenderSummary;
 import org.lass.scene.SceneSettings;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Balance;
-import org.lass.training.InstanceSample;
+import org.lass.training.InRenderLearning;
 import org.lass.training.LearnDefaults;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
@@ -90,12 +90,10 @@ final class LassRun {
     private double learnShare;
     private int learnBuckets;
     private int totalBuckets;
-    private volatile InstanceSample learnSample;
+    private InRenderLearning learning;
     private Trainer.FixedTraining learned;
-    private long compileNanos;
     private QualityMatch.Match quality;
     private boolean ruleFallback;
-    private long matchNanos;
 
     /** A model from an earlier frame ({@code -anim} with {@code --learn}), rendered with instead of learning. */
     private ModelFile reused;
@@ -360,7 +358,8 @@ final class LassRun {
                 cutoff = model.info().cutoff();
             }
             session = new RenderSession("learned (model of frame " + reusedFrom + ")", parse(() ->
-                LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale())));
+                LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale(),
+                    model.info().cutoffSpread())));
         } else if (flags.mode.learn) {
             prepareLearning(scene);
         } else if (flags.mode.adaptive != null) {
@@ -391,7 +390,7 @@ final class LassRun {
             }
             double modelCutoff = cutoff;
             session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
-                modelCutoff, model.info().levelScale())));
+                modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
         } else {
             Policies policy = flags.mode.policy == null ? Policies.CONTRAST : flags.mode.policy;
             session = new RenderSession(policy.id(), policy.factory(rule));
@@ -423,50 +422,22 @@ final class LassRun {
             throw new UsageException("--learn-share " + learnShare + " leaves no training bucket in a " + settings.width()
                 + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets): give a larger share or image");
         }
-        FeatureSchema schema = FeatureSchema.of(featureSet);
         ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
-        learnSample = new InstanceSample(trainerOptions.maxInstances, trainerOptions.seed, target == ModelTarget.SCORE,
-            threshold, rule.levelScale());
-        trainingObserver = new TrainingObserver(schema, rule, (features, score, refine) ->
-            learnSample.accept(features, score, refine));
-        boolean compiled = flags.backend != Backend.WEKA;
-        QualityMatch match = flags.cutoff == null ? new QualityMatch(learnBuckets,
-            QualityMatch.DEFAULT_MAX_BUCKETS, settings.threads() > 0 ? settings.threads()
-            : Runtime.getRuntime().availableProcessors()) : null;
-        BucketObserver observer = match == null ? trainingObserver : (sequence, bucket, grid) -> {
-            trainingObserver.bucketDone(sequence, bucket, grid);
-            match.bucketDone(sequence, bucket, grid);
-        };
-        LearnPlan plan = new LearnPlan(learnShare, observer, grid -> {
-            learned = Trainer.trainFixed(learnSample, trainerOptions.classifier, trainerOptions.balance, info);
-            learnSample = null;
-            model = learned.model();
-            long compileStart = System.nanoTime();
-            backend = model.backend(compiled);
-            compileNanos = System.nanoTime() - compileStart;
-            if (match != null && !learned.constant()) {
-                long matchStart = System.nanoTime();
-                double scale = model.info().levelScale();
-                quality = match.match(Policies.factory("contrast", rule), cutoffCandidates(),
-                    c -> LearnedPolicy.factory(model.schema(), backend, c, scale), grid);
-                matchNanos = System.nanoTime() - matchStart;
-                match.clear();
-                cutoff = quality.cutoff();
-                model = ModelFile.of(model.classifier(), model.header(), model.info().toBuilder().cutoff(cutoff).build());
-                ruleFallback = quality.referenceIsCheaper();
-                if (ruleFallback) {
-                    // The model matches the rule at no cutoff, or only with more samples: the rule is the cheaper one.
-                    return Policies.factory("contrast", rule);
-                }
-            }
-            return LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale());
+        learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, trainerOptions.classifier,
+            trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, flags.backend != Backend.WEKA,
+            flags.cutoff, cutoff, learnBuckets, totalBuckets, settings.threads() > 0 ? settings.threads()
+            : Runtime.getRuntime().availableProcessors()), phase -> { });
+        LearnPlan plan = new LearnPlan(learnShare, learning.observer(), grid -> {
+            PolicyFactory adaptive = learning.learn(grid);
+            learned = learning.training();
+            model = learning.model();
+            backend = learning.backend();
+            cutoff = learning.cutoff();
+            quality = learning.quality();
+            ruleFallback = learning.ruleFallback();
+            return adaptive;
         });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
-    }
-
-    /** Cutoffs the quality match tries, from most refining to least: P(refine), or score thresholds around T. */
-    private double[] cutoffCandidates() {
-        return target == ModelTarget.SCORE ? QualityMatch.scoreCutoffs(threshold) : QualityMatch.probabilityCutoffs();
     }
 
     private ModelInfo trainingInfo(LoadedScene scene) {
@@ -575,7 +546,7 @@ final class LassRun {
         SamplerSettings s = session.settings();
         summary.add("policy", session.policyName() + (ruleFallback ? " (Sunflow's contrast rule: " + backend.describe()
             + " was not cheaper at its quality)" : backend != null ? " (" + backend.describe() + ", cutoff "
-            + cutoff + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
+            + trimmed(cutoff) + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
             + ", level scale " + rule.levelScale() + ")" : ""));
         summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", session.primarySamplesPerPixel()));
         if (flags.mode.learn && reused == null) {
@@ -612,22 +583,30 @@ final class LassRun {
             LoadedData d = learned.data();
             summary.add("training", String.format(Locale.ROOT, "%.2f s (%.2f s building, %.2f s compiling), %s on %d of"
                     + " %d instances (%d refine), no cross-validation", session.learnNanos() / 1e9,
-                learned.trainMillis() / 1e3, compileNanos / 1e9, classifierText(), d.data().numInstances(),
+                learned.trainMillis() / 1e3, learning.compileNanos() / 1e9, classifierText(), d.data().numInstances(),
                 d.totalNo() + d.totalYes(), d.totalYes()));
             if (quality != null) {
                 QualityMatch.Cost c = quality.cost();
                 QualityMatch.Cost ref = quality.reference();
-                summary.add("quality match", String.format(Locale.ROOT, "cutoff %s in %.2f s (%d tried): on %d training"
-                        + " buckets error %.4g %s contrast %s's %.4g with %.3fx its samples", trimmed(quality.cutoff()),
-                    matchNanos / 1e9, quality.evaluated(), matchBuckets(), c.squaredError(),
-                    quality.reached() ? "<=" : "> (not reached)", trimmed(s.contrast), ref.squaredError(),
+                summary.add("quality match", String.format(Locale.ROOT, "cutoff %s (spread %s) in %.2f s (%d tried): on %d"
+                        + " %s buckets error %.4g against contrast %s's %.4g (%s %.3fx allowed, %.0f%% sure) with"
+                        + " %.3fx its samples", trimmed(quality.cutoff()), trimmed(model.info().cutoffSpread()),
+                    learning.matchNanos() / 1e9, quality.evaluated(), learning.matchBuckets(),
+                    learning.heldOut() ? "held-out full-depth" : "training", c.squaredError(),
+                    trimmed(s.contrast), ref.squaredError(), quality.reached() ? "within" : "not within", learning.slack(),
+                    100 * LearnDefaults.MATCH_CONFIDENCE,
                     c.samples() / (double) Math.max(1, ref.samples())));
             }
             if (ruleFallback) {
-                summary.add("note", "on the training buckets the model " + (quality.reached() ? "needs more samples"
+                summary.add("note", "on the full-depth buckets the model " + (quality.reached() ? "needs more samples"
                     + " than" : "reaches at no cutoff the error of") + " Sunflow's contrast " + trimmed(s.contrast)
                     + ": the other buckets render with the rule (a saved model keeps cutoff " + trimmed(quality.cutoff())
                     + ")");
+            }
+            if (learning.uninformative()) {
+                summary.add("note", "Sunflow's contrast rule makes no error on the " + learning.matchBuckets()
+                    + " held-out full-depth buckets, so they cannot set the cutoff: the model keeps cutoff "
+                    + trimmed(cutoff));
             }
             if (learned.constant()) {
                 summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
@@ -639,9 +618,6 @@ final class LassRun {
         }
     }
 
-    private int matchBuckets() {
-        return Math.min(learnBuckets, QualityMatch.DEFAULT_MAX_BUCKETS);
-    }
 
     private String classifierText() {
         String options = model.info().classifierOptions();
@@ -675,7 +651,7 @@ final class LassRun {
 
     /** {@code --learn} over tasks, on the driver: one training node, offered in the local render's order. */
     void offerLearned(double[] features, double score, boolean refine) {
-        learnSample.accept(features, score, refine);
+        learning.offer(features, score, refine);
     }
 
     /** {@code --learn} over tasks, on the driver: trains as the local render does between its phases. */

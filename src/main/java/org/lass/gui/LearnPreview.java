@@ -2,7 +2,6 @@ package org.lass.gui;
 
 import java.util.Locale;
 
-import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
@@ -13,19 +12,16 @@ import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LearnBuckets;
 import org.lass.sampling.LearnPlan;
-import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.PhaseStats;
-import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.QualityMatch;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.TrainingObserver;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneSettings;
 import org.lass.training.Balance;
 import org.lass.training.LearnDefaults;
-import org.lass.training.InstanceSample;
+import org.lass.training.InRenderLearning;
 import org.lass.training.Trainer;
 
 /**
@@ -54,11 +50,8 @@ final class LearnPreview {
     private final boolean[] chosen;
     private final RenderSession session;
     private final LabelRule rule = new LabelRule(LabelKind.MEAN, THRESHOLD, LabelRule.DEFAULT_LEVEL_SCALE);
-    private volatile Trainer.FixedTraining training;
-    private volatile RefineClassifier backend;
+    private final InRenderLearning learning;
     private volatile PolicyFactory learnedFactory;
-    private volatile QualityMatch.Match quality;
-    private volatile double learnedCutoff = CUTOFF;
     private int bucketsSeen;
 
     /**
@@ -82,43 +75,22 @@ final class LearnPreview {
             throw new IllegalArgumentException("--learn-share " + SHARE + " leaves no training bucket in a "
                     + settings.width() + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets)");
         }
-        FeatureSchema schema = FeatureSchema.of(FEATURES);
         ModelInfo info = ModelInfo.builder().featureSet(FEATURES).labelKind(rule.kind())
                 .aaDepths(settings.aaMin(), settings.aaMax()).threshold(THRESHOLD).levelScale(rule.levelScale())
                 .target(ModelTarget.CLASS).trainingScene(scene.file().toString(), scene.contentHash())
                 .cutoff(CUTOFF).build();
-        InstanceSample sample = new InstanceSample(MAX_INSTANCES, SEED, false, THRESHOLD, rule.levelScale());
-        TrainingObserver observer = new TrainingObserver(schema, rule, sample::accept);
         // As render --learn without --cutoff: the cutoff is matched on the full-depth buckets to
         // the error Sunflow's contrast rule gives there.
-        QualityMatch match = new QualityMatch(fullBuckets, QualityMatch.DEFAULT_MAX_BUCKETS,
-                settings.threads() > 0 ? settings.threads() : Runtime.getRuntime().availableProcessors());
+        learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, CLASSIFIER, BALANCE, MAX_INSTANCES, SEED,
+                true, null, CUTOFF, fullBuckets, bucketsX * bucketsY,
+                settings.threads() > 0 ? settings.threads() : Runtime.getRuntime().availableProcessors()), model::setPhase);
         LearnPlan plan = new LearnPlan(SHARE, (sequence, geometry, grid) -> {
-            observer.bucketDone(sequence, geometry, grid);
-            match.bucketDone(sequence, geometry, grid);
+            learning.observer().bucketDone(sequence, geometry, grid);
             fullBucketDone();
         }, grid -> {
-            model.setPhase("training on " + observer.instances() + " nodes of " + fullBuckets + " full-depth buckets");
-            Trainer.FixedTraining trained = Trainer.trainFixed(sample, CLASSIFIER, BALANCE, info);
-            RefineClassifier classifier = trained.model().backend(true);
-            double scale = trained.model().info().levelScale();
-            double cutoff = CUTOFF;
-            if (!trained.constant()) {
-                model.setPhase("matching the cutoff to Sunflow's contrast rule on the full-depth buckets");
-                QualityMatch.Match matched = match.match(Policies.factory("contrast", rule), QualityMatch.probabilityCutoffs(),
-                        c -> LearnedPolicy.factory(trained.model().schema(), classifier, c, scale), grid);
-                match.clear();
-                cutoff = matched.cutoff();
-                quality = matched;
-            }
-            PolicyFactory factory = quality != null && quality.referenceIsCheaper()
-                    ? Policies.factory("contrast", rule)
-                    : LearnedPolicy.factory(trained.model().schema(), classifier, cutoff, scale);
-            training = trained;
-            backend = classifier;
-            learnedCutoff = cutoff;
+            PolicyFactory factory = learning.learn(grid);
             learnedFactory = factory;
-            model.setPhase("phase 2: adaptive buckets with the learned model (cutoff " + cutoff + ")");
+            model.setPhase("phase 2: adaptive buckets with the learned model (cutoff " + learning.cutoff() + ")");
             return factory;
         });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
@@ -127,7 +99,7 @@ final class LearnPreview {
 
     /** The cutoff the adaptive buckets used (the matched one), or {@link #CUTOFF} before training. */
     double cutoff() {
-        return learnedCutoff;
+        return learning.cutoff();
     }
 
     private void fullBucketDone() {
@@ -155,12 +127,11 @@ final class LearnPreview {
 
     /** The trained model (for the inspector and Save model), or null before training ended. */
     ModelFile trainedModel() {
-        Trainer.FixedTraining t = training;
-        return t == null ? null : t.model();
+        return learning.model();
     }
 
     RefineClassifier backend() {
-        return backend;
+        return learning.backend();
     }
 
     /** One line for the status: the phases' buckets, times and samples per pixel. */
@@ -173,13 +144,15 @@ final class LearnPreview {
             text.append(String.format(Locale.ROOT, "full-depth %d buckets %.2f s %.3f spp", full.buckets(),
                     full.seconds(), full.samplesPerPixel(s)));
         }
+        Trainer.FixedTraining training = learning.training();
+        QualityMatch.Match quality = learning.quality();
         if (training != null) {
             text.append(String.format(Locale.ROOT, ", training %.2f s (%s)", session.learnNanos() / 1e9,
                     training.constant() ? training.warnings().get(0) : "REPTree, "
                             + (training.data().totalNo() + training.data().totalYes()) + " nodes"));
         }
         if (quality != null) {
-            text.append(String.format(Locale.ROOT, ", cutoff %s matched to contrast's error (%s)", learnedCutoff,
+            text.append(String.format(Locale.ROOT, ", cutoff %s matched to contrast's error (%s)", learning.cutoff(),
                     quality.reached() ? "reached" : "not reached"));
         }
         if (adaptive != null && s != null) {

@@ -107,7 +107,8 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
         if (model != null) {
             model.checkFits(minDepth, maxDepth, null, null, null);
-            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff, model.info().levelScale());
+            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff, model.info().levelScale(),
+                model.info().cutoffSpread());
         }
         return Policies.factory(policyName, rule());
     }

@@ -23,7 +23,7 @@ import org.lass.io.JsonText;
 @JsonAutoDetect(fieldVisibility = JsonAutoDetect.Visibility.ANY, getterVisibility = JsonAutoDetect.Visibility.NONE,
     isGetterVisibility = JsonAutoDetect.Visibility.NONE)
 @JsonPropertyOrder({"formatVersion", "origin", "featureSet", "labelKind", "target", "aaMinDepth", "aaMaxDepth",
-    "threshold", "levelScale", "cutoff", "classifierClass", "classifierOptions", "trainingScene", "trainingSceneSha256",
+    "threshold", "levelScale", "cutoff", "cutoffSpread", "classifierClass", "classifierOptions", "trainingScene", "trainingSceneSha256",
     "instancesNo", "instancesYes", "crossValidation", "wekaVersion", "createdAt"})
 public final class ModelInfo {
     /** Version of the lass model file layout; {@link ModelFile#load} refuses other versions. */
@@ -46,6 +46,8 @@ public final class ModelInfo {
     private final Double levelScale;
     @JsonInclude(JsonInclude.Include.NON_NULL)
     private final Double cutoff;
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    private final Double cutoffSpread;
     private final String classifierClass;
     private final String classifierOptions;
     private final String trainingScene;
@@ -67,6 +69,7 @@ public final class ModelInfo {
         threshold = b.threshold;
         levelScale = b.levelScale;
         cutoff = b.cutoff;
+        cutoffSpread = b.cutoffSpread;
         classifierClass = b.classifierClass;
         classifierOptions = b.classifierOptions;
         trainingScene = b.trainingScene;
@@ -94,6 +97,7 @@ public final class ModelInfo {
         b.threshold = threshold;
         b.levelScale = levelScale;
         b.cutoff = cutoff;
+        b.cutoffSpread = cutoffSpread;
         b.classifierClass = classifierClass;
         b.classifierOptions = classifierOptions;
         b.trainingScene = trainingScene;
@@ -155,6 +159,14 @@ public final class ModelInfo {
      */
     public Double cutoff() {
         return cutoff;
+    }
+
+    /**
+     * The cutoff spread the model was made for ({@link org.lass.sampling.LearnedPolicy}): 0 for
+     * models without one (written before the field existed, trained by {@code train}, imported).
+     */
+    public double cutoffSpread() {
+        return cutoffSpread == null ? 0 : cutoffSpread;
     }
 
     public String classifierClass() {
@@ -259,6 +271,7 @@ public final class ModelInfo {
                                         @JsonProperty("threshold") Double threshold,
                                         @JsonProperty("levelScale") Double levelScale,
                                         @JsonProperty("cutoff") Double cutoff,
+                                        @JsonProperty("cutoffSpread") Double cutoffSpread,
                                         @JsonProperty("classifierClass") String classifierClass,
                                         @JsonProperty("classifierOptions") String classifierOptions,
                                         @JsonProperty("trainingScene") String trainingScene,
@@ -277,6 +290,9 @@ public final class ModelInfo {
         if (cutoff != null && !(cutoff >= 0 && cutoff <= 1)) {
             throw new IllegalArgumentException("metadata field cutoff is not a number in [0, 1]");
         }
+        if (cutoffSpread != null && !(cutoffSpread >= 0 && cutoffSpread < 1)) {
+            throw new IllegalArgumentException("metadata field cutoffSpread is not a number in [0, 1)");
+        }
         Builder b = new Builder();
         b.formatVersion = formatVersion;
         b.origin = origin;
@@ -288,6 +304,7 @@ public final class ModelInfo {
         b.threshold = threshold;
         b.levelScale = levelScale;
         b.cutoff = cutoff;
+        b.cutoffSpread = cutoffSpread;
         b.classifierClass = classifierClass;
         b.classifierOptions = classifierOptions;
         b.trainingScene = trainingScene;
@@ -350,6 +367,7 @@ public final class ModelInfo {
         private Double threshold;
         private Double levelScale;
         private Double cutoff;
+        private Double cutoffSpread;
         private String classifierClass;
         private String classifierOptions;
         private String trainingScene;
@@ -395,6 +413,12 @@ public final class ModelInfo {
         /** The cutoff on P(refine) the model was made for, in [0, 1] (class models). */
         public Builder cutoff(Double v) {
             cutoff = v;
+            return this;
+        }
+
+        /** The cutoff spread the model was made for, in [0, 1) (class models; null: none). */
+        public Builder cutoffSpread(Double v) {
+            cutoffSpread = v;
             return this;
         }
 

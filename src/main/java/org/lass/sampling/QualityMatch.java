@@ -1,18 +1,27 @@
 package org.lass.sampling;
 
 import java.util.ArrayList;
+import java.util.IdentityHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.TreeMap;
 import java.util.function.DoubleFunction;
+import java.util.function.IntConsumer;
+import org.lass.features.FeatureExtractor;
+import org.lass.features.FeatureSchema;
+import org.lass.features.LabelRule;
+import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
+import org.lass.model.RefineClassifier;
 
 /**
  * Sets a learned policy's quality from the buckets a render traced at full depth: it keeps (a
  * spread subset of) their grids, replays any policy on them without tracing a ray, and measures
- * the squared error against full depth and the samples taken. {@link #match} picks, among
- * candidate cutoffs, the one that takes fewest samples while its error stays at or below a
- * reference policy's (Sunflow's contrast rule at the render's own threshold): a learned render at
- * the quality the user's settings would have given, not at a threshold tuned per scene.
+ * the squared error against full depth and the samples taken. {@link #match} picks the model's
+ * cutoff that takes fewest samples while its error stays within a reference policy's (Sunflow's
+ * contrast rule at the render's own threshold), with a stated confidence that this holds on the
+ * whole image and not only on the kept buckets: a learned render at the quality the user's
+ * settings would have given, not at a threshold tuned per scene.
  */
 public final class QualityMatch implements BucketObserver {
     /** Most buckets kept: memory stays bounded (a 32-pixel bucket at aa 0 2 is about 1.5 MB). */
@@ -49,7 +58,10 @@ public final class QualityMatch implements BucketObserver {
     }
 
     /** What a policy costs and how far it is from full depth on the kept buckets. */
-    public record Cost(double squaredError, long samples) {
+    public record Cost(double squaredError, long samples, double[] bucketErrors) {
+        public Cost(double squaredError, long samples) {
+            this(squaredError, samples, new double[0]);
+        }
     }
 
     /** The chosen cutoff with its cost and the reference's. */
@@ -61,25 +73,6 @@ public final class QualityMatch implements BucketObserver {
         public boolean referenceIsCheaper() {
             return !reached || cost.samples() >= reference.samples();
         }
-    }
-
-    /** Cutoffs on P(refine) to try, most refining first: 0.02, then 0.05 to 1 in steps of 0.05. */
-    public static double[] probabilityCutoffs() {
-        double[] c = new double[21];
-        c[0] = 0.02;
-        for (int k = 1; k < c.length; k++) {
-            c[k] = k / 20.0;
-        }
-        return c;
-    }
-
-    /** Cutoffs on a predicted score to try, most refining first: T/8 to 8T in half-octaves. */
-    public static double[] scoreCutoffs(double threshold) {
-        double[] c = new double[13];
-        for (int k = 0; k < c.length; k++) {
-            c[k] = threshold * Math.pow(2, (k - 6) / 2.0);
-        }
-        return c;
     }
 
     /**
@@ -126,25 +119,46 @@ public final class QualityMatch implements BucketObserver {
      * {@code threads} threads; the sum runs in sequence order, so the result does not depend on them.
      */
     public Cost cost(PolicyFactory policies, SamplerSettings settings) {
-        List<Recorded> buckets;
-        synchronized (recorded) {
-            buckets = new ArrayList<>(recorded.values());
-        }
+        List<Recorded> buckets = kept();
         double[] errors = new double[buckets.size()];
         long[] samples = new long[buckets.size()];
-        int workers = Math.max(1, Math.min(threads, buckets.size()));
+        ThreadLocal<BucketRefiner> refiners = ThreadLocal.withInitial(() ->
+            new BucketRefiner(settings, null, policies.create(settings), new int[0], null));
+        parallel(buckets.size(), b -> {
+            BucketRefiner refiner = refiners.get();
+            long before = refiner.counters().samplesTaken;
+            errors[b] = refiner.replayError(buckets.get(b).grid(), buckets.get(b).geometry(), buckets.get(b).fullPixels());
+            samples[b] = refiner.counters().samplesTaken - before;
+        });
+        double error = 0;
+        long taken = 0;
+        for (int b = 0; b < errors.length; b++) {
+            error += errors[b];
+            taken += samples[b];
+        }
+        return new Cost(error, taken, errors);
+    }
+
+    private List<Recorded> kept() {
+        synchronized (recorded) {
+            return new ArrayList<>(recorded.values());
+        }
+    }
+
+    /**
+     * Runs {@code job} for 0 .. n-1 on up to {@code threads} threads (this one included), job b on
+     * worker b mod workers; the first failure is thrown.
+     */
+    private void parallel(int n, IntConsumer job) {
+        int workers = Math.max(1, Math.min(threads, n));
         List<Thread> started = new ArrayList<>();
         Throwable[] failure = new Throwable[1];
         for (int w = 0; w < workers; w++) {
             int first = w;
-            Runnable job = () -> {
+            Runnable run = () -> {
                 try {
-                    BucketRefiner refiner = new BucketRefiner(settings, null, policies.create(settings), new int[0], null);
-                    for (int b = first; b < buckets.size(); b += workers) {
-                        long before = refiner.counters().samplesTaken;
-                        errors[b] = refiner.replayError(buckets.get(b).grid(), buckets.get(b).geometry(),
-                            buckets.get(b).fullPixels());
-                        samples[b] = refiner.counters().samplesTaken - before;
+                    for (int b = first; b < n; b += workers) {
+                        job.accept(b);
                     }
                 } catch (RuntimeException | Error e) {
                     synchronized (failure) {
@@ -153,9 +167,9 @@ public final class QualityMatch implements BucketObserver {
                 }
             };
             if (w == workers - 1) {
-                job.run();
+                run.run();
             } else {
-                Thread t = new Thread(job, "lass-quality-" + w);
+                Thread t = new Thread(run, "lass-quality-" + w);
                 t.start();
                 started.add(t);
             }
@@ -173,45 +187,213 @@ public final class QualityMatch implements BucketObserver {
         } else if (failure[0] instanceof Error e) {
             throw e;
         }
-        double error = 0;
-        long taken = 0;
-        for (int b = 0; b < errors.length; b++) {
-            error += errors[b];
-            taken += samples[b];
-        }
-        return new Cost(error, taken);
     }
 
     /**
-     * The cutoff that takes fewest samples with an error at most the reference's, by bisection over
-     * {@code cutoffs} (ordered from most refining to least; the error is taken to grow along them).
-     * When even the first exceeds the reference's error, the first is returned, marked not reached.
+     * A learned model as {@link #match(PolicyFactory, LearnedModel, double, SamplerSettings)}
+     * replays it.
+     *
+     * @param levelScale a score model's threshold factor per level
+     * @param spread a probability model's cutoff spread ({@link LearnedPolicy})
+     * @param threshold a score model's label threshold T: its cutoffs are searched in [T/8, 8T]
      */
-    public Match match(PolicyFactory reference, double[] cutoffs, DoubleFunction<PolicyFactory> learned,
+    public record LearnedModel(FeatureSchema schema, RefineClassifier classifier, double levelScale, double spread,
+                               double threshold) {
+        /** Cutoff u of the search, in [0, 1], as the policy's cutoff (P(refine) or a score threshold). */
+        double cutoffAt(double u) {
+            return classifier.predictsScore() ? threshold * Math.pow(2, 6 * u - 3) : u;
+        }
+    }
+
+    /** Halvings of the continuous cutoff search: the cutoff is found to 1/1024 of its range. */
+    static final int SEARCH_STEPS = 10;
+
+    /**
+     * The cutoff of {@code model} that takes fewest samples with an error at most {@code slack}
+     * times the reference's, by bisection over a continuous cutoff (the error is taken to grow
+     * with it). The model's output for every node of the kept grids is computed once, so each
+     * cutoff tried costs a replay without features or model queries. When even the most refining
+     * cutoff exceeds the target, it is returned, marked not reached.
+     *
+     * @param slack the error allowed on the kept buckets over the reference's: above 1 when the
+     *     rest of the image needs less (the buckets rendered at full depth have no error)
+     */
+    public Match match(PolicyFactory reference, LearnedModel model, double slack, double confidence,
                        SamplerSettings settings) {
-        Cost target = cost(reference, settings);
-        int lo = 0;
-        int hi = cutoffs.length - 1;
+        if (!(slack >= 1) || Double.isInfinite(slack)) {
+            throw new IllegalArgumentException("the error slack must be a finite number >= 1, got " + slack);
+        }
+        if (!(confidence >= 0.5 && confidence < 1)) {
+            throw new IllegalArgumentException("the match confidence must be in [0.5, 1), got " + confidence);
+        }
+        Map<SampleGrid, double[][]> outputs = outputs(model, settings);
+        Cost reached = cost(reference, settings);
+        java.util.function.Predicate<Cost> within = c -> confidence == 0.5
+            ? c.squaredError() <= reached.squaredError() * slack
+            : ratioQuantile(c.bucketErrors(), reached.bucketErrors(), confidence) <= slack;
+        DoubleFunction<PolicyFactory> at = u -> s -> new ReplayedModel(model, model.cutoffAt(u), outputs, s);
         int evaluated = 0;
-        int best = -1;
-        Cost bestCost = null;
-        while (lo <= hi) {
-            int mid = (lo + hi) >>> 1;
-            Cost c = cost(learned.apply(cutoffs[mid]), settings);
+        Cost most = cost(at.apply(0), settings);
+        evaluated++;
+        if (!within.test(most)) {
+            return new Match(model.cutoffAt(0), most, reached, false, evaluated);
+        }
+        double lo = 0;
+        Cost loCost = most;
+        double hi = 1;
+        Cost least = cost(at.apply(1), settings);
+        evaluated++;
+        if (within.test(least)) {
+            return new Match(model.cutoffAt(1), least, reached, true, evaluated);
+        }
+        for (int k = 0; k < SEARCH_STEPS; k++) {
+            double mid = (lo + hi) / 2;
+            Cost c = cost(at.apply(mid), settings);
             evaluated++;
-            if (c.squaredError() <= target.squaredError()) {
-                best = mid;
-                bestCost = c;
-                lo = mid + 1;
+            if (within.test(c)) {
+                lo = mid;
+                loCost = c;
             } else {
-                hi = mid - 1;
+                hi = mid;
             }
         }
-        if (best < 0) {
-            Cost first = cost(learned.apply(cutoffs[0]), settings);
-            return new Match(cutoffs[0], first, target, false, evaluated + 1);
+        return new Match(model.cutoffAt(lo), loCost, reached, true, evaluated);
+    }
+
+    /** Bootstrap resamples of the kept buckets in {@link #ratioQuantile}. */
+    static final int RESAMPLES = 400;
+
+    /**
+     * The {@code q} quantile of the ratio of summed errors, {@code mine} over {@code reference},
+     * over bootstrap resamples of the kept buckets (the same buckets for both, seeded): how far
+     * the ratio on the whole image may be above the one measured on a few buckets. A reference
+     * without error gives infinity unless {@code mine} has none either.
+     */
+    static double ratioQuantile(double[] mine, double[] reference, double q) {
+        int n = mine.length;
+        if (n == 0 || reference.length != n) {
+            throw new IllegalArgumentException("bucket errors of " + n + " and " + reference.length + " buckets");
         }
-        return new Match(cutoffs[best], bestCost, target, true, evaluated);
+        java.util.SplittableRandom random = new java.util.SplittableRandom(0x5EED);
+        double[] ratios = new double[RESAMPLES];
+        for (int r = 0; r < RESAMPLES; r++) {
+            double a = 0;
+            double b = 0;
+            for (int k = 0; k < n; k++) {
+                int pick = random.nextInt(n);
+                a += mine[pick];
+                b += reference[pick];
+            }
+            ratios[r] = b > 0 ? a / b : a > 0 ? Double.POSITIVE_INFINITY : 0;
+        }
+        java.util.Arrays.sort(ratios);
+        return ratios[Math.min(RESAMPLES - 1, (int) Math.floor(q * RESAMPLES))];
+    }
+
+    /** What {@code model} at {@code cutoff} costs on the kept buckets, replayed from its precomputed outputs. */
+    Cost replayedCost(LearnedModel model, double cutoff, SamplerSettings settings) {
+        Map<SampleGrid, double[][]> outputs = outputs(model, settings);
+        return cost(s -> new ReplayedModel(model, cutoff, outputs, s), settings);
+    }
+
+    /** The model's output for every decision node of every kept grid, by level slot and grid point. */
+    private Map<SampleGrid, double[][]> outputs(LearnedModel model, SamplerSettings s) {
+        List<Recorded> buckets = kept();
+        double[][][] all = new double[buckets.size()][][];
+        ThreadLocal<FeatureExtractor> extractors = ThreadLocal.withInitial(() -> new FeatureExtractor(model.schema()));
+        ThreadLocal<RefineClassifier> classifiers = ThreadLocal.withInitial(() -> model.classifier().copyForThread());
+        parallel(buckets.size(), b -> {
+            SampleGrid g = buckets.get(b).grid();
+            double[][] out = new double[s.decisionLevels()][g.width * g.height];
+            Node node = new Node();
+            double[] features = new double[model.schema().size()];
+            for (int x = 0; x < g.width - 1; x += s.maxStep) {
+                for (int y = 0; y < g.height - 1; y += s.maxStep) {
+                    score(s, g, node, x, y, s.maxStep, s.topThreshold, extractors.get(), classifiers.get(), features, out);
+                }
+            }
+            all[b] = out;
+        });
+        Map<SampleGrid, double[][]> byGrid = new IdentityHashMap<>();
+        for (int b = 0; b < all.length; b++) {
+            byGrid.put(buckets.get(b).grid(), all[b]);
+        }
+        return byGrid;
+    }
+
+    private static void score(SamplerSettings s, SampleGrid g, Node node, int x, int y, int step, float contrast,
+                              FeatureExtractor extractor, RefineClassifier classifier, double[] features, double[][] out) {
+        if (step <= s.minStep) {
+            return;
+        }
+        int level = s.levelOf(step);
+        node.set(g, x, y, step, level, contrast).topStep(s.maxStep);
+        extractor.extract(node, features);
+        out[level - s.levelOf(s.maxStep)][x + y * g.width] = classifier.probabilityOfRefine(features);
+        int half = step >> 1;
+        score(s, g, node, x, y, half, contrast * 2, extractor, classifier, features, out);
+        score(s, g, node, x + half, y, half, contrast * 2, extractor, classifier, features, out);
+        score(s, g, node, x, y + half, half, contrast * 2, extractor, classifier, features, out);
+        score(s, g, node, x + half, y + half, half, contrast * 2, extractor, classifier, features, out);
+    }
+
+    /**
+     * A learned policy replayed from its outputs computed on the full-depth grid: it decides as
+     * {@link LearnedPolicy} with the same model, cutoff and spread would, without a query.
+     */
+    private static final class ReplayedModel implements RefinePolicy {
+        private final Map<SampleGrid, double[][]> outputs;
+        private final boolean context;
+        private final boolean score;
+        private final double cutoff;
+        private final double spread;
+        private final double[] levelThresholds;
+        private final int topLevel;
+        private double[][] current;
+
+        ReplayedModel(LearnedModel model, double cutoff, Map<SampleGrid, double[][]> outputs, SamplerSettings s) {
+            this.outputs = outputs;
+            this.context = model.schema().featureSet().needsContext();
+            this.score = model.classifier().predictsScore();
+            this.cutoff = cutoff;
+            this.spread = model.spread();
+            this.topLevel = s.levelOf(s.maxStep);
+            this.levelThresholds = new double[s.decisionLevels()];
+            for (int slot = 0; slot < levelThresholds.length; slot++) {
+                levelThresholds[slot] = cutoff * LabelRule.levelFactor(model.levelScale(), topLevel + slot);
+            }
+        }
+
+        @Override
+        public String name() {
+            return "learned (replayed)";
+        }
+
+        /** Asks for the full-depth grid only to know which bucket's outputs to read; nothing is traced. */
+        @Override
+        public boolean needsFullDepth() {
+            return true;
+        }
+
+        @Override
+        public boolean wantsContext() {
+            return context;
+        }
+
+        @Override
+        public void beginBucket(SampleGrid fullDepth) {
+            current = outputs.get(fullDepth);
+            if (current == null) {
+                throw new IllegalStateException("no model outputs for this bucket");
+            }
+        }
+
+        @Override
+        public boolean refine(Node node) {
+            int slot = node.level - topLevel;
+            double v = current[slot][node.x + node.y * node.grid.width];
+            return score ? v >= levelThresholds[slot] : LearnedPolicy.refines(v, node, cutoff, spread);
+        }
     }
 
     /** Drops the kept grids. */

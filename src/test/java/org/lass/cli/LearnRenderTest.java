@@ -25,6 +25,7 @@ class LearnRenderTest {
     static final int H = 64;
     static final int BUCKET = 16;
     static final double SHARE = 0.25;
+    static final String CUTOFF = "0.4";
     static final String[] SMALL = {"-resolution", Integer.toString(W), Integer.toString(H), "-aa", "0", "2", "-filter",
         "gaussian", "-bucket", Integer.toString(BUCKET), "hilbert", "-v", "0"};
 
@@ -47,9 +48,10 @@ class LearnRenderTest {
         assertEquals(0, fullRun.code(), fullRun.err());
         learned = shared.resolve("learned.png");
         model = shared.resolve("learned.model");
+        // A fixed cutoff: on this small image the held-out quality match prefers the rule (tested below).
         learnRun = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
-            Double.toString(SHARE), "--save-model", model.toString(), "--reference", full.toString(), "-threads", "2",
-            "-o", learned.toString()}, SMALL));
+            Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", model.toString(), "--reference", full.toString(),
+            "-threads", "2", "-o", learned.toString()}, SMALL));
         assertEquals(0, learnRun.code(), learnRun.err());
     }
 
@@ -59,11 +61,9 @@ class LearnRenderTest {
         MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "-o", adaptive.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        // The cutoff the render matched to the contrast rule's quality travels with the model.
-        String policy = line(learnRun.out(), "policy");
-        String cutoff = policy.substring(policy.lastIndexOf("cutoff "), policy.length() - 1);
-        assertTrue(line(learnRun.out(), "quality match").startsWith(cutoff + " in "), learnRun.out());
-        assertTrue(line(r.out(), "policy").contains(cutoff), r.out());
+        // The cutoff the render used travels with the model.
+        assertTrue(line(learnRun.out(), "policy").endsWith("cutoff " + CUTOFF + ")"), learnRun.out());
+        assertTrue(line(r.out(), "policy").endsWith("cutoff " + CUTOFF + ")"), r.out());
         int[] learnedPixels = LassRenderTest.pixels(learned);
         int[] fullPixels = LassRenderTest.pixels(full);
         int[] adaptivePixels = LassRenderTest.pixels(adaptive);
@@ -95,8 +95,8 @@ class LearnRenderTest {
         Path image = folder.resolve("one-thread.png");
         Path oneThreadModel = folder.resolve("one-thread.model");
         MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
-            Double.toString(SHARE), "--save-model", oneThreadModel.toString(), "-threads", "1", "-o", image.toString()},
-            SMALL));
+            Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", oneThreadModel.toString(), "-threads", "1", "-o",
+            image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(LassRenderTest.pixels(learned), LassRenderTest.pixels(image));
         assertEquals(line(learnRun.out(), "training").replaceAll("^[0-9.]+ s \\([^)]*\\), ", ""),
@@ -113,14 +113,42 @@ class LearnRenderTest {
         double samples = LassRenderTest.number(out, "grid samples/pixel");
         double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
         double psnr = LassRenderTest.number(out, "PSNR");
-        // Measured (REPTree, cutoff matched to contrast 0.1's error): 12.92 of full depth's 20.82 samples per
-        // pixel (0.62) at 52.96 dB against it.
+        // Measured (REPTree, cutoff 0.4 with spread 0.1): 8.52 of full depth's 20.82 samples per pixel (0.41)
+        // at 45.55 dB against it.
         System.out.println("LearnRenderTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
-        assertTrue(samples < 0.7 * fullSamples, "learned " + samples + " vs full " + fullSamples);
-        assertTrue(psnr > 48, "PSNR " + psnr);
+        assertTrue(samples < 0.5 * fullSamples, "learned " + samples + " vs full " + fullSamples);
+        assertTrue(psnr > 44, "PSNR " + psnr);
         assertTrue(line(out, "full-depth buckets").startsWith("6 of 24 (share 0.25)"), out);
         assertTrue(line(out, "adaptive buckets").startsWith("18,"), out);
         assertTrue(line(out, "training").contains("REPTree -M 20"), out);
+    }
+
+    @Test
+    void whenTheModelIsNotCheaperTheRestRendersWithSunflowsRule() throws IOException {
+        Path matched = folder.resolve("matched.png");
+        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
+            Double.toString(SHARE), "-o", matched.toString()}, SMALL));
+        assertEquals(0, r.code(), r.err());
+        // Measured: on the 3 held-out buckets the model reaches the rule's error at no cutoff.
+        assertTrue(line(r.out(), "quality match").contains("on 3 held-out full-depth buckets"), r.out());
+        assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule"), r.out());
+        assertTrue(line(r.out(), "note").contains("the other buckets render with the rule"), r.out());
+        Path contrast = folder.resolve("contrast.png");
+        MainTest.Run c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
+            contrast.toString()}, SMALL));
+        assertEquals(0, c.code(), c.err());
+        int[] mine = LassRenderTest.pixels(matched);
+        int[] rule = LassRenderTest.pixels(contrast);
+        int[] fullPixels = LassRenderTest.pixels(full);
+        int bucketsX = (W + BUCKET - 1) / BUCKET;
+        boolean[] chosen = LearnBuckets.select(bucketsX, (H + BUCKET - 1) / BUCKET, SHARE);
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                int i = x + y * W;
+                int[] expected = chosen[x / BUCKET + (y / BUCKET) * bucketsX] ? fullPixels : rule;
+                assertEquals(expected[i], mine[i], "pixel " + x + "," + y);
+            }
+        }
     }
 
     @Test

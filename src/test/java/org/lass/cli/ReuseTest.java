@@ -37,9 +37,10 @@ class ReuseTest {
         double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
         double psnr = LassRenderTest.number(reused.out(), "PSNR");
         System.out.println("ReuseTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
-        // Measured: 10.786 of 21.102 samples per pixel (0.51) at 43.72 dB.
-        assertTrue(samples < 0.65 * fullSamples, samples + " vs " + fullSamples);
-        assertTrue(psnr > 41, "PSNR " + psnr);
+        // Measured (cutoff matched on held-out buckets at 64x36): 7.368 of 21.102 samples per pixel (0.35) at
+        // 40.45 dB.
+        assertTrue(samples < 0.5 * fullSamples, samples + " vs " + fullSamples);
+        assertTrue(psnr > 39, "PSNR " + psnr);
     }
 
     @Test

@@ -14,12 +14,23 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
+import org.lass.features.FeatureSchema;
+import org.lass.features.FeatureSet;
+import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
+import org.lass.model.ModelInfo;
+import org.lass.model.ModelTarget;
+import org.lass.training.Balance;
+import org.lass.training.InstanceSample;
+import org.lass.training.LearnDefaults;
+import org.lass.training.Trainer;
 
 /**
  * The quality match replays policies on recorded full-depth buckets: its samples equal those of a
  * traced render with the same policy, its error equals the squared difference of that render's
- * pixels from the full-depth render's (display colour, computed here from the two images), and
- * the search finds the extreme cutoffs when the reference is full depth or takes nothing.
+ * pixels from the full-depth render's (display colour, computed here from the two images); a
+ * model replayed from its precomputed outputs decides as the learned policy does, and the search
+ * stops at the largest cutoff that meets its target.
  */
 class QualityMatchTest {
     private static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
@@ -77,42 +88,68 @@ class QualityMatchTest {
         assertEquals(0, match.cost(s -> new FullPolicy(), settings).squaredError());
     }
 
-    @Test
-    void theSearchFindsTheExtremes() {
-        double[] cutoffs = {0, 0.25, 0.5, 0.75, 2};
-        // A stand-in learned policy: refine below the cutoff on the level's contrast threshold, as
-        // a cutoff on a model would; cutoff 0 refines everything, 2 nothing that contrast would.
-        QualityMatch.Match exact = match.match(s -> new FullPolicy(), cutoffs, c -> s -> scaled(c), settings);
-        assertTrue(exact.reached());
-        assertEquals(0, exact.cutoff());
-        QualityMatch.Match loose = match.match(s -> new ContrastPolicy(), cutoffs, c -> s -> scaled(c), settings);
-        assertTrue(loose.reached());
-        assertTrue(loose.cutoff() >= 0.25, "contrast itself is cutoff 1: " + loose.cutoff());
-        assertTrue(loose.cost().squaredError() <= loose.reference().squaredError());
-        assertTrue(loose.evaluated() <= 3, "bisection over 5: " + loose.evaluated());
-        QualityMatch.Match none = match.match(s -> new FullPolicy(), new double[] {1, 2}, c -> s -> scaled(c), settings);
-        assertFalse(none.reached());
-        assertEquals(1, none.cutoff());
+    /** A context REPTree trained on the recorded buckets, as render --learn trains one. */
+    static QualityMatch.LearnedModel trained(double spread) {
+        FeatureSchema schema = FeatureSchema.of(FeatureSet.CONTEXT);
+        LabelRule rule = new LabelRule(LabelKind.MEAN, LearnDefaults.THRESHOLD, 2);
+        InstanceSample sample = new InstanceSample(20_000, 1, false, LearnDefaults.THRESHOLD, 2);
+        TrainingObserver observer = new TrainingObserver(schema, rule, sample::accept);
+        RenderSession session = new RenderSession("full", s -> new FullPolicy()).addObserver(observer);
+        render(session);
+        ModelInfo info = ModelInfo.builder().featureSet(FeatureSet.CONTEXT).labelKind(LabelKind.MEAN)
+            .threshold(LearnDefaults.THRESHOLD).levelScale(2.0).target(ModelTarget.CLASS).build();
+        Trainer.FixedTraining t = Trainer.trainFixed(sample, "reptree", Balance.WEIGHT, info);
+        assertFalse(t.constant());
+        return new QualityMatch.LearnedModel(schema, t.model().backend(true), 2, spread, LearnDefaults.THRESHOLD);
     }
 
-    /** Sunflow's contrast test with its threshold scaled by {@code c}: 0 refines every node. */
-    private static RefinePolicy scaled(double c) {
-        return new RefinePolicy() {
-            @Override
-            public String name() {
-                return "scaled contrast";
+    @Test
+    void aReplayFromPrecomputedOutputsDecidesAsTheLearnedPolicy() {
+        for (double spread : new double[] {0, 0.1}) {
+            QualityMatch.LearnedModel model = trained(spread);
+            for (double cutoff : new double[] {0.1, 0.45, 0.8}) {
+                QualityMatch.Cost queried = match.cost(LearnedPolicy.factory(model.schema(), model.classifier(), cutoff,
+                    2, spread), settings);
+                QualityMatch.Cost replayed = match.replayedCost(model, cutoff, settings);
+                assertEquals(queried.samples(), replayed.samples(), "cutoff " + cutoff + ", spread " + spread);
+                assertEquals(queried.squaredError(), replayed.squaredError(), 0, "cutoff " + cutoff);
             }
+        }
+    }
 
-            @Override
-            public boolean refine(org.lass.grid.Node node) {
-                float saved = node.contrastThreshold;
-                node.contrastThreshold = (float) (saved * c);
-                try {
-                    return c == 0 || new ContrastPolicy().refine(node);
-                } finally {
-                    node.contrastThreshold = saved;
-                }
-            }
-        };
+    @Test
+    void theMatchMeetsItsTargetWithFewestSamples() {
+        QualityMatch.LearnedModel model = trained(0.1);
+        PolicyFactory contrast = s -> new ContrastPolicy();
+        QualityMatch.Match plain = match.match(contrast, model, 1, 0.5, settings);
+        assertTrue(plain.reached());
+        assertTrue(plain.cost().squaredError() <= plain.reference().squaredError());
+        // A little more cutoff (fewer samples) breaks the target: the bisection stopped at the edge.
+        QualityMatch.Cost above = match.replayedCost(model, plain.cutoff() + 1.0 / (1 << QualityMatch.SEARCH_STEPS), settings);
+        assertTrue(above.squaredError() > plain.reference().squaredError() || plain.cutoff() >= 1 - 1e-3,
+            "cutoff " + plain.cutoff() + " is not the largest that meets the target");
+        // More slack allows fewer samples; more confidence asks for more.
+        QualityMatch.Match slack = match.match(contrast, model, 1.5, 0.5, settings);
+        assertTrue(slack.cutoff() >= plain.cutoff() && slack.cost().samples() <= plain.cost().samples());
+        QualityMatch.Match sure = match.match(contrast, model, 1, 0.9, settings);
+        assertTrue(sure.cutoff() <= plain.cutoff() && sure.cost().samples() >= plain.cost().samples());
+        // Full depth as the reference: no cutoff of a model reaches zero error.
+        QualityMatch.Match none = match.match(s -> new FullPolicy(), model, 1, 0.5, settings);
+        assertFalse(none.reached());
+        assertEquals(0, none.cutoff());
+    }
+
+    @Test
+    void theRatioQuantileReadsTheBootstrap() {
+        double[] a = {1, 4, 2, 8, 0.5};
+        double[] twice = {2, 8, 4, 16, 1};
+        assertEquals(1, QualityMatch.ratioQuantile(a, a, 0.9), 1e-12);
+        assertEquals(2, QualityMatch.ratioQuantile(twice, a, 0.75), 1e-12);
+        double[] mixed = {1, 4, 2, 8, 0.5};
+        double[] ref = {2, 2, 2, 2, 2};
+        double median = QualityMatch.ratioQuantile(mixed, ref, 0.5);
+        double high = QualityMatch.ratioQuantile(mixed, ref, 0.9);
+        assertTrue(high > median, high + " > " + median);
+        assertEquals(15.5 / 10, median, 0.4);
     }
 }

@@ -1,0 +1,205 @@
+package org.lass.training;
+
+import java.util.function.Consumer;
+import org.lass.features.FeatureSchema;
+import org.lass.features.LabelRule;
+import org.lass.model.ModelFile;
+import org.lass.model.ModelTarget;
+import org.lass.model.RefineClassifier;
+import org.lass.sampling.BucketObserver;
+import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.Learner;
+import org.lass.sampling.Policies;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.QualityMatch;
+import org.lass.sampling.SamplerSettings;
+import org.lass.sampling.TrainingObserver;
+import org.lass.model.ModelInfo;
+
+/**
+ * The learning of a render that learns inside itself ({@code render --learn}, {@code preview
+ * --learn}, the driver of {@code lass spark --learn}): the full-depth buckets' nodes go into a
+ * bounded in-memory sample and their grids into a {@link QualityMatch}; between the phases it
+ * trains with fixed parameters, compiles the model, matches its cutoff to Sunflow's contrast rule
+ * (unless a cutoff is fixed) and returns the adaptive buckets' policy: the model's, or the rule's
+ * when the model is not cheaper at the rule's quality. One place, so the window and the command
+ * line cannot drift apart.
+ */
+public final class InRenderLearning implements Learner {
+    /** What the learning is asked to do. */
+    public record Plan(ModelInfo info, LabelRule rule, String classifier, Balance balance, int maxInstances, long seed,
+                       boolean compiled, Double fixedCutoff, double defaultCutoff, int learnBuckets, int totalBuckets,
+                       int threads) {
+    }
+
+    private final Plan plan;
+    private final InstanceSample sample;
+    private final TrainingObserver nodes;
+    private final QualityMatch match;
+    private final BucketObserver observer;
+    private final boolean heldOut;
+    private final Consumer<String> phases;
+    private final double spread;
+    private final double slack;
+    private volatile Trainer.FixedTraining training;
+    private volatile ModelFile model;
+    private volatile RefineClassifier backend;
+    private volatile QualityMatch.Match quality;
+    private volatile boolean ruleFallback;
+    private volatile double cutoff;
+    private long compileNanos;
+    private long matchNanos;
+    private int matchedBuckets;
+    private volatile boolean uninformative;
+
+    /**
+     * @param plan the model's metadata (feature set, label, threshold, level scale, target, depths,
+     *     scene), the trainer's settings and the buckets
+     * @param phases told what the learning is doing, for a status line (may ignore it)
+     */
+    public InRenderLearning(Plan plan, Consumer<String> phases) {
+        this.plan = plan;
+        this.phases = phases;
+        ModelInfo info = plan.info();
+        boolean score = info.target() == ModelTarget.SCORE;
+        sample = new InstanceSample(plan.maxInstances(), plan.seed(), score, info.threshold(), info.levelScale());
+        nodes = new TrainingObserver(FeatureSchema.of(info.featureSet()), plan.rule(), sample::accept);
+        int n = plan.learnBuckets();
+        // A model does better on the buckets it was trained on than elsewhere: with two or more,
+        // even buckets train and odd ones set the cutoff, so the match measures it out of sample.
+        heldOut = plan.fixedCutoff() == null && n >= 2;
+        match = plan.fixedCutoff() == null ? new QualityMatch(heldOut ? n / 2 : n, QualityMatch.DEFAULT_MAX_BUCKETS,
+            plan.threads()) : null;
+        if (match == null) {
+            observer = nodes;
+        } else if (!heldOut) {
+            observer = (sequence, bucket, grid) -> {
+                nodes.bucketDone(sequence, bucket, grid);
+                match.bucketDone(sequence, bucket, grid);
+            };
+        } else {
+            observer = (sequence, bucket, grid) -> {
+                if (sequence % 2 == 0) {
+                    nodes.bucketDone(sequence / 2, bucket, grid);
+                } else {
+                    match.bucketDone(sequence / 2, bucket, grid);
+                }
+            };
+        }
+        spread = score ? 0 : LearnDefaults.CUTOFF_SPREAD;
+        // The full-depth buckets have no error: the others may take the whole image's share of it.
+        slack = plan.totalBuckets() / (double) Math.max(1, plan.totalBuckets() - plan.learnBuckets());
+        cutoff = plan.fixedCutoff() != null ? plan.fixedCutoff() : plan.defaultCutoff();
+    }
+
+    /** What the full-depth buckets report to: the node sample and the quality match. */
+    public BucketObserver observer() {
+        return observer;
+    }
+
+    /** One training node offered from elsewhere (the Spark driver, in the local render's order). */
+    public void offer(double[] features, double score, boolean refine) {
+        sample.accept(features, score, refine);
+    }
+
+    @Override
+    public PolicyFactory learn(SamplerSettings settings) throws Exception {
+        phases.accept("training on " + sample.offered() + " nodes of " + plan.learnBuckets() + " full-depth buckets");
+        ModelInfo info = plan.info();
+        Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
+        ModelFile file = trained.model();
+        long compileStart = System.nanoTime();
+        RefineClassifier queried = file.backend(plan.compiled());
+        compileNanos = System.nanoTime() - compileStart;
+        if (match != null && !trained.constant()) {
+            phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth buckets");
+            long matchStart = System.nanoTime();
+            quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
+                queried, file.info().levelScale(), spread, info.threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+            matchNanos = System.nanoTime() - matchStart;
+            matchedBuckets = match.buckets();
+            match.clear();
+            if (quality.reference().squaredError() > 0) {
+                cutoff = quality.cutoff();
+                ruleFallback = quality.referenceIsCheaper();
+            } else {
+                // The rule makes no error on these buckets (flat ones): they say nothing of the cutoff.
+                uninformative = true;
+                quality = null;
+            }
+        }
+        if (!trained.constant()) {
+            file = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder()
+                .cutoff(info.target() == ModelTarget.CLASS || quality != null ? cutoff : null)
+                .cutoffSpread(spread > 0 ? spread : null).build());
+        }
+        model = file;
+        backend = queried;
+        training = trained;
+        if (ruleFallback) {
+            // The model matches the rule at no cutoff, or only with more samples: the rule is the cheaper one.
+            return Policies.factory("contrast", plan.rule());
+        }
+        return LearnedPolicy.factory(file.schema(), queried, cutoff, file.info().levelScale(), spread);
+    }
+
+    /** The training, or null before it ended. */
+    public Trainer.FixedTraining training() {
+        return training;
+    }
+
+    /** The learned model with the cutoff (and spread) it renders with, or null before training ended. */
+    public ModelFile model() {
+        return model;
+    }
+
+    public RefineClassifier backend() {
+        return backend;
+    }
+
+    /** The quality match, or null (a fixed cutoff, a constant model, or before training ended). */
+    public QualityMatch.Match quality() {
+        return quality;
+    }
+
+    /** Whether the adaptive buckets render with the contrast rule: the model was not cheaper at its quality. */
+    public boolean ruleFallback() {
+        return ruleFallback;
+    }
+
+    /** The cutoff of the adaptive buckets: fixed, matched, or the default before training. */
+    public double cutoff() {
+        return cutoff;
+    }
+
+    /** The error the adaptive buckets may have over the rule's on the training buckets. */
+    public double slack() {
+        return slack;
+    }
+
+    /** The grids the quality match keeps (at most {@link QualityMatch#DEFAULT_MAX_BUCKETS}). */
+    public int matchBuckets() {
+        return matchedBuckets;
+    }
+
+    /**
+     * Whether the match buckets could not set the cutoff: the rule made no error on them, so the
+     * model keeps the default cutoff.
+     */
+    public boolean uninformative() {
+        return uninformative;
+    }
+
+    /** Whether the quality match ran on buckets the model was not trained on. */
+    public boolean heldOut() {
+        return heldOut;
+    }
+
+    public long compileNanos() {
+        return compileNanos;
+    }
+
+    public long matchNanos() {
+        return matchNanos;
+    }
+}
