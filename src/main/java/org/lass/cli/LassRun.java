@@ -88,6 +88,7 @@ final class LassRun {
     private ErrorReport errorReport;
     private ImageBuffer referenceImage;
     private double learnShare;
+    private boolean learnShareGiven;
     private int learnBuckets;
     private int totalBuckets;
     private InRenderLearning learning;
@@ -131,6 +132,7 @@ final class LassRun {
             throw new UsageException("--learn-share must be in (0, 1), got " + f.learnShare);
         }
         learnShare = f.learnShare == null ? LearnBuckets.DEFAULT_SHARE : f.learnShare;
+        learnShareGiven = f.learnShare != null;
         if (f.usesLassSampler() && sunflowFlags.sampler != null && !LassSampler.NAME.equals(sunflowFlags.sampler)) {
             throw new UsageException("-sampler " + sunflowFlags.sampler + " conflicts with lass's flags, which use the "
                 + LassSampler.NAME + " sampler");
@@ -417,6 +419,9 @@ final class LassRun {
         int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
         int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
         totalBuckets = bucketsX * bucketsY;
+        if (!learnShareGiven) {
+            learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY);
+        }
         learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);
         if (learnBuckets == 0) {
             throw new UsageException("--learn-share " + learnShare + " leaves no training bucket in a " + settings.width()

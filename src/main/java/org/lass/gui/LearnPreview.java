@@ -47,6 +47,7 @@ final class LearnPreview {
     private final int bucketsX;
     private final int bucketsY;
     private final int fullBuckets;
+    private final double share;
     private final boolean[] chosen;
     private final RenderSession session;
     private final LabelRule rule = new LabelRule(LabelKind.MEAN, THRESHOLD, LabelRule.DEFAULT_LEVEL_SCALE);
@@ -69,10 +70,11 @@ final class LearnPreview {
         }
         bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
         bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
-        chosen = LearnBuckets.select(bucketsX, bucketsY, SHARE);
-        fullBuckets = LearnBuckets.count(bucketsX, bucketsY, SHARE);
+        share = LearnBuckets.defaultShare(bucketsX, bucketsY);
+        chosen = LearnBuckets.select(bucketsX, bucketsY, share);
+        fullBuckets = LearnBuckets.count(bucketsX, bucketsY, share);
         if (fullBuckets == 0) {
-            throw new IllegalArgumentException("--learn-share " + SHARE + " leaves no training bucket in a "
+            throw new IllegalArgumentException("--learn-share " + share + " leaves no training bucket in a "
                     + settings.width() + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets)");
         }
         ModelInfo info = ModelInfo.builder().featureSet(FEATURES).labelKind(rule.kind())
@@ -84,7 +86,7 @@ final class LearnPreview {
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, CLASSIFIER, BALANCE, MAX_INSTANCES, SEED,
                 true, null, CUTOFF, fullBuckets, bucketsX * bucketsY,
                 settings.threads() > 0 ? settings.threads() : Runtime.getRuntime().availableProcessors()), model::setPhase);
-        LearnPlan plan = new LearnPlan(SHARE, (sequence, geometry, grid) -> {
+        LearnPlan plan = new LearnPlan(share, (sequence, geometry, grid) -> {
             learning.observer().bucketDone(sequence, geometry, grid);
             fullBucketDone();
         }, grid -> {

@@ -9,8 +9,14 @@ package org.lass.sampling;
  * shortest vector (the most even spread), so neighbouring chosen buckets are about sqrt(N) apart.
  */
 public final class LearnBuckets {
-    /** Default share: one bucket in ten, as the issue suggests (other shares not measured yet; docs/design.md). */
+    /** Default share: one bucket in ten (0.05 and 0.03 measured worse: too few buckets to match on; docs/design.md). */
     public static final double DEFAULT_SHARE = 0.1;
+    /**
+     * Most buckets the default share takes: 24 to train (a model keeps 20,000 nodes, about four
+     * buckets' worth) and 24 to match the cutoff on (what the quality match keeps); more would
+     * only cost full-depth time on a large image.
+     */
+    public static final int DEFAULT_MAX_BUCKETS = 48;
 
     private LearnBuckets() {
     }
@@ -34,6 +40,14 @@ public final class LearnBuckets {
             }
         }
         return chosen;
+    }
+
+    /**
+     * The default share for a grid of buckets: {@link #DEFAULT_SHARE}, or less on a large image so
+     * that about {@link #DEFAULT_MAX_BUCKETS} buckets are chosen.
+     */
+    public static double defaultShare(int bucketsX, int bucketsY) {
+        return Math.min(DEFAULT_SHARE, DEFAULT_MAX_BUCKETS / (double) ((long) bucketsX * bucketsY));
     }
 
     /** How many buckets {@link #select} chooses. */
