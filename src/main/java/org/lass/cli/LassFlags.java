@@ -102,7 +102,8 @@ public final class LassFlags {
 
     @Option(names = "--learn-share", paramLabel = "F",
         description = "With --learn: share of the buckets rendered at full depth for training, in (0, 1). "
-            + "Default: 0.1 (one bucket in ten).")
+            + "Default: 0.1 (one bucket in ten), but at least 16 buckets (up to a share of 0.25) and at most 48: half "
+            + "train, half set the cutoff.")
     Double learnShare;
 
     @Option(names = "--save-model", paramLabel = "MODEL",

@@ -17,6 +17,14 @@ public final class LearnBuckets {
      * only cost full-depth time on a large image.
      */
     public static final int DEFAULT_MAX_BUCKETS = 48;
+    /**
+     * Fewest buckets the default share takes, while that stays within {@link #DEFAULT_MAX_SHARE}: 8
+     * to train and 8 held out for the quality match (with 5 held out, gumbo_teapot at 400x225
+     * landed 1.5 dB under the rule; with 8, 0.3 dB).
+     */
+    public static final int DEFAULT_MIN_BUCKETS = 16;
+    /** Largest share the default takes on a small image. */
+    public static final double DEFAULT_MAX_SHARE = 0.25;
 
     private LearnBuckets() {
     }
@@ -43,11 +51,16 @@ public final class LearnBuckets {
     }
 
     /**
-     * The default share for a grid of buckets: {@link #DEFAULT_SHARE}, or less on a large image so
-     * that about {@link #DEFAULT_MAX_BUCKETS} buckets are chosen.
+     * The default share for a grid of buckets: {@link #DEFAULT_SHARE}, less on a large image so that
+     * about {@link #DEFAULT_MAX_BUCKETS} buckets are chosen, more on a small one so that about
+     * {@link #DEFAULT_MIN_BUCKETS} are (at most {@link #DEFAULT_MAX_SHARE}).
      */
     public static double defaultShare(int bucketsX, int bucketsY) {
-        return Math.min(DEFAULT_SHARE, DEFAULT_MAX_BUCKETS / (double) ((long) bucketsX * bucketsY));
+        double n = (double) bucketsX * bucketsY;
+        if (n * DEFAULT_SHARE < DEFAULT_MIN_BUCKETS) {
+            return Math.min(DEFAULT_MAX_SHARE, DEFAULT_MIN_BUCKETS / n);
+        }
+        return Math.min(DEFAULT_SHARE, DEFAULT_MAX_BUCKETS / n);
     }
 
     /** How many buckets {@link #select} chooses. */

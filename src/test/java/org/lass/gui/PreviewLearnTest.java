@@ -74,7 +74,7 @@ class PreviewLearnTest {
 
         int bucketsX = LearnBuckets.bucketsAlong(W, 32);
         int bucketsY = LearnBuckets.bucketsAlong(H, 32);
-        int training = LearnBuckets.count(bucketsX, bucketsY, LearnBuckets.DEFAULT_SHARE);
+        int training = LearnBuckets.count(bucketsX, bucketsY, LearnBuckets.defaultShare(bucketsX, bucketsY));
         assertTrue(summary.contains("full-depth buckets  " + training + " of " + bucketsX * bucketsY)
                 || summary.matches("(?s).*full-depth buckets:?\\s+" + training + " of .*"), summary);
         // Phase 1 counts its buckets, then training, then phase 2, then the summary.
@@ -93,7 +93,7 @@ class PreviewLearnTest {
             assertFalse(Float.isNaN(v));
         }
 
-        boolean[] chosen = LearnBuckets.select(bucketsX, bucketsY, LearnBuckets.DEFAULT_SHARE);
+        boolean[] chosen = LearnBuckets.select(bucketsX, bucketsY, LearnBuckets.defaultShare(bucketsX, bucketsY));
         PixelInspector.Source source = renderer.inspectable(model);
         assertNotNull(source);
         int adaptiveNodes = 0;
