@@ -89,6 +89,8 @@ final class LassRun {
     private ImageBuffer referenceImage;
     private double learnShare;
     private boolean learnShareGiven;
+    /** {@code --adaptive --match}: the first phase only sets the cutoff. */
+    private boolean matchOnly;
     private int learnBuckets;
     private int totalBuckets;
     private InRenderLearning learning;
@@ -122,11 +124,18 @@ final class LassRun {
     /** Checks the flags on their own, before the scene is loaded. */
     void validate(RenderFlags sunflowFlags) {
         LassFlags f = flags;
-        if (!f.mode.learn && f.learnShare != null) {
-            throw new UsageException("--learn-share needs --learn");
+        if (f.match && f.mode.adaptive == null) {
+            throw new UsageException("--match needs --adaptive MODEL (--learn matches its own model)");
         }
-        if (!f.mode.learn && f.saveModel != null) {
-            throw new UsageException("--save-model needs --learn (--train writes its model itself)");
+        if (f.match && f.cutoff != null) {
+            throw new UsageException("--match sets the cutoff: give --match or --cutoff, not both");
+        }
+        if (!f.mode.learn && !f.match && f.learnShare != null) {
+            throw new UsageException("--learn-share needs --learn or --adaptive MODEL --match");
+        }
+        if (!f.mode.learn && !f.match && f.saveModel != null) {
+            throw new UsageException("--save-model needs --learn or --adaptive MODEL --match (--train writes its model"
+                + " itself)");
         }
         if (f.learnShare != null && !(f.learnShare > 0 && f.learnShare < 1)) {
             throw new UsageException("--learn-share must be in (0, 1), got " + f.learnShare);
@@ -190,6 +199,9 @@ final class LassRun {
         }
         if (f.mode.adaptive != null && !Files.isRegularFile(f.mode.adaptive)) {
             throw new UsageException("model file not found: " + f.mode.adaptive);
+        }
+        if (f.match && f.saveModel != null) {
+            requireWritableTarget(f.saveModel, "--save-model");
         }
     }
 
@@ -391,8 +403,12 @@ final class LassRun {
                 throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
             }
             double modelCutoff = cutoff;
-            session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
-                modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
+            if (flags.match) {
+                prepareMatch(scene);
+            } else {
+                session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
+                    modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
+            }
         } else {
             Policies policy = flags.mode.policy == null ? Policies.CONTRAST : flags.mode.policy;
             session = new RenderSession(policy.id(), policy.factory(rule));
@@ -445,6 +461,42 @@ final class LassRun {
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
     }
 
+    /**
+     * {@code --adaptive MODEL --match}: a share of the buckets at full depth, the model's cutoff
+     * matched on them to Sunflow's contrast rule (no training), the rest with the model.
+     */
+    private void prepareMatch(LoadedScene scene) {
+        if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
+            throw new UsageException("nothing to match at -aa " + grid.minDepth + " " + grid.maxDepth
+                + ": --match needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
+        }
+        int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
+        int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
+        totalBuckets = bucketsX * bucketsY;
+        if (!learnShareGiven) {
+            learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY, QualityMatch.DEFAULT_MAX_BUCKETS);
+        }
+        learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);
+        if (learnBuckets == 0) {
+            throw new UsageException("--learn-share " + learnShare + " leaves no full-depth bucket in a " + settings.width()
+                + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets): give a larger share or image");
+        }
+        matchOnly = true;
+        ModelFile given = model;
+        learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
+            flags.backend != Backend.WEKA, null, cutoff, learnBuckets, totalBuckets, settings.threads() > 0
+            ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
+        LearnPlan plan = new LearnPlan(learnShare, learning.observer(), g -> {
+            PolicyFactory adaptive = learning.learn(g);
+            model = learning.model();
+            cutoff = learning.cutoff();
+            quality = learning.quality();
+            ruleFallback = learning.ruleFallback();
+            return adaptive;
+        });
+        session = new RenderSession("learned, cutoff matched in the render", s -> new FullPolicy()).learnFirst(plan);
+    }
+
     private ModelInfo trainingInfo(LoadedScene scene) {
         return ModelInfo.builder().featureSet(featureSet).labelKind(label).aaDepths(grid.minDepth, grid.maxDepth)
             .threshold(threshold).levelScale(rule.levelScale()).target(target)
@@ -487,7 +539,7 @@ final class LassRun {
                     .writePng(flags.heatmap);
                 summary.add("heatmap", flags.heatmap.toString());
             }
-            if (learned != null && flags.saveModel != null) {
+            if ((learned != null || matchOnly) && flags.saveModel != null) {
                 model = model.save(flags.saveModel);
                 summary.add("model", flags.saveModel.toString());
             }
@@ -554,7 +606,7 @@ final class LassRun {
             + trimmed(cutoff) + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
             + ", level scale " + rule.levelScale() + ")" : ""));
         summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", session.primarySamplesPerPixel()));
-        if (flags.mode.learn && reused == null) {
+        if ((flags.mode.learn && reused == null) || matchOnly) {
             describeLearning(s, summary);
         }
         StringBuilder levels = new StringBuilder();
@@ -590,6 +642,8 @@ final class LassRun {
                     + " %d instances (%d refine), no cross-validation", session.learnNanos() / 1e9,
                 learned.trainMillis() / 1e3, learning.compileNanos() / 1e9, classifierText(), d.data().numInstances(),
                 d.totalNo() + d.totalYes(), d.totalYes()));
+        }
+        if (learned != null || matchOnly) {
             if (quality != null) {
                 QualityMatch.Cost c = quality.cost();
                 QualityMatch.Cost ref = quality.reference();
@@ -613,9 +667,9 @@ final class LassRun {
                     + " held-out full-depth buckets, so they cannot set the cutoff: the model keeps cutoff "
                     + trimmed(cutoff));
             }
-            if (learned.constant()) {
-                summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
-            }
+        }
+        if (learned != null && learned.constant()) {
+            summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
         }
         if (adaptive != null) {
             summary.add("adaptive buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", adaptive.buckets(),

@@ -56,11 +56,16 @@ public final class LearnBuckets {
      * {@link #DEFAULT_MIN_BUCKETS} are (at most {@link #DEFAULT_MAX_SHARE}).
      */
     public static double defaultShare(int bucketsX, int bucketsY) {
+        return defaultShare(bucketsX, bucketsY, DEFAULT_MAX_BUCKETS);
+    }
+
+    /** As {@link #defaultShare(int, int)} with another most (a match without training keeps 24 grids). */
+    public static double defaultShare(int bucketsX, int bucketsY, int maxBuckets) {
         double n = (double) bucketsX * bucketsY;
         if (n * DEFAULT_SHARE < DEFAULT_MIN_BUCKETS) {
             return Math.min(DEFAULT_MAX_SHARE, DEFAULT_MIN_BUCKETS / n);
         }
-        return Math.min(DEFAULT_SHARE, DEFAULT_MAX_BUCKETS / n);
+        return Math.min(DEFAULT_SHARE, maxBuckets / n);
     }
 
     /** How many buckets {@link #select} chooses. */

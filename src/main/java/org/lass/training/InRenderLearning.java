@@ -38,6 +38,9 @@ public final class InRenderLearning implements Learner {
     private final QualityMatch match;
     private final BucketObserver observer;
     private final boolean heldOut;
+    /** The model of a match without training, or null. */
+    private final ModelFile given;
+    private final RefineClassifier givenBackend;
     private final Consumer<String> phases;
     private final double spread;
     private final double slack;
@@ -60,6 +63,8 @@ public final class InRenderLearning implements Learner {
     public InRenderLearning(Plan plan, Consumer<String> phases) {
         this.plan = plan;
         this.phases = phases;
+        this.given = null;
+        this.givenBackend = null;
         ModelInfo info = plan.info();
         boolean score = info.target() == ModelTarget.SCORE;
         sample = new InstanceSample(plan.maxInstances(), plan.seed(), score, info.threshold(), info.levelScale());
@@ -92,6 +97,27 @@ public final class InRenderLearning implements Learner {
         cutoff = plan.fixedCutoff() != null ? plan.fixedCutoff() : plan.defaultCutoff();
     }
 
+    /**
+     * A match without training ({@code --adaptive MODEL --match}): every full-depth bucket is a
+     * match bucket (the model has seen none of them) and {@link #learn} only sets the cutoff of
+     * {@code given}. A probability model without a spread gets the default one.
+     */
+    public InRenderLearning(Plan plan, ModelFile given, RefineClassifier queried, Consumer<String> phases) {
+        this.plan = plan;
+        this.phases = phases;
+        this.given = given;
+        this.givenBackend = queried;
+        sample = null;
+        nodes = null;
+        heldOut = true;
+        match = new QualityMatch(plan.learnBuckets(), QualityMatch.DEFAULT_MAX_BUCKETS, plan.threads());
+        observer = match;
+        spread = queried.predictsScore() ? 0 : given.info().cutoffSpread() > 0 ? given.info().cutoffSpread()
+            : LearnDefaults.CUTOFF_SPREAD;
+        slack = plan.totalBuckets() / (double) Math.max(1, plan.totalBuckets() - plan.learnBuckets());
+        cutoff = plan.defaultCutoff();
+    }
+
     /** What the full-depth buckets report to: the node sample and the quality match. */
     public BucketObserver observer() {
         return observer;
@@ -104,6 +130,9 @@ public final class InRenderLearning implements Learner {
 
     @Override
     public PolicyFactory learn(SamplerSettings settings) throws Exception {
+        if (given != null) {
+            return matchGiven(settings);
+        }
         phases.accept("training on " + sample.offered() + " nodes of " + plan.learnBuckets() + " full-depth buckets");
         ModelInfo info = plan.info();
         Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
@@ -141,6 +170,32 @@ public final class InRenderLearning implements Learner {
             return Policies.factory("contrast", plan.rule());
         }
         return LearnedPolicy.factory(file.schema(), queried, cutoff, file.info().levelScale(), spread);
+    }
+
+    private PolicyFactory matchGiven(SamplerSettings settings) {
+        phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth buckets");
+        long matchStart = System.nanoTime();
+        quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
+            givenBackend, given.info().levelScale(), spread, given.info().threshold() == null ? plan.info().threshold()
+            : given.info().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+        matchNanos = System.nanoTime() - matchStart;
+        matchedBuckets = match.buckets();
+        match.clear();
+        backend = givenBackend;
+        if (quality.reference().squaredError() > 0) {
+            cutoff = quality.cutoff();
+            ruleFallback = quality.referenceIsCheaper();
+        } else {
+            uninformative = true;
+            quality = null;
+            cutoff = given.info().cutoff() != null ? given.info().cutoff() : plan.defaultCutoff();
+        }
+        model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
+            .cutoffSpread(spread > 0 ? spread : null).build());
+        if (ruleFallback) {
+            return Policies.factory("contrast", plan.rule());
+        }
+        return LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.info().levelScale(), spread);
     }
 
     /** The training, or null before it ended. */

@@ -2,6 +2,7 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -149,6 +150,42 @@ class LearnRenderTest {
                 assertEquals(expected[i], mine[i], "pixel " + x + "," + y);
             }
         }
+    }
+
+    @Test
+    void matchSetsASavedModelsCutoffInTheRender() throws IOException {
+        // A model made elsewhere (here: the one learned above at cutoff 0.4), its cutoff matched on a share of full-depth
+        // buckets of this render: those equal full depth, the rest equal --adaptive with the re-matched model.
+        Path matched = folder.resolve("matched.png");
+        Path rematched = folder.resolve("rematched.model");
+        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+            "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
+            matched.toString()}, SMALL));
+        assertEquals(0, r.code(), r.err());
+        assertTrue(line(r.out(), "quality match").contains("on 6 held-out full-depth buckets"), r.out());
+        assertFalse(r.out().contains("training:"), r.out());
+        Path again = folder.resolve("again.png");
+        MainTest.Run a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
+            rematched.toString(), "-o", again.toString()}, SMALL));
+        assertEquals(0, a.code(), a.err());
+        String cutoff = line(r.out(), "quality match").replaceAll("^cutoff ([0-9.]+) .*", "$1");
+        assertTrue(line(a.out(), "policy").endsWith("cutoff " + cutoff + ")"), a.out() + "\n" + r.out());
+        int[] mine = LassRenderTest.pixels(matched);
+        int[] rest = LassRenderTest.pixels(again);
+        int[] fullPixels = LassRenderTest.pixels(full);
+        int bucketsX = (W + BUCKET - 1) / BUCKET;
+        boolean[] chosen = LearnBuckets.select(bucketsX, (H + BUCKET - 1) / BUCKET, SHARE);
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                int i = x + y * W;
+                int[] expected = chosen[x / BUCKET + (y / BUCKET) * bucketsX] ? fullPixels : rest;
+                assertEquals(expected[i], mine[i], "pixel " + x + "," + y);
+            }
+        }
+        // --match is an --adaptive option and sets the cutoff itself.
+        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
+        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+            "--match", "--cutoff", "0.5"}, SMALL)).code());
     }
 
     @Test
