@@ -2,12 +2,14 @@ package org.lass.cli;
 
 import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import java.util.HexFormat;
 import java.util.Locale;
 import java.util.function.DoubleBinaryOperator;
 import java.util.function.ToDoubleFunction;
@@ -22,18 +24,49 @@ import picocli.CommandLine;
  * curves and Sunflow's contrast rule (three thresholds) are read at contrast 0.1's PSNR (samples
  * per pixel, linear interpolation between measured points) and at its samples (PSNR). Samples
  * and PSNR are deterministic, so one render per point suffices; times are not compared here.
+ *
+ * <p>Scenes, leave one out: each bench scene (still_life, interior, gumbo_teapot) renders with a
+ * general model trained ({@code lass train A B ...}) on the full-depth ARFFs of every other shipped
+ * scene ({@link #GENERAL_SCENES}, as {@code scripts/general-model.sh} renders them), against its own
+ * {@code --learn} model, both at {@link #SCENE_CUTOFFS}. The ARFFs are kept in the work folder and
+ * rendered again only when a scene's files change.
  */
 final class ReuseStudy {
     static final double[] CUTOFFS = {0.2, 0.35, 0.5, 0.65, 0.8};
     static final double[] CONTRASTS = {0.07, 0.1, 0.14};
+    /** The scene rows go lower: a model of other scenes may need a low cutoff to reach the target's quality. */
+    static final double[] SCENE_CUTOFFS = {0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8};
+
+    /**
+     * The shipped scenes of the general model and the size of their full-depth ARFF (320x180, or the
+     * scene's own size when smaller: null); the same list as scripts/general-model.sh. Left out:
+     * include files, gumbo_teapot's other views and the turntable (its set again), test variants.
+     */
+    static final String[][] GENERAL_SCENES = {
+        {"scenes/edges.sc", null, null},
+        {"scenes/glass.sc", null, null},
+        {"scenes/textured_plane.sc", null, null},
+        {"scenes/spheres.java", null, null},
+        {"scenes/gumbo_teapot.sc", "320", "180"},
+        {"scenes/interior.sc", "320", "180"},
+        {"scenes/still_life.sc", "320", "180"},
+    };
+
+    /** The flags of a general model's ARFF render (render --learn's labels; the per-scene model is a by-product). */
+    static final String[] GENERAL_ARFF_FLAGS = {"--features", "context", "--threshold", "0.05", "--label", "mean",
+        "--level-scale", "2", "--classifier", "reptree", "--balance", "weight", "--max-instances", "20000", "--folds", "2"};
 
     /** A measured point: samples per pixel and PSNR against the target's full-depth render. */
     record Point(double samples, double psnr) {
     }
 
-    /** One comparison: a target render and the model sources tried on it. */
+    /**
+     * One comparison: a target render and the model sources tried on it; {@code reusedBest} is the
+     * reused curve's point of highest PSNR (at cutoff {@code reusedBestCutoff}).
+     */
     record Row(String kind, String target, String source, double ownAtPsnr, double reusedAtPsnr,
-               double contrastSamples, double contrastPsnr, double ownPsnrAtSamples, double reusedPsnrAtSamples) {
+               double contrastSamples, double contrastPsnr, double ownPsnrAtSamples, double reusedPsnrAtSamples,
+               Point reusedBest, double reusedBestCutoff) {
         double reuseRatio() {
             return reusedAtPsnr / ownAtPsnr;
         }
@@ -45,6 +78,8 @@ final class ReuseStudy {
     private final int width;
     private final int height;
     private final int threads;
+    /** Full-depth references rendered in this run (gumbo_teapot's serves two parts). */
+    private final java.util.Set<Path> referencesRendered = new java.util.HashSet<>();
 
     ReuseStudy(Io io, Path home, Path work, int width, int height, int threads) {
         this.io = io;
@@ -55,32 +90,121 @@ final class ReuseStudy {
         this.threads = threads;
     }
 
-    /** A target: a scene (and for the turntable a frame) rendered at the final size. */
-    private record Target(String label, String scene, Integer frame) {
+    /** A target: a scene (and for the turntable a frame) rendered at a size. */
+    private record Target(String label, String scene, Integer frame, int width, int height) {
     }
 
     List<Row> run() throws IOException {
         Files.createDirectories(work);
         List<Row> rows = new ArrayList<>();
-        Target gumbo = new Target("gumbo_teapot", "scenes/gumbo_teapot.sc", null);
+        Target gumbo = new Target("gumbo_teapot", "scenes/gumbo_teapot.sc", null, width, height);
         Path own = learnModel(gumbo, width, height, "gumbo-own");
         Path half = learnModel(gumbo, width / 2, height / 2, "gumbo-half");
         Path quarter = learnModel(gumbo, width / 4, height / 4, "gumbo-quarter");
-        rows.addAll(compare("resolution", gumbo, own, List.of(
+        rows.addAll(compare("resolution", gumbo, own, CUTOFFS, List.of(
             new String[] {"gumbo_teapot at " + width / 2 + "x" + height / 2 + " (1/2)", half.toString()},
             new String[] {"gumbo_teapot at " + width / 4 + "x" + height / 4 + " (1/4)", quarter.toString()})));
         for (String view : new String[] {"side", "high"}) {
-            Target t = new Target("gumbo_view_" + view, "scenes/gumbo_view_" + view + ".sc", null);
-            rows.addAll(compare("view", t, learnModel(t, width, height, "view-" + view), List.<String[]>of(
+            Target t = new Target("gumbo_view_" + view, "scenes/gumbo_view_" + view + ".sc", null, width, height);
+            rows.addAll(compare("view", t, learnModel(t, width, height, "view-" + view), CUTOFFS, List.<String[]>of(
                 new String[] {"gumbo_teapot (another camera)", own.toString()})));
         }
         for (int frame : new int[] {3, 6}) {
-            Target t = new Target("turntable frame " + frame, "scenes/turntable.java", frame);
+            Target t = new Target("turntable frame " + frame, "scenes/turntable.java", frame, width, height);
             // Frame 1 of the turntable is gumbo_teapot's view, byte for byte (AnimationTest): its model is `own`.
-            rows.addAll(compare("frame", t, learnModel(t, width, height, "frame-" + frame), List.<String[]>of(
+            rows.addAll(compare("frame", t, learnModel(t, width, height, "frame-" + frame), CUTOFFS, List.<String[]>of(
                 new String[] {"turntable frame 1", own.toString()})));
         }
+        rows.addAll(scenes(own));
         return rows;
+    }
+
+    /** Leave one out: each bench scene with a general model of all the other shipped scenes. */
+    private List<Row> scenes(Path gumboOwn) throws IOException {
+        List<Path> arffs = new ArrayList<>();
+        for (String[] s : GENERAL_SCENES) {
+            arffs.add(generalArff(s));
+        }
+        List<Row> rows = new ArrayList<>();
+        Target[] targets = {
+            new Target("still_life", "scenes/still_life.sc", null, 320, 180),
+            new Target("interior", "scenes/interior.sc", null, 640, 360),
+            new Target("gumbo_teapot", "scenes/gumbo_teapot.sc", null, width, height),
+        };
+        for (Target t : targets) {
+            List<String> args = new ArrayList<>();
+            List<String> names = new ArrayList<>();
+            for (int i = 0; i < GENERAL_SCENES.length; i++) {
+                if (!GENERAL_SCENES[i][0].equals(t.scene())) {
+                    args.add(arffs.get(i).toString());
+                    names.add(Path.of(GENERAL_SCENES[i][0]).getFileName().toString());
+                }
+            }
+            Path model = work.resolve("general-without-" + t.label() + ".model");
+            io.err().println("[reuse] general model without " + t.label() + " <- " + names.size() + " ARFFs");
+            args.addAll(List.of("-o", model.toString(), "--classifier", "reptree", "--balance", "weight"));
+            Io quiet = new Io(new PrintStream(PrintStream.nullOutputStream()), io.err());
+            int code = new CommandLine(new TrainCommand(quiet)).execute(args.toArray(new String[0]));
+            if (code != 0) {
+                throw new IOException("training the general model without " + t.label() + " failed (exit " + code + ")");
+            }
+            Path own = t.width() == width && t.height() == height && t.scene().equals("scenes/gumbo_teapot.sc") ? gumboOwn
+                : learnModel(t, t.width(), t.height(), t.label() + "-own");
+            rows.addAll(compare("scene", t, own, SCENE_CUTOFFS, List.<String[]>of(new String[] {
+                "general, the " + names.size() + " other scenes (" + String.join(", ", names) + ")", model.toString()})));
+        }
+        return rows;
+    }
+
+    /** A scene's full-depth ARFF for the general model, rendered unless the work folder holds it for the same files. */
+    private Path generalArff(String[] spec) throws IOException {
+        Path scene = home.resolve(spec[0]);
+        String name = scene.getFileName().toString().replaceFirst("\\.[^.]*$", "");
+        Path arff = work.resolve("general").resolve(name + ".arff.gz");
+        Path stamp = work.resolve("general").resolve(name + ".stamp");
+        List<String> args = new ArrayList<>(List.of(scene.toString()));
+        if (spec[1] != null) {
+            args.addAll(List.of("-resolution", spec[1], spec[2]));
+        }
+        args.addAll(List.of("-aa", "0", "2", "-threads", Integer.toString(threads), "-v", "0", "--train",
+            work.resolve("general").resolve(name + ".model").toString(), "--arff", arff.toString()));
+        args.addAll(Arrays.asList(GENERAL_ARFF_FLAGS));
+        String key = String.join(" ", args.subList(1, args.size())) + "\n" + filesHash(scene);
+        if (Files.isRegularFile(arff) && Files.isRegularFile(stamp) && Files.readString(stamp).equals(key)) {
+            return arff;
+        }
+        Files.createDirectories(arff.getParent());
+        io.err().println("[reuse] full-depth ARFF of " + spec[0]);
+        RenderCommand command = new RenderCommand(new Io(new PrintStream(PrintStream.nullOutputStream()),
+            new PrintStream(PrintStream.nullOutputStream())));
+        new CommandLine(command).parseArgs(args.toArray(new String[0]));
+        command.execute();
+        org.lass.io.AtomicFile.writeString(stamp, key, "ARFF stamp");
+        return arff;
+    }
+
+    /** SHA-256 of a scene and of what it may read beside it (include files, textures). */
+    private static String filesHash(Path scene) throws IOException {
+        List<Path> files = new ArrayList<>(List.of(scene));
+        try (var list = Files.list(scene.getParent())) {
+            list.filter(f -> f.getFileName().toString().endsWith("_part.sc")).sorted().forEach(files::add);
+        }
+        Path textures = scene.getParent().resolve("textures");
+        if (Files.isDirectory(textures)) {
+            try (var list = Files.list(textures)) {
+                list.filter(Files::isRegularFile).sorted().forEach(files::add);
+            }
+        }
+        try {
+            java.security.MessageDigest digest = java.security.MessageDigest.getInstance("SHA-256");
+            for (Path f : files) {
+                digest.update(f.getFileName().toString().getBytes(StandardCharsets.UTF_8));
+                digest.update(Files.readAllBytes(f));
+            }
+            return HexFormat.of().formatHex(digest.digest());
+        } catch (java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException(e);
+        }
     }
 
     private Path learnModel(Target t, int w, int h, String name) {
@@ -90,10 +214,14 @@ final class ReuseStudy {
         return model;
     }
 
-    private List<Row> compare(String kind, Target t, Path ownModel, List<String[]> sources) {
-        Path reference = work.resolve(t.label().replace(' ', '-') + "-reference.png");
+    private List<Row> compare(String kind, Target t, Path ownModel, double[] cutoffs, List<String[]> sources) {
+        int width = t.width();
+        int height = t.height();
+        Path reference = work.resolve(t.label().replace(' ', '-') + "-" + width + "x" + height + "-reference.png");
         io.err().println("[reuse] " + t.label() + ": full-depth reference, contrast curve, own model curve");
-        render(t, width, height, "--policy", "full", "-o", reference.toString());
+        if (referencesRendered.add(reference)) {
+            render(t, width, height, "--policy", "full", "-o", reference.toString());
+        }
         List<Point> contrast = new ArrayList<>();
         Point atTenth = null;
         for (double c : CONTRASTS) {
@@ -104,22 +232,26 @@ final class ReuseStudy {
                 atTenth = p;
             }
         }
-        List<Point> ownCurve = curve(t, ownModel, reference);
+        List<Point> ownCurve = curve(t, ownModel, reference, cutoffs);
         List<Row> rows = new ArrayList<>();
         for (String[] source : sources) {
             io.err().println("[reuse] " + t.label() + " with the model of " + source[0]);
-            List<Point> reused = curve(t, Path.of(source[1]), reference);
-            rows.add(new Row(kind, t.label(), source[0], samplesAt(ownCurve, atTenth.psnr()),
-                samplesAt(reused, atTenth.psnr()), atTenth.samples(), atTenth.psnr(),
-                psnrAt(ownCurve, atTenth.samples()), psnrAt(reused, atTenth.samples())));
+            List<Point> reused = curve(t, Path.of(source[1]), reference, cutoffs);
+            int best = 0;
+            for (int i = 1; i < reused.size(); i++) {
+                best = reused.get(i).psnr() > reused.get(best).psnr() ? i : best;
+            }
+            rows.add(new Row(kind, t.label() + (kind.equals("scene") ? " " + width + "x" + height : ""), source[0],
+                samplesAt(ownCurve, atTenth.psnr()), samplesAt(reused, atTenth.psnr()), atTenth.samples(), atTenth.psnr(),
+                psnrAt(ownCurve, atTenth.samples()), psnrAt(reused, atTenth.samples()), reused.get(best), cutoffs[best]));
         }
         return rows;
     }
 
-    private List<Point> curve(Target t, Path model, Path reference) {
+    private List<Point> curve(Target t, Path model, Path reference, double[] cutoffs) {
         List<Point> points = new ArrayList<>();
-        for (double c : CUTOFFS) {
-            points.add(point(render(t, width, height, "--adaptive", model.toString(), "--cutoff", Double.toString(c),
+        for (double c : cutoffs) {
+            points.add(point(render(t, t.width(), t.height(), "--adaptive", model.toString(), "--cutoff", Double.toString(c),
                 "--reference", reference.toString())));
         }
         return points;
@@ -194,6 +326,27 @@ final class ReuseStudy {
                 db(r.ownPsnrAtSamples()), db(r.reusedPsnrAtSamples())));
         }
         md.append("\nTarget: reused / own at most 1.05 (5% more samples than the scene's own model at equal PSNR).\n");
+        List<Row> scenes = rows.stream().filter(r -> r.kind().equals("scene")).toList();
+        if (!scenes.isEmpty()) {
+            md.append(String.format(Locale.ROOT, "%n## Scenes: a general model, leave one out%n%nEach bench scene rendered"
+                + " with a general model trained (`lass train A B ...`, REPTree, balance weight, context features, class"
+                + " labels at T 0.05, level scale 2) on full-depth ARFFs of the other shipped scenes (320x180 or smaller,"
+                + " aa 0 2, as `scripts/general-model.sh`), never on the target; own model and general model both at"
+                + " cutoffs %s. The general model's best point is its highest PSNR on that list.%n%n",
+                Arrays.toString(SCENE_CUTOFFS)));
+            md.append("| target | contrast 0.1 | own model at its PSNR | general at its PSNR | general / own |"
+                + " general / contrast | PSNR at contrast's samples: own / general | general's best point |\n");
+            md.append("|---|---|---|---|---|---|---|---|\n");
+            for (Row r : scenes) {
+                md.append(String.format(Locale.ROOT, "| %s | %.3f spp, %.2f dB | %s | %s | %s | %s | %s / %s |"
+                        + " %.2f dB at %.3f spp (cutoff %s) |%n", r.target(), r.contrastSamples(), r.contrastPsnr(),
+                    spp(r.ownAtPsnr()), spp(r.reusedAtPsnr()), ratio(r.reusedAtPsnr(), r.ownAtPsnr()),
+                    ratio(r.reusedAtPsnr(), r.contrastSamples()), db(r.ownPsnrAtSamples()), db(r.reusedPsnrAtSamples()),
+                    r.reusedBest().psnr(), r.reusedBest().samples(), r.reusedBestCutoff()));
+            }
+            md.append("\nModels from: ").append(String.join("; ", scenes.stream().map(r -> r.target() + ": "
+                + r.source()).toList())).append(".\n");
+        }
         return md.toString();
     }
 

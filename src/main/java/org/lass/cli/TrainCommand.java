@@ -3,9 +3,11 @@ package org.lass.cli;
 import org.lass.training.ArffSample;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
+import org.lass.training.ArffSet;
 import org.lass.training.Balance;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
@@ -15,15 +17,18 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code lass train ARFF -o MODEL}: trains from a lass ARFF (for example one edited in the Weka
- * Explorer); {@code lass train --import FILE.model --arff ARFF -o MODEL} wraps a model the Weka GUI
+ * {@code lass train ARFF... -o MODEL}: trains from one lass ARFF (for example one edited in the Weka
+ * Explorer) or from several, one model of several scenes (each scene an even share of the instances
+ * and an equal share of the weight, see {@link ArffSet}); a plain fit unless {@code --report} asks
+ * for cross-validated figures. {@code lass train --import FILE.model --arff ARFF -o MODEL} wraps a model the Weka GUI
  * saved from a lass ARFF into a lass model file.
  */
 @Command(name = "train", mixinStandardHelpOptions = true, separator = " ", sortOptions = false,
     description = "Train a refine classifier from a lass ARFF, or import a model saved by the Weka Explorer.")
 public final class TrainCommand implements Callable<Integer> {
-    @Parameters(index = "0", arity = "0..1", paramLabel = "ARFF", description = "Training instances written by lass (.arff or .arff.gz).")
-    Path arff;
+    @Parameters(arity = "0..*", paramLabel = "ARFF", description = "Training instances written by lass (.arff or .arff.gz); "
+        + "several train one model of all their scenes.")
+    List<Path> arffs;
 
     @Option(names = {"-o", "--output"}, paramLabel = "MODEL", required = true, description = "Model file to write (its report goes to MODEL.json).")
     Path output;
@@ -33,7 +38,12 @@ public final class TrainCommand implements Callable<Integer> {
             + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
     String classifier;
 
-    @Option(names = "--folds", paramLabel = "K", defaultValue = "10", description = "Cross-validation folds. Default: ${DEFAULT-VALUE}.")
+    @Option(names = "--report", description = "Cross-validate the model and put the figures in the report (and MODEL.json);"
+        + " without it training is a plain fit.")
+    boolean report;
+
+    @Option(names = "--folds", paramLabel = "K", defaultValue = "10", description = "With --report: cross-validation folds. "
+        + "Default: ${DEFAULT-VALUE}.")
     int folds;
 
     @Option(names = "--seed", paramLabel = "S", defaultValue = "1", description = "Seed. Default: ${DEFAULT-VALUE}.")
@@ -45,18 +55,20 @@ public final class TrainCommand implements Callable<Integer> {
     Balance balance;
 
     @Option(names = "--max-instances", paramLabel = "N", defaultValue = "400000",
-        description = "Most instances loaded (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
+        description = "Most instances loaded (all positives, weighted negatives), split evenly over the ARFFs. "
+            + "Default: ${DEFAULT-VALUE}.")
     int maxInstances;
 
     @Option(names = "--select", description = "For a plain j48: choose pruning confidence and leaf size by cross-validation "
-        + "(the smallest tree within 0.2 F1 points of the best) instead of the fixed -C 0.25 -M 25.")
+        + "(the smallest tree within 0.2 F1 points of the best) instead of the fixed -C 0.25 -M 25; its report has "
+        + "the cross-validated figures.")
     boolean select;
 
     @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")
     boolean noSelect;
 
     @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
-        description = "Cutoff of the headline cross-validation figures. Default: ${DEFAULT-VALUE}.")
+        description = "With --report: cutoff of the headline cross-validation figures. Default: ${DEFAULT-VALUE}.")
     double cutoff;
 
     @Option(names = "--import", paramLabel = "FILE.model", description = "A model saved by the Weka Explorer; needs --arff.")
@@ -75,6 +87,9 @@ public final class TrainCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         LassRun.requireWritableTarget(output, "-o");
         if (importModel != null) {
+            if (arffs != null && !arffs.isEmpty()) {
+                throw new UsageException("--import takes its ARFF through --arff, not as a parameter");
+            }
             if (importArff == null) {
                 throw new UsageException("--import needs --arff ARFF (the lass ARFF the model was trained on)");
             }
@@ -83,17 +98,32 @@ public final class TrainCommand implements Callable<Integer> {
             io.out().println("imported " + importModel + " as " + output + ": " + model.info());
             return 0;
         }
-        if (arff == null) {
+        if (arffs == null || arffs.isEmpty()) {
             throw new UsageException("train needs an ARFF file (or --import FILE.model --arff ARFF)");
         }
-        if (!Files.isRegularFile(arff)) {
-            throw new UsageException("ARFF file not found: " + arff);
+        for (Path arff : arffs) {
+            if (!Files.isRegularFile(arff)) {
+                throw new UsageException("ARFF file not found: " + arff);
+            }
+        }
+        if (arffs.size() > 1) {
+            // Several scenes train one model only when their data mean the same thing.
+            String mismatch = ArffSet.firstMismatch(arffs);
+            if (mismatch != null) {
+                throw new UsageException(mismatch);
+            }
+            if (maxInstances / arffs.size() < 2) {
+                throw new UsageException("--max-instances " + maxInstances + " leaves fewer than 2 instances for each of the "
+                    + arffs.size() + " ARFFs");
+            }
         }
         // The ARFF's header says what the model predicts (class or score); options are checked against it.
-        ModelTarget target = ArffSample.targetOf(arff);
-        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, select && !noSelect, cutoff,
+        ModelTarget target = ArffSample.targetOf(arffs.get(0));
+        boolean selecting = select && !noSelect;
+        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, selecting, cutoff,
             target);
-        TrainingResult result = Trainer.trainFromArff(arff, output, opts, null);
+        opts.crossValidate = report;
+        TrainingResult result = Trainer.trainFromArffs(arffs, output, opts, null);
         io.out().print(result.report().toText());
         io.out().println("wrote " + output + " and " + result.report().reportPath());
         return 0;

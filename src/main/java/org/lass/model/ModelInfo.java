@@ -23,8 +23,8 @@ import org.lass.io.JsonText;
 @JsonAutoDetect(fieldVisibility = JsonAutoDetect.Visibility.ANY, getterVisibility = JsonAutoDetect.Visibility.NONE,
     isGetterVisibility = JsonAutoDetect.Visibility.NONE)
 @JsonPropertyOrder({"formatVersion", "origin", "featureSet", "labelKind", "target", "aaMinDepth", "aaMaxDepth",
-    "threshold", "levelScale", "cutoff", "cutoffSpread", "classifierClass", "classifierOptions", "trainingScene", "trainingSceneSha256",
-    "instancesNo", "instancesYes", "crossValidation", "wekaVersion", "createdAt"})
+    "threshold", "levelScale", "cutoff", "cutoffSpread", "classifierClass", "classifierOptions", "trainingScene",
+    "trainingSceneSha256", "trainingScenes", "instancesNo", "instancesYes", "crossValidation", "wekaVersion", "createdAt"})
 public final class ModelInfo {
     /** Version of the lass model file layout; {@link ModelFile#load} refuses other versions. */
     public static final int FORMAT_VERSION = 1;
@@ -52,6 +52,8 @@ public final class ModelInfo {
     private final String classifierOptions;
     private final String trainingScene;
     private final String trainingSceneSha256;
+    @JsonInclude(JsonInclude.Include.NON_NULL)
+    private final List<TrainingScene> trainingScenes;
     private final Long instancesNo;
     private final Long instancesYes;
     private final Map<String, Object> crossValidation;
@@ -74,6 +76,7 @@ public final class ModelInfo {
         classifierOptions = b.classifierOptions;
         trainingScene = b.trainingScene;
         trainingSceneSha256 = b.trainingSceneSha256;
+        trainingScenes = b.trainingScenes == null ? null : List.copyOf(b.trainingScenes);
         instancesNo = b.instancesNo;
         instancesYes = b.instancesYes;
         crossValidation = b.crossValidation == null ? null : java.util.Collections.unmodifiableMap(new LinkedHashMap<>(b.crossValidation));
@@ -102,6 +105,7 @@ public final class ModelInfo {
         b.classifierOptions = classifierOptions;
         b.trainingScene = trainingScene;
         b.trainingSceneSha256 = trainingSceneSha256;
+        b.trainingScenes = trainingScenes;
         b.instancesNo = instancesNo;
         b.instancesYes = instancesYes;
         b.crossValidation = crossValidation;
@@ -183,6 +187,24 @@ public final class ModelInfo {
 
     public String trainingSceneSha256() {
         return trainingSceneSha256;
+    }
+
+    /**
+     * The scenes of a model trained on several ARFFs ({@code train A.arff.gz B.arff.gz ...}), in the
+     * order given; {@code null} for a model of one scene (and for every model written before the
+     * field existed). Such a model's {@link #trainingScene()} is a summary ("general: 6 scenes") and
+     * its {@link #trainingSceneSha256()} the SHA-256 of the scenes' hashes, one a line.
+     */
+    public List<TrainingScene> trainingScenes() {
+        return trainingScenes;
+    }
+
+    /**
+     * One scene of a model trained on several: its path and content hash as its ARFF records them
+     * (the ARFF's name when it records none), and its instance counts before sampling.
+     */
+    @JsonPropertyOrder({"scene", "sha256", "arff", "instancesNo", "instancesYes"})
+    public record TrainingScene(String scene, String sha256, String arff, Long instancesNo, Long instancesYes) {
     }
 
     /** Instances labelled "no" in the training ARFF (before any subsampling). */
@@ -276,6 +298,7 @@ public final class ModelInfo {
                                         @JsonProperty("classifierOptions") String classifierOptions,
                                         @JsonProperty("trainingScene") String trainingScene,
                                         @JsonProperty("trainingSceneSha256") String trainingSceneSha256,
+                                        @JsonProperty("trainingScenes") List<TrainingScene> trainingScenes,
                                         @JsonProperty("instancesNo") Long instancesNo,
                                         @JsonProperty("instancesYes") Long instancesYes,
                                         @JsonProperty("crossValidation") Map<String, Object> crossValidation,
@@ -309,6 +332,7 @@ public final class ModelInfo {
         b.classifierOptions = classifierOptions;
         b.trainingScene = trainingScene;
         b.trainingSceneSha256 = trainingSceneSha256;
+        b.trainingScenes = trainingScenes;
         b.instancesNo = instancesNo;
         b.instancesYes = instancesYes;
         b.crossValidation = crossValidation;
@@ -372,6 +396,7 @@ public final class ModelInfo {
         private String classifierOptions;
         private String trainingScene;
         private String trainingSceneSha256;
+        private List<TrainingScene> trainingScenes;
         private Long instancesNo;
         private Long instancesYes;
         private Map<String, Object> crossValidation;
@@ -436,6 +461,12 @@ public final class ModelInfo {
         public Builder trainingScene(String path, String sha256) {
             trainingScene = path;
             trainingSceneSha256 = sha256;
+            return this;
+        }
+
+        /** The scenes of a model trained on several ARFFs (null: one scene, see {@link #trainingScene}). */
+        public Builder trainingScenes(List<TrainingScene> scenes) {
+            trainingScenes = scenes;
             return this;
         }
 

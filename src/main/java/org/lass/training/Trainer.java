@@ -56,12 +56,25 @@ public final class Trainer {
      */
     public static TrainingResult trainFromArff(Path arff, Path modelOut, TrainerOptions opts, ModelInfo partialInfo)
         throws IOException {
+        return trainFromArffs(List.of(arff), modelOut, opts, partialInfo);
+    }
+
+    /**
+     * As {@link #trainFromArff}, from one or more ARFFs trained as one model ({@link ArffSet}: they
+     * must agree in attributes and model metadata; each gets an even share of the instance limit
+     * and an equal share of the weight). One ARFF trains exactly as {@link #trainFromArff} does.
+     */
+    public static TrainingResult trainFromArffs(List<Path> arffs, Path modelOut, TrainerOptions opts,
+                                                ModelInfo partialInfo) throws IOException {
         opts.validate();
+        if (arffs.isEmpty()) {
+            throw new IllegalArgumentException("no ARFF given");
+        }
         ForkJoinPool pool = new ForkJoinPool(opts.threads);
         try {
             return pool.submit(() -> {
                 try {
-                    return train(arff, modelOut, opts, partialInfo);
+                    return train(arffs, modelOut, opts, partialInfo);
                 } catch (IOException e) {
                     throw new UncheckedIOException(e);
                 }
@@ -95,14 +108,24 @@ public final class Trainer {
         return t;
     }
 
-    private static TrainingResult train(Path arff, Path modelOut, TrainerOptions opts, ModelInfo partialInfo)
+    private static TrainingResult train(List<Path> arffs, Path modelOut, TrainerOptions opts, ModelInfo partialInfo)
         throws IOException {
         long start = System.nanoTime();
         List<String> warnings = new ArrayList<>();
 
-        if (!Files.isRegularFile(arff)) {
-            throw new IOException("ARFF file not found: " + arff);
+        for (Path file : arffs) {
+            if (!Files.isRegularFile(file)) {
+                throw new IOException("ARFF file not found: " + file);
+            }
         }
+        boolean several = arffs.size() > 1;
+        if (several) {
+            String mismatch = ArffSet.firstMismatch(arffs);
+            if (mismatch != null) {
+                throw new IllegalArgumentException(mismatch);
+            }
+        }
+        Path arff = arffs.get(0);
         ModelInfo fromArff = ArffInfo.read(arff);
         ModelInfo known = partialInfo == null ? fromArff : partialInfo.mergedWith(fromArff, "the caller", "the ARFF");
         ModelTarget target = ArffSample.targetOf(arff);
@@ -112,8 +135,21 @@ public final class Trainer {
         }
         ClassifierSpec spec = ClassifierSpec.parse(opts.classifier, target);
         Labels labels = Labels.of(target, known, opts.balance, arff);
-        LoadedData loaded = ArffSample.load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet(),
-            labels.score() ? labels.threshold() : null, labels.levelScale());
+        LoadedData loaded;
+        List<ArffSet.Part> parts = null;
+        if (several) {
+            ArffSet.Merged merged = ArffSet.load(arffs, opts.maxInstances, opts.seed,
+                known == null ? null : known.featureSet(), labels.score() ? labels.threshold() : null, labels.levelScale());
+            loaded = merged.data();
+            parts = merged.parts();
+            ModelInfo scenes = merged.info();
+            known = (known == null ? ModelInfo.builder().build() : known).toBuilder()
+                .trainingScene(scenes.trainingScene(), scenes.trainingSceneSha256())
+                .trainingScenes(scenes.trainingScenes()).build();
+        } else {
+            loaded = ArffSample.load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet(),
+                labels.score() ? labels.threshold() : null, labels.levelScale());
+        }
         if (loaded.skippedMissingClass() > 0) {
             warnings.add(loaded.skippedMissingClass() + " instances without a class value were skipped");
         }
@@ -129,10 +165,12 @@ public final class Trainer {
             finalModel = BalancedBuild.build(spec.template(), data, opts.balance, labels);
             trainMillis = (System.nanoTime() - t0) / 1_000_000;
             int folds = Math.min(opts.folds, data.numInstances());
-            if (folds < opts.folds) {
+            if (opts.crossValidate && folds < opts.folds) {
                 warnings.add("only " + data.numInstances() + " instances: " + folds + "-fold cross-validation");
             }
-            if (folds >= 2) {
+            if (!opts.crossValidate) {
+                // A plain fit: the figures are behind --report.
+            } else if (folds >= 2) {
                 CrossValidation.ScoreCv both = CrossValidation.crossValidateScore(spec.template(), data, folds, opts.seed, opts.balance, labels);
                 cv = both.classification();
                 regression = both.regression();
@@ -175,11 +213,15 @@ public final class Trainer {
                 finalModel = BalancedBuild.build(template, data, opts.balance, labels);
                 trainMillis = (System.nanoTime() - t0) / 1_000_000;
             }
+            // The J48 selection cross-validates by nature, so its report keeps the figures.
+            boolean crossValidate = opts.crossValidate || selection != null;
             int folds = Math.min(opts.folds, data.numInstances());
-            if (folds < opts.folds) {
+            if (crossValidate && folds < opts.folds) {
                 warnings.add("only " + data.numInstances() + " instances: " + folds + "-fold cross-validation");
             }
-            if (folds >= 2) {
+            if (!crossValidate) {
+                // A plain fit: the figures are behind --report.
+            } else if (folds >= 2) {
                 cv = CrossValidation.crossValidate(template, data, folds, opts.seed, opts.balance, labels, opts.cutoff, opts.cutoffs);
                 if (cv.recall() == 0) {
                     warnings.add("the model finds none of the refine instances at cutoff " + opts.cutoff
@@ -222,7 +264,17 @@ public final class Trainer {
         ModelFile model = ModelFile.of(finalModel, header, info).save(modelOut);
         Path reportPath = modelOut.resolveSibling(modelOut.getFileName() + ".json");
         long kept = loaded.keptNo() + loaded.keptYes();
-        TrainingReport report = new TrainingReport(arff.toString(), loaded.featureSet().id(), target.id(),
+        List<TrainingReport.Input> inputs = null;
+        if (parts != null) {
+            inputs = new ArrayList<>();
+            for (ArffSet.Part p : parts) {
+                LoadedData d = p.data();
+                inputs.add(new TrainingReport.Input(p.arff().toString(), p.scene(), d.totalNo(), d.totalYes(), d.keptNo(),
+                    d.keptYes(), p.weightShare()));
+            }
+        }
+        String arffNames = String.join(", ", arffs.stream().map(Path::toString).toList());
+        TrainingReport report = new TrainingReport(arffNames, inputs, loaded.featureSet().id(), target.id(),
             labels.score() ? labels.threshold() : null, opts.toString(),
             finalModel.getClass().getName(), ModelFile.options(finalModel), loaded.totalNo(), loaded.totalYes(),
             loaded.keptNo(), loaded.keptYes(), loaded.skippedMissingClass(), cv, regression, selection, ModelSizes.of(finalModel, header),

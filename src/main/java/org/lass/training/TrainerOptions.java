@@ -15,6 +15,11 @@ public final class TrainerOptions {
     public String classifier = "j48";
     /** For a plain {@code j48} (no options): choose pruning confidence and min leaf size by CV (smallest tree within {@link #f1Tolerance} of the best F1). */
     public boolean selectJ48 = true;
+    /**
+     * Whether to cross-validate the final configuration for the report's figures (a J48 selection
+     * always does). {@code lass train} sets it only with {@code --report}.
+     */
+    public boolean crossValidate = true;
     /** Cross-validation folds (at least 2). */
     public int folds = 10;
     /** Seed for subsampling and cross-validation; same seed, same figures. */
@@ -96,6 +101,7 @@ public final class TrainerOptions {
             + ", seed=" + seed + ", maxInstances=" + maxInstances + ", balance=" + balance.id()
             + ", cutoff=" + cutoff + ", cutoffs=" + Arrays.toString(cutoffs) + ", f1Tolerance=" + f1Tolerance
             + ", gridConfidence=" + Arrays.toString(gridConfidence) + ", gridMinLeaf=" + Arrays.toString(gridMinLeaf)
-            + ", gridMaxInstances=" + gridMaxInstances + ", gridFolds=" + gridFolds + ", threads=" + threads + ")";
+            + ", gridMaxInstances=" + gridMaxInstances + ", gridFolds=" + gridFolds + ", threads=" + threads
+            + ", crossValidate=" + crossValidate + ")";
     }
 }

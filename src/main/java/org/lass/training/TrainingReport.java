@@ -1,6 +1,7 @@
 package org.lass.training;
 
 import com.fasterxml.jackson.annotation.JsonIgnore;
+import com.fasterxml.jackson.annotation.JsonInclude;
 import com.fasterxml.jackson.annotation.JsonProperty;
 import com.fasterxml.jackson.annotation.JsonPropertyOrder;
 import java.util.List;
@@ -12,6 +13,7 @@ import org.lass.io.JsonText;
  * What the trainer did and how good the model is. {@link #toJsonText()} is written beside the model
  * as {@code <model>.json}; {@link #toText()} is printed.
  *
+ * @param inputs the ARFFs of a model trained on several (each scene's counts and weight share), else {@code null}
  * @param target {@code class} or {@code score} (what the model predicts)
  * @param threshold the label threshold T of a score model (its classification figures are at T), else {@code null}
  * @param countsNo instances labelled "no" in the ARFF
@@ -25,10 +27,10 @@ import org.lass.io.JsonText;
  * @param modelSize size measures of the final model (J48: leaves and tree size; NaiveBayes: parameters)
  * @param trainMillis time to build the final model on the kept data
  */
-@JsonPropertyOrder({"arff", "featureSet", "target", "threshold", "options", "classifierClass", "classifierOptions",
+@JsonPropertyOrder({"arff", "inputs", "featureSet", "target", "threshold", "options", "classifierClass", "classifierOptions",
     "instances", "crossValidation", "regression", "j48Selection", "modelSize", "trainMillis", "instancesPerSecond",
     "totalMillis", "warnings", "model", "report"})
-public record TrainingReport(String arff, String featureSet, String target, Double threshold, String options,
+public record TrainingReport(String arff, @JsonInclude(JsonInclude.Include.NON_NULL) List<Input> inputs, String featureSet, String target, Double threshold, String options,
                              String classifierClass, String classifierOptions, @JsonIgnore long countsNo,
                              @JsonIgnore long countsYes, @JsonIgnore long keptNo, @JsonIgnore long keptYes,
                              @JsonIgnore long skippedMissingClass, @JsonProperty("crossValidation") CvFigures cv,
@@ -36,6 +38,11 @@ public record TrainingReport(String arff, String featureSet, String target, Doub
                              Map<String, Object> modelSize, long trainMillis, double instancesPerSecond,
                              long totalMillis, List<String> warnings, @JsonProperty("model") String modelPath,
                              @JsonProperty("report") String reportPath) {
+
+    /** One ARFF of several: its scene, its counts before and after sampling, the share of the weight it carries. */
+    @JsonPropertyOrder({"arff", "scene", "no", "yes", "keptNo", "keptYes", "weightShare"})
+    public record Input(String arff, String scene, long no, long yes, long keptNo, long keptYes, double weightShare) {
+    }
 
     /** The instance counts as the JSON groups them. */
     @JsonPropertyOrder({"no", "yes", "keptNo", "keptYes", "skippedMissingClass"})
@@ -57,6 +64,12 @@ public record TrainingReport(String arff, String featureSet, String target, Doub
         StringBuilder b = new StringBuilder();
         b.append("Training data  ").append(arff).append(" (").append(featureSet).append(" features, target ").append(target)
             .append(threshold == null ? "" : ", label threshold T = " + trim(threshold)).append(")\n");
+        if (inputs != null) {
+            for (Input in : inputs) {
+                b.append(String.format(Locale.ROOT, "  scene        %s: no %,d  yes %,d, kept %,d, weight share %.3f%n",
+                    in.scene(), in.no(), in.yes(), in.keptNo() + in.keptYes(), in.weightShare()));
+            }
+        }
         b.append(String.format(Locale.ROOT, "  instances    no %,d  yes %,d  (refine share %.2f%%)%n", countsNo, countsYes,
             100.0 * countsYes / Math.max(1, countsNo + countsYes)));
         if (keptNo != countsNo || keptYes != countsYes) {
