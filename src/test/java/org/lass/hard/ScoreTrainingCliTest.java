@@ -34,7 +34,7 @@ class ScoreTrainingCliTest {
 
         Path second = dir.resolve("t.model");
         Hard.Run r = Hard.cli("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
-            "error", "--folds", "3");
+            "error", "--folds", "3", "--report");
         r.ok();
         assertTrue(r.out().contains("regression of the label score"), r.out());
         ModelFile boosted = ModelFile.load(second);
