@@ -66,7 +66,8 @@ public final class BenchCommand implements Callable<Integer> {
 
     @Option(names = "--reuse", description = "Reuse study: models learned at 1/2 and 1/4 of the size, from another"
         + " camera and from another frame, against each target's own --learn model and Sunflow's contrast rule at"
-        + " equal PSNR (gumbo_teapot family; -resolution sets the final size);"
+        + " equal PSNR (gumbo_teapot family; -resolution sets the final size), and a general model of the other"
+        + " shipped scenes on each bench scene (leave one out);"
         + " docs in --out (default out/bench/reuse).")
     boolean reuse;
 

@@ -309,7 +309,7 @@ final class ReuseStudy {
 
     static String markdown(List<Row> rows, int width, int height) {
         StringBuilder md = new StringBuilder();
-        md.append("# Reuse: one model, other resolutions, views and frames\n\n");
+        md.append("# Reuse: one model, other resolutions, views, frames and scenes\n\n");
         md.append(String.format(Locale.ROOT, "Written by `./lass bench --reuse` (final size %dx%d, aa 0 2, gaussian)."
             + " Each target is rendered with its own `--learn` model and with a model learned elsewhere, both through"
             + " `--adaptive` at cutoffs %s, and with Sunflow's bucket sampler at contrast %s. Curves are read at"

@@ -24,7 +24,8 @@ import picocli.CommandLine.Parameters;
  * saved from a lass ARFF into a lass model file.
  */
 @Command(name = "train", mixinStandardHelpOptions = true, separator = " ", sortOptions = false,
-    description = "Train a refine classifier from a lass ARFF, or import a model saved by the Weka Explorer.")
+    description = "Train a refine classifier from lass ARFFs (several: one model of all their scenes), or import a model"
+        + " saved by the Weka Explorer.")
 public final class TrainCommand implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "ARFF", description = "Training instances written by lass (.arff or .arff.gz); "
         + "several train one model of all their scenes.")
