@@ -271,10 +271,17 @@ final class ReuseStudy {
         return results.get(results.size() - 1);
     }
 
+    /** PSNR of a render equal to its reference (infinite), as the curves read it. */
+    static final double EQUAL_PSNR = 100;
+
     private static Point point(RenderCommand.Result r) {
         double samples = Double.parseDouble(r.summary().value("primary samples/pixel"));
         String psnr = r.summary().value("PSNR");
-        return new Point(samples, psnr == null ? Double.NaN : Double.parseDouble(psnr.replace(" dB", "")));
+        if (psnr == null) {
+            return new Point(samples, Double.NaN);
+        }
+        String db = psnr.replace(" dB", "").trim();
+        return new Point(samples, db.equals("inf") ? EQUAL_PSNR : Double.parseDouble(db));
     }
 
     /** Samples per pixel at a PSNR, interpolated along the curve (by PSNR); NaN outside the measured range. */
@@ -332,7 +339,8 @@ final class ReuseStudy {
                 + " with a general model trained (`lass train A B ...`, REPTree, balance weight, context features, class"
                 + " labels at T 0.05, level scale 2) on full-depth ARFFs of the other shipped scenes (320x180 or smaller,"
                 + " aa 0 2, as `scripts/general-model.sh`), never on the target; own model and general model both at"
-                + " cutoffs %s. The general model's best point is its highest PSNR on that list.%n%n",
+                + " cutoffs %s. The general model's best point is its highest PSNR on that list. A render equal to"
+                + " its full-depth reference (infinite PSNR) is read as " + (int) EQUAL_PSNR + " dB.%n%n",
                 Arrays.toString(SCENE_CUTOFFS)));
             md.append("| target | contrast 0.1 | own model at its PSNR | general at its PSNR | general / own |"
                 + " general / contrast | PSNR at contrast's samples: own / general | general's best point |\n");
