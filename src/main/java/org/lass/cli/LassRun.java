@@ -428,21 +428,7 @@ final class LassRun {
      * sample, trains with fixed parameters between the phases, and renders the rest with the model.
      */
     private void prepareLearning(LoadedScene scene) {
-        if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
-            throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth
-                + ": --learn needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
-        }
-        int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
-        int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
-        totalBuckets = bucketsX * bucketsY;
-        if (!learnShareGiven) {
-            learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY);
-        }
-        learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);
-        if (learnBuckets == 0) {
-            throw new UsageException("--learn-share " + learnShare + " leaves no training bucket in a " + settings.width()
-                + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets): give a larger share or image");
-        }
+        chooseFullDepthBuckets("--learn", LearnBuckets.DEFAULT_MAX_BUCKETS);
         ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, trainerOptions.classifier,
             trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, flags.backend != Backend.WEKA,
@@ -462,25 +448,34 @@ final class LassRun {
     }
 
     /**
-     * {@code --adaptive MODEL --match}: a share of the buckets at full depth, the model's cutoff
-     * matched on them to Sunflow's contrast rule (no training), the rest with the model.
+     * The first phase's buckets of {@code --learn} or {@code --match}: the share given, or the
+     * default one (at most {@code maxBuckets}); usage errors for a grid without depth to refine
+     * or a share that leaves no bucket.
      */
-    private void prepareMatch(LoadedScene scene) {
+    private void chooseFullDepthBuckets(String flag, int maxBuckets) {
         if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
-            throw new UsageException("nothing to match at -aa " + grid.minDepth + " " + grid.maxDepth
-                + ": --match needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
+            throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth + ": " + flag
+                + " needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
         }
         int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
         int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
         totalBuckets = bucketsX * bucketsY;
         if (!learnShareGiven) {
-            learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY, QualityMatch.DEFAULT_MAX_BUCKETS);
+            learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY, maxBuckets);
         }
         learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);
         if (learnBuckets == 0) {
-            throw new UsageException("--learn-share " + learnShare + " leaves no full-depth bucket in a " + settings.width()
+            throw new UsageException("--learn-share " + learnShare + " leaves no training bucket in a " + settings.width()
                 + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets): give a larger share or image");
         }
+    }
+
+    /**
+     * {@code --adaptive MODEL --match}: a share of the buckets at full depth, the model's cutoff
+     * matched on them to Sunflow's contrast rule (no training), the rest with the model.
+     */
+    private void prepareMatch(LoadedScene scene) {
+        chooseFullDepthBuckets("--match", QualityMatch.DEFAULT_MAX_BUCKETS);
         matchOnly = true;
         ModelFile given = model;
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,

@@ -145,17 +145,7 @@ public final class InRenderLearning implements Learner {
             long matchStart = System.nanoTime();
             quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
                 queried, file.info().levelScale(), spread, info.threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
-            matchNanos = System.nanoTime() - matchStart;
-            matchedBuckets = match.buckets();
-            match.clear();
-            if (quality.reference().squaredError() > 0) {
-                cutoff = quality.cutoff();
-                ruleFallback = quality.referenceIsCheaper();
-            } else {
-                // The rule makes no error on these buckets (flat ones): they say nothing of the cutoff.
-                uninformative = true;
-                quality = null;
-            }
+            matched(matchStart, cutoff);
         }
         if (!trained.constant()) {
             file = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder()
@@ -178,24 +168,30 @@ public final class InRenderLearning implements Learner {
         quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
             givenBackend, given.info().levelScale(), spread, given.info().threshold() == null ? plan.info().threshold()
             : given.info().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
-        matchNanos = System.nanoTime() - matchStart;
-        matchedBuckets = match.buckets();
-        match.clear();
         backend = givenBackend;
-        if (quality.reference().squaredError() > 0) {
-            cutoff = quality.cutoff();
-            ruleFallback = quality.referenceIsCheaper();
-        } else {
-            uninformative = true;
-            quality = null;
-            cutoff = given.info().cutoff() != null ? given.info().cutoff() : plan.defaultCutoff();
-        }
+        matched(matchStart, given.info().cutoff() != null ? given.info().cutoff() : plan.defaultCutoff());
         model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
             .cutoffSpread(spread > 0 ? spread : null).build());
         if (ruleFallback) {
             return Policies.factory("contrast", plan.rule());
         }
         return LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.info().levelScale(), spread);
+    }
+
+    /** Takes the match's result, or keeps {@code otherwise} when the rule made no error on the match buckets. */
+    private void matched(long matchStart, double otherwise) {
+        matchNanos = System.nanoTime() - matchStart;
+        matchedBuckets = match.buckets();
+        match.clear();
+        if (quality.reference().squaredError() > 0) {
+            cutoff = quality.cutoff();
+            ruleFallback = quality.referenceIsCheaper();
+        } else {
+            // The rule makes no error on these buckets (flat ones): they say nothing of the cutoff.
+            uninformative = true;
+            quality = null;
+            cutoff = otherwise;
+        }
     }
 
     /** The training, or null before it ended. */

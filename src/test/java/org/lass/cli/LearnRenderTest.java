@@ -138,18 +138,7 @@ class LearnRenderTest {
         MainTest.Run c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
-        int[] mine = LassRenderTest.pixels(matched);
-        int[] rule = LassRenderTest.pixels(contrast);
-        int[] fullPixels = LassRenderTest.pixels(full);
-        int bucketsX = (W + BUCKET - 1) / BUCKET;
-        boolean[] chosen = LearnBuckets.select(bucketsX, (H + BUCKET - 1) / BUCKET, SHARE);
-        for (int y = 0; y < H; y++) {
-            for (int x = 0; x < W; x++) {
-                int i = x + y * W;
-                int[] expected = chosen[x / BUCKET + (y / BUCKET) * bucketsX] ? fullPixels : rule;
-                assertEquals(expected[i], mine[i], "pixel " + x + "," + y);
-            }
-        }
+        assertFullDepthBucketsThenTheRest(matched, contrast);
     }
 
     @Test
@@ -170,22 +159,27 @@ class LearnRenderTest {
         assertEquals(0, a.code(), a.err());
         String cutoff = line(r.out(), "quality match").replaceAll("^cutoff ([0-9.]+) .*", "$1");
         assertTrue(line(a.out(), "policy").endsWith("cutoff " + cutoff + ")"), a.out() + "\n" + r.out());
-        int[] mine = LassRenderTest.pixels(matched);
-        int[] rest = LassRenderTest.pixels(again);
+        assertFullDepthBucketsThenTheRest(matched, again);
+        // --match is an --adaptive option and sets the cutoff itself.
+        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
+        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+            "--match", "--cutoff", "0.5"}, SMALL)).code());
+    }
+
+    /** The first phase's buckets of {@code image} equal the full-depth render, the others {@code rest}'s. */
+    private static void assertFullDepthBucketsThenTheRest(Path image, Path rest) throws IOException {
+        int[] mine = LassRenderTest.pixels(image);
+        int[] others = LassRenderTest.pixels(rest);
         int[] fullPixels = LassRenderTest.pixels(full);
         int bucketsX = (W + BUCKET - 1) / BUCKET;
         boolean[] chosen = LearnBuckets.select(bucketsX, (H + BUCKET - 1) / BUCKET, SHARE);
         for (int y = 0; y < H; y++) {
             for (int x = 0; x < W; x++) {
                 int i = x + y * W;
-                int[] expected = chosen[x / BUCKET + (y / BUCKET) * bucketsX] ? fullPixels : rest;
+                int[] expected = chosen[x / BUCKET + (y / BUCKET) * bucketsX] ? fullPixels : others;
                 assertEquals(expected[i], mine[i], "pixel " + x + "," + y);
             }
         }
-        // --match is an --adaptive option and sets the cutoff itself.
-        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
-        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
-            "--match", "--cutoff", "0.5"}, SMALL)).code());
     }
 
     @Test
