@@ -434,17 +434,7 @@ final class LassRun {
             trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, flags.backend != Backend.WEKA,
             flags.cutoff, cutoff, learnBuckets, totalBuckets, settings.threads() > 0 ? settings.threads()
             : Runtime.getRuntime().availableProcessors()), phase -> { });
-        LearnPlan plan = new LearnPlan(learnShare, learning.observer(), grid -> {
-            PolicyFactory adaptive = learning.learn(grid);
-            learned = learning.training();
-            model = learning.model();
-            backend = learning.backend();
-            cutoff = learning.cutoff();
-            quality = learning.quality();
-            ruleFallback = learning.ruleFallback();
-            return adaptive;
-        });
-        session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
+        session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(learningPlan());
     }
 
     /**
@@ -481,15 +471,22 @@ final class LassRun {
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
             flags.backend != Backend.WEKA, null, cutoff, learnBuckets, totalBuckets, settings.threads() > 0
             ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
-        LearnPlan plan = new LearnPlan(learnShare, learning.observer(), g -> {
-            PolicyFactory adaptive = learning.learn(g);
+        session = new RenderSession("learned, cutoff matched in the render", s -> new FullPolicy())
+            .learnFirst(learningPlan());
+    }
+
+    /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
+    private LearnPlan learningPlan() {
+        return new LearnPlan(learnShare, learning.observer(), grid -> {
+            PolicyFactory adaptive = learning.learn(grid);
+            learned = learning.training();
             model = learning.model();
+            backend = learning.backend();
             cutoff = learning.cutoff();
             quality = learning.quality();
             ruleFallback = learning.ruleFallback();
             return adaptive;
         });
-        session = new RenderSession("learned, cutoff matched in the render", s -> new FullPolicy()).learnFirst(plan);
     }
 
     private ModelInfo trainingInfo(LoadedScene scene) {
