@@ -128,12 +128,7 @@ class GeneralModelTest {
         MainTest.Run adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--adaptive",
             general.toString(), "--reference", full.toString()}, size));
         assertEquals(0, adaptive.code(), adaptive.err());
-        double samples = LassRenderTest.number(adaptive.out(), "grid samples/pixel");
-        double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
-        double psnr = LassRenderTest.number(adaptive.out(), "PSNR");
-        System.out.println("GeneralModelTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
-        assertTrue(samples < 0.6 * fullSamples, samples + " vs " + fullSamples);
         // Measured: 9.209 of 18.552 samples per pixel (0.50) at 44.22 dB.
-        assertTrue(psnr > 41, "PSNR " + psnr);
+        LassRenderTest.assertFewerSamplesAtPsnr("GeneralModelTest", adaptive, fullRun, 0.6, 41);
     }
 }

@@ -50,6 +50,20 @@ class LassRenderTest {
         return Stream.concat(Stream.of(a), Stream.of(b)).toArray(String[]::new);
     }
 
+    /**
+     * Asserts that {@code run} took fewer than {@code maxShare} of {@code fullRun}'s grid samples per
+     * pixel and reached more than {@code minPsnr} against its reference; prints what it measured.
+     */
+    static void assertFewerSamplesAtPsnr(String what, MainTest.Run run, MainTest.Run fullRun, double maxShare,
+                                         double minPsnr) {
+        double samples = number(run.out(), "grid samples/pixel");
+        double fullSamples = number(fullRun.out(), "grid samples/pixel");
+        double psnr = number(run.out(), "PSNR");
+        System.out.println(what + " measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
+        org.junit.jupiter.api.Assertions.assertTrue(samples < maxShare * fullSamples, samples + " vs " + fullSamples);
+        org.junit.jupiter.api.Assertions.assertTrue(psnr > minPsnr, "PSNR " + psnr);
+    }
+
     static double number(String text, String label) {
         Matcher m = Pattern.compile("(?m)^" + Pattern.quote(label) + ":\\s+([0-9.]+|inf)").matcher(text);
         assertTrue(m.find(), "no '" + label + "' line in:\n" + text);

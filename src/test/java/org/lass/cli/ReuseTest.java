@@ -33,14 +33,9 @@ class ReuseTest {
         MainTest.Run reused = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
             "72", "--adaptive", model.toString(), "--reference", full.toString()}, AA));
         assertEquals(0, reused.code(), reused.err());
-        double samples = LassRenderTest.number(reused.out(), "grid samples/pixel");
-        double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
-        double psnr = LassRenderTest.number(reused.out(), "PSNR");
-        System.out.println("ReuseTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
         // Measured (cutoff matched on held-out buckets at 64x36): 7.368 of 21.102 samples per pixel (0.35) at
         // 40.45 dB.
-        assertTrue(samples < 0.5 * fullSamples, samples + " vs " + fullSamples);
-        assertTrue(psnr > 39, "PSNR " + psnr);
+        LassRenderTest.assertFewerSamplesAtPsnr("ReuseTest", reused, fullRun, 0.5, 39);
     }
 
     @Test
