@@ -88,7 +88,6 @@ final class LassRun {
     private ErrorReport errorReport;
     private ImageBuffer referenceImage;
     private double learnShare;
-    private boolean learnShareGiven;
     /** {@code --adaptive --match}: the first phase only sets the cutoff. */
     private boolean matchOnly;
     private int learnBuckets;
@@ -141,7 +140,6 @@ final class LassRun {
             throw new UsageException("--learn-share must be in (0, 1), got " + f.learnShare);
         }
         learnShare = f.learnShare == null ? LearnBuckets.DEFAULT_SHARE : f.learnShare;
-        learnShareGiven = f.learnShare != null;
         if (f.usesLassSampler() && sunflowFlags.sampler != null && !LassSampler.NAME.equals(sunflowFlags.sampler)) {
             throw new UsageException("-sampler " + sunflowFlags.sampler + " conflicts with lass's flags, which use the "
                 + LassSampler.NAME + " sampler");
@@ -450,7 +448,7 @@ final class LassRun {
         int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
         int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
         totalBuckets = bucketsX * bucketsY;
-        if (!learnShareGiven) {
+        if (flags.learnShare == null) {
             learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY, maxBuckets);
         }
         learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);

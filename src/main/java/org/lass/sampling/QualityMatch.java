@@ -57,11 +57,8 @@ public final class QualityMatch implements BucketObserver {
         }
     }
 
-    /** What a policy costs and how far it is from full depth on the kept buckets. */
+    /** What a policy costs and how far it is from full depth on the kept buckets (each one's error in sequence order). */
     public record Cost(double squaredError, long samples, double[] bucketErrors) {
-        public Cost(double squaredError, long samples) {
-            this(squaredError, samples, new double[0]);
-        }
     }
 
     /** The chosen cutoff with its cost and the reference's. */
@@ -119,7 +116,7 @@ public final class QualityMatch implements BucketObserver {
      * {@code threads} threads; the sum runs in sequence order, so the result does not depend on them.
      */
     public Cost cost(PolicyFactory policies, SamplerSettings settings) {
-        List<Recorded> buckets = kept();
+        List<Recorded> buckets = recordedBuckets();
         double[] errors = new double[buckets.size()];
         long[] samples = new long[buckets.size()];
         ThreadLocal<BucketRefiner> refiners = ThreadLocal.withInitial(() ->
@@ -139,7 +136,7 @@ public final class QualityMatch implements BucketObserver {
         return new Cost(error, taken, errors);
     }
 
-    private List<Recorded> kept() {
+    private List<Recorded> recordedBuckets() {
         synchronized (recorded) {
             return new ArrayList<>(recorded.values());
         }
@@ -298,7 +295,7 @@ public final class QualityMatch implements BucketObserver {
 
     /** The model's output for every decision node of every kept grid, by level slot and grid point. */
     private Map<SampleGrid, double[][]> outputs(LearnedModel model, SamplerSettings s) {
-        List<Recorded> buckets = kept();
+        List<Recorded> buckets = recordedBuckets();
         double[][][] all = new double[buckets.size()][][];
         ThreadLocal<FeatureExtractor> extractors = ThreadLocal.withInitial(() -> new FeatureExtractor(model.schema()));
         ThreadLocal<RefineClassifier> classifiers = ThreadLocal.withInitial(() -> model.classifier().copyForThread());
