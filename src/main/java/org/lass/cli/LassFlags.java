@@ -101,15 +101,14 @@ public final class LassFlags {
     boolean noSelect;
 
     @Option(names = "--learn-share", paramLabel = "F",
-        description = "With --learn (or --adaptive --match): share of the buckets rendered at full depth first, in (0, 1). "
-            + "Default: 0.1 (one bucket in ten), but at least 16 buckets (up to a share of 0.25) and at most 48: half "
-            + "train, half set the cutoff.")
+        description = "With --learn (or --adaptive --match): share of the image's pixels traced at full depth first, in "
+            + "8x8-pixel patches spread over the image, in (0, 1). Default: 0.03, but at least 32 patches and at most 96: "
+            + "half train, half set the cutoff. (lass spark --learn: the share of whole buckets, default 0.1.)")
     Double learnShare;
 
     @Option(names = "--match", description = "With --adaptive: set the model's cutoff in this render, as --learn does "
-        + "without training: a share of the buckets (--learn-share; default 0.1, 16 to 24 buckets) first at full depth, "
-        + "the cutoff with fewest samples whose error there stays within Sunflow's contrast rule's, then the rest. For a "
-        + "model made on another scene, view or size.")
+        + "without training: full-depth patches first (--learn-share), the cutoff with fewest samples whose error there "
+        + "stays within Sunflow's contrast rule's, then every bucket. For a model made on another scene, view or size.")
     boolean match;
 
     @Option(names = "--save-model", paramLabel = "MODEL",

@@ -26,7 +26,7 @@ import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
-import org.lass.sampling.LearnBuckets;
+import org.lass.sampling.LearnPatches;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.PhaseStats;
@@ -90,8 +90,7 @@ final class LassRun {
     private double learnShare;
     /** {@code --adaptive --match}: the first phase only sets the cutoff. */
     private boolean matchOnly;
-    private int learnBuckets;
-    private int totalBuckets;
+    private int learnPatches;
     private InRenderLearning learning;
     private Trainer.FixedTraining learned;
     private QualityMatch.Match quality;
@@ -139,7 +138,7 @@ final class LassRun {
         if (f.learnShare != null && !(f.learnShare > 0 && f.learnShare < 1)) {
             throw new UsageException("--learn-share must be in (0, 1), got " + f.learnShare);
         }
-        learnShare = f.learnShare == null ? LearnBuckets.DEFAULT_SHARE : f.learnShare;
+        learnShare = f.learnShare == null ? LearnPatches.DEFAULT_SHARE : f.learnShare;
         if (f.usesLassSampler() && sunflowFlags.sampler != null && !LassSampler.NAME.equals(sunflowFlags.sampler)) {
             throw new UsageException("-sampler " + sunflowFlags.sampler + " conflicts with lass's flags, which use the "
                 + LassSampler.NAME + " sampler");
@@ -426,36 +425,26 @@ final class LassRun {
      * sample, trains with fixed parameters between the phases, and renders the rest with the model.
      */
     private void prepareLearning(LoadedScene scene) {
-        chooseFullDepthBuckets("--learn", LearnBuckets.DEFAULT_MAX_BUCKETS);
+        choosePatches("--learn");
         ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, trainerOptions.classifier,
             trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, flags.backend != Backend.WEKA,
-            flags.cutoff, cutoff, learnBuckets, totalBuckets, settings.threads() > 0 ? settings.threads()
+            flags.cutoff, cutoff, learnPatches, settings.threads() > 0 ? settings.threads()
             : Runtime.getRuntime().availableProcessors()), phase -> { });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(learningPlan());
     }
 
     /**
-     * The first phase's buckets of {@code --learn} or {@code --match}: the share given, or the
-     * default one (at most {@code maxBuckets}); usage errors for a grid without depth to refine
-     * or a share that leaves no bucket.
+     * The full-depth patches of {@code --learn} or {@code --match}: the share given, or the default
+     * count; usage errors for a grid without depth to refine.
      */
-    private void chooseFullDepthBuckets(String flag, int maxBuckets) {
+    private void choosePatches(String flag) {
         if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
             throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth + ": " + flag
                 + " needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
         }
-        int bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
-        int bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
-        totalBuckets = bucketsX * bucketsY;
-        if (flags.learnShare == null) {
-            learnShare = LearnBuckets.defaultShare(bucketsX, bucketsY, maxBuckets);
-        }
-        learnBuckets = LearnBuckets.count(bucketsX, bucketsY, learnShare);
-        if (learnBuckets == 0) {
-            throw new UsageException("--learn-share " + learnShare + " leaves no training bucket in a " + settings.width()
-                + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets): give a larger share or image");
-        }
+        learnPatches = flags.learnShare == null ? LearnPatches.defaultCount(settings.width(), settings.height())
+            : LearnPatches.count(settings.width(), settings.height(), learnShare);
     }
 
     /**
@@ -463,11 +452,11 @@ final class LassRun {
      * matched on them to Sunflow's contrast rule (no training), the rest with the model.
      */
     private void prepareMatch(LoadedScene scene) {
-        chooseFullDepthBuckets("--match", QualityMatch.DEFAULT_MAX_BUCKETS);
+        choosePatches("--match");
         matchOnly = true;
         ModelFile given = model;
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
-            flags.backend != Backend.WEKA, null, cutoff, learnBuckets, totalBuckets, settings.threads() > 0
+            flags.backend != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
             ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
         session = new RenderSession("learned, cutoff matched in the render", s -> new FullPolicy())
             .learnFirst(learningPlan());
@@ -475,7 +464,7 @@ final class LassRun {
 
     /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
     private LearnPlan learningPlan() {
-        return new LearnPlan(learnShare, learning.observer(), grid -> {
+        return new LearnPlan(learnPatches, learning.observer(), grid -> {
             PolicyFactory adaptive = learning.learn(grid);
             learned = learning.training();
             model = learning.model();
@@ -618,13 +607,14 @@ final class LassRun {
         }
     }
 
-    /** The split of a {@code --learn} render: full-depth buckets, training, adaptive buckets. */
+    /** The split of a {@code --learn} render: full-depth patches, training, the buckets. */
     private void describeLearning(SamplerSettings s, RenderSummary summary) {
         PhaseStats full = session.fullDepthPhase();
         PhaseStats adaptive = session.adaptivePhase();
         if (full != null) {
-            summary.add("full-depth buckets", String.format(Locale.ROOT, "%d of %d (share %s), %.2f s, %.3f samples/pixel",
-                full.buckets(), totalBuckets, trimmed(learnShare), full.seconds(), full.samplesPerPixel(s)));
+            summary.add("full-depth patches", String.format(Locale.ROOT, "%d of %dx%d pixels (%.2f%% of the image), %.2f s,"
+                    + " %.3f samples/pixel", full.buckets(), LearnPatches.SIDE, LearnPatches.SIDE,
+                100.0 * full.pixels() / ((double) s.imageWidth * s.imageHeight), full.seconds(), full.samplesPerPixel(s)));
         }
         if (learned != null) {
             LoadedData d = learned.data();
@@ -638,7 +628,7 @@ final class LassRun {
                 QualityMatch.Cost c = quality.cost();
                 QualityMatch.Cost ref = quality.reference();
                 summary.add("quality match", String.format(Locale.ROOT, "cutoff %s (spread %s) in %.2f s (%d tried): on %d"
-                        + " %s buckets error %.4g against contrast %s's %.4g (%s %.3fx allowed, %.0f%% sure) with"
+                        + " %s patches error %.4g against contrast %s's %.4g (%s %.3fx allowed, %.0f%% sure) with"
                         + " %.3fx its samples", trimmed(quality.cutoff()), trimmed(model.info().cutoffSpread()),
                     learning.matchNanos() / 1e9, quality.evaluated(), learning.matchBuckets(),
                     learning.heldOut() ? "held-out full-depth" : "training", c.squaredError(),
@@ -647,14 +637,14 @@ final class LassRun {
                     c.samples() / (double) Math.max(1, ref.samples())));
             }
             if (ruleFallback) {
-                summary.add("note", "on the full-depth buckets the model " + (quality.reached() ? "needs more samples"
+                summary.add("note", "on the full-depth patches the model " + (quality.reached() ? "needs more samples"
                     + " than" : "reaches at no cutoff the error of") + " Sunflow's contrast " + trimmed(s.contrast)
-                    + ": the other buckets render with the rule (a saved model keeps cutoff " + trimmed(quality.cutoff())
+                    + ": the buckets render with the rule (a saved model keeps cutoff " + trimmed(quality.cutoff())
                     + ")");
             }
             if (learning.uninformative()) {
                 summary.add("note", "Sunflow's contrast rule makes no error on the " + learning.matchBuckets()
-                    + " held-out full-depth buckets, so they cannot set the cutoff: the model keeps cutoff "
+                    + " held-out full-depth patches, so they cannot set the cutoff: the model keeps cutoff "
                     + trimmed(cutoff));
             }
         }
@@ -662,7 +652,7 @@ final class LassRun {
             summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
         }
         if (adaptive != null) {
-            summary.add("adaptive buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", adaptive.buckets(),
+            summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", adaptive.buckets(),
                 adaptive.seconds(), adaptive.samplesPerPixel(s)));
         }
     }

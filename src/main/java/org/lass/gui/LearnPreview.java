@@ -10,7 +10,7 @@ import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
-import org.lass.sampling.LearnBuckets;
+import org.lass.sampling.LearnPatches;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.PhaseStats;
 import org.lass.sampling.PolicyFactory;
@@ -25,15 +25,15 @@ import org.lass.training.InRenderLearning;
 import org.lass.training.Trainer;
 
 /**
- * {@code preview --learn}: the two phases of {@code render --learn} in the window. A lattice
- * share of the buckets at full depth, a fixed-parameter model trained in memory, then the other
- * buckets with it, in one render call, with the command line's defaults (below), so the image
+ * {@code preview --learn}: the phases of {@code render --learn} in the window. Small patches
+ * spread over the image at full depth, a fixed-parameter model trained in memory, then every
+ * bucket with it, in one render call, with the command line's defaults (below), so the image
  * has the same bytes as {@code render SCENE --learn} ({@code PreviewLearnTest} checks it),
  * including its quality match of the cutoff. The model's status line follows the phases.
  */
 final class LearnPreview {
     /** {@code render --learn}'s defaults. */
-    static final double SHARE = LearnBuckets.DEFAULT_SHARE;
+    static final double SHARE = LearnPatches.DEFAULT_SHARE;
     static final double THRESHOLD = LearnDefaults.THRESHOLD;
     static final double CUTOFF = LearnDefaults.CUTOFF;
     static final int MAX_INSTANCES = LearnDefaults.MAX_INSTANCES;
@@ -44,16 +44,12 @@ final class LearnPreview {
 
     private final PreviewModel model;
     private final SceneSettings settings;
-    private final int bucketsX;
-    private final int bucketsY;
-    private final int fullBuckets;
-    private final double share;
-    private final boolean[] chosen;
+    private final int patches;
     private final RenderSession session;
     private final LabelRule rule = new LabelRule(LabelKind.MEAN, THRESHOLD, LabelRule.DEFAULT_LEVEL_SCALE);
     private final InRenderLearning learning;
     private volatile PolicyFactory learnedFactory;
-    private int bucketsSeen;
+    private int patchesSeen;
 
     /**
      * Sets up the learning session for {@code scene} (overrides already applied).
@@ -68,15 +64,7 @@ final class LearnPreview {
             throw new IllegalArgumentException("nothing to learn at -aa " + settings.aaMin() + " " + settings.aaMax()
                     + ": --learn needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
         }
-        bucketsX = LearnBuckets.bucketsAlong(settings.width(), settings.bucketSize());
-        bucketsY = LearnBuckets.bucketsAlong(settings.height(), settings.bucketSize());
-        share = LearnBuckets.defaultShare(bucketsX, bucketsY);
-        chosen = LearnBuckets.select(bucketsX, bucketsY, share);
-        fullBuckets = LearnBuckets.count(bucketsX, bucketsY, share);
-        if (fullBuckets == 0) {
-            throw new IllegalArgumentException("--learn-share " + share + " leaves no training bucket in a "
-                    + settings.width() + "x" + settings.height() + " image (" + bucketsX + "x" + bucketsY + " buckets)");
-        }
+        patches = LearnPatches.defaultCount(settings.width(), settings.height());
         ModelInfo info = ModelInfo.builder().featureSet(FEATURES).labelKind(rule.kind())
                 .aaDepths(settings.aaMin(), settings.aaMax()).threshold(THRESHOLD).levelScale(rule.levelScale())
                 .target(ModelTarget.CLASS).trainingScene(scene.file().toString(), scene.contentHash())
@@ -84,19 +72,19 @@ final class LearnPreview {
         // As render --learn without --cutoff: the cutoff is matched on the full-depth buckets to
         // the error Sunflow's contrast rule gives there.
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, CLASSIFIER, BALANCE, MAX_INSTANCES, SEED,
-                true, null, CUTOFF, fullBuckets, bucketsX * bucketsY,
+                true, null, CUTOFF, patches,
                 settings.threads() > 0 ? settings.threads() : Runtime.getRuntime().availableProcessors()), model::setPhase);
-        LearnPlan plan = new LearnPlan(share, (sequence, geometry, grid) -> {
+        LearnPlan plan = new LearnPlan(patches, (sequence, geometry, grid) -> {
             learning.observer().bucketDone(sequence, geometry, grid);
             fullBucketDone();
         }, grid -> {
             PolicyFactory factory = learning.learn(grid);
             learnedFactory = factory;
-            model.setPhase("phase 2: adaptive buckets with the learned model (cutoff " + learning.cutoff() + ")");
+            model.setPhase("phase 2: the buckets with the learned model (cutoff " + learning.cutoff() + ")");
             return factory;
         });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(plan);
-        model.setPhase("phase 1: full-depth buckets 0/" + fullBuckets);
+        model.setPhase("phase 1: full-depth patches 0/" + patches);
     }
 
     /** The cutoff the adaptive buckets used (the matched one), or {@link #CUTOFF} before training. */
@@ -107,19 +95,14 @@ final class LearnPreview {
     private void fullBucketDone() {
         int seen;
         synchronized (this) {
-            seen = ++bucketsSeen;
+            seen = ++patchesSeen;
         }
-        model.setPhase("phase 1: full-depth buckets " + seen + "/" + fullBuckets);
+        model.setPhase("phase 1: full-depth patches " + seen + "/" + patches);
     }
 
     /** The session to register and render with. */
     RenderSession session() {
         return session;
-    }
-
-    /** Whether bucket (bx, by) was one of the full-depth training buckets. */
-    boolean isTrainingBucket(int bx, int by) {
-        return bx >= 0 && by >= 0 && bx < bucketsX && by < bucketsY && chosen[bx + by * bucketsX];
     }
 
     /** The learned policy of the second phase, or null before training ended. */
@@ -143,7 +126,7 @@ final class LearnPreview {
         PhaseStats adaptive = session.adaptivePhase();
         StringBuilder text = new StringBuilder();
         if (full != null && s != null) {
-            text.append(String.format(Locale.ROOT, "full-depth %d buckets %.2f s %.3f spp", full.buckets(),
+            text.append(String.format(Locale.ROOT, "full-depth %d patches %.2f s %.3f spp", full.buckets(),
                     full.seconds(), full.samplesPerPixel(s)));
         }
         Trainer.FixedTraining training = learning.training();

@@ -125,7 +125,7 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
                     + " (cutoff " + cutoff + ")";
         }
         if (isLearn()) {
-            return "learn (full-depth share " + LearnPreview.SHARE + ", 16 to 48 buckets, REPTree, cutoff matched to contrast)";
+            return "learn (full-depth 8x8 patches on " + LearnPreview.SHARE + " of the pixels, 32 to 96 of them, REPTree, cutoff matched to contrast)";
         }
         if (isIpr()) {
             return "ipr (Sunflow's progressive sampler)";

@@ -9,7 +9,6 @@ import java.util.function.Consumer;
 import org.lass.features.FeatureSchema;
 import org.lass.features.LabelRule;
 import org.lass.model.RefineClassifier;
-import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.RenderSession;
@@ -258,10 +257,6 @@ public final class PreviewRenderer {
             this.factory = learn != null ? null : choice.factory(settings.minDepth, settings.maxDepth);
         }
 
-        private boolean training(int bx, int by) {
-            return learn != null && learn.isTrainingBucket(bx, by);
-        }
-
         @Override
         public LoadedScene scene() {
             return scene;
@@ -275,7 +270,7 @@ public final class PreviewRenderer {
         @Override
         public PolicyFactory policy(int bx, int by) {
             if (learn != null) {
-                return training(bx, by) ? s -> new FullPolicy() : learn.learnedFactory();
+                return learn.learnedFactory();
             }
             return factory;
         }
@@ -283,8 +278,7 @@ public final class PreviewRenderer {
         @Override
         public String policyName(int bx, int by) {
             if (learn != null) {
-                return training(bx, by) ? "full (a --learn training bucket)" : "learned in the render (cutoff "
-                        + learn.cutoff() + ")";
+                return "learned in the render (cutoff " + learn.cutoff() + "; its learning patches end at full depth)";
             }
             return choice.describe();
         }

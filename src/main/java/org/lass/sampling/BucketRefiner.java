@@ -32,6 +32,9 @@ final class BucketRefiner {
     private SampleGrid grid;
     private SampleGrid fullDepth;
     private long decisions;
+    private PatchSamples patches;
+    /** The current bucket's traced patches, or null. */
+    private java.util.List<PatchSamples.Known> known;
 
     BucketRefiner(SamplerSettings settings, Scene scene, RefinePolicy policy, int[] samplesPerPixel,
                   FullDepthStore replay) {
@@ -48,6 +51,12 @@ final class BucketRefiner {
 
     RenderCounters counters() {
         return counters;
+    }
+
+    /** Buckets take the samples of these patches instead of tracing them (a render that learned). */
+    BucketRefiner reusing(PatchSamples traced) {
+        this.patches = traced;
+        return this;
     }
 
     IntersectionState intersectionState() {
@@ -92,7 +101,13 @@ final class BucketRefiner {
             }
             counters.fullDepthSamples += fullDepth.size();
         }
-        decideBucket(gw, gh);
+        known = patches == null ? null : patches.of(bx, by);
+        decideWindow(gw, gh, 0, 0, gw - 1, gh - 1);
+        if (known != null) {
+            takeAllKnown();
+            patches.release(bx, by);
+            known = null;
+        }
         counters.buckets++;
         BucketGeometry geometry = new BucketGeometry(x0, y0, bw, bh, gw, gh, border, s);
         for (BucketObserver o : observers) {
@@ -104,8 +119,11 @@ final class BucketRefiner {
         fullDepth = null;
     }
 
-    /** Takes the bucket's samples and fills the rest as the policy decides, node by node. */
-    private void decideBucket(int gw, int gh) {
+    /**
+     * Takes the grid's samples and fills the rest as the policy decides, node by node, for the
+     * nodes of the window [wx0, wx1) x [wy0, wy1) (the whole grid for a bucket).
+     */
+    private void decideWindow(int gw, int gh, int wx0, int wy0, int wx1, int wy1) {
         SamplerSettings s = settings;
         policy.beginBucket(policy.needsFullDepth() ? fullDepth : null);
         if (context && s.maxStep > s.minStep) {
@@ -116,10 +134,81 @@ final class BucketRefiner {
                 }
             }
         }
-        for (int x = 0; x < gw - 1; x += s.maxStep) {
-            for (int y = 0; y < gh - 1; y += s.maxStep) {
+        for (int x = wx0; x < wx1; x += s.maxStep) {
+            for (int y = wy0; y < wy1; y += s.maxStep) {
                 refine(x, y, s.maxStep, s.topThreshold);
             }
+        }
+    }
+
+    /**
+     * Traces a learning patch: its grid's coarse points everywhere (the margin's context) and
+     * every point of its node window (full depth); returns the grid. Counts the samples, shows
+     * nothing.
+     */
+    SampleGrid tracePatch(LearnPatches.Patch patch) {
+        BucketGeometry g = patch.geometry();
+        SamplerSettings s = settings;
+        SampleGrid traced = layout(g.gridWidth(), g.gridHeight(), patch.originX(), patch.originY());
+        for (int y = 0; y < traced.height; y++) {
+            for (int x = 0; x < traced.width; x++) {
+                boolean coarse = x % s.maxStep == 0 && y % s.maxStep == 0;
+                boolean inWindow = x >= g.windowX0() && x <= g.windowX1() && y >= g.windowY0() && y <= g.windowY1();
+                if (coarse || inWindow) {
+                    int i = traced.index(x, y);
+                    trace(traced, i);
+                    counters.samplesTaken++;
+                    if (!Float.isFinite(traced.red[i]) || !Float.isFinite(traced.green[i])
+                        || !Float.isFinite(traced.blue[i])) {
+                        counters.nonFiniteSamples++;
+                    }
+                }
+            }
+        }
+        return traced;
+    }
+
+    /** Takes grid point i from the bucket's traced patches, uncounted; false when no patch holds it. */
+    private boolean takeKnown(int i) {
+        int x = i % grid.width;
+        int y = i / grid.width;
+        for (PatchSamples.Known k : known) {
+            int lx = x - k.offsetX();
+            int ly = y - k.offsetY();
+            if (lx >= 0 && ly >= 0 && lx < k.grid().width && ly < k.grid().height) {
+                int from = k.grid().index(lx, ly);
+                if (k.grid().isSampled(from)) {
+                    copyTraced(k.grid(), from, i);
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** Every traced patch point the policy left unsampled goes into the grid: patch pixels end at full depth. */
+    private void takeAllKnown() {
+        for (PatchSamples.Known k : known) {
+            SampleGrid from = k.grid();
+            for (int ly = 0; ly < from.height; ly++) {
+                for (int lx = 0; lx < from.width; lx++) {
+                    int f = from.index(lx, ly);
+                    int to = grid.index(lx + k.offsetX(), ly + k.offsetY());
+                    if (from.isSampled(f) && !grid.isSampled(to)) {
+                        copyTraced(from, f, to);
+                    }
+                }
+            }
+        }
+    }
+
+    /** Copies a traced sample into grid point {@code to}, as tracing it there would have set it. */
+    private void copyTraced(SampleGrid from, int f, int to) {
+        float filledAlpha = grid.alpha[to];
+        boolean wasFilled = grid.state[to] == SampleGrid.FILLED;
+        grid.copySample(from, f, to);
+        if (wasFilled && settings.samplesPerPoint > 1) {
+            grid.alpha[to] = retracedAlpha(filledAlpha, from.alpha[f]);
         }
     }
 
@@ -133,17 +222,17 @@ final class BucketRefiner {
     double replayError(SampleGrid full, BucketGeometry bucket, float[][] fullPixels) {
         int gw = bucket.gridWidth();
         int gh = bucket.gridHeight();
-        if (full.width != gw || full.height != gh || full.firstUnsampled() >= 0) {
+        if (full.width != gw || full.height != gh || bucket.firstUnsampledInWindow(full) >= 0) {
             throw new IllegalArgumentException("a replay needs the bucket's full-depth grid");
         }
         grid = layout(gw, gh, full.originX, full.originY);
         fullDepth = full;
-        decideBucket(gw, gh);
-        float[] mine = filterPixels(grid, bucket.x0(), bucket.y0(), bucket.width(), bucket.height());
+        decideWindow(gw, gh, bucket.windowX0(), bucket.windowY0(), bucket.windowX1(), bucket.windowY1());
+        float[] mine = filterPixels(grid, bucket.x0(), bucket.y0(), bucket.width(), bucket.height(), bucket.border());
         float[] best;
         synchronized (fullPixels) {
             if (fullPixels[0] == null) {
-                float[] p = filterPixels(full, bucket.x0(), bucket.y0(), bucket.width(), bucket.height());
+                float[] p = filterPixels(full, bucket.x0(), bucket.y0(), bucket.width(), bucket.height(), bucket.border());
                 for (int i = 0; i < p.length; i++) {
                     p[i] = DisplayColour.encodeFast(p[i]);
                 }
@@ -253,13 +342,11 @@ final class BucketRefiner {
         if (grid.state[i] == SampleGrid.SAMPLED) {
             return;
         }
+        if (known != null && takeKnown(i)) {
+            return;
+        }
         if (fullDepth != null) {
-            float filledAlpha = grid.alpha[i];
-            boolean wasFilled = grid.state[i] == SampleGrid.FILLED;
-            grid.copySample(fullDepth, i, i);
-            if (wasFilled && settings.samplesPerPoint > 1) {
-                grid.alpha[i] = retracedAlpha(filledAlpha, fullDepth.alpha[i]);
-            }
+            copyTraced(fullDepth, i, i);
         } else {
             trace(grid, i);
         }
@@ -373,7 +460,7 @@ final class BucketRefiner {
     }
 
     private void filter(Display display, int x0, int y0, int bw, int bh) {
-        float[] rgba = filterPixels(grid, x0, y0, bw, bh);
+        float[] rgba = filterPixels(grid, x0, y0, bw, bh, settings.filterBorder);
         Color[] rgb = new Color[bw * bh];
         float[] alpha = new float[bw * bh];
         for (int i = 0; i < rgb.length; i++) {
@@ -383,11 +470,15 @@ final class BucketRefiner {
         display.imageUpdate(x0, y0, bw, bh, rgb, alpha);
     }
 
-    /** The bucket's pixels filtered from grid {@code g}: red, green, blue, alpha per pixel, row by row. */
-    private float[] filterPixels(SampleGrid g, int x0, int y0, int bw, int bh) {
+    /**
+     * The pixels (x0, y0, bw, bh) filtered from grid {@code g}, whose first pixel's first subpixel
+     * is grid point (border, border): red, green, blue, alpha per pixel, row by row.
+     */
+    private float[] filterPixels(SampleGrid g, int x0, int y0, int bw, int bh, int border) {
         SamplerSettings s = settings;
         float[] rgba = new float[4 * bw * bh];
         int fs = s.filterBorder;
+        int shift = border - fs;
         float fhs = s.filterHalfSize;
         int sps = s.subpixelsPerPixel;
         float cy = s.imageHeight - (y0 + 0.5f);
@@ -399,8 +490,8 @@ final class BucketRefiner {
                 float b = 0f;
                 float a = 0f;
                 float weight = 0f;
-                for (int j = -fs, sy = y * sps; j <= fs; j++, sy++) {
-                    for (int i = -fs, sx = x * sps, p = sx + sy * g.width; i <= fs; i++, sx++, p++) {
+                for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
+                    for (int i = -fs, sx = x * sps + shift, p = sx + sy * g.width; i <= fs; i++, sx++, p++) {
                         float dx = g.rasterX[p] - cx;
                         if (Math.abs(dx) > fhs) {
                             continue;

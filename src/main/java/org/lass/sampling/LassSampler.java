@@ -60,8 +60,8 @@ public final class LassSampler implements ImageSampler {
         UI.printInfo(Module.BCKT, "  * Pixel filter:       %s", settings.filterName);
         LearnPlan plan = session.learnPlan();
         if (plan != null) {
-            UI.printInfo(Module.BCKT, "  * Learning:           %d of %d buckets at full depth first (share %s)",
-                LearnBuckets.count(bucketsX, bucketsY, plan.share()), bucketsX * bucketsY, plan.share());
+            UI.printInfo(Module.BCKT, "  * Learning:           %d patches of %dx%d pixels at full depth first",
+                plan.patches(), LearnPatches.SIDE, LearnPatches.SIDE);
         }
         return true;
     }
@@ -94,7 +94,7 @@ public final class LassSampler implements ImageSampler {
                 all[b] = b;
             }
             PhaseResult only = runPhase(all, session.policyFactory(), session.observers(), display, samplesPerPixel,
-                total, threadCount, progress);
+                total, threadCount, progress, null);
             failure = only.failure;
         } else {
             failure = renderLearning(plan, display, samplesPerPixel, total, threadCount, progress);
@@ -108,34 +108,21 @@ public final class LassSampler implements ImageSampler {
     }
 
     /**
-     * The two phases of a {@link LearnPlan}: the chosen buckets in bucket order with the session's
-     * policy and the plan's observer (sequence = position among the chosen), the learner on this
-     * thread, then the other buckets in bucket order with the learned policy.
+     * The phases of a {@link LearnPlan}: the learning patches at full depth on the render threads
+     * (sequence = position in {@link LearnPatches#choose}'s order), the learner on this thread,
+     * then every bucket in bucket order with the learned policy, taking the patches' samples
+     * instead of tracing them again.
      */
     private Throwable renderLearning(LearnPlan plan, Display display, int[] samplesPerPixel, RenderCounters total,
                                      int threadCount, Progress progress) {
         SamplerSettings s = settings;
-        int bucketsX = (s.imageWidth + s.bucketSize - 1) / s.bucketSize;
-        int bucketsY = (s.imageHeight + s.bucketSize - 1) / s.bucketSize;
-        boolean[] chosen = LearnBuckets.select(bucketsX, bucketsY, plan.share());
-        int buckets = bucketCoords.length / 2;
-        int[] positionInPhase = new int[buckets];
-        List<Integer> first = new ArrayList<>();
-        List<Integer> rest = new ArrayList<>();
-        for (int b = 0; b < buckets; b++) {
-            boolean full = chosen[bucketCoords[2 * b] + bucketCoords[2 * b + 1] * bucketsX];
-            positionInPhase[b] = full ? first.size() : rest.size();
-            (full ? first : rest).add(b);
+        List<LearnPatches.Patch> patches = LearnPatches.choose(s, plan.patches());
+        if (patches.isEmpty()) {
+            return new IllegalStateException("no learning patch fits in a " + s.imageWidth + "x" + s.imageHeight
+                + " image with " + s.bucketSize + "-pixel buckets");
         }
-        if (first.isEmpty()) {
-            return new IllegalStateException("the learning share " + plan.share() + " leaves no full-depth bucket in "
-                + bucketsX + "x" + bucketsY);
-        }
-        List<BucketObserver> firstObservers = new ArrayList<>(session.observers());
-        BucketObserver training = plan.observer();
-        firstObservers.add((sequence, geometry, grid) -> training.bucketDone(positionInPhase[sequence], geometry, grid));
-        PhaseResult full = runPhase(toArray(first), session.policyFactory(), firstObservers, display, samplesPerPixel,
-            total, threadCount, progress);
+        PatchSamples traced = new PatchSamples();
+        PhaseResult full = tracePatches(patches, plan.observer(), traced, total, threadCount);
         if (full.failure != null || session.isCancelled() || UI.taskCanceled() || Thread.currentThread().isInterrupted()) {
             session.learned(full.stats, 0, null);
             return full.failure;
@@ -143,17 +130,82 @@ public final class LassSampler implements ImageSampler {
         long t0 = System.nanoTime();
         PolicyFactory learned;
         try {
-            UI.printInfo(Module.BCKT, "lass: learning from %d full-depth buckets ...", first.size());
+            UI.printInfo(Module.BCKT, "lass: learning from %d full-depth patches ...", patches.size());
             learned = plan.learner().learn(s);
         } catch (Exception | LinkageError e) {
             session.learned(full.stats, System.nanoTime() - t0, null);
             return e;
         }
         long learnNanos = System.nanoTime() - t0;
-        PhaseResult adaptive = runPhase(toArray(rest), learned, session.observers(), display, samplesPerPixel, total,
-            threadCount, progress);
+        int buckets = bucketCoords.length / 2;
+        int[] all = new int[buckets];
+        for (int b = 0; b < buckets; b++) {
+            all[b] = b;
+        }
+        PhaseResult adaptive = runPhase(all, learned, session.observers(), display, samplesPerPixel, total,
+            threadCount, progress, traced);
         session.learned(full.stats, learnNanos, adaptive.stats);
         return adaptive.failure;
+    }
+
+    /** Traces the patches at full depth on the render threads; each goes to the observer and into {@code traced}. */
+    private PhaseResult tracePatches(List<LearnPatches.Patch> patches, BucketObserver observer, PatchSamples traced,
+                                     RenderCounters total, int threadCount) {
+        SamplerSettings s = settings;
+        long start = System.nanoTime();
+        RenderCounters phase = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());
+        java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
+        List<BucketRefiner> refiners = new ArrayList<>();
+        List<Thread> threads = new ArrayList<>();
+        Throwable[] failure = new Throwable[1];
+        for (int t = 0; t < threadCount; t++) {
+            BucketRefiner refiner = new BucketRefiner(s, scene, new FullPolicy(), null, null);
+            refiners.add(refiner);
+            Thread w = new Thread(() -> {
+                try {
+                    for (int p; !Thread.currentThread().isInterrupted() && failure[0] == null && !session.isCancelled()
+                        && (p = next.getAndIncrement()) < patches.size(); ) {
+                        LearnPatches.Patch patch = patches.get(p);
+                        org.lass.grid.SampleGrid grid = refiner.tracePatch(patch);
+                        traced.add(patch, grid);
+                        observer.bucketDone(p, patch.geometry(), grid);
+                    }
+                } catch (Throwable e) {
+                    synchronized (failure) {
+                        if (failure[0] == null) {
+                            failure[0] = e;
+                        }
+                    }
+                }
+            }, "lass-patch-" + t);
+            w.setPriority(scene.getThreadPriority());
+            threads.add(w);
+            w.start();
+        }
+        boolean interrupted = false;
+        for (Thread w : threads) {
+            while (w.isAlive()) {
+                try {
+                    w.join();
+                } catch (InterruptedException e) {
+                    interrupted = true;
+                    threads.forEach(Thread::interrupt);
+                }
+            }
+        }
+        if (interrupted) {
+            Thread.currentThread().interrupt();
+        }
+        long pixels = 0;
+        for (LearnPatches.Patch p : patches) {
+            pixels += p.pixels();
+        }
+        for (BucketRefiner r : refiners) {
+            scene.accumulateStats(r.intersectionState());
+            phase.add(r.counters());
+        }
+        total.add(phase);
+        return new PhaseResult(new PhaseStats(patches.size(), pixels, phase, System.nanoTime() - start), failure[0]);
     }
 
     /** Indices into the bucket order of the given bucket coordinates (every bucket for null). */
@@ -170,7 +222,8 @@ public final class LassSampler implements ImageSampler {
 
     /** Renders the given buckets (indices into the bucket order) on the render threads; returns when all are done. */
     private PhaseResult runPhase(int[] buckets, PolicyFactory policies, List<BucketObserver> observers, Display display,
-                                 int[] samplesPerPixel, RenderCounters total, int threadCount, Progress progress) {
+                                 int[] samplesPerPixel, RenderCounters total, int threadCount, Progress progress,
+                                 PatchSamples traced) {
         SamplerSettings s = settings;
         long start = System.nanoTime();
         RenderCounters phase = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());
@@ -178,8 +231,8 @@ public final class LassSampler implements ImageSampler {
         Dispatcher dispatcher = new Dispatcher(buckets, progress);
         for (int t = 0; t < threadCount; t++) {
             RefinePolicy policy = policies.create(s);
-            Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay()), display,
-                dispatcher, observers);
+            Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay())
+                .reusing(traced), display, dispatcher, observers);
             w.setPriority(scene.getThreadPriority());
             workers.add(w);
             w.start();

@@ -301,11 +301,12 @@ public final class QualityMatch implements BucketObserver {
         ThreadLocal<RefineClassifier> classifiers = ThreadLocal.withInitial(() -> model.classifier().copyForThread());
         parallel(buckets.size(), b -> {
             SampleGrid g = buckets.get(b).grid();
+            BucketGeometry w = buckets.get(b).geometry();
             double[][] out = new double[s.decisionLevels()][g.width * g.height];
             Node node = new Node();
             double[] features = new double[model.schema().size()];
-            for (int x = 0; x < g.width - 1; x += s.maxStep) {
-                for (int y = 0; y < g.height - 1; y += s.maxStep) {
+            for (int x = w.windowX0(); x < w.windowX1(); x += s.maxStep) {
+                for (int y = w.windowY0(); y < w.windowY1(); y += s.maxStep) {
                     score(s, g, node, x, y, s.maxStep, s.topThreshold, extractors.get(), classifiers.get(), features, out);
                 }
             }

@@ -12,8 +12,8 @@ import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 
 /**
- * The training sampler's instance writer: after each bucket of a full-depth render, visits every
- * node the refiner decided on (all levels above the finest), computes its features from its corners
+ * The training sampler's instance writer: after each bucket of a full-depth render (or learning
+ * patch), visits every node of its window the refiner decided on (all levels above the finest), computes its features from its corners
  * and its label from its full-depth samples, and streams them to an {@link InstanceSink}. Buckets
  * are emitted in bucket-order sequence, whatever thread finished first, so the stream does not
  * depend on the thread count; only buckets that finished early wait in memory.
@@ -40,7 +40,7 @@ public final class TrainingObserver implements BucketObserver {
     @Override
     public void bucketDone(int sequence, BucketGeometry bucket, SampleGrid grid) throws IOException {
         SamplerSettings s = bucket.settings();
-        int unsampled = grid.firstUnsampled();
+        int unsampled = bucket.firstUnsampledInWindow(grid);
         if (unsampled >= 0) {
             throw new IllegalStateException("training needs a full-depth render: grid point " + unsampled
                 + " was not sampled");
@@ -51,8 +51,8 @@ public final class TrainingObserver implements BucketObserver {
         double[] features = new double[schema.size()];
         FeatureExtractor extractor = extractors.get();
         int[] nonFinite = {0};
-        for (int x = 0; x < grid.width - 1; x += s.maxStep) {
-            for (int y = 0; y < grid.height - 1; y += s.maxStep) {
+        for (int x = bucket.windowX0(); x < bucket.windowX1(); x += s.maxStep) {
+            for (int y = bucket.windowY0(); y < bucket.windowY1(); y += s.maxStep) {
                 visit(s, grid, node, x, y, s.maxStep, s.topThreshold, extractor, features, rows, nonFinite);
             }
         }

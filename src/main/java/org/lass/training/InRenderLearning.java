@@ -28,8 +28,7 @@ import org.lass.model.ModelInfo;
 public final class InRenderLearning implements Learner {
     /** What the learning is asked to do. */
     public record Plan(ModelInfo info, LabelRule rule, String classifier, Balance balance, int maxInstances, long seed,
-                       boolean compiled, Double fixedCutoff, double defaultCutoff, int learnBuckets, int totalBuckets,
-                       int threads) {
+                       boolean compiled, Double fixedCutoff, double defaultCutoff, int patches, int threads) {
     }
 
     private final Plan plan;
@@ -43,7 +42,9 @@ public final class InRenderLearning implements Learner {
     private final RefineClassifier givenBackend;
     private final Consumer<String> phases;
     private final double spread;
-    private final double slack;
+    private volatile double slack = 1;
+    /** Pixels of the patches seen so far: they have no error in the image. */
+    private final java.util.concurrent.atomic.AtomicLong patchPixels = new java.util.concurrent.atomic.AtomicLong();
     private volatile Trainer.FixedTraining training;
     private volatile ModelFile model;
     private volatile RefineClassifier backend;
@@ -69,31 +70,29 @@ public final class InRenderLearning implements Learner {
         boolean score = info.target() == ModelTarget.SCORE;
         sample = new InstanceSample(plan.maxInstances(), plan.seed(), score, info.threshold(), info.levelScale());
         nodes = new TrainingObserver(FeatureSchema.of(info.featureSet()), plan.rule(), sample::accept);
-        int n = plan.learnBuckets();
-        // A model does better on the buckets it was trained on than elsewhere: with two or more,
-        // even buckets train and odd ones set the cutoff, so the match measures it out of sample.
+        int n = plan.patches();
+        // A model does better on the patches it was trained on than elsewhere: with two or more,
+        // even patches train and odd ones set the cutoff, so the match measures it out of sample.
         heldOut = plan.fixedCutoff() == null && n >= 2;
-        match = plan.fixedCutoff() == null ? new QualityMatch(heldOut ? n / 2 : n, QualityMatch.DEFAULT_MAX_BUCKETS,
-            plan.threads()) : null;
+        match = plan.fixedCutoff() == null ? new QualityMatch(heldOut ? n / 2 : n, Math.max(1, n), plan.threads())
+            : null;
         if (match == null) {
-            observer = nodes;
+            observer = counted(nodes);
         } else if (!heldOut) {
-            observer = (sequence, bucket, grid) -> {
+            observer = counted((sequence, bucket, grid) -> {
                 nodes.bucketDone(sequence, bucket, grid);
                 match.bucketDone(sequence, bucket, grid);
-            };
+            });
         } else {
-            observer = (sequence, bucket, grid) -> {
+            observer = counted((sequence, bucket, grid) -> {
                 if (sequence % 2 == 0) {
                     nodes.bucketDone(sequence / 2, bucket, grid);
                 } else {
                     match.bucketDone(sequence / 2, bucket, grid);
                 }
-            };
+            });
         }
         spread = score ? 0 : LearnDefaults.CUTOFF_SPREAD;
-        // The full-depth buckets have no error: the others may take the whole image's share of it.
-        slack = plan.totalBuckets() / (double) Math.max(1, plan.totalBuckets() - plan.learnBuckets());
         cutoff = plan.fixedCutoff() != null ? plan.fixedCutoff() : plan.defaultCutoff();
     }
 
@@ -110,12 +109,28 @@ public final class InRenderLearning implements Learner {
         sample = null;
         nodes = null;
         heldOut = true;
-        match = new QualityMatch(plan.learnBuckets(), QualityMatch.DEFAULT_MAX_BUCKETS, plan.threads());
-        observer = match;
+        match = new QualityMatch(plan.patches(), Math.max(1, plan.patches()), plan.threads());
+        observer = counted(match);
         spread = queried.predictsScore() ? 0 : given.info().cutoffSpread() > 0 ? given.info().cutoffSpread()
             : LearnDefaults.CUTOFF_SPREAD;
-        slack = plan.totalBuckets() / (double) Math.max(1, plan.totalBuckets() - plan.learnBuckets());
         cutoff = plan.defaultCutoff();
+    }
+
+    /** {@code inner}, counting the pixels of the patches it sees. */
+    private BucketObserver counted(BucketObserver inner) {
+        return (sequence, bucket, grid) -> {
+            patchPixels.addAndGet((long) bucket.width() * bucket.height());
+            inner.bucketDone(sequence, bucket, grid);
+        };
+    }
+
+    /**
+     * The error the buckets may have over the rule's on the match patches: the patches' pixels end
+     * at full depth (no error), so the rest of the image may take the whole image's share of it.
+     */
+    private void setSlack(SamplerSettings settings) {
+        double image = (double) settings.imageWidth * settings.imageHeight;
+        slack = image / Math.max(1, image - patchPixels.get());
     }
 
     /** What the full-depth buckets report to: the node sample and the quality match. */
@@ -130,10 +145,11 @@ public final class InRenderLearning implements Learner {
 
     @Override
     public PolicyFactory learn(SamplerSettings settings) throws Exception {
+        setSlack(settings);
         if (given != null) {
             return matchGiven(settings);
         }
-        phases.accept("training on " + sample.offered() + " nodes of " + plan.learnBuckets() + " full-depth buckets");
+        phases.accept("training on " + sample.offered() + " nodes of " + plan.patches() + " full-depth patches");
         ModelInfo info = plan.info();
         Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
         ModelFile file = trained.model();
@@ -141,7 +157,7 @@ public final class InRenderLearning implements Learner {
         RefineClassifier queried = file.backend(plan.compiled());
         compileNanos = System.nanoTime() - compileStart;
         if (match != null && !trained.constant()) {
-            phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth buckets");
+            phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth patches");
             long matchStart = System.nanoTime();
             quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
                 queried, file.info().levelScale(), spread, info.threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
@@ -163,7 +179,7 @@ public final class InRenderLearning implements Learner {
     }
 
     private PolicyFactory matchGiven(SamplerSettings settings) {
-        phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth buckets");
+        phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth patches");
         long matchStart = System.nanoTime();
         quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
             givenBackend, given.info().levelScale(), spread, given.info().threshold() == null ? plan.info().threshold()

@@ -1,0 +1,159 @@
+package org.lass.sampling;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Where a render that learns ({@link LearnPlan}) traces full depth: small square patches of
+ * pixels spread over the image, not whole buckets. Each bucket is split into cells (2x2 for the
+ * usual 32-pixel bucket); a rank-1 lattice over all the image's cells ({@link LearnBuckets#select})
+ * picks the cells, and each picked cell holds one patch at a position hashed from the cell, so the
+ * patches are a stratified sample of the image whose layout depends on the image and grid
+ * settings alone (not on the thread count, the scene or the time).
+ *
+ * <p>A patch's grid is a piece of its bucket's grid, aligned to the bucket's coarsest nodes: its
+ * node window covers the patch's pixels and their filter footprint at full depth, and a margin of
+ * two coarse steps of coarse samples around it gives the window's nodes the context features the
+ * bucket would compute. Every patch lies inside one bucket, so that bucket reuses its samples.
+ */
+public final class LearnPatches {
+    /** A patch's side in pixels. */
+    public static final int SIDE = 8;
+    /** Share of the image's pixels in patches by default. */
+    public static final double DEFAULT_SHARE = 0.03;
+    /** Fewest patches by default (half train, half set the cutoff), while the image has the cells. */
+    public static final int MIN_PATCHES = 32;
+    /** Most patches by default: 48 to train on (about 20,000 nodes at aa 0 2) and 48 to match on. */
+    public static final int MAX_PATCHES = 96;
+
+    /**
+     * One patch: its geometry (pixels, grid, window) and where its grid sits in its bucket's.
+     *
+     * @param originX the patch grid's point (0, 0) in absolute subpixel coordinates
+     * @param offsetX the patch grid's point (0, 0) in its bucket's grid
+     */
+    public record Patch(int bucketX, int bucketY, BucketGeometry geometry, int originX, int originY, int offsetX,
+                        int offsetY) {
+        public long pixels() {
+            return (long) geometry.width() * geometry.height();
+        }
+    }
+
+    private LearnPatches() {
+    }
+
+    /** The default number of patches for an image: {@link #DEFAULT_SHARE} of its pixels, within the bounds. */
+    public static int defaultCount(int width, int height) {
+        return (int) Math.max(MIN_PATCHES, Math.min(MAX_PATCHES, count(width, height, DEFAULT_SHARE)));
+    }
+
+    /** Patches covering about {@code share} of a {@code width} x {@code height} image's pixels (at least 2). */
+    public static int count(int width, int height, double share) {
+        if (!(share > 0 && share < 1)) {
+            throw new IllegalArgumentException("the learning share must be in (0, 1), got " + share);
+        }
+        return (int) Math.max(2, Math.round(share * width * (double) height / (SIDE * SIDE)));
+    }
+
+    /**
+     * The patches of an image, at most {@code count}, in row-major order of their cells. Fewer
+     * when the image has fewer cells that can hold one (a bucket narrower than a patch and its
+     * margins holds none).
+     */
+    public static List<Patch> choose(SamplerSettings s, int count) {
+        if (count < 1) {
+            throw new IllegalArgumentException("at least one learning patch, got " + count);
+        }
+        int size = s.bucketSize;
+        int bucketsX = (s.imageWidth + size - 1) / size;
+        int bucketsY = (s.imageHeight + size - 1) / size;
+        int perBucket = size >= 2 * (SIDE + 2 * marginPixels(s)) ? 2 : 1;
+        int cell = size / perBucket;
+        int cellsX = bucketsX * perBucket;
+        int cellsY = bucketsY * perBucket;
+        long cells = (long) cellsX * cellsY;
+        boolean[] picked;
+        if (count >= cells) {
+            picked = new boolean[(int) cells];
+            java.util.Arrays.fill(picked, true);
+        } else {
+            picked = LearnBuckets.select(cellsX, cellsY, count / (double) cells);
+        }
+        List<Patch> patches = new ArrayList<>();
+        for (int cy = 0; cy < cellsY && patches.size() < count; cy++) {
+            for (int cx = 0; cx < cellsX && patches.size() < count; cx++) {
+                if (!picked[cx + cy * cellsX]) {
+                    continue;
+                }
+                Patch p = inCell(s, cx / perBucket, cy / perBucket, cx % perBucket * cell, cy % perBucket * cell, cell,
+                    cx + (long) cy * cellsX);
+                if (p != null) {
+                    patches.add(p);
+                }
+            }
+        }
+        return patches;
+    }
+
+    /** Whole pixels between a patch and its bucket's edge, so the patch's margin stays inside the bucket's grid. */
+    private static int marginPixels(SamplerSettings s) {
+        return (2 * s.maxStep + s.subpixelsPerPixel - 1) / s.subpixelsPerPixel;
+    }
+
+    /** The patch of the cell at (cellX, cellY) pixels inside bucket (bx, by), or null when none fits there. */
+    private static Patch inCell(SamplerSettings s, int bx, int by, int cellX, int cellY, int cell, long cellIndex) {
+        int size = s.bucketSize;
+        int bx0 = bx * size;
+        int by0 = by * size;
+        int bw = Math.min(size, s.imageWidth - bx0);
+        int bh = Math.min(size, s.imageHeight - by0);
+        long h = mix(cellIndex);
+        int ox = offset(s, bw, cellX, cell, (int) (h & 0xffff));
+        int oy = offset(s, bh, cellY, cell, (int) ((h >>> 16) & 0xffff));
+        if (ox < 0 || oy < 0) {
+            return null;
+        }
+        int sps = s.subpixelsPerPixel;
+        int fb = s.filterBorder;
+        int m = 2 * s.maxStep;
+        int window = roundUp(SIDE * sps + 2 * fb, s.maxStep);
+        int gw = window + 1 + 2 * m;
+        int px0 = bx0 + ox;
+        int py0 = by0 + oy;
+        BucketGeometry geometry = new BucketGeometry(px0, py0, SIDE, SIDE, gw, gw, fb + m, s, m, m, m + window,
+            m + window);
+        return new Patch(bx, by, geometry, px0 * sps - fb - m, py0 * sps - fb - m, ox * sps - m, oy * sps - m);
+    }
+
+    /**
+     * A patch's pixel offset in its bucket along one axis, inside the cell [cellStart, cellStart +
+     * cell) and with its grid inside the bucket's, aligned to the coarsest nodes; -1 when none fits.
+     */
+    private static int offset(SamplerSettings s, int bucketPixels, int cellStart, int cell, int hash) {
+        int sps = s.subpixelsPerPixel;
+        int fb = s.filterBorder;
+        int m = 2 * s.maxStep;
+        int bucketGrid = roundUp(bucketPixels * sps + 2 * fb, s.maxStep) + 1;
+        int patchGrid = roundUp(SIDE * sps + 2 * fb, s.maxStep) + 1 + 2 * m;
+        int align = Math.max(1, s.maxStep / sps);
+        List<Integer> valid = new ArrayList<>();
+        for (int o = cellStart; o + SIDE <= Math.min(cellStart + cell, bucketPixels); o++) {
+            int gridOffset = o * sps - m;
+            if (o % align == 0 && gridOffset >= 0 && gridOffset % s.maxStep == 0 && gridOffset + patchGrid <= bucketGrid) {
+                valid.add(o);
+            }
+        }
+        return valid.isEmpty() ? -1 : valid.get(Math.floorMod(hash, valid.size()));
+    }
+
+    private static int roundUp(int v, int step) {
+        return (v + step - 1) / step * step;
+    }
+
+    /** A SplitMix64 finaliser of the cell's index. */
+    private static long mix(long z) {
+        z = (z + 0x9E3779B97F4A7C15L) * 0xBF58476D1CE4E5B9L;
+        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
+        return z ^ (z >>> 31);
+    }
+}
