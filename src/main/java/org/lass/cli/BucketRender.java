@@ -42,20 +42,24 @@ public final class BucketRender {
         LassFlags lass = new LassFlags();
     }
 
-    /** What a task renders: a plain render's buckets, or one of the two stages of {@code --learn}. */
+    /** What a task renders: a plain render's buckets, or {@code --learn}'s buckets after the driver learned. */
     public enum Stage {
         /** The flags' policy (or model). */
         RENDER,
-        /** {@code --learn}'s first stage: full depth, every node's features and label kept. */
-        TRAIN,
-        /** {@code --learn}'s second stage: the learned model (shipped as a file) at the learned cutoff. */
+        /**
+         * {@code --learn}'s buckets: the model the driver learned (shipped as a file) at its cutoff,
+         * or Sunflow's rule when the learning fell back, taking the driver's patches' samples.
+         */
         LEARNED
     }
 
     private final Flags flags;
     private Stage stage = Stage.RENDER;
     private int frame = SceneLoader.DEFAULT_FRAME;
+    private int requestedPatches;
+    private int tracedPatches;
     private LassRun driverRun;
+    private LoadedScene driverScene;
 
     private BucketRender(Flags flags) {
         this.flags = flags;
@@ -73,15 +77,16 @@ public final class BucketRender {
      * task's own copies and the given number of render threads; no image file.
      */
     public static BucketRender forTask(List<String> args, Path sceneFile, Path modelFile, int threads) {
-        return forTask(args, sceneFile, modelFile, threads, Stage.RENDER, 0, SceneLoader.DEFAULT_FRAME);
+        return forTask(args, sceneFile, modelFile, threads, Stage.RENDER, 0, SceneLoader.DEFAULT_FRAME, 0, 0);
     }
 
     /**
      * A task of one {@link Stage}; for {@link Stage#LEARNED}, {@code modelFile} is the model the
-     * driver trained and {@code cutoff} the cutoff the local render would use with it.
+     * driver learned and {@code cutoff} its cutoff (a null model: Sunflow's rule), and the first
+     * {@code tracedPatches} of {@code requestedPatches} patches are the driver's.
      */
     public static BucketRender forTask(List<String> args, Path sceneFile, Path modelFile, int threads, Stage stage,
-                                       double cutoff, int frame) {
+                                       double cutoff, int frame, int requestedPatches, int tracedPatches) {
         Flags flags = parseRaw(args);
         flags.render.anim = null;
         flags.render.scene = sceneFile;
@@ -93,14 +98,21 @@ public final class BucketRender {
             l.learnShare = null;
             l.saveModel = null;
             l.target = null;
+            l.match = false;
             l.mode.adaptive = modelFile;
-            l.cutoff = cutoff;
+            l.cutoff = modelFile == null ? null : cutoff;
+            if (modelFile == null) {
+                l.mode.policy = org.lass.sampling.Policies.CONTRAST;
+                l.threshold = null;
+            }
         } else if (flags.lass.mode.adaptive != null) {
             flags.lass.mode.adaptive = modelFile;
         }
         BucketRender render = new BucketRender(flags);
         render.stage = stage;
         render.frame = frame;
+        render.requestedPatches = requestedPatches;
+        render.tracedPatches = tracedPatches;
         render.check();
         return render;
     }
@@ -139,10 +151,6 @@ public final class BucketRender {
                 throw new UsageException("-anim writes one image per frame: put a # for the frame number in -o's file"
                     + " name, e.g. -o frame.#.png");
             }
-        }
-        if (l.mode.learn && l.cutoff == null && stage == Stage.RENDER) {
-            throw new UsageException("lass spark --learn needs --cutoff P: the local render matches its cutoff by"
-                + " replaying the full-depth buckets' sample grids, which stay on the executors (try --cutoff 0.4)");
         }
         if (r.sampler != null && !r.sampler.equals(LassSampler.NAME) && !r.sampler.equals("bucket")) {
             throw new UsageException("lass spark renders with lass's bucket sampler, not -sampler " + r.sampler);
@@ -236,7 +244,8 @@ public final class BucketRender {
             SceneSettings s = scene.settings();
             String policy = lass.session().policyName();
             if (flags.lass.mode.learn) {
-                driverRun = lass; // trains between the stages
+                driverRun = lass; // learns before the buckets' stage
+                driverScene = scene;
                 keep = true;
             }
             return new Plan(s, LearnBuckets.bucketsAlong(s.width(), s.bucketSize()),
@@ -255,47 +264,51 @@ public final class BucketRender {
         return flags.lass.mode.learn;
     }
 
-    /** {@code --learn}'s share of full-depth buckets. */
-    public double learnShare() {
-        return flags.lass.learnShare == null ? LearnBuckets.DEFAULT_SHARE : flags.lass.learnShare;
-    }
-
     /**
-     * On the driver of a {@code --learn} render, after {@link #plan}: offers one training bucket's
-     * nodes (rows of features, label score, refine as 0 or 1) to the in-memory sample; call in the
-     * bucket order of the training buckets, as the local render offers them.
-     */
-    public void offerTrainingRows(double[] rows, int width) {
-        double[] features = new double[width - 2];
-        for (int at = 0; at + width <= rows.length; at += width) {
-            System.arraycopy(rows, at, features, 0, width - 2);
-            driverRun.offerLearned(features, rows[at + width - 2], rows[at + width - 1] != 0);
-        }
-    }
-
-    /**
-     * What training on the driver produced.
+     * What the driver's learning produced.
      *
-     * @param cutoff the cutoff the second stage refines at
-     * @param description the classifier and its options
+     * @param cutoff the cutoff the buckets refine at (ignored when {@code rule})
+     * @param description the classifier and its options, or why the rule renders
+     * @param requestedPatches the patches the learning asked for
+     * @param tracedPatches the patches it traced (their first ones), which the tasks trace again
+     * @param rule whether the buckets render with Sunflow's rule (learning fell back)
+     * @param seconds the driver's learning time, patches included
      */
-    public record Learned(double cutoff, String description) {
+    public record Learned(double cutoff, String description, int requestedPatches, int tracedPatches, boolean rule,
+                          double seconds) {
     }
 
-    /** Trains on the offered nodes as the local render does and writes the model to {@code modelFile}. */
-    public Learned trainAndSave(Path modelFile) {
-        try {
-            org.lass.model.ModelFile model = driverRun.trainLearned();
-            model.save(modelFile);
+    /**
+     * On the driver of a {@code --learn} render, after {@link #plan}: the local render's learning
+     * (its patches at full depth, the probe, training and the quality match) with no bucket, and
+     * the model written to {@code modelFile} unless the buckets render with the rule.
+     */
+    public Learned learnOnDriver(Path modelFile, int bucketsX, int bucketsY) {
+        RenderSession session = driverRun.session();
+        session.onlyBuckets(bucketsX, bucketsY, new boolean[bucketsX * bucketsY]);
+        long start = System.nanoTime();
+        Renderer.render(driverScene, new org.lass.scene.CapturingDisplay());
+        double seconds = (System.nanoTime() - start) / 1e9;
+        int traced = session.fullDepthPhase() == null ? 0 : session.fullDepthPhase().buckets();
+        boolean rule = driverRun.rendersWithRule();
+        org.lass.model.ModelFile model = driverRun.learnedModel();
+        if (!rule && model == null) {
+            throw new IllegalStateException("the driver's learning ended without a model");
+        }
+        String description = "Sunflow's contrast rule (learning would not pay for itself)";
+        if (model != null) {
+            try {
+                model.save(modelFile);
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
+            }
             String options = model.info().classifierOptions();
             String name = model.info().classifierClass();
             name = name.substring(name.lastIndexOf('.') + 1);
-            return new Learned(driverRun.cutoff(), options == null || options.isBlank() ? name : name + " " + options);
-        } catch (RuntimeException e) {
-            throw e;
-        } catch (Exception e) {
-            throw new IllegalStateException("training failed: " + e.getMessage(), e);
+            description = (options == null || options.isBlank() ? name : name + " " + options)
+                + (rule ? ", not cheaper than Sunflow's rule at its quality: the rule renders" : "");
         }
+        return new Learned(driverRun.cutoff(), description, driverRun.learnPatches(), traced, rule, seconds);
     }
 
     /** {@code --save-model}'s file, or null. */
@@ -317,7 +330,7 @@ public final class BucketRender {
      * @param stats Sunflow's ray counters and the wall time of the render call
      * @param counters lass's sampler counters (samples taken, nodes refined per level)
      */
-    public record Rendered(RenderStats stats, RenderCounters counters, double[] trainingRows, int rowWidth) {
+    public record Rendered(RenderStats stats, RenderCounters counters) {
     }
 
     /**
@@ -332,40 +345,18 @@ public final class BucketRender {
         try {
             LoadedScene scene = SceneLoader.load(flags.render.scene, frame);
             scene.apply(flags.render.toRenderOptions().validate());
-            Rows rows = stage == Stage.TRAIN ? new Rows() : null;
-            scene.apply(rows != null ? lass.prepareTrainingBuckets(scene, rows) : lass.prepare(scene, System.err));
+            scene.apply(lass.prepare(scene, System.err));
             RenderSession session = lass.session();
             session.onlyBuckets(bucketsX, bucketsY, mask);
+            if (stage == Stage.LEARNED && tracedPatches > 0) {
+                session.reusePatches(requestedPatches, tracedPatches);
+            }
             RenderStats stats = Renderer.render(scene, display);
-            return new Rendered(stats, session.counters(), rows == null ? null : rows.trimmed(),
-                rows == null ? 0 : rows.width);
+            return new Rendered(stats, session.counters());
         } catch (IOException e) {
             throw new UncheckedIOException(e.getMessage(), e);
         } finally {
             lass.abort();
-        }
-    }
-
-    /** Training nodes of a task, as flat rows: features, label score, refine (1 or 0). */
-    private static final class Rows implements org.lass.sampling.InstanceSink {
-        private double[] data = new double[1 << 12];
-        private int size;
-        private int width;
-
-        @Override
-        public synchronized void accept(double[] features, double score, boolean refine) {
-            width = features.length + 2;
-            if (size + width > data.length) {
-                data = java.util.Arrays.copyOf(data, Math.max(data.length * 2, size + width));
-            }
-            System.arraycopy(features, 0, data, size, features.length);
-            data[size + features.length] = score;
-            data[size + features.length + 1] = refine ? 1 : 0;
-            size += width;
-        }
-
-        synchronized double[] trimmed() {
-            return java.util.Arrays.copyOf(data, size);
         }
     }
 

@@ -26,6 +26,7 @@ import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
+import org.lass.sampling.LearnBudget;
 import org.lass.sampling.LearnPatches;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.LearnedPolicy;
@@ -365,12 +366,14 @@ final class LassRun {
             model = reused;
             model.checkFits(grid.minDepth, grid.maxDepth, featureSet, null, null);
             backend = reusedBackend;
-            if (flags.cutoff == null && model.info().cutoff() != null) {
-                cutoff = model.info().cutoff();
+            if (flags.cutoff != null) {
+                session = new RenderSession("learned (model of frame " + reusedFrom + ")", parse(() ->
+                    LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale(),
+                        model.info().cutoffSpread())));
+            } else {
+                // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
+                prepareMatch("learned (model of frame " + reusedFrom + "), cutoff matched in this frame");
             }
-            session = new RenderSession("learned (model of frame " + reusedFrom + ")", parse(() ->
-                LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale(),
-                    model.info().cutoffSpread())));
         } else if (flags.mode.learn) {
             prepareLearning(scene);
         } else if (flags.mode.adaptive != null) {
@@ -401,7 +404,7 @@ final class LassRun {
             }
             double modelCutoff = cutoff;
             if (flags.match) {
-                prepareMatch(scene);
+                prepareMatch("learned, cutoff matched in the render");
             } else {
                 session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
                     modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
@@ -451,20 +454,19 @@ final class LassRun {
      * {@code --adaptive MODEL --match}: a share of the buckets at full depth, the model's cutoff
      * matched on them to Sunflow's contrast rule (no training), the rest with the model.
      */
-    private void prepareMatch(LoadedScene scene) {
+    private void prepareMatch(String policyName) {
         choosePatches("--match");
         matchOnly = true;
         ModelFile given = model;
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
             flags.backend != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
             ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
-        session = new RenderSession("learned, cutoff matched in the render", s -> new FullPolicy())
-            .learnFirst(learningPlan());
+        session = new RenderSession(policyName, s -> new FullPolicy()).learnFirst(learningPlan());
     }
 
     /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
     private LearnPlan learningPlan() {
-        return new LearnPlan(learnPatches, learning.observer(), grid -> {
+        return new LearnPlan(learnPatches, rule, !matchOnly, flags.learnShare == null, learning.observer(), grid -> {
             PolicyFactory adaptive = learning.learn(grid);
             learned = learning.training();
             model = learning.model();
@@ -518,7 +520,7 @@ final class LassRun {
                     .writePng(flags.heatmap);
                 summary.add("heatmap", flags.heatmap.toString());
             }
-            if ((learned != null || matchOnly) && flags.saveModel != null) {
+            if ((learned != null || (matchOnly && reused == null)) && flags.saveModel != null) {
                 model = model.save(flags.saveModel);
                 summary.add("model", flags.saveModel.toString());
             }
@@ -580,7 +582,12 @@ final class LassRun {
     private void describeSession(RenderSummary summary) {
         RenderCounters c = session.counters();
         SamplerSettings s = session.settings();
-        summary.add("policy", session.policyName() + (ruleFallback ? " (Sunflow's contrast rule: " + backend.describe()
+        LearnBudget.Estimate budget = session.budget();
+        if (budget != null && budget.fallsBack()) {
+            ruleFallback = true;
+        }
+        summary.add("policy", session.policyName() + (budget != null && budget.fallsBack() ? " (Sunflow's contrast rule:"
+            + " learning would not pay for itself)" : ruleFallback ? " (Sunflow's contrast rule: " + backend.describe()
             + " was not cheaper at its quality)" : backend != null ? " (" + backend.describe() + ", cutoff "
             + trimmed(cutoff) + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
             + ", level scale " + rule.levelScale() + ")" : ""));
@@ -611,6 +618,19 @@ final class LassRun {
     private void describeLearning(SamplerSettings s, RenderSummary summary) {
         PhaseStats full = session.fullDepthPhase();
         PhaseStats adaptive = session.adaptivePhase();
+        LearnBudget.Estimate budget = session.budget();
+        double pixels = (double) s.imageWidth * s.imageHeight;
+        if (budget != null) {
+            summary.add("learning budget", String.format(Locale.ROOT, "on %d probe patches the rule takes %.3f and the"
+                    + " oracle %.3f of full depth's samples: at most %.3f samples/pixel to save, %.0f samples a patch"
+                    + " beyond the rule, %d for training and the match: %s", LearnBudget.PROBE,
+                budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),
+                budget.oracleSamples() / (double) Math.max(1, budget.fullSamples()), budget.possibleSaving() / pixels,
+                budget.costPerPatch(), budget.fixedCost(), budget.given() ? budget.patches() + " patches (--learn-share)"
+                    : budget.fallsBack() ? "learning would cost more than "
+                    + trimmed(LearnBudget.SHARE_OF_SAVING) + " of that, so the buckets render with the rule"
+                    : budget.patches() + " patches"));
+        }
         if (full != null) {
             summary.add("full-depth patches", String.format(Locale.ROOT, "%d of %dx%d pixels (%.2f%% of the image), %.2f s,"
                     + " %.3f samples/pixel", full.buckets(), LearnPatches.SIDE, LearnPatches.SIDE,
@@ -651,6 +671,12 @@ final class LassRun {
         if (learned != null && learned.constant()) {
             summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
         }
+        if (budget != null && full != null) {
+            double extra = budget.costPerPatch() * full.buckets();
+            summary.add("learning cost", String.format(Locale.ROOT, "%.3f samples/pixel beyond the rule's in the patches"
+                    + " (estimated from the probe), %.2f s patches, %.2f s training and match",
+                extra / pixels, full.seconds(), session.learnNanos() / 1e9));
+        }
         if (adaptive != null) {
             summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", adaptive.buckets(),
                 adaptive.seconds(), adaptive.samplesPerPixel(s)));
@@ -670,33 +696,19 @@ final class LassRun {
         return text.replaceAll("0+$", "").replaceAll("\\.$", "");
     }
 
-    /**
-     * {@code --learn} split over tasks ({@code lass spark}), in a task of the first stage: a session
-     * rendering at full depth whose nodes go to {@code sink} (the local render's first phase, one
-     * bucket at a time); returns the options that select it.
-     */
-    RenderOptions prepareTrainingBuckets(LoadedScene scene, org.lass.sampling.InstanceSink sink) {
-        settings = scene.settings();
-        if (settings.aaMax() <= 0 || settings.aaMax() <= settings.aaMin()) {
-            throw new UsageException("nothing to learn at -aa " + settings.aaMin() + " " + settings.aaMax()
-                + ": --learn needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
-        }
-        trainingObserver = new TrainingObserver(FeatureSchema.of(featureSet), rule, sink);
-        session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(trainingObserver);
-        session.register();
-        LassSampler.register();
-        return new RenderOptions().sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id());
+    /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */
+    ModelFile learnedModel() {
+        return learning == null ? null : learning.model();
     }
 
-    /** {@code --learn} over tasks, on the driver: one training node, offered in the local render's order. */
-    void offerLearned(double[] features, double score, boolean refine) {
-        learning.offer(features, score, refine);
+    /** Whether a learning render's buckets render with Sunflow's rule: the probe or the match fell back. */
+    boolean rendersWithRule() {
+        return ruleFallback || (session.budget() != null && session.budget().fallsBack());
     }
 
-    /** {@code --learn} over tasks, on the driver: trains as the local render does between its phases. */
-    ModelFile trainLearned() throws Exception {
-        session.learnPlan().learner().learn(session.settings());
-        return model;
+    /** The patches a learning render asks for. */
+    int learnPatches() {
+        return learnPatches;
     }
 
     /** The cutoff the learned (or loaded) model refines at. */

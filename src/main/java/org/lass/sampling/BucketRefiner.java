@@ -33,6 +33,7 @@ final class BucketRefiner {
     private SampleGrid fullDepth;
     private long decisions;
     private PatchSamples patches;
+    private long replaySamples;
     /** The current bucket's traced patches, or null. */
     private java.util.List<PatchSamples.Known> known;
 
@@ -51,6 +52,14 @@ final class BucketRefiner {
 
     RenderCounters counters() {
         return counters;
+    }
+
+    /**
+     * The samples the last {@link #replayError} took inside the node window: for a patch, what the
+     * policy takes there, without the margin's coarse points a context policy takes first.
+     */
+    long replaySamples() {
+        return replaySamples;
     }
 
     /** Buckets take the samples of these patches instead of tracing them (a render that learned). */
@@ -216,7 +225,8 @@ final class BucketRefiner {
      * Decides a recorded full-depth bucket again with this refiner's policy, tracing nothing, and
      * returns the summed squared difference of its filtered pixels from the full-depth ones, in
      * display colour (what an image's PSNR measures), all three channels. The samples the
-     * policy took are added to {@link #counters()}; no pixel is shown or counted per pixel.
+     * policy took are added to {@link #counters()}, those inside the node window kept for
+     * {@link #replaySamples()}; no pixel is shown or counted per pixel.
      * {@code fullPixels[0]} caches the full-depth pixels (display colour) between replays.
      */
     double replayError(SampleGrid full, BucketGeometry bucket, float[][] fullPixels) {
@@ -228,6 +238,13 @@ final class BucketRefiner {
         grid = layout(gw, gh, full.originX, full.originY);
         fullDepth = full;
         decideWindow(gw, gh, bucket.windowX0(), bucket.windowY0(), bucket.windowX1(), bucket.windowY1());
+        long inWindow = 0;
+        for (int y = bucket.windowY0(); y <= bucket.windowY1(); y++) {
+            for (int x = bucket.windowX0(), i = grid.index(x, y); x <= bucket.windowX1(); x++, i++) {
+                inWindow += grid.isSampled(i) ? 1 : 0;
+            }
+        }
+        replaySamples = inWindow;
         float[] mine = filterPixels(grid, bucket.x0(), bucket.y0(), bucket.width(), bucket.height(), bucket.border());
         float[] best;
         synchronized (fullPixels) {

@@ -93,8 +93,19 @@ public final class LassSampler implements ImageSampler {
             for (int b = 0; b < buckets; b++) {
                 all[b] = b;
             }
+            PatchSamples traced = null;
+            int[] reuse = session.reusedPatches();
+            if (reuse != null) {
+                traced = new PatchSamples();
+                List<LearnPatches.Patch> mine = patchesInSelectedBuckets(reuse[0], reuse[1]);
+                PhaseResult patches = tracePatches(mine, 0, mine.size(), (q, g, grid) -> { }, traced, null, total,
+                    threadCount);
+                if (patches.failure != null) {
+                    throw new RenderFailure("render failed: " + patches.failure.getMessage(), patches.failure);
+                }
+            }
             PhaseResult only = runPhase(all, session.policyFactory(), session.observers(), display, samplesPerPixel,
-                total, threadCount, progress, null);
+                total, threadCount, progress, traced);
             failure = only.failure;
         } else {
             failure = renderLearning(plan, display, samplesPerPixel, total, threadCount, progress);
@@ -116,25 +127,50 @@ public final class LassSampler implements ImageSampler {
     private Throwable renderLearning(LearnPlan plan, Display display, int[] samplesPerPixel, RenderCounters total,
                                      int threadCount, Progress progress) {
         SamplerSettings s = settings;
-        List<LearnPatches.Patch> patches = LearnPatches.choose(s, plan.patches());
+        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
         if (patches.isEmpty()) {
             return new IllegalStateException("no learning patch fits in a " + s.imageWidth + "x" + s.imageHeight
                 + " image with " + s.bucketSize + "-pixel buckets");
         }
         PatchSamples traced = new PatchSamples();
-        PhaseResult full = tracePatches(patches, plan.observer(), traced, total, threadCount);
-        if (full.failure != null || session.isCancelled() || UI.taskCanceled() || Thread.currentThread().isInterrupted()) {
+        int probe = Math.min(LearnBudget.PROBE, patches.size());
+        List<org.lass.grid.SampleGrid> probeGrids = new ArrayList<>();
+        PhaseResult first = tracePatches(patches, 0, probe, plan.observer(), traced, probeGrids, total, threadCount);
+        PhaseResult full = first;
+        LearnBudget.Estimate budget = null;
+        if (first.failure == null && !stopped()) {
+            List<BucketGeometry> geometries = new ArrayList<>();
+            for (int p = 0; p < probe; p++) {
+                geometries.add(patches.get(p).geometry());
+            }
+            budget = LearnBudget.decide(geometries, probeGrids, plan.rule(), plan.trains(), s, patches.size());
+            if (!plan.budgeted()) {
+                budget = budget.given(patches.size());
+            }
+            session.budget(budget);
+            if (!budget.fallsBack() && budget.patches() > probe) {
+                PhaseResult rest = tracePatches(patches, probe, budget.patches(), plan.observer(), traced, null, total,
+                    threadCount);
+                full = new PhaseResult(first.stats.plus(rest.stats), rest.failure);
+            }
+        }
+        if (full.failure != null || stopped()) {
             session.learned(full.stats, 0, null);
             return full.failure;
         }
         long t0 = System.nanoTime();
         PolicyFactory learned;
-        try {
-            UI.printInfo(Module.BCKT, "lass: learning from %d full-depth patches ...", patches.size());
-            learned = plan.learner().learn(s);
-        } catch (Exception | LinkageError e) {
-            session.learned(full.stats, System.nanoTime() - t0, null);
-            return e;
+        if (budget.fallsBack()) {
+            UI.printInfo(Module.BCKT, "lass: learning would not pay for itself here: the buckets render with the rule");
+            learned = Policies.factory("contrast", plan.rule());
+        } else {
+            try {
+                UI.printInfo(Module.BCKT, "lass: learning from %d full-depth patches ...", full.stats.buckets());
+                learned = plan.learner().learn(s);
+            } catch (Exception | LinkageError e) {
+                session.learned(full.stats, System.nanoTime() - t0, null);
+                return e;
+            }
         }
         long learnNanos = System.nanoTime() - t0;
         int buckets = bucketCoords.length / 2;
@@ -148,13 +184,38 @@ public final class LassSampler implements ImageSampler {
         return adaptive.failure;
     }
 
-    /** Traces the patches at full depth on the render threads; each goes to the observer and into {@code traced}. */
-    private PhaseResult tracePatches(List<LearnPatches.Patch> patches, BucketObserver observer, PatchSamples traced,
-                                     RenderCounters total, int threadCount) {
+    /** The first {@code traced} of a learning render's {@code requested} patches that lie in this render's buckets. */
+    private List<LearnPatches.Patch> patchesInSelectedBuckets(int requested, int traced) {
+        List<LearnPatches.Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(settings, requested));
+        java.util.Set<Long> buckets = new java.util.HashSet<>();
+        for (int b = 0; b + 1 < bucketCoords.length; b += 2) {
+            buckets.add(((long) bucketCoords[b] << 32) | bucketCoords[b + 1]);
+        }
+        List<LearnPatches.Patch> mine = new ArrayList<>();
+        for (LearnPatches.Patch p : all.subList(0, Math.min(traced, all.size()))) {
+            if (buckets.contains(((long) p.bucketX() << 32) | p.bucketY())) {
+                mine.add(p);
+            }
+        }
+        return mine;
+    }
+
+    private boolean stopped() {
+        return session.isCancelled() || UI.taskCanceled() || Thread.currentThread().isInterrupted();
+    }
+
+    /**
+     * Traces patches [from, to) at full depth on the render threads; each goes to the observer
+     * (sequence = its index) and into {@code traced}, and its grid into {@code grids} (when not null).
+     */
+    private PhaseResult tracePatches(List<LearnPatches.Patch> patches, int from, int to, BucketObserver observer,
+                                     PatchSamples traced, List<org.lass.grid.SampleGrid> grids, RenderCounters total,
+                                     int threadCount) {
         SamplerSettings s = settings;
         long start = System.nanoTime();
         RenderCounters phase = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());
-        java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
+        java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger(from);
+        org.lass.grid.SampleGrid[] byIndex = new org.lass.grid.SampleGrid[to - from];
         List<BucketRefiner> refiners = new ArrayList<>();
         List<Thread> threads = new ArrayList<>();
         Throwable[] failure = new Throwable[1];
@@ -164,10 +225,11 @@ public final class LassSampler implements ImageSampler {
             Thread w = new Thread(() -> {
                 try {
                     for (int p; !Thread.currentThread().isInterrupted() && failure[0] == null && !session.isCancelled()
-                        && (p = next.getAndIncrement()) < patches.size(); ) {
+                        && (p = next.getAndIncrement()) < to; ) {
                         LearnPatches.Patch patch = patches.get(p);
                         org.lass.grid.SampleGrid grid = refiner.tracePatch(patch);
                         traced.add(patch, grid);
+                        byIndex[p - from] = grid;
                         observer.bucketDone(p, patch.geometry(), grid);
                     }
                 } catch (Throwable e) {
@@ -197,15 +259,18 @@ public final class LassSampler implements ImageSampler {
             Thread.currentThread().interrupt();
         }
         long pixels = 0;
-        for (LearnPatches.Patch p : patches) {
-            pixels += p.pixels();
+        for (int p = from; p < to; p++) {
+            pixels += patches.get(p).pixels();
+        }
+        if (grids != null) {
+            grids.addAll(java.util.Arrays.asList(byIndex));
         }
         for (BucketRefiner r : refiners) {
             scene.accumulateStats(r.intersectionState());
             phase.add(r.counters());
         }
         total.add(phase);
-        return new PhaseResult(new PhaseStats(patches.size(), pixels, phase, System.nanoTime() - start), failure[0]);
+        return new PhaseResult(new PhaseStats(to - from, pixels, phase, System.nanoTime() - start), failure[0]);
     }
 
     /** Indices into the bucket order of the given bucket coordinates (every bucket for null). */

@@ -42,7 +42,7 @@ public final class LearnPatches {
     private LearnPatches() {
     }
 
-    /** The default number of patches for an image: {@link #DEFAULT_SHARE} of its pixels, within the bounds. */
+    /** The default number of patches for an image: {@link #DEFAULT_SHARE} of its pixels, within the bounds (about). */
     public static int defaultCount(int width, int height) {
         return (int) Math.max(MIN_PATCHES, Math.min(MAX_PATCHES, count(width, height, DEFAULT_SHARE)));
     }
@@ -56,9 +56,9 @@ public final class LearnPatches {
     }
 
     /**
-     * The patches of an image, at most {@code count}, in row-major order of their cells. Fewer
-     * when the image has fewer cells that can hold one (a bucket narrower than a patch and its
-     * margins holds none).
+     * The patches of an image, about {@code count} of them, in row-major order of their cells: the
+     * lattice's share is taken of the cells that can hold a patch (a bucket narrower than a patch
+     * and its margins holds none), so the count holds on images whose last buckets are thin.
      */
     public static List<Patch> choose(SamplerSettings s, int count) {
         if (count < 1) {
@@ -71,28 +71,48 @@ public final class LearnPatches {
         int cell = size / perBucket;
         int cellsX = bucketsX * perBucket;
         int cellsY = bucketsY * perBucket;
-        long cells = (long) cellsX * cellsY;
-        boolean[] picked;
-        if (count >= cells) {
-            picked = new boolean[(int) cells];
-            java.util.Arrays.fill(picked, true);
-        } else {
-            picked = LearnBuckets.select(cellsX, cellsY, count / (double) cells);
-        }
-        List<Patch> patches = new ArrayList<>();
-        for (int cy = 0; cy < cellsY && patches.size() < count; cy++) {
-            for (int cx = 0; cx < cellsX && patches.size() < count; cx++) {
-                if (!picked[cx + cy * cellsX]) {
-                    continue;
-                }
+        Patch[] candidates = new Patch[cellsX * cellsY];
+        int eligible = 0;
+        for (int cy = 0; cy < cellsY; cy++) {
+            for (int cx = 0; cx < cellsX; cx++) {
                 Patch p = inCell(s, cx / perBucket, cy / perBucket, cx % perBucket * cell, cy % perBucket * cell, cell,
                     cx + (long) cy * cellsX);
-                if (p != null) {
-                    patches.add(p);
-                }
+                candidates[cx + cy * cellsX] = p;
+                eligible += p != null ? 1 : 0;
+            }
+        }
+        boolean[] picked = null;
+        if (count < eligible) {
+            picked = LearnBuckets.select(cellsX, cellsY, count / (double) eligible);
+        }
+        List<Patch> patches = new ArrayList<>();
+        for (int c = 0; c < candidates.length; c++) {
+            if (candidates[c] != null && (picked == null || picked[c])) {
+                patches.add(candidates[c]);
             }
         }
         return patches;
+    }
+
+    /**
+     * The patches in van der Corput order of their index (0, n/2, n/4, 3n/4, ...): every prefix is
+     * spread over the whole image, so a probe of the first few, or a budget of the first N,
+     * samples all of it, and the even and odd positions of a prefix each do too.
+     */
+    public static List<Patch> spreadOrder(List<Patch> patches) {
+        int n = patches.size();
+        int bits = 0;
+        while ((1 << bits) < n) {
+            bits++;
+        }
+        List<Patch> ordered = new ArrayList<>(n);
+        for (int k = 0; k < (1 << bits); k++) {
+            int r = bits == 0 ? 0 : Integer.reverse(k) >>> (32 - bits);
+            if (r < n) {
+                ordered.add(patches.get(r));
+            }
+        }
+        return ordered;
     }
 
     /** Whole pixels between a patch and its bucket's edge, so the patch's margin stays inside the bucket's grid. */

@@ -7,16 +7,25 @@ package org.lass.sampling;
  * then every bucket with the policy it returns, taking the patches' samples instead of tracing
  * them again. One Sunflow render call, one image.
  *
- * @param patches how many patches to trace (fewer when the image has fewer cells that hold one)
+ * <p>The first patches are a probe: {@link LearnBudget} prices the learning against the rule
+ * from them, and the render either traces as many more as pay for themselves or renders every
+ * bucket with Sunflow's rule at once, without calling {@code learner}.
+ *
+ * @param patches the most patches to trace (fewer when the image has fewer cells that hold one)
+ * @param rule the label rule (the probe's oracle)
+ * @param trains whether the learner trains (or only matches a given model's cutoff)
+ * @param budgeted whether the probe decides how many patches to trace (else all of them: a share
+ *     the user gave)
  * @param observer sees the patches only, with sequence numbers 0, 1, ... in patch order
  * @param learner makes the buckets' policy
  */
-public record LearnPlan(int patches, BucketObserver observer, Learner learner) {
+public record LearnPlan(int patches, org.lass.features.LabelRule rule, boolean trains, boolean budgeted,
+                        BucketObserver observer, Learner learner) {
     public LearnPlan {
         if (patches < 1) {
             throw new IllegalArgumentException("a learning plan needs at least one patch, got " + patches);
         }
-        if (observer == null || learner == null) {
+        if (rule == null || observer == null || learner == null) {
             throw new IllegalArgumentException("a learning plan needs an observer and a learner");
         }
     }

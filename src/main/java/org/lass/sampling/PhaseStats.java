@@ -14,6 +14,14 @@ public record PhaseStats(int buckets, long pixels, RenderCounters counters, long
         return pixels == 0 ? 0 : (double) counters.samplesTaken * settings.samplesPerPoint / pixels;
     }
 
+    /** This phase and {@code other} as one (their buckets, pixels, counters and times added). */
+    public PhaseStats plus(PhaseStats other) {
+        RenderCounters both = new RenderCounters(counters.topLevel, counters.levels());
+        both.add(counters);
+        both.add(other.counters);
+        return new PhaseStats(buckets + other.buckets, pixels + other.pixels, both, nanos + other.nanos);
+    }
+
     public double seconds() {
         return nanos / 1e9;
     }

@@ -123,9 +123,8 @@ public final class QualityMatch implements BucketObserver {
             new BucketRefiner(settings, null, policies.create(settings), new int[0], null));
         parallel(buckets.size(), b -> {
             BucketRefiner refiner = refiners.get();
-            long before = refiner.counters().samplesTaken;
             errors[b] = refiner.replayError(buckets.get(b).grid(), buckets.get(b).geometry(), buckets.get(b).fullPixels());
-            samples[b] = refiner.counters().samplesTaken - before;
+            samples[b] = refiner.replaySamples();
         });
         double error = 0;
         long taken = 0;

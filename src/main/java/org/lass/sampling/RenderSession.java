@@ -30,6 +30,8 @@ public final class RenderSession {
     private volatile int threads;
     private volatile LearnPlan learnPlan;
     private volatile PhaseStats fullDepthPhase;
+    private volatile LearnBudget.Estimate budget;
+    private volatile int[] reusePatches;
     private volatile PhaseStats adaptivePhase;
     private volatile long learnNanos;
     private volatile boolean[] bucketMask;
@@ -149,7 +151,32 @@ public final class RenderSession {
         this.adaptivePhase = adaptive;
     }
 
-    /** A learning render's first phase (full-depth buckets), or null. */
+    /**
+     * Renders a learning render's buckets without its learning (a task of {@code lass spark
+     * --learn}): the first {@code traced} of its {@code requested} patches ({@link LearnPatches})
+     * that lie in the selected buckets are traced first, and the buckets take their samples, as the
+     * local render's do.
+     */
+    public RenderSession reusePatches(int requested, int traced) {
+        this.reusePatches = new int[] {requested, traced};
+        return this;
+    }
+
+    /** {@link #reusePatches}' counts, or null. */
+    int[] reusedPatches() {
+        return reusePatches;
+    }
+
+    void budget(LearnBudget.Estimate estimate) {
+        this.budget = estimate;
+    }
+
+    /** What a learning render's probe decided ({@link LearnBudget}), or null. */
+    public LearnBudget.Estimate budget() {
+        return budget;
+    }
+
+    /** A learning render's first phase (full-depth patches), or null. */
     public PhaseStats fullDepthPhase() {
         return fullDepthPhase;
     }

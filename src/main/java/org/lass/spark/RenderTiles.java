@@ -31,11 +31,15 @@ final class RenderTiles implements Function<TileTask, TileResult> {
     private final BucketRender.Stage stage;
     private final double cutoff;
     private final int frame;
+    private final int requestedPatches;
+    private final int tracedPatches;
 
     RenderTiles(List<String> renderArgs, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
                 String sharedModel, String driverFolder, int bucketsX, int bucketsY, int verbosity,
-                BucketRender.Stage stage, double cutoff, int frame) {
+                BucketRender.Stage stage, double cutoff, int frame, int requestedPatches, int tracedPatches) {
         this.frame = frame;
+        this.requestedPatches = requestedPatches;
+        this.tracedPatches = tracedPatches;
         this.stage = stage;
         this.cutoff = cutoff;
         this.renderArgs = List.copyOf(renderArgs);
@@ -67,13 +71,13 @@ final class RenderTiles implements Function<TileTask, TileResult> {
             Path modelFile = model != null ? model.value().file() : sharedModel == null ? null : Path.of(sharedModel);
             TaskContext context = TaskContext.get();
             int threads = context == null ? 1 : Math.max(1, context.cpus());
-            BucketRender render = BucketRender.forTask(renderArgs, sceneFile, modelFile, threads, stage, cutoff, frame);
+            BucketRender render = BucketRender.forTask(renderArgs, sceneFile, modelFile, threads, stage, cutoff, frame,
+                requestedPatches, tracedPatches);
             TileDisplay display = new TileDisplay();
             BucketRender.Rendered out = render.render(bucketsX, bucketsY, task.mask(bucketsX * bucketsY), display);
             long renderNanos = out.stats().wallTimeNanos();
             return new TileResult(task.index(), display.tiles(), null, executor, out.counters().samplesTaken,
-                out.stats().eyeRays(), out.stats().totalRays(), renderNanos, System.nanoTime() - t0 - renderNanos,
-                out.trainingRows(), out.rowWidth());
+                out.stats().eyeRays(), out.stats().totalRays(), renderNanos, System.nanoTime() - t0 - renderNanos);
         } catch (RuntimeException | LinkageError e) {
             String message = e.getMessage() == null || e.getMessage().isBlank() ? e.toString() : e.getMessage();
             if (folder != null) {
@@ -81,7 +85,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
                     driverFolder);
             }
             return new TileResult(task.index(), List.of(), "task " + task.index() + " on executor " + executor + ": "
-                + message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim(), executor, 0, 0, 0, 0, 0, null, 0);
+                + message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim(), executor, 0, 0, 0, 0, 0);
         }
     }
 

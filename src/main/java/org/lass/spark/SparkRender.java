@@ -107,7 +107,7 @@ final class SparkRender {
                                 RenderTiles function = new RenderTiles(command.renderArgs, sceneBroadcast, modelBroadcast,
                                     sceneAbsolute.toString(), sharedModel, sceneAbsolute.getParent().toString(),
                                     plan.bucketsX(), plan.bucketsY(), render.verbosity(), BucketRender.Stage.RENDER, 0,
-                                    frame);
+                                    frame, 0, 0);
                                 results.addAll(runStage(sc, tasks, function, 0));
                             } else {
                                 tasks = new ArrayList<>();
@@ -120,7 +120,7 @@ final class SparkRender {
                         long rendered = System.nanoTime();
                         assemble(results, plan.settings(), output);
                         output.commit();
-                        if (render.learning() && render.saveModelTarget() != null) {
+                        if (render.learning() && render.saveModelTarget() != null && learnedModel != null) {
                             saveModel(learnedModel, render.saveModelTarget());
                         }
                         long written = System.nanoTime();
@@ -177,84 +177,44 @@ final class SparkRender {
     }
 
     /**
-     * {@code --learn}: stage 1 renders the lattice's buckets at full depth, one task each, and
-     * returns their nodes; the driver offers them in the bucket order (as the local render does),
-     * trains, ships the model; stage 2 renders the other buckets with it.
+     * {@code --learn}: the driver learns as the local render does (its patches at full depth, the
+     * probe, training and the quality match, with no bucket), ships the model, and one stage renders
+     * every bucket with it (or with Sunflow's rule when the learning fell back); each task traces the
+     * driver's patches that lie in its buckets again, so the image equals the local render's.
      */
     private static Path learn(JavaSparkContext sc, SparkCommand command, BucketRender render, BucketRender.Plan plan,
                               Broadcast<SceneBundle> sceneBroadcast, Path sceneAbsolute, int tileCount,
                               List<TileTask> tasks, List<TileResult> results, List<String> stageLines) {
-        SceneSettings s = plan.settings();
-        boolean[] chosen = org.lass.sampling.LearnBuckets.select(plan.bucketsX(), plan.bucketsY(), render.learnShare());
-        int[] order = org.sunflow.core.bucket.BucketOrderFactory.create(s.bucketOrder())
-            .getBucketSequence(plan.bucketsX(), plan.bucketsY());
-        List<Integer> training = new ArrayList<>();
-        List<Integer> rest = new ArrayList<>();
-        for (int i = 0; i + 1 < order.length; i += 2) {
-            int b = order[i] + order[i + 1] * plan.bucketsX();
-            (chosen[b] ? training : rest).add(b);
-        }
-        List<TileTask> first = new ArrayList<>();
-        for (int b : training) {
-            first.add(new TileTask(first.size(), new int[] {b}));
-        }
-        String dir = sceneAbsolute.getParent().toString();
-        long t0 = System.nanoTime();
-        RenderTiles full = new RenderTiles(command.renderArgs, sceneBroadcast, null, sceneAbsolute.toString(), null, dir,
-            plan.bucketsX(), plan.bucketsY(), render.verbosity(), BucketRender.Stage.TRAIN, 0,
-            org.lass.scene.SceneLoader.DEFAULT_FRAME);
-        List<TileResult> firstResults = runStage(sc, first, full, 0);
-        long t1 = System.nanoTime();
-        TileResult[] byTask = new TileResult[first.size()];
-        long rows = 0;
-        for (TileResult r : firstResults) {
-            byTask[r.task()] = r;
-            rows += r.trainingRows().length / Math.max(1, r.rowWidth());
-        }
-        for (TileResult r : byTask) {
-            render.offerTrainingRows(r.trainingRows(), r.rowWidth());
-        }
         Path modelFile;
         BucketRender.Learned learned;
         try {
             Path folder = java.nio.file.Files.createTempDirectory("lass-learned-");
             folder.toFile().deleteOnExit();
             modelFile = folder.resolve("learned.model");
-            learned = render.trainAndSave(modelFile);
+            learned = render.learnOnDriver(modelFile, plan.bucketsX(), plan.bucketsY());
             modelFile.toFile().deleteOnExit();
         } catch (java.io.IOException e) {
             throw new SparkFailure("cannot write the learned model: " + e.getMessage(), e);
         } finally {
             render.finishDriver();
         }
-        long t2 = System.nanoTime();
-        Broadcast<ShippedFile> learnedModel = sc.broadcast(ShippedFile.of(modelFile));
-        List<TileTask> second = new ArrayList<>();
-        List<TileTask> split = TileTask.split(rest.size(), tileCount);
-        for (TileTask t : split) {
-            int[] buckets = new int[t.buckets().length];
-            for (int i = 0; i < buckets.length; i++) {
-                buckets[i] = rest.get(t.buckets()[i]);
-            }
-            second.add(new TileTask(t.index(), buckets));
-        }
-        RenderTiles adaptive = new RenderTiles(command.renderArgs, sceneBroadcast, learnedModel, sceneAbsolute.toString(),
+        long t0 = System.nanoTime();
+        Broadcast<ShippedFile> learnedModel = learned.rule() ? null : sc.broadcast(ShippedFile.of(modelFile));
+        List<TileTask> split = TileTask.split(plan.buckets(), tileCount);
+        String dir = sceneAbsolute.getParent().toString();
+        RenderTiles buckets = new RenderTiles(command.renderArgs, sceneBroadcast, learnedModel, sceneAbsolute.toString(),
             null, dir, plan.bucketsX(), plan.bucketsY(), render.verbosity(), BucketRender.Stage.LEARNED,
-            learned.cutoff(), org.lass.scene.SceneLoader.DEFAULT_FRAME);
-        List<TileResult> secondResults = rest.isEmpty() ? List.of() : runStage(sc, second, adaptive, training.size());
-        long t3 = System.nanoTime();
-        tasks.addAll(first);
-        tasks.addAll(second);
-        results.addAll(firstResults);
-        results.addAll(secondResults);
-        stageLines.add("full-depth buckets|" + String.format(Locale.ROOT, "%d of %d (share %s), %d tasks, %.3f s, %d"
-            + " training nodes returned", training.size(), plan.buckets(), render.learnShare(), first.size(),
-            (t1 - t0) / 1e9, rows));
-        stageLines.add("training on the driver|" + String.format(Locale.ROOT, "%.3f s, %s, cutoff %s", (t2 - t1) / 1e9,
-            learned.description(), learned.cutoff()));
-        stageLines.add("adaptive buckets|" + String.format(Locale.ROOT, "%d, %d tasks, %.3f s", rest.size(),
-            second.size(), (t3 - t2) / 1e9));
-        return modelFile;
+            learned.cutoff(), org.lass.scene.SceneLoader.DEFAULT_FRAME, learned.requestedPatches(),
+            learned.tracedPatches());
+        results.addAll(runStage(sc, split, buckets, 0));
+        long t1 = System.nanoTime();
+        tasks.addAll(split);
+        stageLines.add("learning on the driver|" + String.format(Locale.ROOT, "%.3f s: %d full-depth patches, %s%s",
+            learned.seconds(), learned.tracedPatches(), learned.description(), learned.rule() ? ""
+                : ", cutoff " + learned.cutoff()));
+        stageLines.add("buckets|" + String.format(Locale.ROOT, "%d, %d tasks, %.3f s (each task traces the driver's"
+            + " patches in its buckets again)", plan.buckets(), split.size(), (t1 - t0) / 1e9));
+        return learned.rule() ? null : modelFile;
     }
 
     private static void quietSparkLogs() {

@@ -16,10 +16,8 @@ import java.util.List;
  * @param totalRays Sunflow's rays of all kinds
  * @param renderNanos wall time of the task's render call (scene load excluded)
  * @param loadNanos wall time of loading the scene on the executor
- * @param trainingRows {@code --learn}'s first stage: the bucket's nodes (features, score, refine), else null
- * @param rowWidth numbers per training row
  */
 record TileResult(int task, List<Tile> tiles, String error, String executor, long samplesTaken, long eyeRays,
-                  long totalRays, long renderNanos, long loadNanos, double[] trainingRows, int rowWidth)
+                  long totalRays, long renderNanos, long loadNanos)
     implements Serializable {
 }

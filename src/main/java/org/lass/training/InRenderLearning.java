@@ -138,19 +138,14 @@ public final class InRenderLearning implements Learner {
         return observer;
     }
 
-    /** One training node offered from elsewhere (the Spark driver, in the local render's order). */
-    public void offer(double[] features, double score, boolean refine) {
-        sample.accept(features, score, refine);
-    }
-
     @Override
     public PolicyFactory learn(SamplerSettings settings) throws Exception {
         setSlack(settings);
         if (given != null) {
             return matchGiven(settings);
         }
-        phases.accept("training on " + sample.offered() + " nodes of " + plan.patches() + " full-depth patches");
         ModelInfo info = plan.info();
+        phases.accept("training on " + sample.offered() + " nodes of the even full-depth patches");
         Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
         ModelFile file = trained.model();
         long compileStart = System.nanoTime();

@@ -12,11 +12,13 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.model.ModelFile;
-import org.lass.sampling.LearnBuckets;
+import java.util.List;
+import org.lass.sampling.LearnPatches;
+import org.lass.sampling.SamplerSettings;
 
 /**
- * {@code render --learn} through the command line: its full-depth buckets are a {@code full}
- * render's, its other buckets an {@code --adaptive} render's with the model it saved, the same
+ * {@code render --learn} through the command line: its full-depth patches are a {@code full}
+ * render's, its pixels away from them an {@code --adaptive} render's with the model it saved, the same
  * bytes with one and two threads, fewer samples than full depth at a bounded error, and a scene of
  * one class rendered with the constant model it implies.
  */
@@ -57,7 +59,7 @@ class LearnRenderTest {
     }
 
     @Test
-    void fullDepthBucketsAreFullAndTheRestAreTheSavedModelsAdaptiveRender() throws IOException {
+    void fullDepthPatchesAreFullAndTheRestIsTheSavedModelsAdaptiveRender() throws IOException {
         Path adaptive = folder.resolve("adaptive.png");
         MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "-o", adaptive.toString()}, SMALL));
@@ -65,28 +67,7 @@ class LearnRenderTest {
         // The cutoff the render used travels with the model.
         assertTrue(line(learnRun.out(), "policy").endsWith("cutoff " + CUTOFF + ")"), learnRun.out());
         assertTrue(line(r.out(), "policy").endsWith("cutoff " + CUTOFF + ")"), r.out());
-        int[] learnedPixels = LassRenderTest.pixels(learned);
-        int[] fullPixels = LassRenderTest.pixels(full);
-        int[] adaptivePixels = LassRenderTest.pixels(adaptive);
-        int bucketsX = (W + BUCKET - 1) / BUCKET;
-        boolean[] chosen = LearnBuckets.select(bucketsX, (H + BUCKET - 1) / BUCKET, SHARE);
-        int fullPixelsSeen = 0;
-        int adaptivePixelsSeen = 0;
-        int adaptiveDiffersFromFull = 0;
-        for (int y = 0; y < H; y++) {
-            for (int x = 0; x < W; x++) {
-                int i = x + y * W;
-                if (chosen[x / BUCKET + (y / BUCKET) * bucketsX]) {
-                    assertEquals(fullPixels[i], learnedPixels[i], "full-depth bucket pixel " + x + "," + y);
-                    fullPixelsSeen++;
-                } else {
-                    assertEquals(adaptivePixels[i], learnedPixels[i], "adaptive bucket pixel " + x + "," + y);
-                    adaptivePixelsSeen++;
-                    adaptiveDiffersFromFull += adaptivePixels[i] != fullPixels[i] ? 1 : 0;
-                }
-            }
-        }
-        assertTrue(fullPixelsSeen > 0 && adaptivePixelsSeen > 0, fullPixelsSeen + " / " + adaptivePixelsSeen);
+        int adaptiveDiffersFromFull = assertPatchesFullThenTheRest(learned, adaptive);
         // Otherwise the comparison could not tell the two phases apart.
         assertTrue(adaptiveDiffersFromFull > 0, "the learned policy skipped nothing");
     }
@@ -114,13 +95,14 @@ class LearnRenderTest {
         double samples = LassRenderTest.number(out, "grid samples/pixel");
         double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
         double psnr = LassRenderTest.number(out, "PSNR");
-        // Measured (REPTree, cutoff 0.4 with spread 0.1): 8.52 of full depth's 20.82 samples per pixel (0.41)
-        // at 45.55 dB against it.
+        // Measured (REPTree, cutoff 0.4 with spread 0.1, a quarter of the pixels in full-depth patches): 10.69 of full
+        // depth's 20.82 samples per pixel (0.51) at 47.53 dB against it; bounds 0.6 (15% over) and 44 dB.
         System.out.println("LearnRenderTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
-        assertTrue(samples < 0.5 * fullSamples, "learned " + samples + " vs full " + fullSamples);
+        assertTrue(samples < 0.6 * fullSamples, "learned " + samples + " vs full " + fullSamples);
         assertTrue(psnr > 44, "PSNR " + psnr);
-        assertTrue(line(out, "full-depth buckets").startsWith("6 of 24 (share 0.25)"), out);
-        assertTrue(line(out, "adaptive buckets").startsWith("18,"), out);
+        assertTrue(line(out, "full-depth patches").startsWith(patches().size() + " of 8x8 pixels (25.00% of the image)"),
+            out);
+        assertTrue(line(out, "buckets").startsWith("24,"), out);
         assertTrue(line(out, "training").contains("REPTree -M 20"), out);
     }
 
@@ -130,28 +112,28 @@ class LearnRenderTest {
         MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
             Double.toString(SHARE), "-o", matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        // Measured: on the 3 held-out buckets the model reaches the rule's error at no cutoff.
-        assertTrue(line(r.out(), "quality match").contains("on 3 held-out full-depth buckets"), r.out());
+        // Measured: on the 12 held-out patches the model reaches the rule's error at no cutoff.
+        assertTrue(line(r.out(), "quality match").contains("on 12 held-out full-depth patches"), r.out());
         assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule"), r.out());
-        assertTrue(line(r.out(), "note").contains("the other buckets render with the rule"), r.out());
+        assertTrue(line(r.out(), "note").contains("the buckets render with the rule"), r.out());
         Path contrast = folder.resolve("contrast.png");
         MainTest.Run c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
-        assertFullDepthBucketsThenTheRest(matched, contrast);
+        assertPatchesFullThenTheRest(matched, contrast);
     }
 
     @Test
     void matchSetsASavedModelsCutoffInTheRender() throws IOException {
-        // A model made elsewhere (here: the one learned above at cutoff 0.4), its cutoff matched on a share of full-depth
-        // buckets of this render: those equal full depth, the rest equal --adaptive with the re-matched model.
+        // A model made elsewhere (here: the one learned above at cutoff 0.4), its cutoff matched on full-depth patches of
+        // this render: those equal full depth, the pixels away from them --adaptive with the re-matched model.
         Path matched = folder.resolve("matched.png");
         Path rematched = folder.resolve("rematched.model");
         MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
             matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        assertTrue(line(r.out(), "quality match").contains("on 6 held-out full-depth buckets"), r.out());
+        assertTrue(line(r.out(), "quality match").contains("on 24 held-out full-depth patches"), r.out());
         assertFalse(r.out().contains("training:"), r.out());
         Path again = folder.resolve("again.png");
         MainTest.Run a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
@@ -159,27 +141,61 @@ class LearnRenderTest {
         assertEquals(0, a.code(), a.err());
         String cutoff = line(r.out(), "quality match").replaceAll("^cutoff ([0-9.]+) .*", "$1");
         assertTrue(line(a.out(), "policy").endsWith("cutoff " + cutoff + ")"), a.out() + "\n" + r.out());
-        assertFullDepthBucketsThenTheRest(matched, again);
+        assertPatchesFullThenTheRest(matched, again);
         // --match is an --adaptive option and sets the cutoff itself.
         assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
         assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "--cutoff", "0.5"}, SMALL)).code());
     }
 
-    /** The first phase's buckets of {@code image} equal the full-depth render, the others {@code rest}'s. */
-    private static void assertFullDepthBucketsThenTheRest(Path image, Path rest) throws IOException {
+    /** The patches {@code --learn-share SHARE} traces in {@link #SMALL}'s image. */
+    static List<LearnPatches.Patch> patches() {
+        org.sunflow.core.Options options = new org.sunflow.core.Options();
+        options.addInteger("aa.min", 0);
+        options.addInteger("aa.max", 2);
+        options.addString("filter", "gaussian");
+        options.addInteger("bucket.size", BUCKET);
+        return LearnPatches.choose(new SamplerSettings(options, W, H), LearnPatches.count(W, H, SHARE));
+    }
+
+    /**
+     * The patches' pixels of {@code image} equal the full-depth render's; pixels further than 3
+     * from every patch equal {@code rest}'s (a patch's full-depth points reach 1 pixel beyond it,
+     * the gaussian's footprint 1.5 pixels beyond a pixel's centre).
+     * Returns how many of the latter differ from full depth.
+     */
+    private static int assertPatchesFullThenTheRest(Path image, Path rest) throws IOException {
         int[] mine = LassRenderTest.pixels(image);
         int[] others = LassRenderTest.pixels(rest);
         int[] fullPixels = LassRenderTest.pixels(full);
-        int bucketsX = (W + BUCKET - 1) / BUCKET;
-        boolean[] chosen = LearnBuckets.select(bucketsX, (H + BUCKET - 1) / BUCKET, SHARE);
+        List<LearnPatches.Patch> patches = patches();
+        assertTrue(patches.size() >= 20, patches.size() + " patches");
+        int inPatches = 0;
+        int away = 0;
+        int differ = 0;
         for (int y = 0; y < H; y++) {
             for (int x = 0; x < W; x++) {
                 int i = x + y * W;
-                int[] expected = chosen[x / BUCKET + (y / BUCKET) * bucketsX] ? fullPixels : others;
-                assertEquals(expected[i], mine[i], "pixel " + x + "," + y);
+                int distance = Integer.MAX_VALUE;
+                for (LearnPatches.Patch p : patches) {
+                    var g = p.geometry();
+                    int dx = Math.max(Math.max(g.x0() - x, x - (g.x0() + g.width() - 1)), 0);
+                    int dy = Math.max(Math.max(g.y0() - y, y - (g.y0() + g.height() - 1)), 0);
+                    distance = Math.min(distance, Math.max(dx, dy));
+                }
+                if (distance == 0) {
+                    assertEquals(fullPixels[i], mine[i], "patch pixel " + x + "," + y);
+                    inPatches++;
+                } else if (distance > 3) {
+                    assertEquals(others[i], mine[i], "pixel " + x + "," + y + " at " + distance + " from a patch");
+                    away++;
+                    differ += others[i] != fullPixels[i] ? 1 : 0;
+                }
             }
         }
+        assertEquals(patches.size() * 64, inPatches);
+        assertTrue(away > W * H / 8, away + " pixels away from the patches");
+        return differ;
     }
 
     @Test

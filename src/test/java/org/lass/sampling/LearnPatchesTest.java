@@ -1,0 +1,217 @@
+package org.lass.sampling;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.lass.features.FeatureExtractor;
+import org.lass.features.FeatureSchema;
+import org.lass.features.FeatureSet;
+import org.lass.grid.Node;
+import org.lass.grid.SampleGrid;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.Renderer;
+import org.lass.scene.SceneLoader;
+import org.sunflow.core.Options;
+
+/**
+ * The learning patches: where they lie (inside one bucket, aligned to its coarsest nodes, apart),
+ * that their samples and context features are the bucket's own, and that a render that learns
+ * ends with full-depth pixels in its patches and the learned policy's pixels elsewhere.
+ */
+@Timeout(value = 180, unit = TimeUnit.SECONDS)
+class LearnPatchesTest {
+    private static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    private static final int W = 80;
+    private static final int H = 48;
+
+    private static SamplerSettings settings(int width, int height, int aaMin, int aaMax, String filter, int bucket) {
+        Options options = new Options();
+        options.addInteger("aa.min", aaMin);
+        options.addInteger("aa.max", aaMax);
+        options.addString("filter", filter);
+        options.addInteger("bucket.size", bucket);
+        return new SamplerSettings(options, width, height);
+    }
+
+    @ParameterizedTest(name = "{0}x{1} aa {2} {3} {4} bucket {5}")
+    @CsvSource({"400, 225, 0, 2, gaussian, 32", "800, 450, 0, 2, box, 32", "96, 64, 0, 2, gaussian, 16",
+        "400, 225, -1, 2, mitchell, 32", "300, 200, 1, 3, triangle, 64", "333, 111, 0, 1, gaussian, 24"})
+    void patchesLieInsideOneBucketAlignedAndApart(int width, int height, int aaMin, int aaMax, String filter,
+                                                  int bucket) {
+        SamplerSettings s = settings(width, height, aaMin, aaMax, filter, bucket);
+        int count = LearnPatches.defaultCount(width, height);
+        List<LearnPatches.Patch> patches = LearnPatches.choose(s, count);
+        assertEquals(patches, LearnPatches.choose(s, count), "the same layout every time");
+        // The lattice's share of the cells that hold one: within 15% of the count asked for.
+        assertTrue(Math.abs(patches.size() - count) <= 0.15 * count, patches.size() + " of " + count);
+        Set<Integer> pixels = new HashSet<>();
+        Set<Integer> buckets = new HashSet<>();
+        int size = s.bucketSize;
+        for (LearnPatches.Patch p : patches) {
+            BucketGeometry g = p.geometry();
+            int bx0 = p.bucketX() * size;
+            int by0 = p.bucketY() * size;
+            int bw = Math.min(size, width - bx0);
+            int bh = Math.min(size, height - by0);
+            assertTrue(g.x0() >= bx0 && g.y0() >= by0 && g.x0() + g.width() <= bx0 + bw && g.y0() + g.height() <= by0 + bh,
+                "patch " + p + " inside its bucket");
+            // Its grid is a piece of the bucket's, on the bucket's coarsest nodes.
+            int bucketGrid = (bw * s.subpixelsPerPixel + 2 * s.filterBorder + s.maxStep - 1) / s.maxStep * s.maxStep + 1;
+            int bucketGridH = (bh * s.subpixelsPerPixel + 2 * s.filterBorder + s.maxStep - 1) / s.maxStep * s.maxStep + 1;
+            assertTrue(p.offsetX() >= 0 && p.offsetY() >= 0 && p.offsetX() % s.maxStep == 0 && p.offsetY() % s.maxStep == 0,
+                "aligned " + p);
+            assertTrue(p.offsetX() + g.gridWidth() <= bucketGrid && p.offsetY() + g.gridHeight() <= bucketGridH,
+                "inside the bucket's grid " + p);
+            assertEquals(bx0 * s.subpixelsPerPixel - s.filterBorder + p.offsetX(), p.originX());
+            assertEquals(by0 * s.subpixelsPerPixel - s.filterBorder + p.offsetY(), p.originY());
+            // The window holds the patch's pixels and their filter footprint.
+            assertTrue(g.windowX0() <= g.gridXOfPixel(0) - s.filterBorder
+                && g.windowX1() >= g.gridXOfPixel(g.width()) + s.filterBorder - 1, "window " + g);
+            assertTrue(g.windowX0() >= 2 * s.maxStep && g.windowX1() <= g.gridWidth() - 1 - 2 * s.maxStep, "margin " + g);
+            for (int y = g.y0(); y < g.y0() + g.height(); y++) {
+                for (int x = g.x0(); x < g.x0() + g.width(); x++) {
+                    assertTrue(pixels.add(x + y * width), "pixel " + x + "," + y + " in two patches");
+                }
+            }
+            buckets.add(p.bucketX() + p.bucketY() * 10_000);
+        }
+        // Spread: no bucket holds more than the cells it has.
+        assertTrue(buckets.size() * 4 >= patches.size(), buckets.size() + " buckets hold " + patches.size());
+    }
+
+    @Test
+    void defaultCountFollowsTheShareWithinItsBounds() {
+        assertEquals(LearnPatches.MIN_PATCHES, LearnPatches.defaultCount(320, 180));
+        assertEquals(42, LearnPatches.defaultCount(400, 225));
+        assertEquals(LearnPatches.MAX_PATCHES, LearnPatches.defaultCount(1920, 1080));
+        assertEquals(2, LearnPatches.count(16, 16, 0.01));
+    }
+
+    /** A render's patches, as its plan's observer saw them. */
+    private record Seen(BucketGeometry geometry, SampleGrid grid) {
+    }
+
+    private static CapturingDisplay render(LoadedScene scene, RenderSession session) {
+        LassSampler.register();
+        session.register();
+        try {
+            scene.apply(new RenderOptions().resolution(W, H).antiAliasing(0, 2).threads(2).sampler(LassSampler.NAME)
+                .parameter(RenderSession.OPTION, session.id()));
+            CapturingDisplay d = new CapturingDisplay();
+            Renderer.render(scene, d);
+            return d;
+        } finally {
+            session.unregister();
+        }
+    }
+
+    private static int[] bytes(CapturingDisplay d) {
+        return d.toWrittenImage().toDisplayImage().getRGB(0, 0, d.width(), d.height(), null, 0, d.width());
+    }
+
+    @Test
+    void patchSamplesAndFeaturesAreTheBucketsAndTheImageIsFullInPatchesAndTheRuleElsewhere() {
+        LoadedScene scene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
+        FullDepthStore store = new FullDepthStore();
+        int[] full = bytes(render(scene, new RenderSession("full", s -> new FullPolicy()).addObserver(store)));
+        RenderSession rule = new RenderSession("contrast", s -> new ContrastPolicy());
+        int[] contrast = bytes(render(scene, rule));
+        Map<Integer, Seen> seen = new ConcurrentHashMap<>();
+        SamplerSettings[] grid = new SamplerSettings[1];
+        LearnPlan plan = new LearnPlan(20, (sequence, geometry, g) -> seen.put(sequence, new Seen(geometry, g)), s -> {
+            grid[0] = s;
+            return ss -> new ContrastPolicy();
+        });
+        RenderSession learning = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
+        int[] learned = bytes(render(scene, learning));
+        SamplerSettings s = grid[0];
+        List<LearnPatches.Patch> patches = LearnPatches.choose(s, 20);
+        assertEquals(patches.size(), seen.size());
+        FeatureSchema schema = FeatureSchema.of(FeatureSet.CONTEXT);
+        FeatureExtractor inPatch = new FeatureExtractor(schema);
+        FeatureExtractor inBucket = new FeatureExtractor(schema);
+        double[] a = new double[schema.size()];
+        double[] b = new double[schema.size()];
+        Node pn = new Node();
+        Node bn = new Node();
+        int nodes = 0;
+        for (int k = 0; k < patches.size(); k++) {
+            LearnPatches.Patch p = patches.get(k);
+            Seen one = seen.get(k);
+            assertEquals(p.geometry(), one.geometry());
+            SampleGrid bucket = store.get(p.bucketX() * s.bucketSize, p.bucketY() * s.bucketSize);
+            BucketGeometry g = p.geometry();
+            for (int y = 0; y < one.grid().height; y++) {
+                for (int x = 0; x < one.grid().width; x++) {
+                    int i = one.grid().index(x, y);
+                    if (one.grid().isSampled(i)) {
+                        int j = bucket.index(x + p.offsetX(), y + p.offsetY());
+                        assertEquals(Float.floatToIntBits(bucket.red[j]), Float.floatToIntBits(one.grid().red[i]),
+                            "patch " + k + " sample " + x + "," + y);
+                        assertEquals(Float.floatToIntBits(bucket.blue[j]), Float.floatToIntBits(one.grid().blue[i]));
+                    }
+                }
+            }
+            assertEquals(-1, g.firstUnsampledInWindow(one.grid()), "the window is at full depth");
+            // Every node of the window: the same features as the same node of the bucket's grid.
+            for (int step = s.maxStep; step > s.minStep; step >>= 1) {
+                for (int y = g.windowY0(); y < g.windowY1(); y += step) {
+                    for (int x = g.windowX0(); x < g.windowX1(); x += step) {
+                        int level = s.levelOf(step);
+                        inPatch.extract(pn.set(one.grid(), x, y, step, level, s.topThreshold).topStep(s.maxStep), a);
+                        inBucket.extract(bn.set(bucket, x + p.offsetX(), y + p.offsetY(), step, level, s.topThreshold)
+                            .topStep(s.maxStep), b);
+                        assertArrayEquals(b, a, "patch " + k + " node " + x + "," + y + " step " + step);
+                        nodes++;
+                    }
+                }
+            }
+        }
+        assertTrue(nodes > 1000, nodes + " nodes compared");
+        int inPatches = 0;
+        int away = 0;
+        for (int y = 0; y < H; y++) {
+            for (int x = 0; x < W; x++) {
+                int distance = Integer.MAX_VALUE;
+                for (LearnPatches.Patch p : patches) {
+                    BucketGeometry g = p.geometry();
+                    int dx = Math.max(Math.max(g.x0() - x, x - (g.x0() + g.width() - 1)), 0);
+                    int dy = Math.max(Math.max(g.y0() - y, y - (g.y0() + g.height() - 1)), 0);
+                    distance = Math.min(distance, Math.max(dx, dy));
+                }
+                int i = x + y * W;
+                if (distance == 0) {
+                    assertEquals(full[i], learned[i], "patch pixel " + x + "," + y);
+                    inPatches++;
+                } else if (distance > 3) {
+                    // Beyond the gaussian's footprint of the patch's full-depth points: the rule's pixels.
+                    assertEquals(contrast[i], learned[i], "pixel " + x + "," + y);
+                    away++;
+                }
+            }
+        }
+        assertEquals(patches.size() * LearnPatches.SIDE * LearnPatches.SIDE, inPatches);
+        assertTrue(away > W * H / 8, away + " pixels away from the patches");
+        // No sample is traced twice: the buckets take the patches' samples instead of tracing them, so they trace
+        // fewer than the rule alone, and the whole render (patches included) at least as many.
+        long buckets = learning.adaptivePhase().counters().samplesTaken;
+        long all = learning.counters().samplesTaken;
+        assertEquals(all, buckets + learning.fullDepthPhase().counters().samplesTaken);
+        assertTrue(buckets < rule.counters().samplesTaken, buckets + " vs the rule's " + rule.counters().samplesTaken);
+        assertTrue(all > rule.counters().samplesTaken, all + " vs the rule's " + rule.counters().samplesTaken);
+    }
+}
