@@ -13,6 +13,7 @@ import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LearnPatches;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.PhaseStats;
+import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.QualityMatch;
 import org.lass.sampling.RenderSession;
@@ -105,9 +106,14 @@ final class LearnPreview {
         return session;
     }
 
-    /** The learned policy of the second phase, or null before training ended. */
+    /** The buckets' policy: the learned one, the rule when the probe found learning would not pay, or null before. */
     PolicyFactory learnedFactory() {
-        return learnedFactory;
+        return learnedFactory != null ? learnedFactory : fellBack() ? Policies.factory("contrast", rule) : null;
+    }
+
+    /** Whether the probe found that learning would not pay for itself, so the rule renders. */
+    boolean fellBack() {
+        return session.budget() != null && session.budget().fallsBack();
     }
 
     /** The trained model (for the inspector and Save model), or null before training ended. */
@@ -140,8 +146,11 @@ final class LearnPreview {
             text.append(String.format(Locale.ROOT, ", cutoff %s matched to contrast's error (%s)", learning.cutoff(),
                     quality.reached() ? "reached" : "not reached"));
         }
+        if (fellBack()) {
+            text.append(", learning would not pay for itself: Sunflow's rule renders");
+        }
         if (adaptive != null && s != null) {
-            text.append(String.format(Locale.ROOT, ", adaptive %d buckets %.2f s %.3f spp", adaptive.buckets(),
+            text.append(String.format(Locale.ROOT, ", buckets %d %.2f s %.3f spp", adaptive.buckets(),
                     adaptive.seconds(), adaptive.samplesPerPixel(s)));
         }
         return text.toString();

@@ -278,7 +278,8 @@ public final class PreviewRenderer {
         @Override
         public String policyName(int bx, int by) {
             if (learn != null) {
-                return "learned in the render (cutoff " + learn.cutoff() + "; its learning patches end at full depth)";
+                return learn.fellBack() ? "Sunflow's contrast rule (learning would not pay for itself)"
+                        : "learned in the render (cutoff " + learn.cutoff() + "; its learning patches end at full depth)";
             }
             return choice.describe();
         }

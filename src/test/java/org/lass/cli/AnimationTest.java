@@ -81,16 +81,19 @@ class AnimationTest {
     }
 
     @Test
-    void learnTrainsOnTheFirstFrameAndRendersTheOthersWithItsModel() throws IOException {
+    void learnTrainsOnTheFirstFrameAndMatchesItsModelsCutoffOnEachOther() throws IOException {
         Path model = folder.resolve("frame1.model");
         String[] learn = {"--learn", "--learn-share", "0.25", "--save-model", model.toString()};
         MainTest.Run r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", TURNTABLE,
             "-anim", "1", "2", "-o", folder.resolve("learn.#.png").toString()}, learn), SMALL2));
         assertEquals(0, r.code(), r.err());
-        assertTrue(r.out().contains("full-depth buckets:"), r.out());
-        assertTrue(r.out().contains("learned (model of frame 1)"), r.out());
+        assertTrue(r.out().contains("full-depth patches:"), r.out());
+        assertTrue(r.out().contains("learned (model of frame 1), cutoff matched in this frame"), r.out());
+        assertEquals(2, r.out().lines().filter(l -> l.startsWith("quality match:")).count(), r.out());
+        // Frame 2 is frame 1's saved model with its cutoff matched on frame 2's own patches.
         MainTest.Run adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
-            "--adaptive", model.toString(), "-o", folder.resolve("adaptive.#.png").toString()}, SMALL2));
+            "--adaptive", model.toString(), "--match", "--learn-share", "0.25", "-o",
+            folder.resolve("adaptive.#.png").toString()}, SMALL2));
         assertEquals(0, adaptive.code(), adaptive.err());
         assertArrayEquals(LassRenderTest.pixels(folder.resolve("adaptive.0002.png")),
             LassRenderTest.pixels(folder.resolve("learn.0002.png")));

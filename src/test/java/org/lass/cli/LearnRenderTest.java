@@ -107,20 +107,29 @@ class LearnRenderTest {
     }
 
     @Test
-    void whenTheModelIsNotCheaperTheRestRendersWithSunflowsRule() throws IOException {
-        Path matched = folder.resolve("matched.png");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
-            Double.toString(SHARE), "-o", matched.toString()}, SMALL));
+    void whenLearningWouldNotPayTheBucketsRenderWithSunflowsRuleAtOnce() throws IOException {
+        // The default share on an image this small: the probe's possible saving (a few thousand samples) cannot pay
+        // for training, so the render traces the probe alone and renders every bucket with the rule.
+        Path ruled = folder.resolve("ruled.png");
+        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o",
+            ruled.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        // Measured: on the 12 held-out patches the model reaches the rule's error at no cutoff.
-        assertTrue(line(r.out(), "quality match").contains("on 12 held-out full-depth patches"), r.out());
-        assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule"), r.out());
-        assertTrue(line(r.out(), "note").contains("the buckets render with the rule"), r.out());
+        assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule: learning would not pay for itself"), r.out());
+        assertTrue(line(r.out(), "learning budget").endsWith("so the buckets render with the rule"), r.out());
+        assertTrue(line(r.out(), "full-depth patches").startsWith(org.lass.sampling.LearnBudget.PROBE + " of 8x8"),
+            r.out());
+        assertFalse(r.out().contains("training:"), r.out());
         Path contrast = folder.resolve("contrast.png");
         MainTest.Run c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
-        assertPatchesFullThenTheRest(matched, contrast);
+        int probe = org.lass.sampling.LearnBudget.PROBE;
+        assertPatchesFullThenTheRest(ruled, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W, H)))
+            .subList(0, probe));
+        // The probe's full-depth patches beyond the rule cost about 2 samples a pixel here, no more.
+        double rule = LassRenderTest.number(c.out(), "grid samples/pixel");
+        double mine = LassRenderTest.number(r.out(), "grid samples/pixel");
+        assertTrue(mine > rule && mine < rule + 2.5, mine + " vs the rule's " + rule);
     }
 
     @Test
@@ -150,12 +159,17 @@ class LearnRenderTest {
 
     /** The patches {@code --learn-share SHARE} traces in {@link #SMALL}'s image. */
     static List<LearnPatches.Patch> patches() {
+        return patches(LearnPatches.count(W, H, SHARE));
+    }
+
+    /** The patches of a learning render of {@link #SMALL}'s image that asks for {@code count}. */
+    static List<LearnPatches.Patch> patches(int count) {
         org.sunflow.core.Options options = new org.sunflow.core.Options();
         options.addInteger("aa.min", 0);
         options.addInteger("aa.max", 2);
         options.addString("filter", "gaussian");
         options.addInteger("bucket.size", BUCKET);
-        return LearnPatches.choose(new SamplerSettings(options, W, H), LearnPatches.count(W, H, SHARE));
+        return LearnPatches.choose(new SamplerSettings(options, W, H), count);
     }
 
     /**
@@ -165,11 +179,16 @@ class LearnRenderTest {
      * Returns how many of the latter differ from full depth.
      */
     private static int assertPatchesFullThenTheRest(Path image, Path rest) throws IOException {
+        List<LearnPatches.Patch> patches = patches();
+        assertTrue(patches.size() >= 20, patches.size() + " patches");
+        return assertPatchesFullThenTheRest(image, rest, patches);
+    }
+
+    private static int assertPatchesFullThenTheRest(Path image, Path rest, List<LearnPatches.Patch> patches)
+            throws IOException {
         int[] mine = LassRenderTest.pixels(image);
         int[] others = LassRenderTest.pixels(rest);
         int[] fullPixels = LassRenderTest.pixels(full);
-        List<LearnPatches.Patch> patches = patches();
-        assertTrue(patches.size() >= 20, patches.size() + " patches");
         int inPatches = 0;
         int away = 0;
         int differ = 0;

@@ -25,9 +25,9 @@ import org.lass.sampling.LearnBuckets;
 
 /**
  * {@code preview --learn} against {@code render --learn}: the same scene and thread count give
- * the same bytes and the same samples, the window's status follows the two phases in order, and
- * the inspector shows the learned model's output with the decision it implies on an adaptive
- * bucket and the full policy on a training bucket.
+ * the same bytes and the same samples, the window's status follows the phases in order (on this
+ * small image the probe finds that learning would not pay, in both), and the inspector replays a
+ * bucket with the rule it rendered with.
  */
 class PreviewLearnTest {
     private static final int W = 160;
@@ -72,54 +72,59 @@ class PreviewLearnTest {
         assertTrue(spp.find(), summary);
         assertEquals(spp.group(1), String.format(Locale.ROOT, "%.3f", model.samplesPerPixel()));
 
-        int bucketsX = LearnBuckets.bucketsAlong(W, 32);
-        int bucketsY = LearnBuckets.bucketsAlong(H, 32);
-        int training = LearnBuckets.count(bucketsX, bucketsY, LearnBuckets.defaultShare(bucketsX, bucketsY));
-        assertTrue(summary.contains("full-depth buckets  " + training + " of " + bucketsX * bucketsY)
-                || summary.matches("(?s).*full-depth buckets:?\\s+" + training + " of .*"), summary);
-        // Phase 1 counts its buckets, then training, then phase 2, then the summary.
-        assertEquals("phase 1: full-depth buckets 0/" + training, phases.get(0), phases.toString());
-        int trainingAt = indexStarting(phases, "training on ");
-        int adaptiveAt = indexStarting(phases, "phase 2: adaptive");
-        assertTrue(phases.indexOf("phase 1: full-depth buckets " + training + "/" + training) < trainingAt,
-                phases.toString());
-        assertTrue(trainingAt < adaptiveAt, phases.toString());
+        // On an image this small the probe finds that learning would not pay: both fall back to the rule.
+        int probe = org.lass.sampling.LearnBudget.PROBE;
+        assertTrue(summary.matches("(?s).*full-depth patches:\\s+" + probe + " of 8x8 .*"), summary);
+        assertTrue(summary.contains("learning would not pay for itself"), summary);
+        int requested = org.lass.sampling.LearnPatches.defaultCount(W, H);
+        // Phase 1 counts its patches, then the summary says the rule renders.
+        assertEquals("phase 1: full-depth patches 0/" + requested, phases.get(0), phases.toString());
+        assertTrue(phases.contains("phase 1: full-depth patches " + probe + "/" + requested), phases.toString());
+        assertEquals(-1, indexStarting(phases, "training on "), phases.toString());
         String last = phases.get(phases.size() - 1);
-        assertTrue(last.startsWith("full-depth " + training + " buckets"), last);
-        assertTrue(last.contains("adaptive " + (bucketsX * bucketsY - training) + " buckets"), last);
+        assertTrue(last.startsWith("full-depth " + probe + " patches"), last);
+        assertTrue(last.contains("learning would not pay for itself") && last.contains("buckets "
+                + LearnBuckets.bucketsAlong(W, 32) * LearnBuckets.bucketsAlong(H, 32)), last);
         // The samples view has a count for every pixel.
         model.setView(PreviewModel.View.SAMPLES);
         for (float v : model.viewValues()) {
             assertFalse(Float.isNaN(v));
         }
 
-        boolean[] chosen = LearnBuckets.select(bucketsX, bucketsY, LearnBuckets.defaultShare(bucketsX, bucketsY));
+        // The inspector replays a bucket with the policy it rendered with: the rule's decisions, as many samples.
         PixelInspector.Source source = renderer.inspectable(model);
         assertNotNull(source);
-        int adaptiveNodes = 0;
-        for (int by = 0; by < bucketsY; by++) {
-            for (int bx = 0; bx < bucketsX; bx++) {
-                // A pixel on the left sphere's edge row, in each bucket of the middle row.
-                if (by != 1) {
-                    continue;
-                }
-                PixelInspector.PixelReport report = PixelInspector.inspect(source, bx * 32 + 17, by * 32 + 20);
-                assertEquals(model.samplesAt(bx * 32 + 17, by * 32 + 20), report.replayedSamples());
-                boolean trainingBucket = chosen[bx + by * bucketsX];
-                assertEquals(trainingBucket, report.policy().startsWith("full"), report.policy());
-                for (PixelInspector.NodeReport n : report.nodes()) {
-                    assertNotNull(n.modelOutput(), "the learned model's output");
-                    if (trainingBucket) {
-                        assertTrue(n.refined(), "a training bucket is rendered at full depth");
-                    } else {
-                        double cutoff = Double.parseDouble(report.policy().replaceAll(".*cutoff ([0-9.]+).*", "$1"));
-                        assertEquals(n.modelOutput() >= cutoff, n.refined(), n.toString());
-                        adaptiveNodes++;
-                    }
-                }
+        int inspected = 0;
+        for (int bx = 0; bx < LearnBuckets.bucketsAlong(W, 32); bx++) {
+            int x = bx * 32 + 17;
+            int y = 32 + 20;
+            if (inAPatch(x, y)) {
+                continue;
+            }
+            PixelInspector.PixelReport report = PixelInspector.inspect(source, x, y);
+            assertEquals(model.samplesAt(x, y), report.replayedSamples(), "pixel " + x + "," + y);
+            assertTrue(report.policy().startsWith("Sunflow's contrast rule"), report.policy());
+            inspected++;
+        }
+        assertTrue(inspected > 0);
+    }
+
+    /** Whether (x, y) lies in one of the probe's patches (they end at full depth, which a replay does not show). */
+    private static boolean inAPatch(int x, int y) {
+        org.sunflow.core.Options options = new org.sunflow.core.Options();
+        options.addInteger("aa.min", 0);
+        options.addInteger("aa.max", 2);
+        options.addString("filter", "box");
+        org.lass.sampling.SamplerSettings s = new org.lass.sampling.SamplerSettings(options, W, H);
+        List<org.lass.sampling.LearnPatches.Patch> patches = org.lass.sampling.LearnPatches.spreadOrder(
+                org.lass.sampling.LearnPatches.choose(s, org.lass.sampling.LearnPatches.defaultCount(W, H)));
+        for (org.lass.sampling.LearnPatches.Patch p : patches.subList(0, org.lass.sampling.LearnBudget.PROBE)) {
+            var g = p.geometry();
+            if (x >= g.x0() - 3 && x < g.x0() + g.width() + 3 && y >= g.y0() - 3 && y < g.y0() + g.height() + 3) {
+                return true;
             }
         }
-        assertTrue(adaptiveNodes > 0);
+        return false;
     }
 
     private static int indexStarting(List<String> list, String prefix) {

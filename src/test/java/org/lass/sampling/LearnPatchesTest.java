@@ -56,8 +56,10 @@ class LearnPatchesTest {
         int count = LearnPatches.defaultCount(width, height);
         List<LearnPatches.Patch> patches = LearnPatches.choose(s, count);
         assertEquals(patches, LearnPatches.choose(s, count), "the same layout every time");
-        // The lattice's share of the cells that hold one: within 15% of the count asked for.
-        assertTrue(Math.abs(patches.size() - count) <= 0.15 * count, patches.size() + " of " + count);
+        // The lattice's share of the cells that hold one: within 15% of the count asked for, or all of them.
+        int cells = LearnPatches.choose(s, Integer.MAX_VALUE).size();
+        assertTrue(count >= cells ? patches.size() == cells : Math.abs(patches.size() - count) <= 0.15 * count,
+            patches.size() + " of " + count + " (" + cells + " cells hold one)");
         Set<Integer> pixels = new HashSet<>();
         Set<Integer> buckets = new HashSet<>();
         int size = s.bucketSize;
@@ -132,14 +134,16 @@ class LearnPatchesTest {
         int[] contrast = bytes(render(scene, rule));
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
-        LearnPlan plan = new LearnPlan(20, (sequence, geometry, g) -> seen.put(sequence, new Seen(geometry, g)), s -> {
+        LearnPlan plan = new LearnPlan(20, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
+            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, false, (sequence, geometry, g) ->
+            seen.put(sequence, new Seen(geometry, g)), s -> {
             grid[0] = s;
             return ss -> new ContrastPolicy();
         });
         RenderSession learning = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
         int[] learned = bytes(render(scene, learning));
         SamplerSettings s = grid[0];
-        List<LearnPatches.Patch> patches = LearnPatches.choose(s, 20);
+        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, 20));
         assertEquals(patches.size(), seen.size());
         FeatureSchema schema = FeatureSchema.of(FeatureSet.CONTEXT);
         FeatureExtractor inPatch = new FeatureExtractor(schema);

@@ -100,7 +100,7 @@ class SparkRenderTest {
         Run s = lass(args("spark", SCENE, spark, flags, "--master", "local[2]", "--save-model", saved.toString()));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), "spark --learn image differs");
-        assertTrue(s.out().contains("full-depth buckets:") && s.out().contains("training on the driver:"), s.out());
+        assertTrue(s.out().contains("learning on the driver:") && s.out().contains("full-depth patches"), s.out());
         // The saved model renders the adaptive buckets again as --adaptive does.
         assertTrue(Files.size(saved) > 100);
     }
@@ -204,10 +204,7 @@ class SparkRenderTest {
 
         Run unsupported = lass("spark", SCENE, "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
         assertEquals(2, unsupported.code(), unsupported.err());
-        Run learnWithoutCutoff = lass("spark", SCENE, "--learn", "--master", "local[1]", "-o", out.toString());
-        assertEquals(2, learnWithoutCutoff.code(), learnWithoutCutoff.err());
-        assertTrue(learnWithoutCutoff.err().contains("--learn needs --cutoff"), learnWithoutCutoff.err());
-        for (Run r : List.of(badMaster, noExecutor, noOutput, missing, unsupported, learnWithoutCutoff)) {
+        for (Run r : List.of(badMaster, noExecutor, noOutput, missing, unsupported)) {
             assertEquals(1, r.err().lines().filter(l -> l.startsWith("lass: error:")).count(), r.err());
             assertFalse(r.err().contains("\tat "), r.err());
         }
