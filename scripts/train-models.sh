@@ -19,3 +19,4 @@ train textured_plane.sc textured_plane 160 120
 train glass.sc glass 160 120
 train spheres.java spheres 160 120
 train still_life.sc still_life 400 225
+train flat_room.sc flat_room 400 225
