@@ -85,6 +85,7 @@ public final class BenchCommand implements Callable<Integer> {
     static final String[][] CALIBRATION_SCENES = {
         {"gumbo_teapot.sc", "gumbo_teapot", "400", "225"},
         {"still_life.sc", "still_life", "400", "225"},
+        {"flat_room.sc", "flat_room", "400", "225"},
         {"edges.sc", "edges", "160", "120"},
         {"textured_plane.sc", "textured_plane", "160", "120"},
         {"glass.sc", "glass", "160", "120"},
