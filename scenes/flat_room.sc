@@ -1,9 +1,10 @@
 % lass scene: a minimalist room corner, the cheap bench case. Written for lass. Z is up; the floor
-% is z = 0. Two bare walls meet a bare floor; a low plinth, a large ball and a block stand in the
-% corner. Everything is diffuse and the light is smooth: Sunflow's fake GI (a sky above and a
-% ground below, no rays, no noise) and one point light for soft-toned but clean shadows. Most
-% pixels are big flat gradients where Sunflow's contrast rule stops at the pixel corners; the
-% edges left are the objects' outlines, the wall-floor seams and the shadow lines.
+% is z = 0. Two bare walls meet a bare floor; a low plinth with a large ball on it and a block stand
+% in the corner, and a canvas a shade off the wall's colour hangs on the back wall. Everything is
+% diffuse and nothing is sampled: Sunflow's fake GI (a sky above and a ground below, no rays, no
+% noise) and one point light, whose shadows are clean lines. Most pixels are big smooth gradients
+% where Sunflow's contrast rule stops at the pixel corners; the edges left are the objects'
+% outlines, the wall-floor seams, the canvas's border and the shadow lines. Bench size 640x360.
 
 image {
   resolution 640 360
