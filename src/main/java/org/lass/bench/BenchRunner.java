@@ -161,7 +161,7 @@ public final class BenchRunner {
         int depth = config.aaMax;
         if ("box".equals(config.filter)) {
             log.println("warning: with the box filter Sunflow uses one grid sample per pixel, so every policy gives the"
-                + " same image (see docs/design.md)");
+                + " same image (see docs/architecture.md)");
         }
 
         // 1. The full-depth pass: reference image, recorded samples, one training set per variant.

@@ -125,7 +125,8 @@ public final class LassFlags {
     Double cutoff;
 
     @Option(names = "--backend", paramLabel = "NAME", defaultValue = "auto", converter = Converters.BackendName.class,
-        description = "With --adaptive or --learn: auto (compiled for J48, Weka otherwise), weka or compiled. Default: ${DEFAULT-VALUE}.")
+        description = "With --adaptive or --learn: auto (Janino-compiled for J48, REPTree, random forests and boosted REPTrees, Weka "
+            + "otherwise), weka or compiled. Default: ${DEFAULT-VALUE}.")
     Backend backend;
 
     @Option(names = "--heatmap", paramLabel = "FILE.png",

@@ -64,7 +64,7 @@ public final class RenderFlags {
                     + " prefix 'inverse' to reverse). " + SCENE_DEFAULT + " (Sunflow: 32 hilbert).")
     String[] bucket;
 
-    @Option(names = "-nogui", description = "Accepted for Sunflow compatibility; lass never opens a window. Default: ${DEFAULT-VALUE}.")
+    @Option(names = "-nogui", description = "Accepted for Sunflow compatibility and ignored: a render opens no window unless --preview is given. Default: ${DEFAULT-VALUE}.")
     boolean noGui;
 
     @Option(names = "-hipri", description = "Render threads at normal priority. Default: ${DEFAULT-VALUE} (low priority).")

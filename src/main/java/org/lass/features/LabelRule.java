@@ -17,7 +17,7 @@ import org.lass.grid.Node;
 public record LabelRule(LabelKind kind, double threshold, double levelScale) {
     /** The paper's rule: one threshold at every level. */
     public static final double PAPER_LEVEL_SCALE = 1.0;
-    /** The default for new models and the oracle: Sunflow's doubling per level (measured best, docs/design.md). */
+    /** The default for new models and the oracle: Sunflow's doubling per level (measured best, docs/lab-notebook.md). */
     public static final double DEFAULT_LEVEL_SCALE = 2.0;
 
     public LabelRule {

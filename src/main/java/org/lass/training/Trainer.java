@@ -207,7 +207,7 @@ public final class Trainer {
                 }
             } else {
                 if (spec.plainJ48()) {
-                    // No grid: the fixed parameters measured on the bench (docs/design.md).
+                    // No grid: the fixed parameters measured on the bench (docs/lab-notebook.md).
                     template = ClassifierSpec.j48(FIXED_CONFIDENCE, FIXED_MIN_LEAF);
                 }
                 finalModel = BalancedBuild.build(template, data, opts.balance, labels);
@@ -289,7 +289,7 @@ public final class Trainer {
     /**
      * J48's fixed parameters when no selection runs: pruning confidence 0.25 (Weka's default) and
      * at least 25 (weighted) instances per leaf, the bench's J48 since the feature and model study
-     * (docs/design.md: context features, class labels at T 0.05, level scale 2, 0.73x the samples
+     * (docs/lab-notebook.md: context features, class labels at T 0.05, level scale 2, 0.73x the samples
      * of Sunflow's contrast 0.1 at its PSNR), where the cross-validated C/M grid cost a minute per
      * model for no better curve.
      */

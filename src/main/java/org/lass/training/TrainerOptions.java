@@ -8,12 +8,18 @@ import java.util.Arrays;
  */
 public final class TrainerOptions {
     /**
-     * Classifier: {@code j48}, {@code nb} (NaiveBayes), either followed by Weka options
+     * Classifier, as {@link ClassifierSpec} parses it: a short name ({@code j48}, {@code nb},
+     * {@code reptree}, {@code m5p}, {@code rf}, {@code boost}), optionally followed by Weka options
      * ({@code j48 -C 0.1 -M 5}), or a Weka class name with options
      * ({@code weka.classifiers.trees.RandomForest -I 50}).
      */
     public String classifier = "j48";
-    /** For a plain {@code j48} (no options): choose pruning confidence and min leaf size by CV (smallest tree within {@link #f1Tolerance} of the best F1). */
+    /**
+     * For a plain {@code j48} (no options): choose pruning confidence and min leaf size by CV (smallest
+     * tree within {@link #f1Tolerance} of the best F1). True here, but the command line sets it only
+     * with {@code --select}: {@code render --train} and {@code train} use the fixed
+     * {@link Trainer#FIXED_CONFIDENCE} and {@link Trainer#FIXED_MIN_LEAF} by default.
+     */
     public boolean selectJ48 = true;
     /**
      * Whether to cross-validate the final configuration for the report's figures (a J48 selection
@@ -26,7 +32,7 @@ public final class TrainerOptions {
     public long seed = 1;
     /** Largest number of instances kept in memory; above it all positives and a seeded random subset of negatives are kept. */
     public int maxInstances = 400_000;
-    /** Class balance for training (evaluation always uses the true class proportions). */
+    /** Class balance for training: none, weight, cost or error (evaluation always uses the true class proportions). */
     public Balance balance = Balance.WEIGHT;
     /** Cutoffs on P(refine) at which the report gives precision and recall of the refine class. */
     public double[] cutoffs = {0.1, 0.2, 0.3, 0.5, 0.7};
@@ -66,7 +72,7 @@ public final class TrainerOptions {
             throw new IllegalArgumentException("threads must be at least 1, got " + threads);
         }
         if (balance == null) {
-            throw new IllegalArgumentException("balance must be none, weight or cost");
+            throw new IllegalArgumentException("balance must be none, weight, cost or error");
         }
         if (!(cutoff > 0 && cutoff < 1)) {
             throw new IllegalArgumentException("cutoff must be in (0, 1), got " + cutoff);
