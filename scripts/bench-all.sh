@@ -4,18 +4,21 @@
 # Run from the lass folder on a quiet machine; takes about an hour on 2 cores.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+BENCH_FLAGS=(--repeats 3)
+# What each bench report folder holds that is copied into docs/results/<scene>/.
+PUBLISHED=(README.md results.csv speed-vs-error.png heatmaps)
 bench() {
     local scene="$1" w="$2" h="$3"
     local name="${scene%.*}"
-    ./lass bench "scenes/$scene" -resolution "$w" "$h" --repeats 3 --out "out/bench/$name"
+    ./lass bench "scenes/$scene" -resolution "$w" "$h" "${BENCH_FLAGS[@]}" --out "out/bench/$name"
     publish "$name"
 }
 publish() {
-    local name="$1"
+    local name="$1" files=() file
+    for file in "${PUBLISHED[@]}"; do files+=("out/bench/$name/$file"); done
     mkdir -p "docs/results/$name"
     rm -rf "docs/results/$name/heatmaps"
-    cp -r "out/bench/$name/README.md" "out/bench/$name/results.csv" "out/bench/$name/speed-vs-error.png" \
-        "out/bench/$name/heatmaps" "docs/results/$name/"
+    cp -r "${files[@]}" "docs/results/$name/"
 }
 if [ "${1:-}" = "--publish" ]; then
     shift

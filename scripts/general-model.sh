@@ -9,10 +9,10 @@
 #   FRESH=1 scripts/general-model.sh    # render every ARFF again
 #   scripts/general-model.sh --report   # flags after it go to lass train
 set -euo pipefail
-cd "$(dirname "$0")/.."
-LASS=${LASS:-./lass}
-WORK=${WORK:-out/general}
-MODEL=${MODEL:-models/general-context-reptree-t0.05.model}
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+LASS="${LASS:-./lass}"
+WORK="${WORK:-out/general}"
+MODEL="${MODEL:-models/general-context-reptree-t0.05.model}"
 mkdir -p "$WORK"
 
 # scene and size. Left out: gumbo_part.sc and include_part.sc (include files), gumbo_view_*.sc,
@@ -27,6 +27,11 @@ SCENES=(
     "scenes/still_life.sc 320 180"
 )
 
+# The labels and learner of render --learn (training.LearnDefaults), for every scene's ARFF.
+RENDER_FLAGS=(-aa 0 2 -v 0 --features context --threshold 0.05 --label mean --level-scale 2
+    --classifier reptree --balance weight --max-instances 20000 --folds 2)
+TRAIN_FLAGS=(--classifier reptree --balance weight)
+
 arffs=()
 for entry in "${SCENES[@]}"; do
     read -r scene width height <<<"$entry"
@@ -40,13 +45,11 @@ for entry in "${SCENES[@]}"; do
     if [ -n "${FRESH:-}" ] || [ ! -f "$arff" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$hash" ]; then
         echo "general-model: $scene at ${width:-its own size}${height:+x$height}" >&2
         # The per-scene model is a by-product (the ARFF is what counts): kept small and quick.
-        "$LASS" render "$scene" "${size[@]}" -aa 0 2 -v 0 --train "$WORK/$name.model" --arff "$arff" \
-            --features context --threshold 0.05 --label mean --level-scale 2 --classifier reptree \
-            --balance weight --max-instances 20000 --folds 2 >"$WORK/$name.log" 2>&1 \
-            || { cat "$WORK/$name.log" >&2; exit 1; }
+        "$LASS" render "$scene" "${size[@]}" "${RENDER_FLAGS[@]}" --train "$WORK/$name.model" --arff "$arff" \
+            >"$WORK/$name.log" 2>&1 || { cat "$WORK/$name.log" >&2; exit 1; }
         echo "$hash" >"$stamp"
     fi
     arffs+=("$arff")
 done
 
-"$LASS" train "${arffs[@]}" -o "$MODEL" --classifier reptree --balance weight "$@"
+"$LASS" train "${arffs[@]}" -o "$MODEL" "${TRAIN_FLAGS[@]}" "$@"

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Trains the shipped models: J48 and NaiveBayes, extended features, T = 0.1 and 0.02, aa 0 2,
 # for every shipped scene, into models/ (each with its JSON report). Run from the lass folder.
+# --select keeps what models/README.md describes: J48's pruning chosen by cross-validation (the
+# shipped models were trained that way; render --train's default is now the fixed -C 0.25 -M 25).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+FLAGS=(-aa 0 2 -filter gaussian -v 0 --features extended --folds 5 --max-instances 150000 --select)
 train() {
-    local scene="$1" name="$2" w="$3" h="$4"
+    local scene="$1" name="$2" w="$3" h="$4" t c
     for t in 0.1 0.02; do
         for c in j48 nb; do
-            ./lass render "scenes/$scene" -resolution "$w" "$h" -aa 0 2 -filter gaussian -v 0 \
-                --train "models/$name-$c-t$t.model" --classifier "$c" --features extended --threshold "$t" \
-                --folds 5 --max-instances 150000
+            ./lass render "scenes/$scene" -resolution "$w" "$h" "${FLAGS[@]}" \
+                --train "models/$name-$c-t$t.model" --classifier "$c" --threshold "$t"
         done
     done
 }
