@@ -17,6 +17,7 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.metrics.ImageIo;
@@ -26,13 +27,16 @@ import org.lass.metrics.ImageIo;
  * ({@link PreviewScreenshotMain}), renders a small scene, screenshots the image area with
  * {@code java.awt.Robot} in the image view and in the samples heatmap view, closes the window
  * and must then end by itself (no thread left behind). Uses {@code DISPLAY} when set, else starts
- * its own Xvfb (installing it with apt-get when running as root), else skips.
+ * its own Xvfb, else skips. Installing Xvfb is not a test's job: {@code ./lass test} (and so
+ * {@code .ci/run}) installs it when it can, and lists a skipped test with its reason.
  */
 class PreviewWindowTest {
     private static final long CHILD_TIMEOUT_SECONDS = 60;
 
     private static Process xvfb;
     private static String display;
+    /** Why there is no X server to test on, or null. */
+    private static String unavailable;
 
     @TempDir
     Path folder;
@@ -46,11 +50,9 @@ class PreviewWindowTest {
         }
         Path binary = findXvfb();
         if (binary == null) {
-            installXvfb();
-            binary = findXvfb();
+            unavailable = "no DISPLAY and no Xvfb in PATH or /usr/bin (./lass test installs xvfb when apt-get can)";
+            return;
         }
-        Assumptions.assumeTrue(binary != null,
-                "no DISPLAY and no Xvfb (not in PATH or /usr/bin, and apt-get install xvfb was not possible)");
         for (int number = 91; number < 160 && xvfb == null; number++) {
             if (Files.exists(Path.of("/tmp/.X11-unix/X" + number)) || Files.exists(Path.of("/tmp/.X" + number + "-lock"))) {
                 continue;
@@ -69,7 +71,18 @@ class PreviewWindowTest {
                 p.destroyForcibly().waitFor(5, TimeUnit.SECONDS);
             }
         }
-        Assumptions.assumeTrue(xvfb != null, "Xvfb " + binary + " would not start on any display :91..:159");
+        if (xvfb == null) {
+            unavailable = "Xvfb " + binary + " would not start on any display :91..:159";
+        }
+    }
+
+    /**
+     * Skips each test, not the class: Surefire leaves a class skipped in {@code @BeforeAll} out of
+     * its report, so the skip would not be seen.
+     */
+    @BeforeEach
+    void needsADisplay() {
+        Assumptions.assumeTrue(unavailable == null, unavailable);
     }
 
     private static Path findXvfb() {
@@ -84,26 +97,6 @@ class PreviewWindowTest {
         }
         Path usual = Path.of("/usr/bin/Xvfb");
         return Files.isExecutable(usual) ? usual : null;
-    }
-
-    /** apt-get install xvfb, as root or through password-less sudo; quietly gives up otherwise. */
-    private static void installXvfb() {
-        List<String> command = new ArrayList<>();
-        if (!"root".equals(System.getProperty("user.name"))) {
-            command.addAll(List.of("sudo", "-n"));
-        }
-        command.addAll(List.of("apt-get", "install", "-y", "-q", "xvfb"));
-        try {
-            Process p = new ProcessBuilder(command).redirectErrorStream(true)
-                    .redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
-            if (!p.waitFor(180, TimeUnit.SECONDS)) {
-                p.destroyForcibly();
-            }
-        } catch (IOException e) {
-            // No apt-get or sudo: the caller skips.
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
     }
 
     @AfterAll
