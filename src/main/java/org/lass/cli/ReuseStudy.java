@@ -9,11 +9,11 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
-import java.util.HexFormat;
 import java.util.Locale;
 import java.util.function.DoubleBinaryOperator;
 import java.util.function.ToDoubleFunction;
 
+import org.lass.io.Sha256;
 import picocli.CommandLine;
 
 /**
@@ -195,16 +195,12 @@ final class ReuseStudy {
                 list.filter(Files::isRegularFile).sorted().forEach(files::add);
             }
         }
-        try {
-            java.security.MessageDigest digest = java.security.MessageDigest.getInstance("SHA-256");
-            for (Path f : files) {
-                digest.update(f.getFileName().toString().getBytes(StandardCharsets.UTF_8));
-                digest.update(Files.readAllBytes(f));
-            }
-            return HexFormat.of().formatHex(digest.digest());
-        } catch (java.security.NoSuchAlgorithmException e) {
-            throw new IllegalStateException(e);
+        java.security.MessageDigest digest = Sha256.digest();
+        for (Path f : files) {
+            digest.update(f.getFileName().toString().getBytes(StandardCharsets.UTF_8));
+            digest.update(Files.readAllBytes(f));
         }
+        return Sha256.hex(digest);
     }
 
     private Path learnModel(Target t, int w, int h, String name) {

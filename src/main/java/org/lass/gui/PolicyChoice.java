@@ -38,17 +38,29 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         if (label == null) {
             label = LabelKind.MEAN;
         }
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw new IllegalArgumentException("--threshold must be a finite number >= 0, got " + threshold);
+        String problem = thresholdProblem(threshold);
+        if (problem == null) {
+            problem = cutoffProblem(cutoff);
         }
-        if (!(cutoff >= 0 && cutoff <= 1)) {
-            throw new IllegalArgumentException("--cutoff must be in [0, 1], got " + cutoff);
+        if (problem != null) {
+            throw new IllegalArgumentException(problem);
         }
         if (model == null && trainTarget == null && !policyName.equals(LEARN) && !policyName.equals(IPR)) {
             // Fails now, with the list of names, for an unknown policy.
             Policies.factory(policyName, new org.lass.features.LabelRule(label, threshold,
                 org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE));
         }
+    }
+
+    /** What is wrong with a {@code --threshold} value, or null: the one wording of the check. */
+    static String thresholdProblem(double threshold) {
+        return !(threshold >= 0) || Double.isInfinite(threshold)
+            ? "--threshold must be a finite number >= 0, got " + threshold : null;
+    }
+
+    /** What is wrong with a {@code --cutoff} value, or null. */
+    static String cutoffProblem(double cutoff) {
+        return !(cutoff >= 0 && cutoff <= 1) ? "--cutoff must be in [0, 1], got " + cutoff : null;
     }
 
     /** A built-in policy with the oracle's label kind: full, contrast or oracle. */

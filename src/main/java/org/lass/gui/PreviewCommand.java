@@ -132,11 +132,11 @@ public final class PreviewCommand implements Callable<Integer> {
             throw usage("-v must be 0..4, got " + verbosity);
         }
         labelKind();
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw usage("--threshold must be a finite number >= 0, got " + threshold);
+        if (PolicyChoice.thresholdProblem(threshold) != null) {
+            throw usage(PolicyChoice.thresholdProblem(threshold));
         }
-        if (!(cutoff >= 0 && cutoff <= 1)) {
-            throw usage("--cutoff must be in [0, 1], got " + cutoff);
+        if (PolicyChoice.cutoffProblem(cutoff) != null) {
+            throw usage(PolicyChoice.cutoffProblem(cutoff));
         }
         if (resolution != null && (resolution[0] < 1 || resolution[1] < 1)) {
             throw usage("-resolution must be positive, got " + resolution[0] + " " + resolution[1]);

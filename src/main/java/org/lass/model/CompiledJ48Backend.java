@@ -59,9 +59,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
 
     /** As {@link #compile(J48, Instances)} with a given method size (tests exercise the splitting with small ones). */
     static CompiledJ48Backend compile(J48 j48, Instances header, int nodesPerMethod) {
-        if (header.classIndex() != header.numAttributes() - 1) {
-            throw new IllegalArgumentException("Weka header must have its class attribute last and the class index set");
-        }
+        WekaSchema.requireClassLast(header);
         int yes = header.classAttribute().indexOfValue(FeatureSchema.CLASS_YES);
         if (yes < 0) {
             throw new IllegalArgumentException("class attribute has no value 'yes'");

@@ -77,9 +77,7 @@ public final class CompiledTreesBackend implements RefineClassifier {
 
     /** As {@link #compile(Classifier, Instances)} with given method sizes (tests exercise the splitting with small ones). */
     static CompiledTreesBackend compile(Classifier classifier, Instances header, int nodesPerMethod, int treesPerMethod) {
-        if (header.classIndex() != header.numAttributes() - 1) {
-            throw new IllegalArgumentException("Weka header must have its class attribute last and the class index set");
-        }
+        WekaSchema.requireClassLast(header);
         WekaTrees.Model trees = WekaTrees.read(classifier, header);
         Generator g = new Generator(trees, nodesPerMethod, treesPerMethod);
         String source = g.generate();

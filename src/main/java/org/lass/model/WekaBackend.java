@@ -28,9 +28,7 @@ public final class WekaBackend implements RefineClassifier {
      * @param header its training header: the features then the class attribute, class index set
      */
     public WekaBackend(Classifier classifier, Instances header) {
-        if (header.classIndex() != header.numAttributes() - 1) {
-            throw new IllegalArgumentException("Weka header must have its class attribute last and the class index set");
-        }
+        WekaSchema.requireClassLast(header);
         this.classifier = classifier;
         this.header = new Instances(header, 0);
         this.featureCount = header.numAttributes() - 1;

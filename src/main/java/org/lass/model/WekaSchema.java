@@ -19,6 +19,13 @@ public final class WekaSchema {
     private WekaSchema() {
     }
 
+    /** Throws {@link IllegalArgumentException} unless the class attribute is last and the class index set. */
+    public static void requireClassLast(Instances header) {
+        if (header.classIndex() != header.numAttributes() - 1) {
+            throw new IllegalArgumentException("Weka header must have its class attribute last and the class index set");
+        }
+    }
+
     /** An empty Weka header: the schema's numeric features in order, then the nominal class {no, yes}. */
     public static Instances header(FeatureSchema schema) {
         return header(schema, ModelTarget.CLASS);

@@ -1,9 +1,9 @@
 package org.lass.scene;
 
 import java.lang.reflect.Field;
-import java.util.ArrayList;
 import java.util.List;
 
+import org.lass.sampling.PluginNames;
 import org.sunflow.PluginRegistry;
 import org.sunflow.core.parser.SCAsciiParser;
 import org.sunflow.core.parser.SCBinaryParser;
@@ -60,21 +60,16 @@ public final class SunflowPlugins {
         return names(PluginRegistry.bucketOrderPlugins);
     }
 
-    /** The registered names of one Sunflow plugin table, sorted. */
+    /**
+     * The registered names of one Sunflow plugin table, sorted ({@link PluginNames}, the one
+     * reflective reader of Sunflow's tables); a build that hides them is an error here.
+     */
     public static List<String> names(Plugins<?> plugins) {
-        try {
-            Field classes = Plugins.class.getDeclaredField("pluginClasses");
-            classes.setAccessible(true);
-            FastHashMap<?, ?> map = (FastHashMap<?, ?>) classes.get(plugins);
-            List<String> names = new ArrayList<>();
-            for (FastHashMap.Entry<?, ?> entry : map) {
-                names.add(String.valueOf(entry.getKey()));
-            }
-            names.sort(null);
-            return names;
-        } catch (ReflectiveOperationException | RuntimeException e) {
+        List<String> names = PluginNames.of(plugins);
+        if (names.isEmpty()) {
             throw new IllegalStateException("this Sunflow build hides its plugin names"
-                    + " (Plugins.pluginClasses not readable): " + e, e);
+                    + " (Plugins.pluginClasses not readable)");
         }
+        return names;
     }
 }

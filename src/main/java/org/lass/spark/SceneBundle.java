@@ -14,9 +14,7 @@ import java.nio.file.SimpleFileVisitor;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.attribute.BasicFileAttributes;
 import java.security.MessageDigest;
-import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
-import java.util.HexFormat;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
@@ -24,6 +22,7 @@ import java.util.zip.ZipEntry;
 import java.util.zip.ZipInputStream;
 import java.util.zip.ZipOutputStream;
 
+import org.lass.io.Sha256;
 import org.lass.scene.SceneException;
 
 /**
@@ -89,7 +88,7 @@ public final class SceneBundle implements Serializable {
             });
             found.sort(null);
             ByteArrayOutputStream out = new ByteArrayOutputStream();
-            MessageDigest digest = MessageDigest.getInstance("SHA-256");
+            MessageDigest digest = Sha256.digest();
             try (ZipOutputStream zip = new ZipOutputStream(out)) {
                 for (Path file : found) {
                     String name = folder.relativize(file).toString().replace('\\', '/');
@@ -109,11 +108,9 @@ public final class SceneBundle implements Serializable {
                 }
             }
             String scene = folder.relativize(sceneFile.toAbsolutePath().normalize()).toString().replace('\\', '/');
-            return new SceneBundle(out.toByteArray(), scene, HexFormat.of().formatHex(digest.digest()), found.size());
+            return new SceneBundle(out.toByteArray(), scene, Sha256.hex(digest), found.size());
         } catch (IOException e) {
             throw new SceneException("cannot pack the scene folder " + folder + ": " + e.getMessage(), e);
-        } catch (NoSuchAlgorithmException e) {
-            throw new IllegalStateException(e);
         }
     }
 

@@ -4,15 +4,13 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
-import java.util.HexFormat;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import org.lass.features.FeatureSet;
 import org.lass.io.JsonText;
+import org.lass.io.Sha256;
 import org.lass.model.ArffInfo;
 import org.lass.model.ArffInput;
 import org.lass.model.ModelInfo;
@@ -196,11 +194,6 @@ public final class ArffSet {
             }
             lines.append(p.sceneSha256()).append('\n');
         }
-        try {
-            MessageDigest digest = MessageDigest.getInstance("SHA-256");
-            return HexFormat.of().formatHex(digest.digest(lines.toString().getBytes(StandardCharsets.UTF_8)));
-        } catch (NoSuchAlgorithmException e) {
-            throw new IllegalStateException(e);
-        }
+        return Sha256.hex(lines.toString().getBytes(StandardCharsets.UTF_8));
     }
 }
