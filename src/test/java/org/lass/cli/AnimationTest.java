@@ -12,6 +12,7 @@ import java.util.Arrays;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.CliRun;
 
 /**
  * {@code render -anim START END}: one image per frame under Sunflow's names, each frame the image
@@ -25,7 +26,7 @@ class AnimationTest {
 
     @TempDir
     static Path shared;
-    static MainTest.Run animation;
+    static CliRun animation;
 
     @BeforeAll
     static void renderThreeFrames() {
@@ -54,7 +55,7 @@ class AnimationTest {
 
     @Test
     void aFrameOfTheAnimationEqualsThatFrameRenderedAlone() throws IOException {
-        MainTest.Run alone = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "3", "3",
+        CliRun alone = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "3", "3",
             "-o", folder.resolve("alone.#.png").toString()}, SMALL));
         assertEquals(0, alone.code(), alone.err());
         assertArrayEquals(LassRenderTest.pixels(shared.resolve("turn.0003.png")),
@@ -64,7 +65,7 @@ class AnimationTest {
     @Test
     void frameOneIsTheViewOfTheSceneTheTurntableOrbits() throws IOException {
         Path still = folder.resolve("gumbo.png");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-o", still.toString()},
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-o", still.toString()},
             SMALL));
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(LassRenderTest.pixels(still), LassRenderTest.pixels(shared.resolve("turn.0001.png")));
@@ -72,7 +73,7 @@ class AnimationTest {
 
     @Test
     void aSceneWithoutFramesRendersEqualFramesWithAWarning() throws IOException {
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-anim", "4", "5", "-o",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-anim", "4", "5", "-o",
             folder.resolve("still.#.png").toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(r.err().contains("does not read currentFrame(): every frame is the same image"), r.err());
@@ -84,12 +85,12 @@ class AnimationTest {
     void learnTrainsOnTheFirstFrameAndRendersTheOthersWithItsModel() throws IOException {
         Path model = folder.resolve("frame1.model");
         String[] learn = {"--learn", "--learn-share", "0.25", "--save-model", model.toString()};
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", TURNTABLE,
+        CliRun r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", TURNTABLE,
             "-anim", "1", "2", "-o", folder.resolve("learn.#.png").toString()}, learn), SMALL2));
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().contains("full-depth buckets:"), r.out());
         assertTrue(r.out().contains("learned (model of frame 1)"), r.out());
-        MainTest.Run adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
+        CliRun adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
             "--adaptive", model.toString(), "-o", folder.resolve("adaptive.#.png").toString()}, SMALL2));
         assertEquals(0, adaptive.code(), adaptive.err());
         assertArrayEquals(LassRenderTest.pixels(folder.resolve("adaptive.0002.png")),
@@ -102,13 +103,13 @@ class AnimationTest {
     @Test
     void badRangesAndPatternsAreUsageErrorsBeforeAnyFrame() {
         Path out = folder.resolve("x.png");
-        MainTest.Run noMark = MainTest.run(new String[] {"render", TURNTABLE, "-anim", "1", "2", "-o", out.toString()});
+        CliRun noMark = MainTest.run(new String[] {"render", TURNTABLE, "-anim", "1", "2", "-o", out.toString()});
         assertEquals(2, noMark.code());
         assertTrue(noMark.err().contains("put a # for the frame number"), noMark.err());
-        MainTest.Run backwards = MainTest.run(new String[] {"render", TURNTABLE, "-anim", "3", "1"});
+        CliRun backwards = MainTest.run(new String[] {"render", TURNTABLE, "-anim", "3", "1"});
         assertEquals(2, backwards.code());
         assertTrue(backwards.err().contains("first frame comes after the last"), backwards.err());
-        MainTest.Run unwritable = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "1",
+        CliRun unwritable = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "1",
             "2", "-o", folder.resolve("missing/f.#.png").toString()}, SMALL));
         assertEquals(1, unwritable.code(), unwritable.err());
         assertTrue(unwritable.out().isEmpty(), "no frame rendered: " + unwritable.out());

@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.CliRun;
 
 /**
  * Several renders in one JVM at once, as Spark runs tasks in one executor: each image equals the
@@ -43,11 +44,11 @@ class ConcurrentRendersTest {
     void concurrentRendersEqualTheirSingleRenders() throws Exception {
         String[][] alone = renders("alone");
         for (String[] args : alone) {
-            MainTest.Run r = MainTest.run(args);
+            CliRun r = MainTest.run(args);
             assertEquals(0, r.code(), r.err());
         }
         String[][] together = renders("together");
-        List<MainTest.Run> runs = runAtOnce(together);
+        List<CliRun> runs = runAtOnce(together);
         for (int i = 0; i < together.length; i++) {
             assertEquals(0, runs.get(i).code(), runs.get(i).err());
             byte[] single = Files.readAllBytes(Path.of(alone[i][alone[i].length - 1]));
@@ -68,25 +69,25 @@ class ConcurrentRendersTest {
         String[] load = {"render", broken.toString(), "-v", "0", "-o", folder.resolve("never.png").toString()};
         ExecutorService pool = Executors.newFixedThreadPool(2);
         try {
-            Future<MainTest.Run> goodRun = pool.submit(() -> {
+            Future<CliRun> goodRun = pool.submit(() -> {
                 for (int i = 0; i < 20; i++) {
                     org.lass.scene.SceneLoader.load(Path.of(TEXTURED_INCLUDE));
                 }
                 return MainTest.run(render);
             });
             // Broken loads all through the good render: each reports its own error, the render none of them.
-            Future<List<MainTest.Run>> brokenRuns = pool.submit(() -> {
-                List<MainTest.Run> runs = new ArrayList<>();
+            Future<List<CliRun>> brokenRuns = pool.submit(() -> {
+                List<CliRun> runs = new ArrayList<>();
                 while (!goodRun.isDone() && runs.size() < 400) {
                     runs.add(MainTest.run(load));
                 }
                 return runs;
             });
-            MainTest.Run r = goodRun.get(120, TimeUnit.SECONDS);
+            CliRun r = goodRun.get(120, TimeUnit.SECONDS);
             assertEquals(0, r.code(), r.err());
-            List<MainTest.Run> runs = brokenRuns.get(120, TimeUnit.SECONDS);
+            List<CliRun> runs = brokenRuns.get(120, TimeUnit.SECONDS);
             assertTrue(runs.size() >= 2, "the broken loads did not overlap the render: " + runs.size());
-            for (MainTest.Run b : runs) {
+            for (CliRun b : runs) {
                 assertEquals(1, b.code(), b.err());
                 assertTrue(b.err().contains("Unrecognized shader type: nosuchtype"), b.err());
             }
@@ -142,19 +143,19 @@ class ConcurrentRendersTest {
         assertEquals(lines - 1, last, "the last line");
     }
 
-    private static List<MainTest.Run> runAtOnce(String[][] commands) throws Exception {
+    private static List<CliRun> runAtOnce(String[][] commands) throws Exception {
         CyclicBarrier start = new CyclicBarrier(commands.length);
         ExecutorService pool = Executors.newFixedThreadPool(commands.length);
         try {
-            List<Future<MainTest.Run>> futures = new ArrayList<>();
+            List<Future<CliRun>> futures = new ArrayList<>();
             for (String[] args : commands) {
                 futures.add(pool.submit(() -> {
                     start.await();
                     return MainTest.run(args);
                 }));
             }
-            List<MainTest.Run> runs = new ArrayList<>();
-            for (Future<MainTest.Run> f : futures) {
+            List<CliRun> runs = new ArrayList<>();
+            for (Future<CliRun> f : futures) {
                 runs.add(f.get(120, TimeUnit.SECONDS));
             }
             return runs;

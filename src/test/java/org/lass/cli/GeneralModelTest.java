@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.io.JsonText;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.testkit.CliRun;
 
 /**
  * {@code train} with several ARFFs (one model of several scenes, an even split of the instances,
@@ -44,7 +45,7 @@ class GeneralModelTest {
 
     static Path arff(String scene, String name, String... labels) {
         Path arff = shared.resolve(name + ".arff.gz");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", scene,
+        CliRun r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", scene,
             "--train", shared.resolve(name + ".model").toString(), "--arff", arff.toString()}, TINY), labels));
         assertEquals(0, r.code(), r.err());
         return arff;
@@ -58,7 +59,7 @@ class GeneralModelTest {
     @Test
     void severalArffsTrainOneModelOfAllTheirScenesWithAnEvenSplit() throws IOException {
         Path model = folder.resolve("both.model");
-        MainTest.Run r = MainTest.run("train", edgesArff.toString(), glassArff.toString(), "-o", model.toString(),
+        CliRun r = MainTest.run("train", edgesArff.toString(), glassArff.toString(), "-o", model.toString(),
             "--classifier", "reptree", "--max-instances", "2000");
         assertEquals(0, r.code(), r.err());
         ModelInfo info = ModelFile.load(model).info();
@@ -83,7 +84,7 @@ class GeneralModelTest {
         assertFalse(r.out().contains("Cross-validation"), r.out());
 
         Path reported = folder.resolve("reported.model");
-        MainTest.Run withReport = MainTest.run("train", edgesArff.toString(), glassArff.toString(), "-o",
+        CliRun withReport = MainTest.run("train", edgesArff.toString(), glassArff.toString(), "-o",
             reported.toString(), "--classifier", "reptree", "--max-instances", "2000", "--report", "--folds", "3");
         assertEquals(0, withReport.code(), withReport.err());
         assertTrue(withReport.out().contains("Cross-validation (3 folds"), withReport.out());
@@ -97,7 +98,7 @@ class GeneralModelTest {
     void arffsWithOtherLabelsOrFeaturesAreRefusedNamingBothFiles() {
         Path other = arff(GLASS, "glass-t0.1", "--features", "context", "--threshold", "0.1", "--classifier", "reptree",
             "--folds", "2");
-        MainTest.Run r = MainTest.run("train", edgesArff.toString(), other.toString(), "-o",
+        CliRun r = MainTest.run("train", edgesArff.toString(), other.toString(), "-o",
             folder.resolve("x.model").toString());
         assertEquals(2, r.code(), r.err());
         assertEquals(1, r.err().strip().lines().count(), r.err());
@@ -106,7 +107,7 @@ class GeneralModelTest {
         assertFalse(Files.exists(folder.resolve("x.model")));
 
         Path extended = arff(GLASS, "glass-extended", "--features", "extended", "--threshold", "0.05", "--folds", "2");
-        MainTest.Run features = MainTest.run("train", edgesArff.toString(), extended.toString(), "-o",
+        CliRun features = MainTest.run("train", edgesArff.toString(), extended.toString(), "-o",
             folder.resolve("y.model").toString());
         assertEquals(2, features.code(), features.err());
         assertTrue(features.err().contains(extended.toString()) && features.err().contains("different attributes"),
@@ -122,10 +123,10 @@ class GeneralModelTest {
         String gumbo = MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
         String[] size = {"-resolution", "96", "54", "-aa", "0", "2", "-v", "0"};
         Path full = folder.resolve("full.png");
-        MainTest.Run fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--policy", "full", "-o",
+        CliRun fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--policy", "full", "-o",
             full.toString()}, size));
         assertEquals(0, fullRun.code(), fullRun.err());
-        MainTest.Run adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--adaptive",
+        CliRun adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--adaptive",
             general.toString(), "--reference", full.toString()}, size));
         assertEquals(0, adaptive.code(), adaptive.err());
         // Measured: 9.209 of 18.552 samples per pixel (0.50) at 44.22 dB.

@@ -18,6 +18,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.CliRun;
 
 /**
  * lass's render flags through the command line: policies against stock renders, training a model on
@@ -32,7 +33,7 @@ class LassRenderTest {
     static Path shared;
     static Path model;
     static Path reference;
-    static MainTest.Run training;
+    static CliRun training;
 
     @TempDir
     Path folder;
@@ -54,7 +55,7 @@ class LassRenderTest {
      * Asserts that {@code run} took fewer than {@code maxShare} of {@code fullRun}'s grid samples per
      * pixel and reached more than {@code minPsnr} against its reference; prints what it measured.
      */
-    static void assertFewerSamplesAtPsnr(String what, MainTest.Run run, MainTest.Run fullRun, double maxShare,
+    static void assertFewerSamplesAtPsnr(String what, CliRun run, CliRun fullRun, double maxShare,
                                          double minPsnr) {
         double samples = number(run.out(), "grid samples/pixel");
         double fullSamples = number(fullRun.out(), "grid samples/pixel");
@@ -87,7 +88,7 @@ class LassRenderTest {
         }
         // The training image is the full-depth render: equal to Sunflow's aa 2 2.
         Path stock = folder.resolve("stock.png");
-        MainTest.Run r = MainTest.run("render", GLASS, "-resolution", "48", "36", "-aa", "2", "2", "-filter",
+        CliRun r = MainTest.run("render", GLASS, "-resolution", "48", "36", "-aa", "2", "2", "-filter",
             "gaussian", "-v", "0", "-o", stock.toString());
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(pixels(stock), pixels(reference));
@@ -95,7 +96,7 @@ class LassRenderTest {
 
     @Test
     void learnedRenderTakesFewerSamplesAndStaysCloseToFullDepth() throws IOException {
-        MainTest.Run compiled = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun compiled = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--reference", reference.toString(), "--heatmap", folder.resolve("h.png").toString(), "-o",
             folder.resolve("compiled.png").toString()}, SMALL));
         assertEquals(0, compiled.code(), compiled.err());
@@ -108,7 +109,7 @@ class LassRenderTest {
         assertTrue(psnr > 33, "PSNR " + psnr);
         assertTrue(Files.size(folder.resolve("h.png")) > 0);
 
-        MainTest.Run weka = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun weka = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--backend", "weka", "-o", folder.resolve("weka.png").toString()}, SMALL));
         assertEquals(0, weka.code(), weka.err());
         assertEquals(samples, number(weka.out(), "grid samples/pixel"));
@@ -121,12 +122,12 @@ class LassRenderTest {
         Path stock = folder.resolve("stock.png");
         Path lass = folder.resolve("lass.png");
         assertEquals(0, MainTest.run(concat(new String[] {"render", EDGES, "-o", stock.toString()}, SMALL)).code());
-        MainTest.Run r = MainTest.run(concat(new String[] {"render", EDGES, "--policy", "contrast", "-o",
+        CliRun r = MainTest.run(concat(new String[] {"render", EDGES, "--policy", "contrast", "-o",
             lass.toString(), "--reference", stock.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(pixels(stock), pixels(lass));
         assertEquals(Double.POSITIVE_INFINITY, number(r.out(), "PSNR"));
-        MainTest.Run oracle = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "oracle", "--threshold",
+        CliRun oracle = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "oracle", "--threshold",
             "0.02", "--reference", reference.toString()}, SMALL));
         assertEquals(0, oracle.code(), oracle.err());
         assertTrue(number(oracle.out(), "grid samples/pixel") < number(training.out(), "grid samples/pixel"));
@@ -152,7 +153,7 @@ class LassRenderTest {
             {"render", EDGES, "--heatmap", folder.resolve("h.jpg").toString()},
         };
         for (String[] args : usage) {
-            MainTest.Run r = MainTest.run(concat(args, "-resolution", "32", "24", "-v", "0"));
+            CliRun r = MainTest.run(concat(args, "-resolution", "32", "24", "-v", "0"));
             assertEquals(2, r.code(), String.join(" ", args) + "\n" + r.err());
             assertOneErrorLine(r, args);
         }
@@ -167,7 +168,7 @@ class LassRenderTest {
             {"render", EDGES, "--adaptive", model.toString(), "--features", "paper"},
         };
         for (String[] args : failures) {
-            MainTest.Run r = MainTest.run(concat(args, "-resolution", "32", "24", "-v", "0"));
+            CliRun r = MainTest.run(concat(args, "-resolution", "32", "24", "-v", "0"));
             assertTrue(r.code() != 0, String.join(" ", args));
             assertOneErrorLine(r, args);
         }
@@ -196,7 +197,7 @@ class LassRenderTest {
         }
     }
 
-    private static void assertOneErrorLine(MainTest.Run r, String[] args) {
+    private static void assertOneErrorLine(CliRun r, String[] args) {
         List<String> lines = r.err().lines().filter(l -> !l.isBlank()).toList();
         assertEquals(1, lines.size(), String.join(" ", args) + "\n" + r.err());
         assertTrue(lines.get(0).startsWith("lass: error: "), lines.get(0));

@@ -13,6 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.model.ModelFile;
 import org.lass.sampling.LearnBuckets;
+import org.lass.testkit.CliRun;
 
 /**
  * {@code render --learn} through the command line: its full-depth buckets are a {@code full}
@@ -33,10 +34,10 @@ class LearnRenderTest {
     @TempDir
     static Path shared;
     static Path full;
-    static MainTest.Run fullRun;
+    static CliRun fullRun;
     static Path learned;
     static Path model;
-    static MainTest.Run learnRun;
+    static CliRun learnRun;
 
     @TempDir
     Path folder;
@@ -59,7 +60,7 @@ class LearnRenderTest {
     @Test
     void fullDepthBucketsAreFullAndTheRestAreTheSavedModelsAdaptiveRender() throws IOException {
         Path adaptive = folder.resolve("adaptive.png");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "-o", adaptive.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         // The cutoff the render used travels with the model.
@@ -95,7 +96,7 @@ class LearnRenderTest {
     void sameImageAndModelWithOneAndTwoThreads() throws IOException {
         Path image = folder.resolve("one-thread.png");
         Path oneThreadModel = folder.resolve("one-thread.model");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
             Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", oneThreadModel.toString(), "-threads", "1", "-o",
             image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
@@ -127,7 +128,7 @@ class LearnRenderTest {
     @Test
     void whenTheModelIsNotCheaperTheRestRendersWithSunflowsRule() throws IOException {
         Path matched = folder.resolve("matched.png");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
             Double.toString(SHARE), "-o", matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         // Measured: on the 3 held-out buckets the model reaches the rule's error at no cutoff.
@@ -135,7 +136,7 @@ class LearnRenderTest {
         assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule"), r.out());
         assertTrue(line(r.out(), "note").contains("the other buckets render with the rule"), r.out());
         Path contrast = folder.resolve("contrast.png");
-        MainTest.Run c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
+        CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
         assertFullDepthBucketsThenTheRest(matched, contrast);
@@ -147,14 +148,14 @@ class LearnRenderTest {
         // buckets of this render: those equal full depth, the rest equal --adaptive with the re-matched model.
         Path matched = folder.resolve("matched.png");
         Path rematched = folder.resolve("rematched.model");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
             matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(line(r.out(), "quality match").contains("on 6 held-out full-depth buckets"), r.out());
         assertFalse(r.out().contains("training:"), r.out());
         Path again = folder.resolve("again.png");
-        MainTest.Run a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
+        CliRun a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
             rematched.toString(), "-o", again.toString()}, SMALL));
         assertEquals(0, a.code(), a.err());
         String cutoff = line(r.out(), "quality match").replaceAll("^cutoff ([0-9.]+) .*", "$1");
@@ -187,7 +188,7 @@ class LearnRenderTest {
         String empty = MainTest.PROJECT.resolve("scenes/hard/empty.sc").toString();
         Path image = folder.resolve("empty.png");
         Path saved = folder.resolve("empty.model");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", empty, "--learn", "--learn-share",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", empty, "--learn", "--learn-share",
             "0.5", "--save-model", saved.toString(), "-o", image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(line(r.out(), "note").contains("never refines"), r.out());

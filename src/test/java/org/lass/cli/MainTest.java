@@ -6,10 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.stream.Stream;
@@ -20,24 +17,19 @@ import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 
 import picocli.CommandLine;
+import org.lass.testkit.CliRun;
+import org.lass.testkit.ProjectDir;
 
 class MainTest {
-    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    static final Path PROJECT = ProjectDir.path();
     static final String EDGES = PROJECT.resolve("scenes/edges.sc").toString();
 
     @TempDir
     Path folder;
 
     /** Exit code, standard output and standard error of one in-process run. */
-    record Run(int code, String out, String err) {
-    }
-
-    static Run run(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    static CliRun run(String... args) {
+        return CliRun.of(args);
     }
 
     static RenderFlags parse(String... args) {
@@ -116,7 +108,7 @@ class MainTest {
         assertEquals(Boolean.TRUE, parse("s.sc", "-lopri").toRenderOptions().extraParameters().get("threads.lowPriority"));
     }
 
-    private static void assertOneLineError(Run run, int code, String... fragments) {
+    private static void assertOneLineError(CliRun run, int code, String... fragments) {
         assertEquals(code, run.code(), run.err());
         String[] lines = run.err().strip().split("\\R");
         assertEquals(1, lines.length, "one line: " + run.err());
@@ -180,7 +172,7 @@ class MainTest {
     @Test
     void renderPrintsTheSummaryAndWritesTheImageAtomically() throws IOException {
         Path image = folder.resolve("edges.png");
-        Run run = run("render", EDGES, "-resolution", "32", "24", "-aa", "0", "1", "-threads", "2", "-o", image.toString());
+        CliRun run = run("render", EDGES, "-resolution", "32", "24", "-aa", "0", "1", "-threads", "2", "-o", image.toString());
         assertEquals(0, run.code(), run.err());
         assertTrue(run.out().contains("resolution:"), run.out());
         assertTrue(run.out().contains("32x24"), run.out());
@@ -197,10 +189,10 @@ class MainTest {
 
     @Test
     void helpListsEveryFlagWithDefaults() {
-        Run root = run("--help");
+        CliRun root = run("--help");
         assertEquals(0, root.code());
         assertTrue(root.out().contains("render") && root.out().contains("demo"), root.out());
-        Run render = run("render", "--help");
+        CliRun render = run("render", "--help");
         assertEquals(0, render.code());
         String[] flags = {"-o", "-aa", "-resolution", "-threads", "-sampler", "-filter", "-contrast", "-samples",
             "-bucket", "-nogui", "-v", "-ipr", "-nogi", "-nocaustics", "-quick_gray", "-quick_normals", "-quick_uvs",

@@ -10,6 +10,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.features.FeatureSet;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
+import org.lass.testkit.CliRun;
 
 /**
  * A model file written by lass 0.1 before its JSON went through Jackson (made with
@@ -34,7 +35,7 @@ class OldModelTest {
         assertEquals(2.0, model.info().levelScale());
         assertEquals(Integer.valueOf(2), model.info().aaMaxDepth());
         Path png = folder.resolve("now.png");
-        MainTest.Run r = MainTest.run("render", LassRenderTest.GLASS, "-resolution", "48", "36", "-aa", "0", "2", "-filter", "gaussian", "-v", "0",
+        CliRun r = MainTest.run("render", LassRenderTest.GLASS, "-resolution", "48", "36", "-aa", "0", "2", "-filter", "gaussian", "-v", "0",
             "--adaptive", MODEL.toString(), "-o", png.toString());
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(LassRenderTest.pixels(IMAGE), LassRenderTest.pixels(png));

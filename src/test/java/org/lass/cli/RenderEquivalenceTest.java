@@ -22,10 +22,11 @@ import org.sunflow.core.parser.SCParser;
 import org.sunflow.image.Color;
 
 import picocli.CommandLine;
+import org.lass.testkit.ProjectDir;
 
 /** {@code lass render} gives exactly what Sunflow's own API gives with its bucket sampler. */
 class RenderEquivalenceTest {
-    static final Path SCENES = Path.of(System.getProperty("lass.project.dir", ".")).resolve("scenes");
+    static final Path SCENES = ProjectDir.path().resolve("scenes");
 
     @TempDir
     Path folder;

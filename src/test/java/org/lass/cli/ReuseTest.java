@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.CliRun;
 
 /**
  * A model learned at half the size renders the full size: fewer samples than full depth, a PSNR
@@ -23,14 +24,14 @@ class ReuseTest {
     @Test
     void aModelFromHalfTheSizeRendersTheFullSize() {
         Path model = folder.resolve("half.model");
-        MainTest.Run learn = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "64", "36",
+        CliRun learn = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "64", "36",
             "--learn", "--learn-share", "0.25", "--save-model", model.toString()}, AA));
         assertEquals(0, learn.code(), learn.err());
         Path full = folder.resolve("full.png");
-        MainTest.Run fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
+        CliRun fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
             "72", "--policy", "full", "-o", full.toString()}, AA));
         assertEquals(0, fullRun.code(), fullRun.err());
-        MainTest.Run reused = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
+        CliRun reused = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
             "72", "--adaptive", model.toString(), "--reference", full.toString()}, AA));
         assertEquals(0, reused.code(), reused.err());
         // Measured (cutoff matched on held-out buckets at 64x36): 7.368 of 21.102 samples per pixel (0.35) at

@@ -26,6 +26,7 @@ import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
 import org.lass.model.ModelFile;
+import org.lass.testkit.CliRun;
 
 /**
  * Mutations of lass ARFFs (a class and a score ARFF written by a tiny training render, plain and
@@ -57,7 +58,7 @@ class ArffFuzzTest {
                 if (target.equals("score")) {
                     args.addAll(List.of("--target", "score", "--classifier", "reptree"));
                 }
-                Fuzz.Run r = Fuzz.cli("training ARFF " + name, args.toArray(String[]::new));
+                CliRun r = Fuzz.cli("training ARFF " + name, args.toArray(String[]::new));
                 assertEquals(0, r.code(), r.err());
             }
         }
@@ -107,7 +108,7 @@ class ArffFuzzTest {
             if (name.startsWith("score")) {
                 args.addAll(List.of("--classifier", "reptree"));
             }
-            Fuzz.Run r = Fuzz.cli(description, args.toArray(String[]::new));
+            CliRun r = Fuzz.cli(description, args.toArray(String[]::new));
             Fuzz.tally("arff", r);
             Fuzz.check(description, r, out, inputs, mutant, file -> ModelFile.load(file), "m.model");
         } finally {

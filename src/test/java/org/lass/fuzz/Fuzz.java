@@ -34,6 +34,8 @@ import net.jqwik.api.lifecycle.PropertyExecutionResult;
 import net.jqwik.api.lifecycle.PropertyExecutor;
 import net.jqwik.api.lifecycle.PropertyLifecycleContext;
 import org.lass.cli.Main;
+import org.lass.testkit.CliRun;
+import org.lass.testkit.ProjectDir;
 
 /**
  * What the fuzz suites share: the mutations, a run of the command line in-process exactly as
@@ -43,7 +45,7 @@ import org.lass.cli.Main;
  * never a stack trace, a hang past the limit or a partial or temporary file.
  */
 final class Fuzz {
-    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", ".")).toAbsolutePath().normalize();
+    static final Path PROJECT = ProjectDir.path().toAbsolutePath().normalize();
     /** Seconds one case may take (a tiny render takes well under one). */
     static final long LIMIT_SECONDS = Long.getLong("lass.fuzz.limit", 30);
     /** Failing inputs are kept here so that a case can be rerun by hand. */
@@ -199,12 +201,6 @@ final class Fuzz {
     // ------------------------------------------------------------------ running
 
     /** Exit code and the process's standard output and error of one run. */
-    record Run(int code, String out, String err) {
-        List<String> errLines() {
-            return err.lines().filter(l -> !l.isBlank()).toList();
-        }
-    }
-
     private static final Object STREAMS = new Object();
 
     /**
@@ -212,7 +208,7 @@ final class Fuzz {
      * System.err)}), with both standard streams captured, so that whatever Sunflow or Weka print
      * directly is seen too. Fails when the run takes longer than the limit.
      */
-    static Run cli(String description, String... args) {
+    static CliRun cli(String description, String... args) {
         synchronized (STREAMS) {
             PrintStream originalOut = System.out;
             PrintStream originalErr = System.err;
@@ -225,7 +221,7 @@ final class Fuzz {
             Future<Integer> run = RUNNER.submit(() -> Main.run(args, capturedOut, capturedErr));
             try {
                 int code = run.get(LIMIT_SECONDS, TimeUnit.SECONDS);
-                return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+                return new CliRun(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
             } catch (TimeoutException e) {
                 run.cancel(true);
                 return fail("took longer than " + LIMIT_SECONDS + " s: " + description + "\n" + String.join(" ", args));
@@ -246,7 +242,7 @@ final class Fuzz {
     private static final java.util.Map<String, java.util.Map<String, Integer>> TALLY = new java.util.concurrent.ConcurrentHashMap<>();
 
     /** Counts a case's outcome: its exit code and, on failure, the kind of error (the line's first words). */
-    static void tally(String kind, Run r) {
+    static void tally(String kind, CliRun r) {
         String outcome = "exit " + r.code();
         List<String> lines = r.errLines();
         if (r.code() != 0 && !lines.isEmpty()) {
@@ -287,7 +283,7 @@ final class Fuzz {
      * checked by {@code written}; their siblings ending {@code .json} are allowed); {@code inputDir}
      * must be left without temporary files. On failure the input is kept under target/fuzz-failures.
      */
-    static void check(String description, Run r, Path outDir, Path inputDir, Path input, Written written, String... outputs)
+    static void check(String description, CliRun r, Path outDir, Path inputDir, Path input, Written written, String... outputs)
         throws IOException {
         try {
             String all = r.out() + r.err();

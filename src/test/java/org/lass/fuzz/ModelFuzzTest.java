@@ -27,6 +27,7 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
+import org.lass.testkit.CliRun;
 
 /**
  * Mutations of every shipped model ({@code models/} and the stored test model), as whole files and
@@ -88,7 +89,7 @@ class ModelFuzzTest {
         Files.write(mutant, mutated);
         String description = c + ": " + what;
         try {
-            Fuzz.Run r = Fuzz.cli(description, "render", Fuzz.PROJECT.resolve("scenes/edges.sc").toString(),
+            CliRun r = Fuzz.cli(description, "render", Fuzz.PROJECT.resolve("scenes/edges.sc").toString(),
                 "-resolution", "8", "6", "-aa", "0", "2", "-threads", "1", "-v", "0", "--adaptive", mutant.toString(),
                 "--backend", c.weka() ? "weka" : "auto", "-o", out.resolve("x.png").toString());
             Fuzz.tally("models", r);

@@ -25,6 +25,7 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
+import org.lass.testkit.CliRun;
 
 /**
  * Mutations of the stored reference images ({@code src/test/resources/reference/}) as bytes and as
@@ -88,7 +89,7 @@ class ReferenceFuzzTest {
         Files.write(mutant, mutated);
         String description = c + ": " + what;
         try {
-            Fuzz.Run r = Fuzz.cli(description, "render", Fuzz.PROJECT.resolve("scenes/" + m.group(1) + ".sc").toString(),
+            CliRun r = Fuzz.cli(description, "render", Fuzz.PROJECT.resolve("scenes/" + m.group(1) + ".sc").toString(),
                 "-resolution", m.group(2), m.group(3), "-aa", "0", "0", "-sampler", "bucket", "-threads", "1", "-v", "0",
                 "--reference", mutant.toString(), "-o", out.resolve("x.png").toString());
             Fuzz.tally("references", r);

@@ -22,6 +22,7 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
+import org.lass.testkit.CliRun;
 
 /**
  * Mutations of every shipped scene ({@code scenes/}, {@code scenes/hard/} and the test resource
@@ -124,7 +125,7 @@ class SceneFuzzTest {
             List<String> args = new ArrayList<>(List.of("render", mutant.toString(), "-resolution", "8", "6",
                 "-threads", "1", "-v", "0", "-o", out.resolve("x.png").toString()));
             args.addAll(List.of(RENDERS[c.render()]));
-            Fuzz.Run r = Fuzz.cli(description, args.toArray(String[]::new));
+            CliRun r = Fuzz.cli(description, args.toArray(String[]::new));
             Fuzz.tally("scenes", r);
             Fuzz.check(description, r, out, folder, mutant, Fuzz.IMAGE, "x.png");
         } finally {

@@ -6,32 +6,22 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.cli.Main;
 
 import picocli.CommandLine;
+import org.lass.testkit.CliRun;
 
 /** {@code lass preview} flags: checked before any window opens, one-line errors, exit codes. */
 class PreviewCommandTest {
     @TempDir
     Path folder;
 
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run lass(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    private static CliRun lass(String... args) {
+        return CliRun.of(args);
     }
 
     private static PreviewCommand parsed(String... args) {
@@ -91,7 +81,7 @@ class PreviewCommandTest {
             args[0] = "preview";
             args[1] = flags[0].startsWith("-") ? scene.toString() : "--threshold=0.1";
             System.arraycopy(flags, 0, args, 2, flags.length);
-            Run run = lass(args);
+            CliRun run = lass(args);
             assertEquals(2, run.code(), String.join(" ", args) + " -> " + run.err());
             assertTrue(run.err().startsWith("lass: error: "), run.err());
             assertEquals(1, run.err().strip().lines().count(), run.err());
@@ -101,10 +91,10 @@ class PreviewCommandTest {
 
     @Test
     void unreadableInputsFailInOneLine() {
-        Run reference = lass("preview", "--reference", folder.resolve("ref.png").toString());
+        CliRun reference = lass("preview", "--reference", folder.resolve("ref.png").toString());
         assertEquals(1, reference.code(), reference.err());
         assertTrue(reference.err().contains("ref.png"), reference.err());
-        Run model = lass("preview", "--adaptive", folder.resolve("m.model").toString());
+        CliRun model = lass("preview", "--adaptive", folder.resolve("m.model").toString());
         assertEquals(1, model.code(), model.err());
         assertTrue(model.err().contains("m.model"), model.err());
         assertEquals(1, model.err().strip().lines().count(), model.err());
@@ -116,14 +106,14 @@ class PreviewCommandTest {
     void withoutADisplayThePreviewSaysSo() throws Exception {
         Assumptions.assumeTrue(System.getenv("DISPLAY") == null, "a DISPLAY is set: this would open a window");
         Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 1);
-        Run run = lass("preview", scene.toString());
+        CliRun run = lass("preview", scene.toString());
         assertEquals(1, run.code(), run.err());
         assertTrue(run.err().contains("needs a display"), run.err());
     }
 
     @Test
     void helpListsTheFlags() {
-        Run run = lass("preview", "--help");
+        CliRun run = lass("preview", "--help");
         assertEquals(0, run.code());
         for (String flag : new String[] {"--adaptive", "--train", "--policy", "-aa", "-resolution", "--reference",
             "--threshold", "--cutoff"}) {

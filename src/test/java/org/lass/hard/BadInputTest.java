@@ -18,6 +18,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.lass.testkit.CliRun;
 
 /**
  * The one table of bad input, through the command line as a user meets it: each case gives one
@@ -67,7 +68,7 @@ class BadInputTest {
 
     @BeforeAll
     static void writeFixtures() throws IOException {
-        Hard.Run training = Hard.cli(render(EDGES, "--train", fixture("paper.model").toString(), "--folds", "3",
+        CliRun training = Hard.cli(render(EDGES, "--train", fixture("paper.model").toString(), "--folds", "3",
             "--no-select", "-aa", "0", "2", "--arff", fixture("paper.arff").toString()));
         training.ok();
         byte[] model = Files.readAllBytes(fixture("paper.model"));
@@ -331,7 +332,7 @@ class BadInputTest {
     @MethodSource("cases")
     void oneLineNonZeroExitNoFiles(Case c) throws IOException {
         String[] args = c.args().apply(out);
-        Hard.Run r = Hard.cli(args);
+        CliRun r = Hard.cli(args);
         String line = r.errorLine();
         assertEquals(c.code(), r.code(), String.join(" ", args) + "\n" + r.err());
         for (String fragment : c.fragments()) {

@@ -1,14 +1,9 @@
 package org.lass.hard;
 
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -16,7 +11,6 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
-import org.lass.cli.Main;
 import org.lass.metrics.ImageBuffer;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.RenderSession;
@@ -25,10 +19,12 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
+import org.lass.testkit.CliRun;
+import org.lass.testkit.ProjectDir;
 
 /** The hard scenes and what their tests share: in-process CLI runs, PNG pixels, summary figures. */
 final class Hard {
-    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    static final Path PROJECT = ProjectDir.path();
     static final Path SCENES = PROJECT.resolve("scenes/hard");
     static final Path BROKEN = PROJECT.resolve("src/test/resources/scenes");
     /** Label threshold of every oracle render and trained model of the hard suite. */
@@ -66,32 +62,12 @@ final class Hard {
     }
 
     /** Exit code, standard output and standard error of one in-process run. */
-    record Run(int code, String out, String err) {
-        /** The command's one error line (fails unless there is exactly one, without a stack trace). */
-        String errorLine() {
-            List<String> lines = err.lines().filter(l -> !l.isBlank()).toList();
-            assertEquals(1, lines.size(), "one error line expected:\n" + err);
-            assertTrue(lines.get(0).startsWith("lass: error: "), lines.get(0));
-            assertFalse(err.contains("\tat "), "stack trace:\n" + err);
-            return lines.get(0);
-        }
-
-        Run ok() {
-            assertEquals(0, code, err);
-            return this;
-        }
-    }
-
-    static Run cli(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-            new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    static CliRun cli(String... args) {
+        return CliRun.of(args);
     }
 
     /** {@code lass render SCENE ARGS... -v 0}. */
-    static Run render(Path scene, String... args) {
+    static CliRun render(Path scene, String... args) {
         return cli(Stream.concat(Stream.of("render", scene.toString()), Stream.concat(Stream.of(args), Stream.of("-v", "0")))
             .toArray(String[]::new));
     }

@@ -32,6 +32,7 @@ import org.lass.scene.RenderOptions;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
+import org.lass.testkit.CliRun;
 
 /**
  * Every hard scene through lass: no crash or hang, the same bytes from repeated runs and any thread
@@ -54,7 +55,7 @@ class HardScenesTest {
     @TempDir
     static Path shared;
     /** Per scene: the CLI training run (full-depth image, ARFF and model written into {@link #shared}). */
-    static final Map<String, Hard.Run> TRAINING = new HashMap<>();
+    static final Map<String, CliRun> TRAINING = new HashMap<>();
     static final StringBuilder MEASURED = new StringBuilder();
 
     @TempDir
@@ -94,7 +95,7 @@ class HardScenesTest {
     @ParameterizedTest(name = "{0}")
     @MethodSource("scenes")
     void trainsWithFiniteInstances(Hard.Scene s) throws IOException {
-        Hard.Run training = TRAINING.get(s.file()).ok();
+        CliRun training = TRAINING.get(s.file()).ok();
         assertTrue(Files.size(model(s)) > 0);
         ArffLoader loader = new ArffLoader();
         loader.setFile(arff(s).toFile());
@@ -121,7 +122,7 @@ class HardScenesTest {
         Path stock = folder.resolve("stock.png");
         Path full = folder.resolve("full.png");
         Hard.render(s.path(), "-sampler", "bucket", "-aa", "2", "2", "-o", stock.toString()).ok();
-        Hard.Run lass = Hard.render(s.path(), "--policy", "full", "-aa", "0", "2", "-o", full.toString()).ok();
+        CliRun lass = Hard.render(s.path(), "--policy", "full", "-aa", "0", "2", "-o", full.toString()).ok();
         assertArrayEquals(Files.readAllBytes(stock), Files.readAllBytes(full), s + ": full differs from stock");
         // Sunflow's own adaptive refinement and lass's contrast policy: the same bytes.
         Path stockAdaptive = folder.resolve("stock02.png");

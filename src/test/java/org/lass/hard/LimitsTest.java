@@ -17,6 +17,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
+import org.lass.testkit.CliRun;
 
 /**
  * Degenerate images and settings at their limits: tiny and odd resolutions, the lowest and highest
@@ -34,7 +35,7 @@ class LimitsTest {
     static Path shared;
     /** One model for every learned render here: thin_hair.sc at its own 48x36, aa 0 2. */
     static Path model;
-    static Hard.Run training;
+    static CliRun training;
 
     @TempDir
     Path folder;
@@ -83,7 +84,7 @@ class LimitsTest {
         Hard.render(HAIR, HardScenesTest.concat(size, "--adaptive", model.toString(), "-o", png("learned").toString())).ok();
         assertSize(png("learned"), width, height);
         Path tiny = folder.resolve("tiny.model");
-        Hard.Run train = Hard.render(HAIR, HardScenesTest.concat(size, "--train", tiny.toString(), "--folds", "3",
+        CliRun train = Hard.render(HAIR, HardScenesTest.concat(size, "--train", tiny.toString(), "--folds", "3",
             "--no-select")).ok();
         assertTrue(Hard.number(train.out(), "training instances") > 0, train.out());
         assertTrue(Files.size(tiny) > 0);
@@ -109,7 +110,7 @@ class LimitsTest {
             Hard.render(scene, HardScenesTest.concat(size, "--policy", "oracle", "-aa", "" + min, "" + max)).ok();
         }
         if (max > min && max >= 1) {
-            Hard.Run train = Hard.render(GLASS, HardScenesTest.concat(size, "-aa", "" + min, "" + max, "--train",
+            CliRun train = Hard.render(GLASS, HardScenesTest.concat(size, "-aa", "" + min, "" + max, "--train",
                 folder.resolve("m.model").toString(), "--folds", "3", "--no-select")).ok();
             Hard.render(GLASS, HardScenesTest.concat(size, "-aa", "" + min, "" + max, "--adaptive",
                 folder.resolve("m.model").toString())).ok();
@@ -121,7 +122,7 @@ class LimitsTest {
     void labelThresholdsZeroAndOne() throws IOException {
         double zero = Hard.number(Hard.render(HAIR, "--policy", "oracle", "--threshold", "0", "--reference",
             shared.resolve("hair-full.png").toString()).ok().out(), "grid samples/pixel");
-        Hard.Run atZero = Hard.render(HAIR, "--policy", "oracle", "--threshold", "0", "--reference",
+        CliRun atZero = Hard.render(HAIR, "--policy", "oracle", "--threshold", "0", "--reference",
             shared.resolve("hair-full.png").toString()).ok();
         double middle = Hard.number(Hard.render(HAIR, "--policy", "oracle", "--threshold", "0.05").ok().out(),
             "grid samples/pixel");
@@ -135,19 +136,19 @@ class LimitsTest {
 
         for (String threshold : new String[] {"0", "1"}) {
             Path m = folder.resolve("t" + threshold + ".model");
-            Hard.Run train = Hard.render(HAIR, "--train", m.toString(), "--threshold", threshold, "--folds", "3",
+            CliRun train = Hard.render(HAIR, "--train", m.toString(), "--threshold", threshold, "--folds", "3",
                 "--no-select").ok();
             assertTrue(Hard.number(train.out(), "training instances") > 0);
-            Hard.Run learned = Hard.render(HAIR, "--adaptive", m.toString(), "-o", png("t" + threshold).toString()).ok();
+            CliRun learned = Hard.render(HAIR, "--adaptive", m.toString(), "-o", png("t" + threshold).toString()).ok();
             assertTrue(Hard.number(learned.out(), "grid samples/pixel") <= full);
         }
     }
 
     @Test
     void cutoffsZeroAndOne() throws IOException {
-        Hard.Run zero = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "0", "-o", png("c0").toString()).ok();
-        Hard.Run half = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "0.5").ok();
-        Hard.Run one = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "1").ok();
+        CliRun zero = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "0", "-o", png("c0").toString()).ok();
+        CliRun half = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "0.5").ok();
+        CliRun one = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "1").ok();
         // Every probability is >= 0: cutoff 0 refines every node, which is the full render.
         assertSameImage(shared.resolve("hair-full.png"), png("c0"), "cutoff 0 is full");
         double full = Hard.number(training.ok().out(), "grid samples/pixel");
@@ -157,9 +158,9 @@ class LimitsTest {
         assertTrue(full >= s5 && s5 >= s1, full + " >= " + s5 + " >= " + s1);
         // The Weka and compiled back ends decide alike: the same image and the same samples.
         for (String cutoff : new String[] {"0.5", "1"}) {
-            Hard.Run weka = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", cutoff, "--backend", "weka",
+            CliRun weka = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", cutoff, "--backend", "weka",
                 "-o", png("weka" + cutoff).toString()).ok();
-            Hard.Run compiled = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", cutoff, "--backend",
+            CliRun compiled = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", cutoff, "--backend",
                 "compiled", "-o", png("compiled" + cutoff).toString()).ok();
             assertTrue(compiled.out().contains("compiled"), compiled.out());
             assertSameImage(png("weka" + cutoff), png("compiled" + cutoff), "weka against compiled at cutoff " + cutoff);
@@ -181,9 +182,9 @@ class LimitsTest {
             assertSameImage(png("stock02"), png("contrast"), scene.getFileName() + " -samples 4 contrast");
         }
         // The model was trained at one sample per point; it still applies (only colours differ).
-        Hard.Run learned = Hard.render(HAIR, "-samples", "3", "--adaptive", model.toString()).ok();
+        CliRun learned = Hard.render(HAIR, "-samples", "3", "--adaptive", model.toString()).ok();
         assertTrue(Hard.number(learned.out(), "grid samples/pixel") > 0);
-        Hard.Run train = Hard.render(HDR, "-samples", "2", "--train", folder.resolve("s.model").toString(),
+        CliRun train = Hard.render(HDR, "-samples", "2", "--train", folder.resolve("s.model").toString(),
             "--features", "extended", "--folds", "3", "--no-select", "--arff", folder.resolve("s.arff").toString()).ok();
         assertTrue(Hard.number(train.out(), "training instances") > 0);
         for (String line : Files.readAllLines(folder.resolve("s.arff"))) {
@@ -204,10 +205,10 @@ class LimitsTest {
         Hard.render(scene, "-threads", "1", "-o", png("a").toString()).ok();
         Hard.render(scene, "-threads", "1", "-o", png("b").toString()).ok();
         assertSameImage(png("a"), png("b"), "stock on one thread");
-        Hard.Run contrast = Hard.render(scene, "-threads", "1", "--policy", "contrast", "-o", png("c").toString()).ok();
+        CliRun contrast = Hard.render(scene, "-threads", "1", "--policy", "contrast", "-o", png("c").toString()).ok();
         assertSameImage(png("a"), png("c"), "contrast against stock on one thread");
         assertFalse(contrast.err().contains("irradiance cache"), contrast.err());
-        Hard.Run oracle = Hard.render(scene, "-threads", "1", "--policy", "oracle", "-o", png("d").toString()).ok();
+        CliRun oracle = Hard.render(scene, "-threads", "1", "--policy", "oracle", "-o", png("d").toString()).ok();
         assertTrue(oracle.err().contains("warning: ") && oracle.err().contains("irr_cache.sc uses an order-dependent"
             + " shading cache (irradiance cache)"), oracle.err());
         assertTrue(oracle.out().contains("inexact: the scene's irradiance cache depends on the tracing order"),

@@ -33,6 +33,7 @@ import org.lass.scene.Renderer;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
+import org.lass.testkit.CliRun;
 
 /**
  * The scene whose shader returns NaN and +infinity: non-finite samples are counted and reported,
@@ -45,7 +46,7 @@ class NonFiniteTest {
 
     @TempDir
     static Path shared;
-    static Hard.Run training;
+    static CliRun training;
 
     @TempDir
     Path folder;
@@ -59,17 +60,17 @@ class NonFiniteTest {
     @Test
     void lassSamplerCountsAndReportsNonFiniteSamples() {
         for (String policy : new String[] {"full", "contrast", "oracle"}) {
-            Hard.Run r = Hard.render(SCENE, "--policy", policy).ok();
+            CliRun r = Hard.render(SCENE, "--policy", policy).ok();
             assertTrue(Hard.number(r.out(), "non-finite samples") > 0, policy + ":\n" + r.out());
         }
-        Hard.Run clean = Hard.render(Hard.scene("hdr.sc"), "--policy", "full").ok();
+        CliRun clean = Hard.render(Hard.scene("hdr.sc"), "--policy", "full").ok();
         assertFalse(clean.out().contains("non-finite samples"), clean.out());
     }
 
     /** Sunflow warns once per non-finite sample; at the default verbosity lass shows a few copies only. */
     @Test
     void repeatedWarningsAreShownAFewTimes() {
-        Hard.Run r = Hard.cli("render", SCENE.toString(), "--policy", "full");
+        CliRun r = Hard.cli("render", SCENE.toString(), "--policy", "full");
         r.ok();
         long nan = r.err().lines().filter(l -> l.contains("NaN shading sample")).count();
         long inf = r.err().lines().filter(l -> l.contains("Inf shading sample")).count();

@@ -12,6 +12,7 @@ import org.lass.model.CompiledTreesBackend;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
+import org.lass.testkit.CliRun;
 
 /** {@code render --train --target score}, then {@code train} on the score ARFF, which reads its target from the header. */
 class ScoreTrainingCliTest {
@@ -33,7 +34,7 @@ class ScoreTrainingCliTest {
         assertTrue(backend.predictsScore());
 
         Path second = dir.resolve("t.model");
-        Hard.Run r = Hard.cli("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
+        CliRun r = Hard.cli("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
             "error", "--folds", "3", "--report");
         r.ok();
         assertTrue(r.out().contains("regression of the label score"), r.out());

@@ -12,9 +12,10 @@ import java.util.HexFormat;
 
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.lass.testkit.ProjectDir;
 
 class SceneLoaderTest {
-    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    static final Path PROJECT = ProjectDir.path();
     static final Path SCENES = PROJECT.resolve("scenes");
     static final Path BROKEN = PROJECT.resolve("src/test/resources/scenes");
 

@@ -5,9 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -17,7 +14,8 @@ import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.cli.Main;
+import org.lass.testkit.CliRun;
+import org.lass.testkit.ProjectDir;
 
 /**
  * {@code lass spark} on a real Spark in local mode: the image equals a local render byte for byte
@@ -26,7 +24,7 @@ import org.lass.cli.Main;
  * input ends with one line, a non-zero exit and no image.
  */
 class SparkRenderTest {
-    static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    static final Path PROJECT = ProjectDir.path();
     static final String SCENE = PROJECT.resolve("scenes/include_textured.sc").toString();
     static final String MODEL = PROJECT.resolve("models/textured_plane-j48-t0.1.model").toString();
     /** 80x60 in buckets of 16: 5x4 buckets, a wide filter so that every bucket border matters. */
@@ -35,15 +33,8 @@ class SparkRenderTest {
     @TempDir
     Path folder;
 
-    record Run(int code, String out, String err) {
-    }
-
-    static Run lass(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-            new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+    static CliRun lass(String... args) {
+        return CliRun.of(args);
     }
 
     static String[] args(String command, String scene, Path output, String[] flags, String... more) {
@@ -59,9 +50,9 @@ class SparkRenderTest {
     private void assertSameImage(String[] renderFlags, String[] sparkFlags, String name) throws Exception {
         Path local = folder.resolve(name + "-local.png");
         Path spark = folder.resolve(name + "-spark.png");
-        Run r = lass(args("render", SCENE, local, renderFlags));
+        CliRun r = lass(args("render", SCENE, local, renderFlags));
         assertEquals(0, r.code(), r.err());
-        Run s = lass(args("spark", SCENE, spark, sparkFlags, "--master", "local[2]"));
+        CliRun s = lass(args("spark", SCENE, spark, sparkFlags, "--master", "local[2]"));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark image differs");
         assertTrue(s.out().contains("executors used:"), s.out());
@@ -95,9 +86,9 @@ class SparkRenderTest {
         Path local = folder.resolve("learn-local.png");
         Path spark = folder.resolve("learn-spark.png");
         Path saved = folder.resolve("learned.model");
-        Run r = lass(args("render", SCENE, local, flags));
+        CliRun r = lass(args("render", SCENE, local, flags));
         assertEquals(0, r.code(), r.err());
-        Run s = lass(args("spark", SCENE, spark, flags, "--master", "local[2]", "--save-model", saved.toString()));
+        CliRun s = lass(args("spark", SCENE, spark, flags, "--master", "local[2]", "--save-model", saved.toString()));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), "spark --learn image differs");
         assertTrue(s.out().contains("full-depth buckets:") && s.out().contains("training on the driver:"), s.out());
@@ -132,10 +123,10 @@ class SparkRenderTest {
             "    parameter(\"transform\", Matrix4.translation(-1.5f + 0.75f * currentFrame(), 0, 0));",
             "    instance(\"ball.instance\", \"ball\");",
             "}", ""));
-        Run r = lass("render", script.toString(), "-anim", "1", "3", "-filter", "mitchell", "-v", "0", "-o",
+        CliRun r = lass("render", script.toString(), "-anim", "1", "3", "-filter", "mitchell", "-v", "0", "-o",
             folder.resolve("local.#.png").toString());
         assertEquals(0, r.code(), r.err());
-        Run s = lass("spark", script.toString(), "-anim", "1", "3", "-filter", "mitchell", "-v", "0", "--master",
+        CliRun s = lass("spark", script.toString(), "-anim", "1", "3", "-filter", "mitchell", "-v", "0", "--master",
             "local[2]", "-o", folder.resolve("spark.#.png").toString());
         assertEquals(0, s.code(), s.err());
         for (int frame = 1; frame <= 3; frame++) {
@@ -167,7 +158,7 @@ class SparkRenderTest {
             "    }",
             "}", ""));
         Path out = folder.resolve("never.png");
-        Run s = lass("spark", script.toString(), "--master", "local[1]", "-o", out.toString());
+        CliRun s = lass("spark", script.toString(), "--master", "local[1]", "-o", out.toString());
         assertEquals(1, s.code(), s.err());
         assertTrue(s.err().contains("executor_only.java failed in build() at line 11"), s.err());
         assertTrue(s.err().contains("no lamp on this executor"), s.err());
@@ -180,7 +171,7 @@ class SparkRenderTest {
     @Test
     void badInputEndsWithOneLineAndNoImage() throws Exception {
         Path out = folder.resolve("never.png");
-        Run badMaster = lass("spark", SCENE, "--master", "nowhere://x", "-v", "0", "-o", out.toString());
+        CliRun badMaster = lass("spark", SCENE, "--master", "nowhere://x", "-v", "0", "-o", out.toString());
         assertEquals(2, badMaster.code(), badMaster.err());
         assertTrue(badMaster.err().contains("unknown Spark master URL 'nowhere://x'"), badMaster.err());
 
@@ -188,26 +179,26 @@ class SparkRenderTest {
         try (java.net.ServerSocket socket = new java.net.ServerSocket(0)) {
             port = socket.getLocalPort();
         }
-        Run noExecutor = lass("spark", SCENE, "--master", "spark://127.0.0.1:" + port, "--executor-timeout", "3",
+        CliRun noExecutor = lass("spark", SCENE, "--master", "spark://127.0.0.1:" + port, "--executor-timeout", "3",
             "--conf", "spark.driver.host=127.0.0.1", "-v", "0", "-o", out.toString());
         assertEquals(1, noExecutor.code(), noExecutor.err());
         assertTrue(noExecutor.err().contains("no Spark master at spark://127.0.0.1:" + port + " registered the job"
             + " within 3 s"), noExecutor.err());
 
-        Run noOutput = lass("spark", SCENE, "--master", "local[1]");
+        CliRun noOutput = lass("spark", SCENE, "--master", "local[1]");
         assertEquals(2, noOutput.code(), noOutput.err());
         assertTrue(noOutput.err().contains("needs -o FILE"), noOutput.err());
 
-        Run missing = lass("spark", folder.resolve("missing.sc").toString(), "--master", "local[1]", "-o", out.toString());
+        CliRun missing = lass("spark", folder.resolve("missing.sc").toString(), "--master", "local[1]", "-o", out.toString());
         assertEquals(1, missing.code(), missing.err());
         assertTrue(missing.err().contains("scene file not found"), missing.err());
 
-        Run unsupported = lass("spark", SCENE, "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
+        CliRun unsupported = lass("spark", SCENE, "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
         assertEquals(2, unsupported.code(), unsupported.err());
-        Run learnWithoutCutoff = lass("spark", SCENE, "--learn", "--master", "local[1]", "-o", out.toString());
+        CliRun learnWithoutCutoff = lass("spark", SCENE, "--learn", "--master", "local[1]", "-o", out.toString());
         assertEquals(2, learnWithoutCutoff.code(), learnWithoutCutoff.err());
         assertTrue(learnWithoutCutoff.err().contains("--learn needs --cutoff"), learnWithoutCutoff.err());
-        for (Run r : List.of(badMaster, noExecutor, noOutput, missing, unsupported, learnWithoutCutoff)) {
+        for (CliRun r : List.of(badMaster, noExecutor, noOutput, missing, unsupported, learnWithoutCutoff)) {
             assertEquals(1, r.err().lines().filter(l -> l.startsWith("lass: error:")).count(), r.err());
             assertFalse(r.err().contains("\tat "), r.err());
         }

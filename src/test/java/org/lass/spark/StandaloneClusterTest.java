@@ -19,6 +19,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.CliRun;
 
 /**
  * A real standalone Spark cluster on this machine: Spark's {@code Master} and one {@code Worker}
@@ -73,9 +74,9 @@ class StandaloneClusterTest {
         Path local = folder.resolve("local.png");
         Path cluster = folder.resolve("cluster.png");
         String[] flags = {"-filter", "mitchell", "-aa", "0", "1"};
-        SparkRenderTest.Run r = SparkRenderTest.lass(SparkRenderTest.args("render", SparkRenderTest.SCENE, local, flags));
+        CliRun r = SparkRenderTest.lass(SparkRenderTest.args("render", SparkRenderTest.SCENE, local, flags));
         assertEquals(0, r.code(), r.err());
-        SparkRenderTest.Run s = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, cluster, flags,
+        CliRun s = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, cluster, flags,
             "--master", "spark://127.0.0.1:" + masterPort, "--executor-timeout", "90",
             "--conf", "spark.jars=" + appJar, "--conf", "spark.driver.host=127.0.0.1",
             "--conf", "spark.driver.bindAddress=127.0.0.1", "--conf", "spark.executor.memory=512m"));

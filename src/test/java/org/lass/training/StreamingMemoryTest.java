@@ -13,6 +13,7 @@ import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.ProjectDir;
 
 /**
  * The training pass streams: a training render whose instances, held in memory, would need several
@@ -27,7 +28,7 @@ class StreamingMemoryTest {
     @Test
     @Timeout(value = 5, unit = TimeUnit.MINUTES)
     void trainingRenderRunsInASmallHeap() throws IOException, InterruptedException {
-        Path project = Path.of(System.getProperty("lass.project.dir", "."));
+        Path project = ProjectDir.path();
         Path model = folder.resolve("m.model");
         Path log = folder.resolve("log.txt");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
