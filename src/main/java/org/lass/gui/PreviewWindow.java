@@ -76,7 +76,7 @@ import org.sunflow.system.UI;
  * before the window goes away, so no thread is left behind. Public methods may be called from
  * any thread (the screenshot tool drives the window through them).
  */
-public final class PreviewWindow {
+public final class PreviewWindow implements PreviewDriver {
     private static final int REFRESH_MILLIS = 100;
     /** Packed RGB of the error line's highlight (no AWT object in a static field: see requireDisplay). */
     private static final int ERROR_LINE = 0xffc0c0;

@@ -112,7 +112,7 @@ public final class PreviewScreenshotMain {
         Robot robot = new Robot();
         PreviewRequest request = new PreviewRequest(scene, choice(policy), resolution, aa, threads);
         String referenceName = referencePath == null ? null : referencePath.getFileName().toString();
-        PreviewWindow shown;
+        PreviewDriver shown;
         if (attached) {
             shown = renderAttached(request, out, reference, referenceName);
         } else if (tour) {
@@ -146,7 +146,7 @@ public final class PreviewScreenshotMain {
         };
     }
 
-    private static void awaitDone(PreviewWindow window, PreviewModel model) throws InterruptedException {
+    private static void awaitDone(PreviewDriver window, PreviewModel model) throws InterruptedException {
         if (!window.awaitRender(RENDER_TIMEOUT_MILLIS)) {
             throw new IllegalStateException("the render did not finish within " + RENDER_TIMEOUT_MILLIS + " ms");
         }
@@ -156,7 +156,7 @@ public final class PreviewScreenshotMain {
     }
 
     /** The image view at 1:1, then a heatmap view. */
-    private static void views(PreviewWindow window, Robot robot, Path out, PreviewModel.View view) throws Exception {
+    private static void views(PreviewDriver window, Robot robot, Path out, PreviewModel.View view) throws Exception {
         awaitDone(window, window.model());
         PreviewModel model = window.model();
         window.zoomActual();
@@ -175,7 +175,7 @@ public final class PreviewScreenshotMain {
     }
 
     /** What a user does in the window, step by step (see the class comment). */
-    private static void tour(PreviewWindow window, Robot robot, Path scene, Path out, String[] edit,
+    private static void tour(PreviewDriver window, Robot robot, Path scene, Path out, String[] edit,
             PolicyChoice comparePolicy, int[] inspect, boolean inspectB) throws Exception {
         PreviewModel model = window.model();
         System.out.println("empty editor at start: " + window.editorText().isEmpty());
@@ -250,7 +250,7 @@ public final class PreviewScreenshotMain {
     }
 
     /** Writes NAME.png (the image area), NAME-picture.png (what it draws, unscaled) and NAME.zoom. */
-    private static void shoot(PreviewWindow window, Robot robot, Path out, String name) throws IOException {
+    private static void shoot(PreviewDriver window, Robot robot, Path out, String name) throws IOException {
         ZoomState zoom = window.zoomState();
         BufferedImage picture = window.shownPicture();
         ImageIo.writePng(capture(robot, window.imageAreaOnScreen()), out.resolve(name + ".png"));
@@ -264,7 +264,7 @@ public final class PreviewScreenshotMain {
      * render call, the window only attached; writes what the caller's display captured as
      * {@code captured.png}.
      */
-    private static PreviewWindow renderAttached(PreviewRequest request, Path out, ImageBuffer reference,
+    private static PreviewDriver renderAttached(PreviewRequest request, Path out, ImageBuffer reference,
             String referenceName) throws IOException {
         LassSampler.register();
         LoadedScene scene = SceneLoader.load(request.scene());
@@ -273,7 +273,7 @@ public final class PreviewScreenshotMain {
         RenderSession session = new RenderSession(request.policy().policyName(),
                 request.policy().factory(settings.aaMin(), settings.aaMax())).register();
         scene.apply(new RenderOptions().parameter(RenderSession.OPTION, session.id()));
-        PreviewWindow window = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
+        PreviewDriver window = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
         CapturingDisplay display = new CapturingDisplay(window.display());
         try {
             RenderStats stats = Renderer.render(scene, display);

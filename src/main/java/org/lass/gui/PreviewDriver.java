@@ -1,0 +1,112 @@
+package org.lass.gui;
+
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+
+import org.lass.scene.RenderStats;
+import org.sunflow.core.Display;
+
+/**
+ * What a program may do with a preview window from outside, as a user would with the mouse and
+ * keyboard: the screenshot tool and the real-window tests drive {@link PreviewWindow} through this
+ * and nothing else. Every method may be called from any thread.
+ */
+public interface PreviewDriver {
+    /** The model the window draws (policy A). */
+    PreviewModel model();
+
+    /** The second render of a comparison. */
+    PreviewModel modelB();
+
+    /** The comparison of the two renders. */
+    CompareModel compare();
+
+    /** The window's console. */
+    ConsoleModel console();
+
+    /** The display a caller-driven render writes into ({@link PreviewWindow#attach}). */
+    Display display();
+
+    /** The caller-driven render returned; {@code stats} may be null when unknown. */
+    void renderFinished(RenderStats stats);
+
+    /** The caller-driven render failed with this reason. */
+    void renderFailed(String reason);
+
+    /** Renders the editor's text with the chosen policy (as Render does). */
+    void renderCurrent();
+
+    /** Renders the editor's text with policies {@code a} and {@code b} side by side (as Compare does). */
+    void compare(PolicyChoice a, PolicyChoice b);
+
+    /** The compare mode (as the mode selector does). */
+    void setCompareMode(CompareModel.Mode mode);
+
+    /** The policy chosen in the policy box (Render's). */
+    PolicyChoice policy();
+
+    /** Waits until the current own jobs ended (at most {@code millis}, 0 forever); true when they did. */
+    boolean awaitRender(long millis) throws InterruptedException;
+
+    /** Switches the view (as the view selector does). */
+    void setView(PreviewModel.View view);
+
+    /** Writes the image (8-bit PNG with alpha) atomically. */
+    void saveImage(Path target) throws IOException;
+
+    /** The editor's text. */
+    String editorText();
+
+    /** Replaces the editor's text (as typing would). */
+    void setEditorText(String text);
+
+    /** Opens {@code file} into the editor (as Open does, without rendering). */
+    void loadEditor(Path file);
+
+    /** Saves the editor's text to {@code target} atomically (as Save As does). */
+    void saveSceneAs(Path target) throws IOException;
+
+    /** Builds the editor's scene (as Build does) and waits; returns the error, or null. */
+    String build() throws InterruptedException;
+
+    /** The editor line highlighted as an error (1-based), or 0. */
+    int highlightedLine();
+
+    /** Fits the image into the image area (as Fit does). */
+    void zoomFit();
+
+    /** One image pixel per screen pixel (as 1:1 does). */
+    void zoomActual();
+
+    /** A copy of the zoom as painted now. */
+    ZoomState zoomState();
+
+    /** The picture the image area shows now (view or comparison), unscaled. */
+    BufferedImage shownPicture();
+
+    /** Inspects pixel ({@code x}, {@code y}) of {@code target} (as a click does) and waits for the report. */
+    PixelInspector.PixelReport inspectAndWait(PreviewModel target, int x, int y) throws InterruptedException;
+
+    /** The image area's rectangle on screen (the whole viewport of the zoom). */
+    Rectangle imageAreaOnScreen();
+
+    /** The screen rectangle where the picture is drawn (the part of the image area it covers). */
+    Rectangle viewAreaOnScreen();
+
+    /** The window's rectangle on screen. */
+    Rectangle windowOnScreen();
+
+    /** Resizes the window (the image area grows with it). */
+    void setWindowSize(int width, int height);
+
+    /** Closes the window (as its close button does). */
+    void close();
+
+    /** Waits until the window is closed (by the user or {@link #close()}). */
+    void awaitClosed() throws InterruptedException;
+
+    /** Waits at most {@code millis} for the window to close; true when it did. */
+    boolean awaitClosed(long millis) throws InterruptedException;
+}
