@@ -48,11 +48,8 @@ import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.WindowConstants;
-import javax.swing.event.DocumentEvent;
-import javax.swing.event.DocumentListener;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import javax.swing.text.BadLocationException;
-import javax.swing.text.DefaultHighlighter;
 
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
@@ -78,8 +75,6 @@ import org.sunflow.system.UI;
  */
 public final class PreviewWindow implements PreviewDriver {
     private static final int REFRESH_MILLIS = 100;
-    /** Packed RGB of the error line's highlight (no AWT object in a static field: see requireDisplay). */
-    private static final int ERROR_LINE = 0xffc0c0;
 
     private final PreviewModel model;
     private final PreviewModel modelB = new PreviewModel();
@@ -94,14 +89,13 @@ public final class PreviewWindow implements PreviewDriver {
     private volatile PreviewRequest request;
     private volatile boolean comparing;
     private volatile PixelInspector.PixelReport lastInspection;
-    private SceneDocument document = SceneDocument.untitled();
     private boolean editable = true;
     private boolean renderFileItself;
     private PrintStream consoleStream;
     private PrintStream previousLogStream;
 
     private JFrame frame;
-    private JTextArea editor;
+    private SceneEditor sceneEditor;
     private JTextArea consoleArea;
     private JTextArea inspectorArea;
     private JTabbedPane tabs;
@@ -122,8 +116,6 @@ public final class PreviewWindow implements PreviewDriver {
     private long shownConsole = -1;
     private String shownFailure;
     private boolean updatingViews;
-    private boolean loadingEditor;
-    private Object errorHighlight;
 
     private PreviewWindow(PreviewModel model, PreviewRenderer renderer, Display display, RenderSession attachedSession,
             PreviewRequest request) {
@@ -259,27 +251,8 @@ public final class PreviewWindow implements PreviewDriver {
             imagePanel.onZoom(() -> refresh(true));
             bindZoomKeys();
 
-            editor = new JTextArea(document.text());
-            editor.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
-            editor.setTabSize(4);
-            editor.setEditable(editable);
-            editor.getDocument().addDocumentListener(new DocumentListener() {
-                @Override
-                public void insertUpdate(DocumentEvent e) {
-                    edited();
-                }
-
-                @Override
-                public void removeUpdate(DocumentEvent e) {
-                    edited();
-                }
-
-                @Override
-                public void changedUpdate(DocumentEvent e) {
-                    edited();
-                }
-            });
-            JScrollPane editorScroll = new JScrollPane(editor);
+            sceneEditor = new SceneEditor(editable, this::refreshTitle);
+            JScrollPane editorScroll = new JScrollPane(sceneEditor.area());
             editorScroll.setPreferredSize(new Dimension(330, 400));
 
             consoleArea = new JTextArea(6, 60);
@@ -663,6 +636,7 @@ public final class PreviewWindow implements PreviewDriver {
         AtomicReference<PreviewRequest> next = new AtomicReference<>();
         onEdt(() -> {
             PreviewRequest base = request.withPolicy(policy);
+            SceneDocument document = sceneEditor.document();
             if (editable && !renderFileItself && (!document.text().isBlank() || document.file() != null)) {
                 next.set(base.withSource(document.snapshot()));
             } else if (base.scene() != null) {
@@ -709,22 +683,19 @@ public final class PreviewWindow implements PreviewDriver {
     /** The editor's text. */
     public String editorText() {
         AtomicReference<String> text = new AtomicReference<>();
-        onEdt(() -> text.set(editor.getText()));
+        onEdt(() -> text.set(sceneEditor.text()));
         return text.get();
     }
 
     /** Replaces the editor's text (as typing would). */
     public void setEditorText(String text) {
-        onEdt(() -> {
-            editor.setText(text);
-            editor.setCaretPosition(0);
-        });
+        onEdt(() -> sceneEditor.setText(text));
     }
 
     /** The scene in the editor. */
     public SceneDocument document() {
         AtomicReference<SceneDocument> d = new AtomicReference<>();
-        onEdt(() -> d.set(document));
+        onEdt(() -> d.set(sceneEditor.document()));
         return d.get();
     }
 
@@ -739,42 +710,18 @@ public final class PreviewWindow implements PreviewDriver {
                 request = request.withScene(file);
                 renderFileItself = true;
                 console.lass(e.getMessage());
-                loadingEditor = true;
-                try {
-                    editor.setEditable(false);
-                    editor.setText("% " + e.getMessage() + "\n% Render renders the file itself.");
-                } finally {
-                    loadingEditor = false;
-                }
+                sceneEditor.showNote("% " + e.getMessage() + "\n% Render renders the file itself.");
             }
         });
     }
 
     private void setDocument(SceneDocument next) {
-        document = next;
+        sceneEditor.show(next);
         renderFileItself = false;
-        loadingEditor = true;
-        try {
-            editor.setEditable(editable);
-            editor.setText(next.text());
-            editor.setCaretPosition(0);
-        } finally {
-            loadingEditor = false;
-        }
-        clearErrorLine();
         if (next.file() != null) {
             request = request.withScene(next.file());
         }
         refresh(true);
-    }
-
-    private void edited() {
-        if (loadingEditor) {
-            return;
-        }
-        document.setText(editor.getText());
-        clearErrorLine();
-        refreshTitle();
     }
 
     /** Saves the editor's text to {@code target} atomically (as Save As does). */
@@ -782,7 +729,7 @@ public final class PreviewWindow implements PreviewDriver {
         AtomicReference<IOException> failure = new AtomicReference<>();
         onEdt(() -> {
             try {
-                document.saveAs(target);
+                sceneEditor.document().saveAs(target);
                 request = request.withScene(target);
                 console.lass("saved " + target);
                 refreshTitle();
@@ -817,7 +764,7 @@ public final class PreviewWindow implements PreviewDriver {
         requireOwn();
         CompletableFuture<String> result = new CompletableFuture<>();
         AtomicReference<SceneText> text = new AtomicReference<>();
-        onEdt(() -> text.set(document.snapshot()));
+        onEdt(() -> text.set(sceneEditor.document().snapshot()));
         renderer.submit(() -> {
             String problem = null;
             try {
@@ -831,10 +778,10 @@ public final class PreviewWindow implements PreviewDriver {
             String shown = problem;
             SwingUtilities.invokeLater(() -> {
                 if (shown == null) {
-                    clearErrorLine();
+                    sceneEditor.clearErrorLine();
                     model.setMessage("built " + text.get().name());
                 } else {
-                    highlightLine(SceneText.lineOf(shown, text.get().text()));
+                    sceneEditor.highlightLine(SceneText.lineOf(shown, text.get().text()));
                     model.setMessage("build failed: " + shown);
                 }
             });
@@ -846,43 +793,12 @@ public final class PreviewWindow implements PreviewDriver {
     /** The editor line highlighted as an error (1-based), or 0. */
     public int highlightedLine() {
         AtomicReference<Integer> line = new AtomicReference<>(0);
-        onEdt(() -> {
-            if (errorHighlight != null) {
-                try {
-                    int start = ((javax.swing.text.Highlighter.Highlight) errorHighlight).getStartOffset();
-                    line.set(editor.getLineOfOffset(start) + 1);
-                } catch (BadLocationException e) {
-                    line.set(0);
-                }
-            }
-        });
+        onEdt(() -> line.set(sceneEditor.highlightedLine()));
         return line.get();
     }
 
-    private void highlightLine(int line) {
-        clearErrorLine();
-        if (line <= 0 || line > editor.getLineCount()) {
-            return;
-        }
-        try {
-            int start = editor.getLineStartOffset(line - 1);
-            int end = editor.getLineEndOffset(line - 1);
-            errorHighlight = editor.getHighlighter().addHighlight(start, Math.max(start + 1, end),
-                    new DefaultHighlighter.DefaultHighlightPainter(new Color(ERROR_LINE)));
-            editor.setCaretPosition(start);
-        } catch (BadLocationException e) {
-            errorHighlight = null;
-        }
-    }
-
-    private void clearErrorLine() {
-        if (errorHighlight != null) {
-            editor.getHighlighter().removeHighlight(errorHighlight);
-            errorHighlight = null;
-        }
-    }
-
     private boolean confirmDiscard(String what) {
+        SceneDocument document = sceneEditor.document();
         if (!editable || !document.isDirty() || !frame.isShowing()) {
             return true;
         }
@@ -901,8 +817,9 @@ public final class PreviewWindow implements PreviewDriver {
         if (!confirmDiscard("open another scene")) {
             return;
         }
-        JFileChooser chooser = new JFileChooser(document.file() != null
-                ? document.file().toAbsolutePath().getParent().toFile() : new java.io.File("."));
+        Path current = sceneEditor.document().file();
+        JFileChooser chooser = new JFileChooser(current != null
+                ? current.toAbsolutePath().getParent().toFile() : new java.io.File("."));
         chooser.setFileFilter(new FileNameExtensionFilter("Sunflow scenes (.sc, .java)", "sc", "java"));
         if (chooser.showOpenDialog(frame) == JFileChooser.APPROVE_OPTION) {
             Path scene = chooser.getSelectedFile().toPath();
@@ -917,7 +834,7 @@ public final class PreviewWindow implements PreviewDriver {
     }
 
     private void saveScene(boolean choose) {
-        Path target = document.file();
+        Path target = sceneEditor.document().file();
         if (choose || target == null) {
             JFileChooser chooser = new JFileChooser(target != null ? target.toAbsolutePath().getParent().toFile()
                     : new java.io.File("."));
@@ -1204,7 +1121,7 @@ public final class PreviewWindow implements PreviewDriver {
         wipeSlider.setVisible(comparing && compare.mode() == CompareModel.Mode.WIPE);
         String failure = model.state() == PreviewModel.RenderState.FAILED ? model.message() : null;
         if (failure != null && !failure.equals(shownFailure)) {
-            highlightLine(SceneText.lineOf(failure, document.text()));
+            sceneEditor.highlightLine(SceneText.lineOf(failure, sceneEditor.document().text()));
         }
         shownFailure = failure;
         imagePanel.repaint();
@@ -1214,7 +1131,7 @@ public final class PreviewWindow implements PreviewDriver {
         String title = model.title();
         String prefix = renderer == null ? "lass render - " : "lass preview - ";
         if (renderer != null && editable) {
-            frame.setTitle(prefix + document.title() + (title.contains(" - ") ? " - "
+            frame.setTitle(prefix + sceneEditor.document().title() + (title.contains(" - ") ? " - "
                     + title.substring(title.indexOf(" - ") + 3) : ""));
         } else if (!title.isEmpty()) {
             frame.setTitle(prefix + title);
