@@ -88,7 +88,7 @@ public final class PreviewWindow implements PreviewDriver {
     private final List<PolicyChoice> policies = new ArrayList<>();
     private volatile PreviewRequest request;
     private volatile boolean comparing;
-    private volatile PixelInspector.PixelReport lastInspection;
+    private final PixelInspection inspection;
     private boolean editable = true;
     private boolean renderFileItself;
     private PrintStream consoleStream;
@@ -125,6 +125,7 @@ public final class PreviewWindow implements PreviewDriver {
         this.attachedSession = attachedSession;
         this.request = request;
         this.compare = new CompareModel(model, modelB);
+        this.inspection = new PixelInspection(renderer, this::setInspectorText);
         if (renderer != null) {
             renderer.log(console::lass);
         }
@@ -921,21 +922,8 @@ public final class PreviewWindow implements PreviewDriver {
     }
 
     private void pixelClicked(int x, int y) {
-        PreviewModel target = model;
-        int px = x;
-        if (comparing) {
-            CompareModel.Mode mode = compare.mode();
-            int width = model.width();
-            if (mode == CompareModel.Mode.B) {
-                target = modelB;
-            } else if (mode == CompareModel.Mode.SIDE_BY_SIDE && x >= width + CompareModel.GAP) {
-                target = modelB;
-                px = x - width - CompareModel.GAP;
-            } else if (mode == CompareModel.Mode.WIPE && x >= CompareModel.wipeColumn(compare.wipe(), width)) {
-                target = modelB;
-            }
-        }
-        inspect(target, px, y);
+        PixelInspection.Pick pick = PixelInspection.pick(x, y, comparing, compare, model, modelB);
+        inspection.inspect(pick.target(), pick.x(), pick.y());
     }
 
     /**
@@ -943,7 +931,7 @@ public final class PreviewWindow implements PreviewDriver {
      * report; null when that render cannot be inspected (none yet, not finished, Sunflow's ipr).
      */
     public PixelInspector.PixelReport inspectAndWait(PreviewModel target, int x, int y) throws InterruptedException {
-        CompletableFuture<PixelInspector.PixelReport> done = inspect(target, x, y);
+        CompletableFuture<PixelInspector.PixelReport> done = inspection.inspect(target, x, y);
         try {
             return done.get(60, TimeUnit.SECONDS);
         } catch (java.util.concurrent.ExecutionException | java.util.concurrent.TimeoutException e) {
@@ -951,37 +939,9 @@ public final class PreviewWindow implements PreviewDriver {
         }
     }
 
-    private CompletableFuture<PixelInspector.PixelReport> inspect(PreviewModel target, int x, int y) {
-        CompletableFuture<PixelInspector.PixelReport> done = new CompletableFuture<>();
-        if (renderer == null || x >= target.width() || y >= target.height()) {
-            done.complete(null);
-            return done;
-        }
-        PixelInspector.Source source = renderer.inspectable(target);
-        if (source == null) {
-            setInspectorText("Pixel (" + x + ", " + y + "): only a finished render with lass's sampler can be inspected.");
-            done.complete(null);
-            return done;
-        }
-        setInspectorText("Inspecting pixel (" + x + ", " + y + ") ...");
-        int renderSamples = target.samplesAt(x, y);
-        renderer.submit(() -> {
-            try {
-                PixelInspector.PixelReport report = PixelInspector.inspect(source, x, y);
-                lastInspection = report;
-                setInspectorText(report.text(renderSamples));
-                done.complete(report);
-            } catch (RuntimeException | LinkageError e) {
-                setInspectorText("The inspector failed: " + PreviewRenderer.oneLine(e));
-                done.complete(null);
-            }
-        });
-        return done;
-    }
-
     /** The last inspector report, or null. */
     public PixelInspector.PixelReport lastInspection() {
-        return lastInspection;
+        return inspection.last();
     }
 
     private void setInspectorText(String text) {
