@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.lang.management.ManagementFactory;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -93,18 +92,7 @@ class CompiledJ48BackendTest {
         CompiledJ48Backend compiled = CompiledJ48Backend.compile(train(data, ""), new Instances(data, 0));
         assertSame(compiled, compiled.copyForThread());
         double[][] inputs = probes(data, FeatureSchema.of(FeatureSet.PAPER), 1024, 1);
-        com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
-        long id = Thread.currentThread().getId();
-        double sum = 0;
-        for (int i = 0; i < 200_000; i++) {
-            sum += compiled.probabilityOfRefine(inputs[i & 1023]);
-        }
-        long before = threads.getThreadAllocatedBytes(id);
-        for (int i = 0; i < 1_000_000; i++) {
-            sum += compiled.probabilityOfRefine(inputs[i & 1023]);
-        }
-        long allocated = threads.getThreadAllocatedBytes(id) - before;
-        assertTrue(sum > 0);
+        long allocated = QueryAllocation.overAMillionQueries(compiled, inputs);
         // 1e6 queries: anything per query would be >= 16 MB; allow a little for the JIT and the bean itself.
         assertTrue(allocated < 200_000, "allocated " + allocated + " bytes over 1e6 queries");
     }

@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.lang.management.ManagementFactory;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
@@ -196,18 +195,7 @@ class CompiledTreesBackendTest {
         CompiledTreesBackend compiled = CompiledTreesBackend.compile(forest, new Instances(data, 0));
         assertSame(compiled, compiled.copyForThread());
         double[][] inputs = probes(forest, data, 1024, 1);
-        com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
-        long id = Thread.currentThread().getId();
-        double sum = 0;
-        for (int i = 0; i < 200_000; i++) {
-            sum += compiled.probabilityOfRefine(inputs[i & 1023]);
-        }
-        long before = threads.getThreadAllocatedBytes(id);
-        for (int i = 0; i < 1_000_000; i++) {
-            sum += compiled.probabilityOfRefine(inputs[i & 1023]);
-        }
-        long allocated = threads.getThreadAllocatedBytes(id) - before;
-        assertTrue(sum > 0);
+        long allocated = QueryAllocation.overAMillionQueries(compiled, inputs);
         assertTrue(allocated < 200_000, "allocated " + allocated + " bytes over 1e6 queries");
     }
 }
