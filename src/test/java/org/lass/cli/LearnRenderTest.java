@@ -7,14 +7,15 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.zip.ZipFile;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.model.ModelFile;
-import java.util.List;
 import org.lass.sampling.LearnPatches;
 import org.lass.sampling.SamplerSettings;
+import org.lass.testkit.CliRun;
 
 /**
  * {@code render --learn} through the command line: its full-depth patches are a {@code full}
@@ -35,10 +36,10 @@ class LearnRenderTest {
     @TempDir
     static Path shared;
     static Path full;
-    static MainTest.Run fullRun;
+    static CliRun fullRun;
     static Path learned;
     static Path model;
-    static MainTest.Run learnRun;
+    static CliRun learnRun;
 
     @TempDir
     Path folder;
@@ -61,7 +62,7 @@ class LearnRenderTest {
     @Test
     void fullDepthPatchesAreFullAndTheRestIsTheSavedModelsAdaptiveRender() throws IOException {
         Path adaptive = folder.resolve("adaptive.png");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "-o", adaptive.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         // The cutoff the render used travels with the model.
@@ -76,7 +77,7 @@ class LearnRenderTest {
     void sameImageAndModelWithOneAndTwoThreads() throws IOException {
         Path image = folder.resolve("one-thread.png");
         Path oneThreadModel = folder.resolve("one-thread.model");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
             Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", oneThreadModel.toString(), "-threads", "1", "-o",
             image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
@@ -111,7 +112,7 @@ class LearnRenderTest {
         // The default share on an image this small: the probe's possible saving (a few thousand samples) cannot pay
         // for training, so the render traces the probe alone and renders every bucket with the rule.
         Path ruled = folder.resolve("ruled.png");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o",
             ruled.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule: learning would not pay for itself"), r.out());
@@ -120,7 +121,7 @@ class LearnRenderTest {
             r.out());
         assertFalse(r.out().contains("training:"), r.out());
         Path contrast = folder.resolve("contrast.png");
-        MainTest.Run c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
+        CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
         int probe = org.lass.sampling.LearnBudget.PROBE;
@@ -138,14 +139,14 @@ class LearnRenderTest {
         // this render: those equal full depth, the pixels away from them --adaptive with the re-matched model.
         Path matched = folder.resolve("matched.png");
         Path rematched = folder.resolve("rematched.model");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
             matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(line(r.out(), "quality match").contains("on 24 held-out full-depth patches"), r.out());
         assertFalse(r.out().contains("training:"), r.out());
         Path again = folder.resolve("again.png");
-        MainTest.Run a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
+        CliRun a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
             rematched.toString(), "-o", again.toString()}, SMALL));
         assertEquals(0, a.code(), a.err());
         String cutoff = line(r.out(), "quality match").replaceAll("^cutoff ([0-9.]+) .*", "$1");
@@ -222,7 +223,7 @@ class LearnRenderTest {
         String empty = MainTest.PROJECT.resolve("scenes/hard/empty.sc").toString();
         Path image = folder.resolve("empty.png");
         Path saved = folder.resolve("empty.model");
-        MainTest.Run r = MainTest.run(LassRenderTest.concat(new String[] {"render", empty, "--learn", "--learn-share",
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", empty, "--learn", "--learn-share",
             "0.5", "--save-model", saved.toString(), "-o", image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(line(r.out(), "note").contains("never refines"), r.out());
