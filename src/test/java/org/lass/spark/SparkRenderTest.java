@@ -195,7 +195,7 @@ class SparkRenderTest {
 
         CliRun unsupported = lass("spark", SCENE, "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
         assertEquals(2, unsupported.code(), unsupported.err());
-        for (Run r : List.of(badMaster, noExecutor, noOutput, missing, unsupported)) {
+        for (CliRun r : List.of(badMaster, noExecutor, noOutput, missing, unsupported)) {
             assertEquals(1, r.err().lines().filter(l -> l.startsWith("lass: error:")).count(), r.err());
             assertFalse(r.err().contains("\tat "), r.err());
         }
