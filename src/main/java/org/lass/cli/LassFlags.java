@@ -102,8 +102,9 @@ public final class LassFlags {
 
     @Option(names = "--learn-share", paramLabel = "F",
         description = "With --learn (or --adaptive --match): share of the image's pixels traced at full depth first, in "
-            + "8x8-pixel patches spread over the image, in (0, 1). Default: 0.03, but at least 32 patches and at most 96: "
-            + "half train, half set the cutoff. (lass spark --learn: the share of whole buckets, default 0.1.)")
+            + "8x8-pixel patches spread over the image, in (0, 1): half train, half set the cutoff. Default: up to 0.03 "
+            + "(32 to 96 patches), as many as a probe of 8 finds the learning pays for against Sunflow's rule, or none "
+            + "(the rule renders every bucket).")
     Double learnShare;
 
     @Option(names = "--match", description = "With --adaptive: set the model's cutoff in this render, as --learn does "
