@@ -134,7 +134,8 @@ public final class LassFlags {
     Path heatmap;
 
     @Option(names = "--reference", paramLabel = "FILE",
-        description = "Compare the render with this image (PNG): RMSE, PSNR, largest pixel error, visible errors.")
+        description = "Compare the render with this image (PNG): RMSE, PSNR, largest pixel error, visible errors. With "
+            + "-anim, a # in its name is the frame number, as in -o's.")
     Path reference;
 
     @Option(names = "--preview", description = "Show the render in a live preview window.")

@@ -107,10 +107,19 @@ public final class RenderCommand implements Callable<Integer> {
             throw new UsageException("--preview shows one render: leave it out with -anim");
         }
         setUp();
+        // A reference with a # is one image per frame, numbered as -o's.
+        Path referencePattern = lassFlags.reference;
+        boolean perFrame = referencePattern != null && referencePattern.getFileName().toString().contains("#");
+        if (perFrame) {
+            lassFlags.reference = framePath(referencePattern, start);
+        }
         LassRun first = new LassRun(lassFlags);
         first.validate(flags);
         List<Result> results = new ArrayList<>();
         for (int frame = start; frame <= end; frame++) {
+            if (perFrame) {
+                lassFlags.reference = framePath(referencePattern, frame);
+            }
             LassRun lass = frame == start ? first : LassRun.reusing(lassFlags, first, start);
             if (frame > start) {
                 lass.validate(flags);

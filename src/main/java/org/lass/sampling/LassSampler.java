@@ -128,10 +128,6 @@ public final class LassSampler implements ImageSampler {
                                      int threadCount, Progress progress) {
         SamplerSettings s = settings;
         List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
-        if (patches.isEmpty()) {
-            return new IllegalStateException("no learning patch fits in a " + s.imageWidth + "x" + s.imageHeight
-                + " image with " + s.bucketSize + "-pixel buckets");
-        }
         PatchSamples traced = new PatchSamples();
         int probe = Math.min(LearnBudget.PROBE, patches.size());
         List<org.lass.grid.SampleGrid> probeGrids = new ArrayList<>();

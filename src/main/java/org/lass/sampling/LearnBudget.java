@@ -134,7 +134,7 @@ public final class LearnBudget {
         long fixedCost = trains ? TRAINING_SAMPLES : TRAINING_SAMPLES / 5;
         double left = SHARE_OF_SAVING * possibleSaving - fixedCost;
         int patches;
-        if (left <= 0 || maxPatches < MIN_PATCHES) {
+        if (left <= 0 || maxPatches < MIN_PATCHES || probe.isEmpty()) {
             patches = 0;
         } else {
             double affordable = costPerPatch > 0 ? left / costPerPatch : maxPatches;

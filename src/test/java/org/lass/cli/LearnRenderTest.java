@@ -134,6 +134,21 @@ class LearnRenderTest {
     }
 
     @Test
+    void anImageWithNoRoomForAPatchRendersWithTheRule() throws IOException {
+        String[] tiny = {"-resolution", "12", "10", "-aa", "0", "2", "-v", "0"};
+        Path image = folder.resolve("tiny.png");
+        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o", image.toString()},
+            tiny));
+        assertEquals(0, r.code(), r.err());
+        assertTrue(line(r.out(), "policy").contains("learning would not pay for itself"), r.out());
+        Path contrast = folder.resolve("tiny-contrast.png");
+        CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
+            contrast.toString()}, tiny));
+        assertEquals(0, c.code(), c.err());
+        assertArrayEquals(LassRenderTest.pixels(contrast), LassRenderTest.pixels(image));
+    }
+
+    @Test
     void matchSetsASavedModelsCutoffInTheRender() throws IOException {
         // A model made elsewhere (here: the one learned above at cutoff 0.4), its cutoff matched on full-depth patches of
         // this render: those equal full depth, the pixels away from them --adaptive with the re-matched model.

@@ -280,9 +280,6 @@ class BadInputTest {
                 "needs --learn"),
             new Case("--save-model without --learn", 2, o -> render(EDGES, "--save-model", o.resolve("m.model").toString()),
                 "--save-model", "needs --learn"),
-            new Case("learning share leaves no training bucket", 2, o -> render(EDGES, "--learn", "-aa", "0", "2",
-                "--save-model", o.resolve("m.model").toString(), "-o", o.resolve("x.png").toString()),
-                "leaves no training bucket", "32x24"),
             new Case("learning at one depth", 2, o -> render(EDGES, "--learn", "-aa", "0", "0"), "nothing to learn"),
             new Case("learning with a class cutoff above 1", 2, o -> render(EDGES, "--learn", "--cutoff", "2"), "--cutoff"),
             // Output paths
