@@ -656,7 +656,7 @@ final class LassRun {
                     100 * LearnDefaults.MATCH_CONFIDENCE,
                     c.samples() / (double) Math.max(1, ref.samples())));
             }
-            if (ruleFallback) {
+            if (ruleFallback && quality != null) {
                 summary.add("note", "on the full-depth patches the model " + (quality.reached() ? "needs more samples"
                     + " than" : "reaches at no cutoff the error of") + " Sunflow's contrast " + trimmed(s.contrast)
                     + ": the buckets render with the rule (a saved model keeps cutoff " + trimmed(quality.cutoff())

@@ -131,6 +131,13 @@ class LearnRenderTest {
         double rule = LassRenderTest.number(c.out(), "grid samples/pixel");
         double mine = LassRenderTest.number(r.out(), "grid samples/pixel");
         assertTrue(mine > rule && mine < rule + 2.5, mine + " vs the rule's " + rule);
+        // A match without training falls back the same way, with the same pixels.
+        Path matched = folder.resolve("ruled-match.png");
+        CliRun m = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+            "--match", "-o", matched.toString()}, SMALL));
+        assertEquals(0, m.code(), m.err());
+        assertTrue(line(m.out(), "policy").contains("learning would not pay for itself"), m.out());
+        assertArrayEquals(LassRenderTest.pixels(ruled), LassRenderTest.pixels(matched));
     }
 
     @Test
