@@ -10,6 +10,7 @@ import java.util.concurrent.Callable;
 import java.util.function.Consumer;
 
 import org.lass.gui.PreviewWindow;
+import org.lass.io.StopNotice;
 import org.lass.metrics.ErrorReport;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.RenderSession;
@@ -59,7 +60,7 @@ public final class RenderCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         if (flags.anim != null) {
-            executeAnimation(result -> io.out().print(result.summary().format()));
+            executeAnimation(result -> io.out().print(result.summary().format()), false);
             return 0;
         }
         Result result = execute();
@@ -77,7 +78,10 @@ public final class RenderCommand implements Callable<Integer> {
         setUp();
         LassRun lass = new LassRun(lassFlags);
         lass.validate(flags);
-        return renderFrame(SceneLoader.DEFAULT_FRAME, flags.output, lass);
+        try (StopNotice notice = StopNotice.install(io.err(), "render stopped"
+                + (flags.output == null ? "" : "; " + flags.output + " not written"))) {
+            return renderFrame(SceneLoader.DEFAULT_FRAME, flags.output, lass);
+        }
     }
 
     /**
@@ -88,6 +92,11 @@ public final class RenderCommand implements Callable<Integer> {
      * @return the frames' results in order (empty with {@code -buildonly})
      */
     public List<Result> executeAnimation(Consumer<Result> done) {
+        return executeAnimation(done, true);
+    }
+
+    /** As {@link #executeAnimation(Consumer)}; without {@code keepResults} only {@code done} sees each frame (bounded memory). */
+    private List<Result> executeAnimation(Consumer<Result> done, boolean keepResults) {
         int start = flags.anim[0];
         int end = flags.anim[1];
         if (start > end) {
@@ -110,26 +119,39 @@ public final class RenderCommand implements Callable<Integer> {
         LassRun first = new LassRun(lassFlags);
         first.validate(flags);
         List<Result> results = new ArrayList<>();
-        for (int frame = start; frame <= end; frame++) {
-            LassRun lass = frame == start ? first : LassRun.reusing(lassFlags, first, start);
-            if (frame > start) {
-                lass.validate(flags);
-            }
-            Result result = renderFrame(frame, flags.output == null ? null : framePath(flags.output, frame), lass);
-            if (result == null) {
-                return results;
-            }
-            result.summary().addFirst("frame", frame + " of " + start + ".." + end);
-            if (frame == start) {
-                if (start < end && !result.scene().animated()) {
-                    io.err().println("warning: " + flags.scene + " does not read currentFrame(): every frame is the"
-                        + " same image");
+        try (StopNotice notice = StopNotice.install(io.err(), "")) {
+            for (int frame = start; frame <= end; frame++) {
+                notice.set(stoppedAt(frame, start, end));
+                LassRun lass = frame == start ? first : LassRun.reusing(lassFlags, first, start);
+                if (frame > start) {
+                    lass.validate(flags);
                 }
+                Result result = renderFrame(frame, flags.output == null ? null : framePath(flags.output, frame), lass);
+                if (result == null) {
+                    return results;
+                }
+                result.summary().addFirst("frame", frame + " of " + start + ".." + end);
+                if (frame == start) {
+                    if (start < end && !result.scene().animated()) {
+                        io.err().println("warning: " + flags.scene + " does not read currentFrame(): every frame is the"
+                            + " same image");
+                    }
+                }
+                if (keepResults) {
+                    results.add(result);
+                }
+                done.accept(result);
             }
-            results.add(result);
-            done.accept(result);
         }
         return results;
+    }
+
+    /** The line a Ctrl-C during {@code frame} prints: the frame stopped and the frames that are complete. */
+    private String stoppedAt(int frame, int start, int end) {
+        String written = flags.output == null ? "" : " (" + framePath(flags.output, frame) + " not written)";
+        String complete = frame == start ? "no frame is complete"
+            : frame == start + 1 ? "frame " + start + " is complete" : "frames " + start + ".." + (frame - 1) + " are complete";
+        return "frame " + frame + " of " + start + ".." + end + " stopped" + written + "; " + complete;
     }
 
     /** Most frames one {@code -anim} run renders. */

@@ -15,9 +15,17 @@ import java.util.concurrent.ThreadLocalRandom;
 /**
  * lass's one way to write a file: into a temporary file beside the target, then renamed onto it,
  * so a reader sees the old file or the whole new one and a failure leaves no partial output.
- * Temporary files start with a dot, end in {@code .tmp} (plus a suffix when the writer picks its
- * format from the name), and get default permissions (unlike {@link Files#createTempFile}, which
- * makes them owner-only), so the result is as readable as any other file the user writes.
+ * Temporary files are named {@code .NAME.PID-HEX.tmp} (plus a suffix when the writer picks its
+ * format from the name): hidden, never ending in the target's extension (so no {@code *.png} glob
+ * takes one for output), and naming the process that writes them. They get default permissions
+ * (unlike {@link Files#createTempFile}, which makes them owner-only), so the result is as readable as
+ * any other file the user writes.
+ *
+ * <p>Nothing survives a stopped JVM: temporaries being written are deleted by a shutdown hook
+ * (Ctrl-C, {@code kill}), and after a {@code kill -9} the next write of the same target deletes the
+ * temporaries of processes that are no longer alive ({@link #cleanStale}). {@link #reserve} names a
+ * temporary without creating it, for a writer that fills it only at its very end (an image after its
+ * render), so a render that dies first leaves nothing at all.
  *
  * <pre>{@code
  * try (AtomicFile file = AtomicFile.beside(target, "model")) {
@@ -33,13 +41,22 @@ public final class AtomicFile implements AutoCloseable {
         void writeTo(OutputStream out) throws IOException;
     }
 
+    /** Temporaries of this JVM that exist now (created, not yet committed or deleted). */
+    private static final java.util.Set<Path> LIVE = new java.util.HashSet<>();
+    /** Set by the shutdown hook: no temporary is created or committed after it ran. */
+    private static boolean stopping;
+    private static Thread hook;
+
     private final Path target;
     private final Path temp;
+    private final String what;
+    private boolean created;
     private boolean committed;
 
-    private AtomicFile(Path target, Path temp) {
+    private AtomicFile(Path target, Path temp, String what) {
         this.target = target;
         this.temp = temp;
+        this.what = what;
     }
 
     /**
@@ -54,6 +71,16 @@ public final class AtomicFile implements AutoCloseable {
 
     /** As {@link #beside(Path, String)}, the temporary name ending in {@code suffix} (e.g. ".png"). */
     public static AtomicFile beside(Path target, String what, String suffix) throws IOException {
+        AtomicFile file = reserve(target, what, suffix);
+        file.create();
+        return file;
+    }
+
+    /**
+     * As {@link #beside(Path, String, String)}, but the temporary file is only named: it is made by
+     * {@link #create()}, right before it is written. Checks the folder now.
+     */
+    public static AtomicFile reserve(Path target, String what, String suffix) throws IOException {
         Path dir = target.toAbsolutePath().getParent();
         if (dir == null || !Files.isDirectory(dir)) {
             throw new IOException("cannot write " + what + " " + target + ": folder " + dir + " does not exist");
@@ -61,21 +88,98 @@ public final class AtomicFile implements AutoCloseable {
         if (Files.isDirectory(target)) {
             throw new IOException("cannot write " + what + " " + target + ": it is a folder");
         }
-        for (int attempt = 0; ; attempt++) {
-            Path temp = dir.resolve("." + target.getFileName() + "."
-                + Long.toHexString(ThreadLocalRandom.current().nextLong()) + ".tmp" + suffix);
+        cleanStale(target);
+        Path temp = dir.resolve(tempPrefix(target) + ProcessHandle.current().pid() + "-"
+            + Long.toHexString(ThreadLocalRandom.current().nextLong()) + TEMP_MARK + suffix);
+        return new AtomicFile(target, temp, what);
+    }
+
+    /** What every temporary name of {@code target} starts with. */
+    private static String tempPrefix(Path target) {
+        return "." + target.getFileName() + ".";
+    }
+
+    private static final String TEMP_MARK = ".tmp";
+    private static final java.util.regex.Pattern TEMP_NAME =
+        java.util.regex.Pattern.compile("(\\d{1,19})-[0-9a-f]{1,16}\\.tmp(\\.[A-Za-z0-9]{1,8})?");
+
+    /**
+     * Deletes the temporaries of {@code target} left by processes that are no longer running (a
+     * {@code kill -9}, a power cut): only names this class makes, only when no process with that id
+     * runs. A temporary of a live process (this one or another writing the same target) is kept.
+     *
+     * @return how many were deleted
+     */
+    public static int cleanStale(Path target) {
+        Path dir = target.toAbsolutePath().getParent();
+        String prefix = tempPrefix(target);
+        int deleted = 0;
+        try (java.nio.file.DirectoryStream<Path> files = Files.newDirectoryStream(dir,
+                p -> p.getFileName().toString().startsWith(prefix))) {
+            for (Path p : files) {
+                java.util.regex.Matcher m = TEMP_NAME.matcher(p.getFileName().toString().substring(prefix.length()));
+                if (!m.matches() || !Files.isRegularFile(p, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+                    continue;
+                }
+                long pid;
+                try {
+                    pid = Long.parseLong(m.group(1));
+                } catch (NumberFormatException e) {
+                    continue;
+                }
+                if (ProcessHandle.of(pid).map(ProcessHandle::isAlive).orElse(false)) {
+                    continue;
+                }
+                if (Files.deleteIfExists(p)) {
+                    deleted++;
+                }
+            }
+        } catch (IOException | RuntimeException e) {
+            // Cleaning is a courtesy: the write goes on, and the leftovers stay hidden dot files.
+        }
+        return deleted;
+    }
+
+    /** Makes the (empty) temporary file; from now until commit or close it is deleted if the JVM stops. */
+    public void create() throws IOException {
+        if (created) {
+            return;
+        }
+        Path dir = temp.getParent();
+        synchronized (LIVE) {
+            if (stopping) {
+                throw new IOException("cannot write " + what + " " + target + ": lass is stopping");
+            }
             try {
                 Files.newOutputStream(temp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE).close();
-                return new AtomicFile(target, temp);
             } catch (FileAlreadyExistsException e) {
-                if (attempt > 10) {
-                    throw e;
-                }
+                throw new IOException("cannot write " + what + " " + target + ": temporary " + temp + " exists", e);
             } catch (AccessDeniedException e) {
                 throw new IOException("cannot write " + what + " " + target + ": folder " + dir + " is not writable", e);
             } catch (IOException e) {
                 throw new IOException("cannot write " + what + " " + target + ": " + e.getMessage(), e);
             }
+            created = true;
+            LIVE.add(temp);
+            if (hook == null) {
+                hook = new Thread(AtomicFile::deleteLive, "lass-temporary-files");
+                Runtime.getRuntime().addShutdownHook(hook);
+            }
+        }
+    }
+
+    /** The shutdown hook: deletes every temporary of this JVM and lets no new one be made or committed. */
+    private static void deleteLive() {
+        synchronized (LIVE) {
+            stopping = true;
+            for (Path p : LIVE) {
+                try {
+                    Files.deleteIfExists(p);
+                } catch (IOException e) {
+                    // the JVM is stopping; the next run's cleanStale gets it
+                }
+            }
+            LIVE.clear();
         }
     }
 
@@ -94,22 +198,31 @@ public final class AtomicFile implements AutoCloseable {
      * on the rare file system without atomic renames: still a whole file, same folder).
      */
     public void commit() throws IOException {
-        try {
-            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-        } catch (AtomicMoveNotSupportedException e) {
-            Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+        synchronized (LIVE) {
+            if (stopping) {
+                throw new IOException("cannot write " + what + " " + target + ": lass is stopping");
+            }
+            try {
+                Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+            }
+            committed = true;
+            LIVE.remove(temp);
         }
-        committed = true;
     }
 
     /** Deletes the temporary file unless it was committed. */
     @Override
     public void close() {
         if (!committed) {
-            try {
-                Files.deleteIfExists(temp);
-            } catch (IOException e) {
-                // nothing more to do: the temporary name starts with a dot
+            synchronized (LIVE) {
+                try {
+                    Files.deleteIfExists(temp);
+                } catch (IOException e) {
+                    // nothing more to do: the temporary name starts with a dot
+                }
+                LIVE.remove(temp);
             }
         }
     }

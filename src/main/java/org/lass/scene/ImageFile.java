@@ -9,21 +9,24 @@ import org.lass.io.AtomicFile;
 
 import org.sunflow.PluginRegistry;
 import org.sunflow.core.Display;
-import org.sunflow.core.display.FileDisplay;
 
 /**
- * An output image written atomically: Sunflow's {@link FileDisplay} writes a temporary file in
- * the target's folder (same extension, so Sunflow picks the same writer) and {@link #commit()}
- * moves it into place. {@link #close()} without a commit deletes the temporary file, so a failed
- * render leaves no partial output.
+ * An output image written atomically: Sunflow's bitmap writer for the target's extension writes a
+ * temporary file in the target's folder when the image is complete ({@link LateFileDisplay}: no file
+ * exists while the render runs) and {@link #commit()} moves it into place. {@link #close()} without a
+ * commit deletes the temporary file, so a failed, interrupted or killed render leaves no partial
+ * output (see {@link AtomicFile} for Ctrl-C and {@code kill -9}).
  */
 public final class ImageFile implements AutoCloseable {
     private final Path target;
     private final AtomicFile file;
+    private final String extension;
+    private LateFileDisplay display;
 
-    private ImageFile(Path target, AtomicFile file) {
+    private ImageFile(Path target, AtomicFile file, String extension) {
         this.target = target;
         this.file = file;
+        this.extension = extension;
     }
 
     /** Image formats Sunflow can write (file extensions). */
@@ -32,12 +35,17 @@ public final class ImageFile implements AutoCloseable {
     }
 
     /**
-     * Checks the target's format and folder, and creates the temporary file.
+     * Checks the target's format and folder; the temporary file is only created when the image is
+     * written.
      *
      * @throws RenderOptionException for an unknown image format
-     * @throws SceneException when the folder is missing or not writable
+     * @throws SceneException when the target is a folder, or its folder is missing or not writable
      */
     public static ImageFile create(Path target) {
+        if (Files.isDirectory(target)) {
+            throw new SceneException("cannot write " + target + ": it is a folder, not an image file"
+                + " (name the image, e.g. " + target.resolve("out.png") + ")");
+        }
         String name = target.getFileName() == null ? "" : target.getFileName().toString();
         int dot = name.lastIndexOf('.');
         String extension = dot < 0 ? "" : name.substring(dot + 1).toLowerCase(Locale.ROOT);
@@ -53,11 +61,8 @@ public final class ImageFile implements AutoCloseable {
         if (!Files.isWritable(folder)) {
             throw new SceneException("cannot write " + target + ": folder " + folder + " is not writable");
         }
-        if (Files.isDirectory(target)) {
-            throw new SceneException("cannot write " + target + ": it is a folder");
-        }
         try {
-            return new ImageFile(target, AtomicFile.beside(target, "image", "." + extension));
+            return new ImageFile(target, AtomicFile.reserve(target, "image", ""), extension);
         } catch (IOException e) {
             throw new SceneException(e.getMessage(), e);
         }
@@ -68,15 +73,22 @@ public final class ImageFile implements AutoCloseable {
         return target;
     }
 
-    /** A display writing the temporary file. */
+    /** A display writing the temporary file when the image ends (one per image file). */
     public Display display() {
-        return new FileDisplay(file.temp().toString());
+        if (display == null) {
+            display = new LateFileDisplay(file, extension);
+        }
+        return display;
     }
 
     /** Moves the written temporary file into place. */
     public void commit() {
         try {
-            if (Files.size(file.temp()) == 0) {
+            IOException failure = display == null ? null : display.failure();
+            if (failure != null) {
+                throw new SceneException("cannot write " + target + ": " + failure.getMessage(), failure);
+            }
+            if (display == null || !Files.exists(file.temp()) || Files.size(file.temp()) == 0) {
                 throw new SceneException("Sunflow wrote no image data for " + target);
             }
             file.commit();

@@ -66,7 +66,9 @@ public final class RenderBudget {
     static int writerBytesPerPixel(Path output) {
         String name = output.getFileName() == null ? "" : output.getFileName().toString().toLowerCase(Locale.ROOT);
         if (name.endsWith(".exr")) {
-            return 0; // written tile by tile as buckets finish
+            // Sunflow writes EXR tile by tile; lass keeps the tiles until the image ends, so that no file
+            // exists during the render (LateFileDisplay): a Color (24 bytes), its reference and an alpha.
+            return 32;
         }
         if (name.endsWith(".igi")) {
             return 12;

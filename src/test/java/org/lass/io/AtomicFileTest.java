@@ -1,6 +1,7 @@
 package org.lass.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -53,9 +54,42 @@ class AtomicFileTest {
         Path target = dir.resolve("image.png");
         try (AtomicFile file = AtomicFile.beside(target, "image", ".png")) {
             String name = file.temp().getFileName().toString();
-            assertTrue(name.startsWith(".image.png.") && name.endsWith(".tmp.png"), name);
+            assertTrue(name.startsWith(".image.png." + ProcessHandle.current().pid() + "-") && name.endsWith(".tmp.png"), name);
             assertTrue(Files.exists(file.temp()));
         }
         assertEquals(List.of(), files(), "closed without commit: nothing left");
+    }
+
+    @Test
+    void aReservedTemporaryExistsOnlyFromCreateToCommit() throws IOException {
+        Path target = dir.resolve("frame.png");
+        try (AtomicFile file = AtomicFile.reserve(target, "image", "")) {
+            assertEquals(List.of(), files(), "reserving makes no file");
+            String name = file.temp().getFileName().toString();
+            assertTrue(name.matches("\\.frame\\.png\\.\\d+-[0-9a-f]+\\.tmp"), name);
+            file.create();
+            assertEquals(List.of(file.temp()), files());
+            Files.writeString(file.temp(), "image");
+            file.commit();
+        }
+        assertEquals(List.of(target), files());
+    }
+
+    @Test
+    void temporariesOfDeadProcessesAreDeletedAndOthersKept() throws Exception {
+        Process ended = new ProcessBuilder("true").start();
+        ended.waitFor();
+        long dead = ended.pid();
+        Path target = dir.resolve("frame.png");
+        Path stale = Files.writeString(dir.resolve(".frame.png." + dead + "-3fa9.tmp"), "half an image");
+        Path staleSuffixed = Files.writeString(dir.resolve(".frame.png." + dead + "-3fb0.tmp.png"), "half");
+        Path live = Files.writeString(dir.resolve(".frame.png." + ProcessHandle.current().pid() + "-77.tmp"), "being written");
+        Path notOurs = Files.writeString(dir.resolve(".frame.png.backup.tmp"), "someone else's");
+        Path otherTarget = Files.writeString(dir.resolve(".other.png." + dead + "-1.tmp"), "another image's");
+        AtomicFile.writeString(target, "image", "image");
+        assertFalse(Files.exists(stale), "dead process's temporary kept");
+        assertFalse(Files.exists(staleSuffixed), "dead process's temporary kept");
+        assertTrue(Files.exists(live) && Files.exists(notOurs) && Files.exists(otherTarget), files().toString());
+        assertEquals("image", Files.readString(target));
     }
 }

@@ -217,7 +217,7 @@ class SparkRenderTest {
 
     private void assertNoTemporaryImages() throws Exception {
         try (Stream<Path> files = Files.list(folder)) {
-            assertEquals(List.of(), files.filter(p -> p.getFileName().toString().contains(".tmp.")).toList());
+            assertEquals(List.of(), files.filter(p -> p.getFileName().toString().contains(".tmp")).toList());
         }
     }
 }
