@@ -49,8 +49,21 @@ final class RenderTiles implements Function<TileTask, TileResult> {
         this.verbosity = verbosity;
     }
 
+    /**
+     * Spark setting for tests only: when true, the first attempt of every task fails (before it
+     * renders), so that Spark's retry of a failed task can be tried for real. Nothing else reads it.
+     */
+    static final String FAIL_FIRST_ATTEMPT = "spark.lass.test.failFirstAttempt";
+
     @Override
     public TileResult call(TileTask task) {
+        TaskContext attempt = TaskContext.get();
+        if (attempt != null && attempt.attemptNumber() == 0 && SparkEnv.get() != null
+                && SparkEnv.get().conf().getBoolean(FAIL_FIRST_ATTEMPT, false)) {
+            // Thrown, not returned as a result line: Spark sees a failed attempt and retries it.
+            throw new IllegalStateException("injected failure of task " + task.index() + "'s first attempt ("
+                + FAIL_FIRST_ATTEMPT + ")");
+        }
         String executor = executorName();
         Path folder = null;
         try {

@@ -76,6 +76,7 @@ final class SparkRender {
             String master = conf.get("spark.master");
             JavaSparkContext sc = startSpark(conf, master, command.executorTimeout);
             try {
+                ExecutorWatch watch = ExecutorWatch.install(sc.sc(), master, command.executorTimeout);
                 if (render.verbosity() >= 3) {
                     sc.setLogLevel(render.verbosity() >= 4 ? "INFO" : "WARN");
                 }
@@ -94,6 +95,7 @@ final class SparkRender {
                     long frameStart = System.nanoTime();
                     BucketRender.Plan plan = i == 0 ? firstPlan : render.plan(io.err(), frame);
                     ImageFile output = i == 0 ? firstOutput : ImageFile.create(render.output(frame));
+                    int failedBefore = watch.failedAttempts().size();
                     try {
                         List<TileTask> tasks;
                         List<TileResult> results = new ArrayList<>();
@@ -128,6 +130,11 @@ final class SparkRender {
                             : new long[] {frameStart, planned, planned, planned, rendered, written};
                         RenderSummary summary = summary(render, plan, master, tasks, results, bundle, model, t,
                             stageLines, render.output(frame));
+                        List<String> failed = watch.failedAttempts();
+                        if (failed.size() > failedBefore) {
+                            summary.add("failed task attempts", (failed.size() - failedBefore) + ", retried by Spark (first: "
+                                + failed.get(failedBefore) + ")");
+                        }
                         if (render.animation()) {
                             summary.addFirst("frame", frame + " of " + frames[0] + ".." + frames[frames.length - 1]);
                         }
@@ -161,9 +168,14 @@ final class SparkRender {
         Progress progress = new Progress(tasks, bucketsBefore);
         sc.sc().addSparkListener(progress);
         List<TileResult> results;
+        ExecutorWatch watch = ExecutorWatch.of(sc.sc());
         try {
-            results = sc.parallelize(tasks, tasks.size()).map(function).collect();
+            java.util.function.Supplier<List<TileResult>> job = () -> sc.parallelize(tasks, tasks.size()).map(function).collect();
+            results = watch == null ? job.get() : watch.during(job);
         } catch (Exception e) { // Scala throws SparkException unchecked
+            if (watch != null && watch.cause() != null) {
+                throw new SparkFailure(watch.cause(), e);
+            }
             throw new SparkFailure("the Spark job failed: " + sparkMessage(e), e);
         } finally {
             sc.sc().removeSparkListener(progress);

@@ -1,0 +1,70 @@
+package org.lass.spark;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.TimeUnit;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * A task whose first attempt fails (injected with the test-only setting {@value
+ * RenderTiles#FAIL_FIRST_ATTEMPT}) is retried by Spark and the image has the bytes of a local render;
+ * without retries the job fails in one line. Killed executors and workers: {@link StandaloneClusterTest}.
+ */
+class SparkFaultsTest {
+    /** Big enough that tasks are still running a moment after the first one starts. */
+    static final String[] FLAGS = {"-filter", "mitchell", "-aa", "0", "2", "-resolution", "160", "120"};
+    static final String TILES = "8";
+
+    @TempDir
+    Path folder;
+
+    private Path localReference() throws Exception {
+        Path local = folder.resolve("local.png");
+        SparkRenderTest.Run r = SparkRenderTest.lass(SparkRenderTest.args("render", SparkRenderTest.SCENE, local, FLAGS));
+        assertEquals(0, r.code(), r.err());
+        return local;
+    }
+
+    @Test
+    @Timeout(value = 120, unit = TimeUnit.SECONDS)
+    void aTaskFailingItsFirstAttemptIsRetriedWithTheSameBytes() throws Exception {
+        Path local = localReference();
+        Path retried = folder.resolve("retried.png");
+        // local[2,2]: two threads, and Spark retries a failed task once (plain local[N] never retries).
+        SparkRenderTest.Run s = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, retried, FLAGS,
+            "--tiles", TILES, "--master", "local[2,2]", "--conf", RenderTiles.FAIL_FIRST_ATTEMPT + "=true"));
+        assertEquals(0, s.code(), s.err());
+        assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(retried), "the retried render differs");
+        Matcher m = Pattern.compile("failed task attempts:\\s+(\\d+), retried by Spark \\(first: task \\d+ attempt 0 on"
+            + " executor driver: [^\\n]*injected failure").matcher(s.out());
+        assertTrue(m.find(), s.out());
+        assertEquals(8, Integer.parseInt(m.group(1)), "every task's first attempt failed once: " + s.out());
+
+        // Without retries the same fault ends the job in one line, and no image is written.
+        Path never = folder.resolve("never.png");
+        SparkRenderTest.Run f = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, never, FLAGS,
+            "--tiles", TILES, "--master", "local[2]", "--conf", RenderTiles.FAIL_FIRST_ATTEMPT + "=true"));
+        assertEquals(1, f.code(), f.err());
+        assertTrue(f.err().startsWith("lass: error: the Spark job failed: ") && f.err().contains("injected failure")
+            && f.err().strip().lines().count() == 1, f.err());
+        assertFalse(Files.exists(never));
+    }
+
+    static String[] cat(String[] a, String... b) {
+        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, all, a.length, b.length);
+        return all;
+    }
+}
