@@ -135,7 +135,8 @@ public final class PreviewRenderer {
     private final class Job extends Thread {
         private final List<Step> steps;
         private final Runnable task;
-        private final Job previous;
+        /** The job to wait for; dropped once it ended, or every job would keep all the ones before it. */
+        private Job previous;
         private volatile boolean cancelled;
         private volatile RenderSession session;
         private volatile boolean progressive;
@@ -170,6 +171,7 @@ public final class PreviewRenderer {
                     Thread.currentThread().interrupt();
                     return;
                 }
+                previous = null;
             }
             if (task != null) {
                 task.run();
