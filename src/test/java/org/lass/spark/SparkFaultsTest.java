@@ -20,7 +20,8 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * A task whose first attempt fails (injected with the test-only setting {@value
  * RenderTiles#FAIL_FIRST_ATTEMPT}) is retried by Spark and the image has the bytes of a local render;
- * without retries the job fails in one line. Killed executors and workers: {@link StandaloneClusterTest}.
+ * without retries the job fails in one line; a third job from the same driver JVM renders the same
+ * bytes again. Killed executors and workers: {@link StandaloneClusterTest}.
  */
 class SparkFaultsTest {
     /** Big enough that tasks are still running a moment after the first one starts. */
@@ -60,6 +61,14 @@ class SparkFaultsTest {
         assertTrue(f.err().startsWith("lass: error: the Spark job failed: ") && f.err().contains("injected failure")
             && f.err().strip().lines().count() == 1, f.err());
         assertFalse(Files.exists(never));
+
+        // Load: a third job from the same driver JVM, after a failed one, is as good as the first.
+        Path third = folder.resolve("third.png");
+        SparkRenderTest.Run t = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, third, FLAGS,
+            "--tiles", TILES, "--master", "local[2]"));
+        assertEquals(0, t.code(), t.err());
+        assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(third), "the third job's image differs");
+        assertFalse(t.out().contains("failed task attempts"), t.out());
     }
 
     static String[] cat(String[] a, String... b) {
