@@ -149,13 +149,18 @@ class SoakTest {
             "-o", pattern.toString()}, new PrintStream(PrintStream.nullOutputStream()),
             new PrintStream(PrintStream.nullOutputStream()))), "soak-animation");
         render.start();
+        // A sample every 20 frames written (a warm JVM writes 240 tiny frames in a few seconds).
+        int next = WARM_UP;
         while (render.isAlive()) {
-            render.join(1000);
+            render.join(5);
             int done;
             try (Stream<Path> s = Files.list(folder)) {
                 done = (int) s.filter(p -> p.getFileName().toString().endsWith(".png")).count();
             }
-            samples.add(sample(done));
+            if (done >= next) {
+                samples.add(sample(done));
+                next = done + 20;
+            }
         }
         assertEquals(frames, Files.list(folder).filter(p -> p.getFileName().toString().endsWith(".png")).count());
         write("anim", samples);
