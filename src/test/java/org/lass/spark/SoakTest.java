@@ -93,9 +93,9 @@ class SoakTest {
         BucketRender.Plan plan = BucketRender.parse(adaptiveArgs).plan(new PrintStream(PrintStream.nullOutputStream()), 1);
         String dir = Path.of(scene).toAbsolutePath().getParent().toString();
         RenderTiles adaptive = new RenderTiles(adaptiveArgs, null, null, scene, modelPath.toString(), dir, plan.bucketsX(),
-            plan.bucketsY(), 0, BucketRender.Stage.RENDER, 0, 1);
+            plan.bucketsY(), 0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         RenderTiles contrast = new RenderTiles(contrastArgs, null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
-            0, BucketRender.Stage.RENDER, 0, 1);
+            0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         TileTask all = TileTask.split(plan.buckets(), 1).get(0);
         List<PolicyChoice> previews = List.of(PolicyChoice.learned(model, 0.5), PolicyChoice.learn(),
             PolicyChoice.named("contrast", 0.1), PolicyChoice.ipr());

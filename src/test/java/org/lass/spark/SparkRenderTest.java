@@ -80,20 +80,27 @@ class SparkRenderTest {
     }
 
     @Test
-    void learnOverTwoStagesEqualsLocalLearn() throws Exception {
-        // 20 buckets at share 0.2: 4 full-depth training buckets, the model trained on the driver, 16 adaptive.
-        String[] flags = {"--learn", "--learn-share", "0.2", "--cutoff", "0.3", "-aa", "0", "2", "-filter", "gaussian"};
-        Path local = folder.resolve("learn-local.png");
-        Path spark = folder.resolve("learn-spark.png");
-        Path saved = folder.resolve("learned.model");
-        CliRun r = lass(args("render", SCENE, local, flags));
-        assertEquals(0, r.code(), r.err());
-        CliRun s = lass(args("spark", SCENE, spark, flags, "--master", "local[2]", "--save-model", saved.toString()));
-        assertEquals(0, s.code(), s.err());
-        assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), "spark --learn image differs");
-        assertTrue(s.out().contains("learning on the driver:") && s.out().contains("full-depth patches"), s.out());
-        // The saved model renders the adaptive buckets again as --adaptive does.
-        assertTrue(Files.size(saved) > 100);
+    void learnOnTheDriverThenBucketsEqualsLocalLearn() throws Exception {
+        // A fifth of the pixels in full-depth patches: the driver learns and matches the cutoff as the local render
+        // does (no --cutoff needed), then every bucket is a task that traces the driver's patches in it again.
+        String[] matched = {"--learn", "--learn-share", "0.2", "-aa", "0", "2", "-filter", "gaussian"};
+        String[] fixed = {"--learn", "--learn-share", "0.2", "--cutoff", "0.3", "-aa", "0", "2", "-filter", "gaussian"};
+        for (String[] flags : List.of(matched, fixed)) {
+            String name = flags == fixed ? "fixed" : "matched";
+            Path local = folder.resolve("learn-local-" + name + ".png");
+            Path spark = folder.resolve("learn-spark-" + name + ".png");
+            Path saved = folder.resolve("learned-" + name + ".model");
+            CliRun r = lass(args("render", SCENE, local, flags));
+            assertEquals(0, r.code(), r.err());
+            CliRun s = lass(args("spark", SCENE, spark, flags, "--master", "local[2]", "--save-model", saved.toString()));
+            assertEquals(0, s.code(), s.err());
+            assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark --learn image differs");
+            assertTrue(s.out().contains("learning on the driver:") && s.out().contains("full-depth patches"), s.out());
+            assertEquals(flags == matched, r.out().contains("quality match:"), r.out());
+            if (!s.out().contains("the rule renders")) {
+                assertTrue(Files.size(saved) > 100, name);
+            }
+        }
     }
 
     @Test
