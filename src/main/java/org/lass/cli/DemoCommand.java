@@ -31,6 +31,7 @@ public final class DemoCommand implements Callable<Integer> {
     static final String SCENE = "scenes/gumbo_teapot.sc";
     /** Other cameras of the demo scene's set, rendered with the model the demo learned. */
     static final String[] VIEWS = {"side", "high"};
+    static final String GENERAL_MODEL = "models/general-context-reptree-t0.05.model";
 
     @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "0",
             description = "Sunflow log verbosity 0..4. Default: ${DEFAULT-VALUE}.")
@@ -66,6 +67,7 @@ public final class DemoCommand implements Callable<Integer> {
         String scene = home.resolve(SCENE).toString();
         Path reference = out.resolve("reference.png");
         Path model = out.resolve("gumbo_teapot-learned.model");
+        Files.deleteIfExists(model); // an earlier run's model is not this run's
         String[] common = {"-resolution", Integer.toString(resolution[0]), Integer.toString(resolution[1]),
             "-aa", "0", "2", "-threads", Integer.toString(threads), "-v", Integer.toString(verbosity)};
         List<Line> lines = new ArrayList<>();
@@ -74,7 +76,7 @@ public final class DemoCommand implements Callable<Integer> {
         lines.add(line("full depth (aa 2 2, reference)", render(concat(new String[] {scene, "--policy", "full", "-o",
             reference.toString()}, common))));
 
-        io.err().println("[demo] 2/5 lass --learn: a share of buckets at full depth, training, the rest learned ...");
+        io.err().println("[demo] 2/5 lass --learn: full-depth patches, the probe, training and the match, the buckets ...");
         RenderCommand.Result learned = render(concat(new String[] {scene, "--learn", "--save-model", model.toString(),
             "--reference", reference.toString(), "--heatmap", out.resolve("learned-heatmap.png").toString(),
             "-o", out.resolve("learned.png").toString()}, common));
@@ -93,14 +95,17 @@ public final class DemoCommand implements Callable<Integer> {
         io.err().println(String.format(Locale.ROOT, "[demo] contrast policy samples/pixel %.3f",
             heat.session().primarySamplesPerPixel()));
 
-        io.err().println("[demo] 5/5 the same model on two other cameras (no new training), against Sunflow's rule ...");
+        // The model --learn trained, or the shipped general model when the probe found learning would not pay.
+        Path reusedModel = Files.isRegularFile(model) ? model : home.resolve(GENERAL_MODEL);
+        io.err().println("[demo] 5/5 " + (reusedModel == model ? "that model" : "the shipped general model")
+            + " on two other cameras (no training, its cutoff matched there), against Sunflow's rule ...");
         List<Line[]> reuse = new ArrayList<>();
         for (String view : VIEWS) {
             String viewScene = home.resolve("scenes/gumbo_view_" + view + ".sc").toString();
             Path viewReference = out.resolve("view-" + view + "-reference.png");
             render(concat(new String[] {viewScene, "--policy", "full", "-o", viewReference.toString()}, common));
-            Line reused = line(view + " view: lass --adaptive (that model)", render(concat(new String[] {viewScene,
-                "--adaptive", model.toString(), "--reference", viewReference.toString(), "-o",
+            Line reused = line(view + " view: lass --adaptive --match", render(concat(new String[] {viewScene,
+                "--adaptive", reusedModel.toString(), "--match", "--reference", viewReference.toString(), "-o",
                 out.resolve("view-" + view + "-learned.png").toString()}, common)));
             Line stock = line(view + " view: Sunflow contrast 0.1", render(concat(new String[] {viewScene, "-sampler",
                 "bucket", "-contrast", "0.1", "--reference", viewReference.toString(), "-o",
@@ -121,10 +126,16 @@ public final class DemoCommand implements Callable<Integer> {
             + " (training and its full-depth buckets included), PSNR %s against %s dB.%n", learnedLine.samples()
             / stockLine.samples(), learnedLine.seconds() / stockLine.seconds(), learnedLine.psnr(), stockLine.psnr()));
         RenderSummary split = learned.summary();
-        table.append("--learn's split: full-depth buckets ").append(split.value("full-depth buckets"))
-            .append("; training ").append(split.value("training")).append("; adaptive buckets ")
-            .append(split.value("adaptive buckets")).append('\n');
-        table.append(String.format(Locale.ROOT, "%nThe model reused on other cameras of the same set (scenes/gumbo_view_*.sc):"
+        table.append("--learn's policy: ").append(split.value("policy")).append('\n');
+        for (String part : new String[] {"learning budget", "full-depth patches", "training", "quality match",
+            "learning cost", "buckets"}) {
+            if (split.value(part) != null) {
+                table.append("  ").append(part).append(": ").append(split.value(part)).append('\n');
+            }
+        }
+        table.append(String.format(Locale.ROOT, "%n" + (reusedModel == model ? "The model --learn trained"
+            : "The shipped general model") + ", its cutoff matched, on other cameras of the same set"
+            + " (scenes/gumbo_view_*.sc):"
             + "%n%n%-38s %9s %12s %9s %14s%n", "method", "time s", "samples/px", "PSNR dB", "visible px"));
         for (Line[] pair : reuse) {
             for (Line l : pair) {
@@ -135,7 +146,9 @@ public final class DemoCommand implements Callable<Integer> {
                 pair[0].seconds() / pair[1].seconds(), pair[0].samples() / pair[1].samples()));
         }
         table.append(String.format(Locale.ROOT, "%nTimes are single renders on this machine (see ./lass bench for medians"
-            + " and curves). The model --learn trained is in %s (use it with --adaptive).%n", model));
+            + " and curves). %s%n", Files.isRegularFile(model) ? "The model --learn trained is in " + model
+            + " (use it with --adaptive)." : "--learn trained no model: the probe found learning would not pay at this"
+            + " size (try -resolution 800 450)."));
         table.append("Images: ").append(out).append(" (reference.png, learned.png, sunflow-contrast.png, *-heatmap.png,"
             + " view-*.png)\n");
         AtomicFile.writeString(out.resolve("summary.txt"), table.toString(), "demo summary");
