@@ -92,6 +92,7 @@ final class LassRun {
     /** {@code --adaptive --match}: the first phase only sets the cutoff. */
     private boolean matchOnly;
     private int learnPatches;
+    private int framesServed = 1;
     private InRenderLearning learning;
     private Trainer.FixedTraining learned;
     private QualityMatch.Match quality;
@@ -104,6 +105,12 @@ final class LassRun {
 
     LassRun(LassFlags flags) {
         this.flags = flags;
+    }
+
+    /** The frames a model this run learns will render: an animation's first frame learns for all of them. */
+    LassRun servingFrames(int frames) {
+        this.framesServed = frames;
+        return this;
     }
 
     /**
@@ -466,7 +473,8 @@ final class LassRun {
 
     /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
     private LearnPlan learningPlan() {
-        return new LearnPlan(learnPatches, rule, !matchOnly, flags.learnShare == null, learning.observer(), grid -> {
+        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed, flags.learnShare == null,
+            learning.observer(), grid -> {
             PolicyFactory adaptive = learning.learn(grid);
             learned = learning.training();
             model = learning.model();

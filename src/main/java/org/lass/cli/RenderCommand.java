@@ -122,7 +122,7 @@ public final class RenderCommand implements Callable<Integer> {
         if (perFrame) {
             lassFlags.reference = framePath(referencePattern, start);
         }
-        LassRun first = new LassRun(lassFlags);
+        LassRun first = new LassRun(lassFlags).servingFrames(end - start + 1);
         first.validate(flags);
         List<Result> results = new ArrayList<>();
         try (StopNotice notice = StopNotice.install(io.err(), "")) {

@@ -75,7 +75,7 @@ final class LearnPreview {
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, CLASSIFIER, BALANCE, MAX_INSTANCES, SEED,
                 true, null, CUTOFF, patches,
                 settings.threads() > 0 ? settings.threads() : Runtime.getRuntime().availableProcessors()), model::setPhase);
-        LearnPlan plan = new LearnPlan(patches, rule, true, true, (sequence, geometry, grid) -> {
+        LearnPlan plan = new LearnPlan(patches, rule, true, 1, true, (sequence, geometry, grid) -> {
             learning.observer().bucketDone(sequence, geometry, grid);
             fullBucketDone();
         }, grid -> {

@@ -139,7 +139,8 @@ public final class LassSampler implements ImageSampler {
             for (int p = 0; p < probe; p++) {
                 geometries.add(patches.get(p).geometry());
             }
-            budget = LearnBudget.decide(geometries, probeGrids, plan.rule(), plan.trains(), s, patches.size());
+            budget = LearnBudget.decide(geometries, probeGrids, plan.rule(), plan.trains(), plan.frames(), s,
+                patches.size());
             if (!plan.budgeted()) {
                 budget = budget.given(patches.size());
             }

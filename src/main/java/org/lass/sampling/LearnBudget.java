@@ -42,7 +42,8 @@ public final class LearnBudget {
      * @param ruleSamples the rule's samples on the probe's windows
      * @param oracleSamples the oracle's there
      * @param fullSamples the windows' points (full depth)
-     * @param possibleSaving the rule's samples minus the oracle's over the image, estimated
+     * @param possibleSaving the rule's samples minus the oracle's over the image (times the frames the
+     *     model serves), estimated
      * @param costPerPatch a patch's full depth beyond the rule's samples, on average
      * @param fixedCost the training and match as samples
      * @param patches patches to trace in all (the probe included); 0 to fall back to the rule
@@ -95,10 +96,11 @@ public final class LearnBudget {
      * @param probe the probe's geometry and full-depth grids
      * @param rule the learning's label rule (the oracle's)
      * @param trains whether the learning trains (a match alone costs a fifth of {@link #TRAINING_SAMPLES})
+     * @param frames the frames the learned model will render (an animation's first frame learns for all)
      * @param maxPatches the most patches the render would trace
      */
     public static Estimate decide(List<BucketGeometry> geometries, List<SampleGrid> probe, LabelRule rule,
-                                  boolean trains, SamplerSettings s, int maxPatches) {
+                                  boolean trains, int frames, SamplerSettings s, int maxPatches) {
         float[][][] pixels = new float[probe.size()][1][];
         double[] rule0 = replay(new ContrastPolicy(), geometries, probe, pixels, s);
         double ruleError = rule0[0];
@@ -129,7 +131,8 @@ public final class LearnBudget {
             windowArea += (double) (g.windowX1() - g.windowX0()) * (g.windowY1() - g.windowY0());
         }
         double imageArea = (double) s.imageWidth * s.subpixelsPerPixel * s.imageHeight * s.subpixelsPerPixel;
-        double possibleSaving = windowArea == 0 ? 0 : Math.max(0, ruleSamples - oracleSamples) * imageArea / windowArea;
+        double possibleSaving = windowArea == 0 ? 0
+            : Math.max(0, ruleSamples - oracleSamples) * imageArea / windowArea * Math.max(1, frames);
         double costPerPatch = probe.isEmpty() ? 0 : Math.max(0, fullSamples - ruleSamples) / (double) probe.size();
         long fixedCost = trains ? TRAINING_SAMPLES : TRAINING_SAMPLES / 5;
         double left = SHARE_OF_SAVING * possibleSaving - fixedCost;

@@ -14,12 +14,13 @@ package org.lass.sampling;
  * @param patches the most patches to trace (fewer when the image has fewer cells that hold one)
  * @param rule the label rule (the probe's oracle)
  * @param trains whether the learner trains (or only matches a given model's cutoff)
+ * @param frames the frames the learned model will render (the first frame of {@code -anim} learns for all)
  * @param budgeted whether the probe decides how many patches to trace (else all of them: a share
  *     the user gave)
  * @param observer sees the patches only, with sequence numbers 0, 1, ... in patch order
  * @param learner makes the buckets' policy
  */
-public record LearnPlan(int patches, org.lass.features.LabelRule rule, boolean trains, boolean budgeted,
+public record LearnPlan(int patches, org.lass.features.LabelRule rule, boolean trains, int frames, boolean budgeted,
                         BucketObserver observer, Learner learner) {
     public LearnPlan {
         if (patches < 1) {

@@ -135,7 +135,7 @@ class LearnPatchesTest {
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
         LearnPlan plan = new LearnPlan(20, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
-            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, false, (sequence, geometry, g) ->
+            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
             seen.put(sequence, new Seen(geometry, g)), s -> {
             grid[0] = s;
             return ss -> new ContrastPolicy();
