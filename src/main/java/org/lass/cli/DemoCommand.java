@@ -123,7 +123,7 @@ public final class DemoCommand implements Callable<Integer> {
                 l.psnr(), l.visible()));
         }
         table.append(String.format(Locale.ROOT, "%n--learn against Sunflow's contrast 0.1: %.3fx the samples, %.3fx the time"
-            + " (training and its full-depth buckets included), PSNR %s against %s dB.%n", learnedLine.samples()
+            + " (its probe, patches, training and match included), PSNR %s against %s dB.%n", learnedLine.samples()
             / stockLine.samples(), learnedLine.seconds() / stockLine.seconds(), learnedLine.psnr(), stockLine.psnr()));
         RenderSummary split = learned.summary();
         table.append("--learn's policy: ").append(split.value("policy")).append('\n');
