@@ -118,7 +118,7 @@ public final class LassFlags {
 
     @Option(names = "--cutoff", paramLabel = "P",
         description = "With --adaptive or --learn: refine when the model's probability of refine is at least P "
-            + "(default: the model's own, else 0.5; with --learn the one whose error on the full-depth buckets"
+            + "(default: the model's own, else 0.5; with --learn the one whose error on the held-out patches"
             + " matches Sunflow's contrast rule at the render's -contrast, with fewest samples); "
             + "for a model of the label score, when the predicted score is at least P*F^level (default: the model's "
             + "label threshold T and level scale F).")

@@ -677,7 +677,7 @@ final class LassRun {
             }
         }
         if (learned != null && learned.constant()) {
-            summary.add("note", learned.warnings().get(0) + " (the training buckets hold a single class)");
+            summary.add("note", learned.warnings().get(0) + " (the training patches hold a single class)");
         }
         if (budget != null && full != null) {
             double extra = budget.costPerPatch() * full.buckets();

@@ -55,7 +55,7 @@ final class LearnPreview {
     /**
      * Sets up the learning session for {@code scene} (overrides already applied).
      *
-     * @throws IllegalArgumentException when there is nothing to learn or no training bucket, in
+     * @throws IllegalArgumentException when there is nothing to learn, in
      *     the command line's words
      */
     LearnPreview(LoadedScene scene, PreviewModel model) {
@@ -70,7 +70,7 @@ final class LearnPreview {
                 .aaDepths(settings.aaMin(), settings.aaMax()).threshold(THRESHOLD).levelScale(rule.levelScale())
                 .target(ModelTarget.CLASS).trainingScene(scene.file().toString(), scene.contentHash())
                 .cutoff(CUTOFF).build();
-        // As render --learn without --cutoff: the cutoff is matched on the full-depth buckets to
+        // As render --learn without --cutoff: the cutoff is matched on the held-out patches to
         // the error Sunflow's contrast rule gives there.
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, CLASSIFIER, BALANCE, MAX_INSTANCES, SEED,
                 true, null, CUTOFF, patches,

@@ -24,7 +24,7 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
     public static final double DEFAULT_THRESHOLD = 0.1;
     /** Probability cutoff of the learned policy when none is given. */
     public static final double DEFAULT_CUTOFF = 0.5;
-    /** {@code --learn}: full-depth buckets, training, then adaptive buckets ({@link LearnPreview}). */
+    /** {@code --learn}: full-depth patches, the probe, training, then the buckets ({@link LearnPreview}). */
     public static final String LEARN = "learn";
     /** Sunflow's progressive sampler, for a quick look (no lass sampler, no sample counts). */
     public static final String IPR = "ipr";

@@ -1,31 +1,14 @@
 package org.lass.sampling;
 
 /**
- * Which buckets a {@code --learn} render traces at full depth first: a share F of them on a
- * rank-1 lattice in bucket-grid coordinates, so they spread over the whole image (every row and
- * column of buckets, no band). Bucket (bx, by) is chosen when {@code k = bx + s*by + N/2} starts a
- * new integer of {@code k*F}, with {@code N = round(1/F)}; for F = 1/N that is exactly
- * {@code k mod N == 0}, one bucket in N. The stride s is the one whose lattice has the longest
- * shortest vector (the most even spread), so neighbouring chosen buckets are about sqrt(N) apart.
+ * A share F of a grid's cells on a rank-1 lattice, so they spread over the whole grid (every row
+ * and column, no band): the cells that hold a {@code --learn} render's patches ({@link
+ * LearnPatches}). Cell (x, y) is chosen when {@code k = x + s*y + N/2} starts a new integer of
+ * {@code k*F}, with {@code N = round(1/F)}; for F = 1/N that is exactly {@code k mod N == 0}, one
+ * cell in N. The stride s is the one whose lattice has the longest shortest vector (the most even
+ * spread), so neighbouring chosen cells are about sqrt(N) apart. Also the buckets of an image.
  */
 public final class LearnBuckets {
-    /** Default share: one bucket in ten (0.05 and 0.03 measured worse: too few buckets to match on; docs/design.md). */
-    public static final double DEFAULT_SHARE = 0.1;
-    /**
-     * Most buckets the default share takes: 24 to train (a model keeps 20,000 nodes, about four
-     * buckets' worth) and 24 to match the cutoff on (what the quality match keeps); more would
-     * only cost full-depth time on a large image.
-     */
-    public static final int DEFAULT_MAX_BUCKETS = 48;
-    /**
-     * Fewest buckets the default share takes, while that stays within {@link #DEFAULT_MAX_SHARE}: 8
-     * to train and 8 held out for the quality match (with 5 held out, gumbo_teapot at 400x225
-     * landed 1.5 dB under the rule; with 8, 0.3 dB).
-     */
-    public static final int DEFAULT_MIN_BUCKETS = 16;
-    /** Largest share the default takes on a small image. */
-    public static final double DEFAULT_MAX_SHARE = 0.25;
-
     private LearnBuckets() {
     }
 
@@ -48,33 +31,6 @@ public final class LearnBuckets {
             }
         }
         return chosen;
-    }
-
-    /**
-     * The default share for a grid of buckets: {@link #DEFAULT_SHARE}, less on a large image so that
-     * about {@link #DEFAULT_MAX_BUCKETS} buckets are chosen, more on a small one so that about
-     * {@link #DEFAULT_MIN_BUCKETS} are (at most {@link #DEFAULT_MAX_SHARE}).
-     */
-    public static double defaultShare(int bucketsX, int bucketsY) {
-        return defaultShare(bucketsX, bucketsY, DEFAULT_MAX_BUCKETS);
-    }
-
-    /** As {@link #defaultShare(int, int)} with another most (a match without training keeps 24 grids). */
-    public static double defaultShare(int bucketsX, int bucketsY, int maxBuckets) {
-        double n = (double) bucketsX * bucketsY;
-        if (n * DEFAULT_SHARE < DEFAULT_MIN_BUCKETS) {
-            return Math.min(DEFAULT_MAX_SHARE, DEFAULT_MIN_BUCKETS / n);
-        }
-        return Math.min(DEFAULT_SHARE, maxBuckets / n);
-    }
-
-    /** How many buckets {@link #select} chooses. */
-    public static int count(int bucketsX, int bucketsY, double share) {
-        int n = 0;
-        for (boolean b : select(bucketsX, bucketsY, share)) {
-            n += b ? 1 : 0;
-        }
-        return n;
     }
 
     /** The buckets of an image: {@code ceil(size / bucketSize)} per axis, with the sampler's clamped bucket size. */

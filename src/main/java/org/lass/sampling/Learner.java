@@ -2,7 +2,7 @@ package org.lass.sampling;
 
 /**
  * The step between the two phases of a render that learns ({@link LearnPlan}): called once on
- * the rendering thread after the last full-depth bucket, it turns what the plan's observer kept
+ * the rendering thread after the last full-depth patch, it turns what the plan's observer kept
  * into the policy of the remaining buckets.
  */
 @FunctionalInterface

@@ -18,7 +18,7 @@ import org.lass.model.ModelInfo;
 
 /**
  * The learning of a render that learns inside itself ({@code render --learn}, {@code preview
- * --learn}, the driver of {@code lass spark --learn}): the full-depth buckets' nodes go into a
+ * --learn}, the driver of {@code lass spark --learn}): the full-depth patches' nodes go into a
  * bounded in-memory sample and their grids into a {@link QualityMatch}; between the phases it
  * trains with fixed parameters, compiles the model, matches its cutoff to Sunflow's contrast rule
  * (unless a cutoff is fixed) and returns the adaptive buckets' policy: the model's, or the rule's
@@ -97,7 +97,7 @@ public final class InRenderLearning implements Learner {
     }
 
     /**
-     * A match without training ({@code --adaptive MODEL --match}): every full-depth bucket is a
+     * A match without training ({@code --adaptive MODEL --match}): every full-depth patch is a
      * match bucket (the model has seen none of them) and {@link #learn} only sets the cutoff of
      * {@code given}. A probability model without a spread gets the default one.
      */
@@ -133,7 +133,7 @@ public final class InRenderLearning implements Learner {
         slack = image / Math.max(1, image - patchPixels.get());
     }
 
-    /** What the full-depth buckets report to: the node sample and the quality match. */
+    /** What the full-depth patches report to: the node sample and the quality match. */
     public BucketObserver observer() {
         return observer;
     }
@@ -234,7 +234,7 @@ public final class InRenderLearning implements Learner {
         return cutoff;
     }
 
-    /** The error the adaptive buckets may have over the rule's on the training buckets. */
+    /** The error the buckets may have over the rule's on the match patches. */
     public double slack() {
         return slack;
     }

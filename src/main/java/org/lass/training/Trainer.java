@@ -328,7 +328,7 @@ public final class Trainer {
         ClassifierSpec spec = ClassifierSpec.parse(classifier, target);
         Labels labels = Labels.of(target, info, balance, null);
         Instances structure = WekaSchema.header(FeatureSchema.of(info.featureSet()), target);
-        LoadedData loaded = sample.toData(structure, info.featureSet(), "the training buckets");
+        LoadedData loaded = sample.toData(structure, info.featureSet(), "the training patches");
         List<String> warnings = new ArrayList<>();
         Classifier model;
         boolean constant = false;
