@@ -129,26 +129,30 @@ public final class LassSampler implements ImageSampler {
         SamplerSettings s = settings;
         List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
         PatchSamples traced = new PatchSamples();
+        // The probe in two steps: its first patches alone stop a learning that plainly cannot pay.
+        int early = Math.min(LearnBudget.EARLY_PROBE, patches.size());
         int probe = Math.min(LearnBudget.PROBE, patches.size());
         List<org.lass.grid.SampleGrid> probeGrids = new ArrayList<>();
-        PhaseResult first = tracePatches(patches, 0, probe, plan.observer(), traced, probeGrids, total, threadCount);
-        PhaseResult full = first;
+        PhaseResult full = tracePatches(patches, 0, early, plan.observer(), traced, probeGrids, total, threadCount);
         LearnBudget.Estimate budget = null;
-        if (first.failure == null && !stopped()) {
-            List<BucketGeometry> geometries = new ArrayList<>();
-            for (int p = 0; p < probe; p++) {
-                geometries.add(patches.get(p).geometry());
+        if (full.failure == null && !stopped()) {
+            budget = LearnBudget.decide(geometries(patches, early), probeGrids, plan.rule(), plan.trains(),
+                plan.frames(), s, patches.size());
+            if (!plan.budgeted() || !budget.plainlyUnpaid()) {
+                PhaseResult more = tracePatches(patches, early, probe, plan.observer(), traced, probeGrids, total,
+                    threadCount);
+                full = new PhaseResult(full.stats.plus(more.stats), more.failure);
+                budget = LearnBudget.decide(geometries(patches, probe), probeGrids, plan.rule(), plan.trains(),
+                    plan.frames(), s, patches.size());
             }
-            budget = LearnBudget.decide(geometries, probeGrids, plan.rule(), plan.trains(), plan.frames(), s,
-                patches.size());
             if (!plan.budgeted()) {
                 budget = budget.given(patches.size());
             }
             session.budget(budget);
-            if (!budget.fallsBack() && budget.patches() > probe) {
+            if (full.failure == null && !budget.fallsBack() && budget.patches() > probe) {
                 PhaseResult rest = tracePatches(patches, probe, budget.patches(), plan.observer(), traced, null, total,
                     threadCount);
-                full = new PhaseResult(first.stats.plus(rest.stats), rest.failure);
+                full = new PhaseResult(full.stats.plus(rest.stats), rest.failure);
             }
         }
         if (full.failure != null || stopped()) {
@@ -195,6 +199,14 @@ public final class LassSampler implements ImageSampler {
             }
         }
         return mine;
+    }
+
+    private static List<BucketGeometry> geometries(List<LearnPatches.Patch> patches, int n) {
+        List<BucketGeometry> geometries = new ArrayList<>();
+        for (int p = 0; p < n; p++) {
+            geometries.add(patches.get(p).geometry());
+        }
+        return geometries;
     }
 
     private boolean stopped() {

@@ -22,6 +22,11 @@ import org.lass.grid.SampleGrid;
 public final class LearnBudget {
     /** Patches traced before the decision. */
     public static final int PROBE = 8;
+    /**
+     * The probe's first patches: when even four times the saving they show would not pay for the
+     * training ({@link Estimate#plainlyUnpaid}), the probe stops there.
+     */
+    public static final int EARLY_PROBE = 2;
     /** Fewest patches learning goes on with: 8 to train on and 8 to set the cutoff. */
     public static final int MIN_PATCHES = 16;
     /**
@@ -59,6 +64,11 @@ public final class LearnBudget {
         public Estimate given(int count) {
             return new Estimate(ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost, count,
                 true);
+        }
+
+        /** Whether even four times this saving would not pay for the training and the match. */
+        public boolean plainlyUnpaid() {
+            return 4 * allowance() < fixedCost;
         }
 
         /** The allowance of {@link #SHARE_OF_SAVING} of the possible saving, in samples. */

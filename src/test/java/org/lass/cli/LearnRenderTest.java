@@ -117,14 +117,15 @@ class LearnRenderTest {
         assertEquals(0, r.code(), r.err());
         assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule: learning would not pay for itself"), r.out());
         assertTrue(line(r.out(), "learning budget").endsWith("so the buckets render with the rule"), r.out());
-        assertTrue(line(r.out(), "full-depth patches").startsWith(org.lass.sampling.LearnBudget.PROBE + " of 8x8"),
+        // The probe stops after its first patches when they plainly cannot pay, else after all of them.
+        int probe = Integer.parseInt(line(r.out(), "full-depth patches").replaceAll(" .*", ""));
+        assertTrue(probe == org.lass.sampling.LearnBudget.EARLY_PROBE || probe == org.lass.sampling.LearnBudget.PROBE,
             r.out());
         assertFalse(r.out().contains("training:"), r.out());
         Path contrast = folder.resolve("contrast.png");
         CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
-        int probe = org.lass.sampling.LearnBudget.PROBE;
         assertPatchesFullThenTheRest(ruled, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W, H)))
             .subList(0, probe));
         // The probe's full-depth patches beyond the rule cost about 2 samples a pixel here, no more.

@@ -73,8 +73,11 @@ class PreviewLearnTest {
         assertEquals(spp.group(1), String.format(Locale.ROOT, "%.3f", model.samplesPerPixel()));
 
         // On an image this small the probe finds that learning would not pay: both fall back to the rule.
-        int probe = org.lass.sampling.LearnBudget.PROBE;
-        assertTrue(summary.matches("(?s).*full-depth patches:\\s+" + probe + " of 8x8 .*"), summary);
+        Matcher probed = Pattern.compile("full-depth patches:\\s+([0-9]+) of 8x8").matcher(summary);
+        assertTrue(probed.find(), summary);
+        int probe = Integer.parseInt(probed.group(1));
+        assertTrue(probe == org.lass.sampling.LearnBudget.EARLY_PROBE || probe == org.lass.sampling.LearnBudget.PROBE,
+                summary);
         assertTrue(summary.contains("learning would not pay for itself"), summary);
         int requested = org.lass.sampling.LearnPatches.defaultCount(W, H);
         // Phase 1 counts its patches, then the summary says the rule renders.
@@ -118,6 +121,7 @@ class PreviewLearnTest {
         org.lass.sampling.SamplerSettings s = new org.lass.sampling.SamplerSettings(options, W, H);
         List<org.lass.sampling.LearnPatches.Patch> patches = org.lass.sampling.LearnPatches.spreadOrder(
                 org.lass.sampling.LearnPatches.choose(s, org.lass.sampling.LearnPatches.defaultCount(W, H)));
+        // (the whole probe: a pixel near a patch the probe may have stopped before is skipped too)
         for (org.lass.sampling.LearnPatches.Patch p : patches.subList(0, org.lass.sampling.LearnBudget.PROBE)) {
             var g = p.geometry();
             if (x >= g.x0() - 3 && x < g.x0() + g.width() + 3 && y >= g.y0() - 3 && y < g.y0() + g.height() + 3) {
