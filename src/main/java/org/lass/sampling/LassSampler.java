@@ -253,20 +253,7 @@ public final class LassSampler implements ImageSampler {
             threads.add(w);
             w.start();
         }
-        boolean interrupted = false;
-        for (Thread w : threads) {
-            while (w.isAlive()) {
-                try {
-                    w.join();
-                } catch (InterruptedException e) {
-                    interrupted = true;
-                    threads.forEach(Thread::interrupt);
-                }
-            }
-        }
-        if (interrupted) {
-            Thread.currentThread().interrupt();
-        }
+        joinAll(threads, () -> { });
         long pixels = 0;
         for (int p = from; p < to; p++) {
             pixels += patches.get(p).pixels();
@@ -311,7 +298,7 @@ public final class LassSampler implements ImageSampler {
             workers.add(w);
             w.start();
         }
-        joinAll(workers, dispatcher);
+        joinAll(workers, dispatcher::stop);
         Throwable failure = null;
         for (Worker w : workers) {
             scene.accumulateStats(w.refiner.intersectionState());
@@ -336,17 +323,17 @@ public final class LassSampler implements ImageSampler {
      * counters are read and the image ended only when no worker writes any more. The interrupt
      * is kept for the caller.
      */
-    private static void joinAll(List<Worker> workers, Dispatcher dispatcher) {
+    private static void joinAll(List<? extends Thread> workers, Runnable stop) {
         boolean interrupted = false;
-        for (Worker w : workers) {
+        for (Thread w : workers) {
             while (w.isAlive()) {
                 try {
                     w.join();
                 } catch (InterruptedException e) {
                     if (!interrupted) {
                         interrupted = true;
-                        dispatcher.stop();
-                        for (Worker other : workers) {
+                        stop.run();
+                        for (Thread other : workers) {
                             other.interrupt();
                         }
                         UI.printError(Module.BCKT, "Bucket processing was interrupted");

@@ -37,6 +37,13 @@ public final class LearnPatches {
         public long pixels() {
             return (long) geometry.width() * geometry.height();
         }
+
+        /** Pixels from pixel (x, y) to the patch, along the farther axis: 0 inside it. */
+        public int distance(int x, int y) {
+            int dx = Math.max(Math.max(geometry.x0() - x, x - (geometry.x0() + geometry.width() - 1)), 0);
+            int dy = Math.max(Math.max(geometry.y0() - y, y - (geometry.y0() + geometry.height() - 1)), 0);
+            return Math.max(dx, dy);
+        }
     }
 
     private LearnPatches() {

@@ -221,10 +221,7 @@ class LearnRenderTest {
                 int i = x + y * W;
                 int distance = Integer.MAX_VALUE;
                 for (LearnPatches.Patch p : patches) {
-                    var g = p.geometry();
-                    int dx = Math.max(Math.max(g.x0() - x, x - (g.x0() + g.width() - 1)), 0);
-                    int dy = Math.max(Math.max(g.y0() - y, y - (g.y0() + g.height() - 1)), 0);
-                    distance = Math.min(distance, Math.max(dx, dy));
+                    distance = Math.min(distance, p.distance(x, y));
                 }
                 if (distance == 0) {
                     assertEquals(fullPixels[i], mine[i], "patch pixel " + x + "," + y);

@@ -123,8 +123,7 @@ class PreviewLearnTest {
                 org.lass.sampling.LearnPatches.choose(s, org.lass.sampling.LearnPatches.defaultCount(W, H)));
         // (the whole probe: a pixel near a patch the probe may have stopped before is skipped too)
         for (org.lass.sampling.LearnPatches.Patch p : patches.subList(0, org.lass.sampling.LearnBudget.PROBE)) {
-            var g = p.geometry();
-            if (x >= g.x0() - 3 && x < g.x0() + g.width() + 3 && y >= g.y0() - 3 && y < g.y0() + g.height() + 3) {
+            if (p.distance(x, y) <= 3) {
                 return true;
             }
         }
