@@ -85,8 +85,10 @@ class SparkRenderTest {
         // does (no --cutoff needed), then every bucket is a task that traces the driver's patches in it again.
         String[] matched = {"--learn", "--learn-share", "0.2", "-aa", "0", "2", "-filter", "gaussian"};
         String[] fixed = {"--learn", "--learn-share", "0.2", "--cutoff", "0.3", "-aa", "0", "2", "-filter", "gaussian"};
-        for (String[] flags : List.of(matched, fixed)) {
-            String name = flags == fixed ? "fixed" : "matched";
+        // The default share: on an image this small the probe sends every bucket to the rule, on the driver too.
+        String[] probed = {"--learn", "-aa", "0", "2", "-filter", "gaussian"};
+        for (String[] flags : List.of(matched, fixed, probed)) {
+            String name = flags == fixed ? "fixed" : flags == probed ? "probed" : "matched";
             Path local = folder.resolve("learn-local-" + name + ".png");
             Path spark = folder.resolve("learn-spark-" + name + ".png");
             Path saved = folder.resolve("learned-" + name + ".model");
@@ -97,6 +99,7 @@ class SparkRenderTest {
             assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark --learn image differs");
             assertTrue(s.out().contains("learning on the driver:") && s.out().contains("full-depth patches"), s.out());
             assertEquals(flags == matched, r.out().contains("quality match:"), r.out());
+            assertEquals(flags == probed, s.out().contains("learning would not pay for itself"), s.out());
             if (!s.out().contains("the rule renders")) {
                 assertTrue(Files.size(saved) > 100, name);
             }
