@@ -24,9 +24,6 @@ import org.lass.model.RefineClassifier;
  * settings would have given, not at a threshold tuned per scene.
  */
 public final class QualityMatch implements BucketObserver {
-    /** Most buckets kept: memory stays bounded (a 32-pixel bucket at aa 0 2 is about 1.5 MB). */
-    public static final int DEFAULT_MAX_BUCKETS = 24;
-
     private final int expected;
     private final int maxBuckets;
     private final int threads;

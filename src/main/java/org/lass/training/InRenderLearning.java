@@ -239,7 +239,7 @@ public final class InRenderLearning implements Learner {
         return slack;
     }
 
-    /** The grids the quality match keeps (at most {@link QualityMatch#DEFAULT_MAX_BUCKETS}). */
+    /** The patch grids the quality match kept (each about 150 kB at aa 0 2). */
     public int matchBuckets() {
         return matchedBuckets;
     }
