@@ -239,7 +239,7 @@ public final class InRenderLearning implements Learner {
         return slack;
     }
 
-    /** The patch grids the quality match kept (each about 150 kB at aa 0 2). */
+    /** The patch grids the quality match kept (each about 200 kB at aa 0 2). */
     public int matchBuckets() {
         return matchedBuckets;
     }
