@@ -226,7 +226,8 @@ final class SparkRender {
                 : ", cutoff " + learned.cutoff()));
         stageLines.add("buckets|" + String.format(Locale.ROOT, "%d, %d tasks, %.3f s (each task traces the driver's"
             + " patches in its buckets again)", plan.buckets(), split.size(), (t1 - t0) / 1e9));
-        return learned.rule() ? null : modelFile;
+        // A model that lost its match is still written (with its cutoff), as the local render saves it.
+        return java.nio.file.Files.isRegularFile(modelFile) ? modelFile : null;
     }
 
     private static void quietSparkLogs() {

@@ -132,13 +132,16 @@ class LearnRenderTest {
         double rule = LassRenderTest.number(c.out(), "grid samples/pixel");
         double mine = LassRenderTest.number(r.out(), "grid samples/pixel");
         assertTrue(mine > rule && mine < rule + 2.5, mine + " vs the rule's " + rule);
-        // A match without training falls back the same way, with the same pixels.
+        // A match without training falls back the same way; it costs less than training, so its probe may go on
+        // longer: the rule's pixels beyond its own probe's patches.
         Path matched = folder.resolve("ruled-match.png");
         CliRun m = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "-o", matched.toString()}, SMALL));
         assertEquals(0, m.code(), m.err());
         assertTrue(line(m.out(), "policy").contains("learning would not pay for itself"), m.out());
-        assertArrayEquals(LassRenderTest.pixels(ruled), LassRenderTest.pixels(matched));
+        int matchProbe = Integer.parseInt(line(m.out(), "full-depth patches").replaceAll(" .*", ""));
+        assertPatchesFullThenTheRest(matched, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W,
+            H))).subList(0, matchProbe));
     }
 
     @Test

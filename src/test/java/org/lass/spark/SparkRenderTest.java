@@ -100,7 +100,9 @@ class SparkRenderTest {
             assertTrue(s.out().contains("learning on the driver:") && s.out().contains("full-depth patches"), s.out());
             assertEquals(flags == matched, r.out().contains("quality match:"), r.out());
             assertEquals(flags == probed, s.out().contains("learning would not pay for itself"), s.out());
-            if (!s.out().contains("the rule renders")) {
+            // A model is saved unless the probe sent the render to the rule before training.
+            assertEquals(flags != probed, Files.isRegularFile(saved), name + "\n" + s.out());
+            if (flags != probed) {
                 assertTrue(Files.size(saved) > 100, name);
             }
         }
