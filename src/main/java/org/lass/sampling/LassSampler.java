@@ -119,10 +119,11 @@ public final class LassSampler implements ImageSampler {
     }
 
     /**
-     * The phases of a {@link LearnPlan}: the learning patches at full depth on the render threads
-     * (sequence = position in {@link LearnPatches#choose}'s order), the learner on this thread,
-     * then every bucket in bucket order with the learned policy, taking the patches' samples
-     * instead of tracing them again.
+     * The phases of a {@link LearnPlan}: the probe's patches at full depth on the render threads
+     * (sequence = position in {@link LearnPatches#spreadOrder}), the budget's decision, the rest of
+     * the patches it buys, the learner on this thread (unless the budget sends the render to the
+     * rule), then every bucket in bucket order, taking the patches' samples instead of tracing
+     * them again.
      */
     private Throwable renderLearning(LearnPlan plan, Display display, int[] samplesPerPixel, RenderCounters total,
                                      int threadCount, Progress progress) {
@@ -142,8 +143,10 @@ public final class LassSampler implements ImageSampler {
                 PhaseResult more = tracePatches(patches, early, probe, plan.observer(), traced, probeGrids, total,
                     threadCount);
                 full = new PhaseResult(full.stats.plus(more.stats), more.failure);
-                budget = LearnBudget.decide(geometries(patches, probe), probeGrids, plan.rule(), plan.trains(),
-                    plan.frames(), s, patches.size());
+                if (more.failure == null) {
+                    budget = LearnBudget.decide(geometries(patches, probe), probeGrids, plan.rule(), plan.trains(),
+                        plan.frames(), s, patches.size());
+                }
             }
             if (!plan.budgeted()) {
                 budget = budget.given(patches.size());
