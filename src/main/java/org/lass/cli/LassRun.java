@@ -631,8 +631,7 @@ final class LassRun {
         if (budget != null) {
             summary.add("learning budget", String.format(Locale.ROOT, "on %d probe patches the rule takes %.3f and the"
                     + " oracle %.3f of full depth's samples: at most %.3f samples/pixel to save, %.0f samples a patch"
-                    + " beyond the rule, %d for training and the match: %s", full == null ? 0 : Math.min(full.buckets(),
-                    LearnBudget.PROBE),
+                    + " beyond the rule, %d for training and the match: %s", budget.probed(),
                 budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),
                 budget.oracleSamples() / (double) Math.max(1, budget.fullSamples()), budget.possibleSaving() / pixels,
                 budget.costPerPatch(), budget.fixedCost(), budget.given() ? budget.patches() + " patches (--learn-share)"

@@ -29,11 +29,6 @@ public record BucketGeometry(int x0, int y0, int width, int height, int gridWidt
         return py * settings.subpixelsPerPixel + border;
     }
 
-    /** Whether the window is the whole grid (a rendered bucket, not a patch). */
-    public boolean wholeGrid() {
-        return windowX0 == 0 && windowY0 == 0 && windowX1 == gridWidth - 1 && windowY1 == gridHeight - 1;
-    }
-
     /** Index of the first point of the window (corners included) that was not traced, or -1. */
     public int firstUnsampledInWindow(org.lass.grid.SampleGrid grid) {
         int x1 = Math.min(windowX1, grid.width - 1);

@@ -166,11 +166,7 @@ final class BucketRefiner {
                 if (coarse || inWindow) {
                     int i = traced.index(x, y);
                     trace(traced, i);
-                    counters.samplesTaken++;
-                    if (!Float.isFinite(traced.red[i]) || !Float.isFinite(traced.green[i])
-                        || !Float.isFinite(traced.blue[i])) {
-                        counters.nonFiniteSamples++;
-                    }
+                    countTaken(traced, i);
                 }
             }
         }
@@ -367,8 +363,13 @@ final class BucketRefiner {
         } else {
             trace(grid, i);
         }
+        countTaken(grid, i);
+    }
+
+    /** Counts point i of {@code g} as a sample taken (and a non-finite one, when its colour is). */
+    private void countTaken(SampleGrid g, int i) {
         counters.samplesTaken++;
-        if (!Float.isFinite(grid.red[i]) || !Float.isFinite(grid.green[i]) || !Float.isFinite(grid.blue[i])) {
+        if (!Float.isFinite(g.red[i]) || !Float.isFinite(g.green[i]) || !Float.isFinite(g.blue[i])) {
             counters.nonFiniteSamples++;
         }
     }

@@ -193,11 +193,11 @@ public final class LassSampler implements ImageSampler {
         List<LearnPatches.Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(settings, requested));
         java.util.Set<Long> buckets = new java.util.HashSet<>();
         for (int b = 0; b + 1 < bucketCoords.length; b += 2) {
-            buckets.add(((long) bucketCoords[b] << 32) | bucketCoords[b + 1]);
+            buckets.add(PatchSamples.key(bucketCoords[b], bucketCoords[b + 1]));
         }
         List<LearnPatches.Patch> mine = new ArrayList<>();
         for (LearnPatches.Patch p : all.subList(0, Math.min(traced, all.size()))) {
-            if (buckets.contains(((long) p.bucketX() << 32) | p.bucketY())) {
+            if (buckets.contains(PatchSamples.key(p.bucketX(), p.bucketY()))) {
                 mine.add(p);
             }
         }

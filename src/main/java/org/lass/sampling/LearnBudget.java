@@ -46,6 +46,7 @@ public final class LearnBudget {
      *
      * @param ruleSamples the rule's samples on the probe's windows
      * @param oracleSamples the oracle's there
+     * @param probed the probe patches the figures come from
      * @param fullSamples the windows' points (full depth)
      * @param possibleSaving the rule's samples minus the oracle's over the image (times the frames the
      *     model serves), estimated
@@ -54,7 +55,7 @@ public final class LearnBudget {
      * @param patches patches to trace in all (the probe included); 0 to fall back to the rule
      * @param given whether the count was given (a share the user chose) rather than decided here
      */
-    public record Estimate(long ruleSamples, long oracleSamples, long fullSamples, double possibleSaving,
+    public record Estimate(int probed, long ruleSamples, long oracleSamples, long fullSamples, double possibleSaving,
                            double costPerPatch, long fixedCost, int patches, boolean given) {
         public boolean fallsBack() {
             return patches == 0;
@@ -62,8 +63,8 @@ public final class LearnBudget {
 
         /** The same figures with a count of patches given instead of decided. */
         public Estimate given(int count) {
-            return new Estimate(ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost, count,
-                true);
+            return new Estimate(probed, ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost,
+                count, true);
         }
 
         /** Whether even four times this saving would not pay for the training and the match. */
@@ -103,7 +104,8 @@ public final class LearnBudget {
     /**
      * Decides from the probe's patches.
      *
-     * @param probe the probe's geometry and full-depth grids
+     * @param geometries the probe patches' geometry
+     * @param probe their full-depth grids, in the same order
      * @param rule the learning's label rule (the oracle's)
      * @param trains whether the learning trains (a match alone costs a fifth of {@link #TRAINING_SAMPLES})
      * @param frames the frames the learned model will render (an animation's first frame learns for all)
@@ -153,7 +155,7 @@ public final class LearnBudget {
             double affordable = costPerPatch > 0 ? left / costPerPatch : maxPatches;
             patches = affordable < MIN_PATCHES ? 0 : (int) Math.min(maxPatches, Math.floor(affordable));
         }
-        return new Estimate(ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost, patches,
-            false);
+        return new Estimate(probe.size(), ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch,
+            fixedCost, patches, false);
     }
 }

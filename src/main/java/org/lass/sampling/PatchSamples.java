@@ -35,11 +35,8 @@ public final class PatchSamples {
         byBucket.remove(key(bx, by));
     }
 
-    public int buckets() {
-        return byBucket.size();
-    }
-
-    private static long key(int bx, int by) {
+    /** One number for bucket (bx, by). */
+    static long key(int bx, int by) {
         return ((long) bx << 32) | (by & 0xffffffffL);
     }
 }
