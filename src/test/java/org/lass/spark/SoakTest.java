@@ -167,11 +167,13 @@ class SoakTest {
         List<Sample> early = samples.stream().filter(s -> s.renders() >= WARM_UP && s.renders() <= frames / 3).toList();
         List<Sample> late = samples.stream().filter(s -> s.renders() > 2 * frames / 3).toList();
         assertTrue(!early.isEmpty() && !late.isEmpty(), "too few samples: " + samples);
-        long earlyMax = early.stream().mapToLong(Sample::heap).max().orElseThrow();
-        long lateMax = late.stream().mapToLong(Sample::heap).max().orElseThrow();
+        // The samples are taken while the render thread runs, so one may catch a frame's own working set in
+        // flight (seen: 23 MB once in 12 samples). What a leak raises is the floor: the least heap of a stretch.
+        long earlyFloor = early.stream().mapToLong(Sample::heap).min().orElseThrow();
+        long lateFloor = late.stream().mapToLong(Sample::heap).min().orElseThrow();
         // Kept frames would cost about 40 kB each here (the image and the summary): 80 frames, 3 MB.
-        assertTrue(lateMax - earlyMax <= ANIM_HEAP_BOUND, String.format(Locale.ROOT,
-            "heap after GC grew by %.1f MB from frames %d..%d to the last third: %s", (lateMax - earlyMax) / 1048576.0,
+        assertTrue(lateFloor - earlyFloor <= ANIM_HEAP_BOUND, String.format(Locale.ROOT,
+            "heap after GC grew by %.1f MB from frames %d..%d to the last third: %s", (lateFloor - earlyFloor) / 1048576.0,
             WARM_UP, frames / 3, samples));
     }
 
