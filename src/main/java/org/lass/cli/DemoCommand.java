@@ -93,7 +93,7 @@ public final class DemoCommand implements Callable<Integer> {
         RenderCommand.Result heat = render(concat(new String[] {scene, "--policy", "contrast", "--heatmap",
             out.resolve("sunflow-contrast-heatmap.png").toString()}, common));
         io.err().println(String.format(Locale.ROOT, "[demo] contrast policy samples/pixel %.3f",
-            heat.session().primarySamplesPerPixel()));
+            heat.render().lass().gridSamplesPerPixel()));
 
         // The model --learn trained, or the shipped general model when the probe found learning would not pay.
         Path reusedModel = Files.isRegularFile(model) ? model : home.resolve(GENERAL_MODEL);
@@ -125,6 +125,7 @@ public final class DemoCommand implements Callable<Integer> {
         table.append(String.format(Locale.ROOT, "%n--learn against Sunflow's contrast 0.1: %.3fx the samples, %.3fx the time"
             + " (its probe, patches, training and match included), PSNR %s against %s dB.%n", learnedLine.samples()
             / stockLine.samples(), learnedLine.seconds() / stockLine.seconds(), learnedLine.psnr(), stockLine.psnr()));
+        // The policy line and the learning's phases as the render's summary words them (one formatter).
         RenderSummary split = learned.summary();
         table.append("--learn's policy: ").append(split.value("policy")).append('\n');
         for (String part : new String[] {"learning budget", "full-depth patches", "training", "quality match",
@@ -172,7 +173,7 @@ public final class DemoCommand implements Callable<Integer> {
     /** A table line from the render's own figures; PSNR and visible errors when it had a reference. */
     private static Line line(String method, RenderCommand.Result result) {
         ErrorReport error = result.error();
-        return new Line(method, result.stats().wallTimeSeconds(), result.stats().primarySamplesPerPixel(),
+        return new Line(method, result.render().wallTimeSeconds(), result.render().samples().primarySamplesPerPixel(),
             error == null ? "(ref)" : error.psnrText(), error == null ? "" : Long.toString(error.visibleErrorPixels()));
     }
 }

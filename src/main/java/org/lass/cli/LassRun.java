@@ -42,8 +42,8 @@ import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.RenderStats;
-import org.lass.scene.RenderSummary;
 import org.lass.scene.SceneSettings;
+import org.lass.render.RenderResult;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Balance;
 import org.lass.training.InRenderLearning;
@@ -86,7 +86,6 @@ final class LassRun {
     private SamplerSettings grid;
     /** An oracle render of a scene whose irradiance cache makes the look-ahead order matter. */
     private boolean inexactOracle;
-    private ErrorReport errorReport;
     private ImageBuffer referenceImage;
     private double learnShare;
     /** {@code --adaptive --match}: the first phase only sets the cutoff. */
@@ -310,11 +309,6 @@ final class LassRun {
         return session;
     }
 
-    /** The render against {@code --reference}, or null without one (after {@link #finish}). */
-    ErrorReport errorReport() {
-        return errorReport;
-    }
-
     ImageBuffer referenceImage() {
         return referenceImage;
     }
@@ -502,41 +496,41 @@ final class LassRun {
         }
     }
 
-    /** After a successful render: lines for the summary, training, heatmap, reference metrics. */
-    void finish(CapturingDisplay display, RenderStats stats, RenderSummary summary, PrintStream out, PrintStream err)
+    /**
+     * After a successful render: trains, writes the heatmap and the model, compares with the
+     * reference; returns what the render produced (the summary is formatted from it).
+     */
+    RenderResult finish(LoadedScene scene, CapturingDisplay display, RenderStats stats, PrintStream err)
         throws IOException {
         try {
-            if (session != null) {
-                describeSession(summary);
-            }
+            RenderResult.Session described = session == null ? null : describeSession();
+            RenderResult.Reference reference = null;
             if (referenceImage != null) {
                 ImageBuffer test = referenceImage.isLinear() ? display.toLinearImage() : display.toWrittenImage();
-                ErrorReport report = ErrorMetrics.compare(test, referenceImage);
-                errorReport = report;
-                summary.add("reference", flags.reference.toString());
-                summary.add("RMSE", String.format(Locale.ROOT, "%.6f", report.rmse()));
-                summary.add("PSNR", report.psnrText() + " dB");
-                summary.add("largest pixel error", String.format(Locale.ROOT, "%.4f (summed RGB)", report.maxPixelError()));
-                summary.add("visible errors", String.format(Locale.ROOT, "%d pixels (summed RGB error > 0.1)",
-                    report.visibleErrorPixels()));
+                ErrorReport error = ErrorMetrics.compare(test, referenceImage);
+                reference = new RenderResult.Reference(flags.reference.toString(), error);
             }
+            String heatmap = null;
             if (flags.heatmap != null && session != null) {
                 int max = 1 << (2 * Math.max(0, settings.aaMax()));
                 Heatmap.of(session.samplesPerPixel(), settings.width(), settings.height(), "primary samples / pixel")
                     .withScale(Math.max(1, Math.min(8, 640 / Math.max(1, settings.width()))))
                     .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
                     .writePng(flags.heatmap);
-                summary.add("heatmap", flags.heatmap.toString());
+                heatmap = flags.heatmap.toString();
             }
+            String savedModel = null;
+            String trainingReport = null;
+            String arff = null;
             if ((learned != null || (matchOnly && reused == null)) && flags.saveModel != null) {
                 model = model.save(flags.saveModel);
-                summary.add("model", flags.saveModel.toString());
+                savedModel = flags.saveModel.toString();
             }
             if (arffWriter != null) {
                 arffWriter.close();
                 arffWriter = null;
-                summary.add("training instances", String.format(Locale.ROOT, "%d (%d refine, %d non-finite corners mapped)",
-                    trainingObserver.instances(), trainingObserver.positives(), trainingObserver.nonFiniteCorners()));
+                described = withDump(described, new RenderResult.TrainingDump(trainingObserver.instances(),
+                    trainingObserver.positives(), trainingObserver.nonFiniteCorners()));
                 try {
                     TrainingResult result = Trainer.trainFromArff(arffPath, flags.mode.train, trainerOptions, null);
                     addDumpFigures(Path.of(result.report().reportPath()), stats);
@@ -544,9 +538,10 @@ final class LassRun {
                     err.printf(Locale.ROOT, "Dump           %d instances in %.1f s of full-depth rendering (%.0f instances/s)%n",
                         trainingObserver.instances(), stats.wallTimeSeconds(),
                         trainingObserver.instances() / Math.max(1e-9, stats.wallTimeSeconds()));
-                    summary.add("model", flags.mode.train + " (report " + result.report().reportPath() + ")");
+                    savedModel = flags.mode.train.toString();
+                    trainingReport = result.report().reportPath();
                     if (!temporaryArff) {
-                        summary.add("arff", arffPath.toString());
+                        arff = arffPath.toString();
                     }
                 } finally {
                     if (temporaryArff) {
@@ -554,11 +549,23 @@ final class LassRun {
                     }
                 }
             }
+            SceneSettings s = stats.settings();
+            return new RenderResult(null, scene.file().toString(), s.width(), s.height(), s.sampler(), s.aaMin(),
+                s.aaMax(), s.filter(), new RenderResult.Samples(stats.primarySamplesPerPixel(), stats.eyeRays(),
+                stats.shadowRays(), stats.reflectionRays(), stats.glossyRays(), stats.refractionRays(), stats.totalRays()),
+                stats.wallTimeNanos(), described, reference, new RenderResult.Files(null, heatmap, savedModel,
+                trainingReport, arff));
         } finally {
             if (session != null) {
                 session.unregister();
             }
         }
+    }
+
+    private static RenderResult.Session withDump(RenderResult.Session s, RenderResult.TrainingDump dump) {
+        return new RenderResult.Session(s.policy(), s.model(), s.cutoff(), s.oracleRule(), s.gridSamplesPerPixel(),
+            s.learning(), s.levels(), s.minDepth(), s.maxDepth(), s.policyShare(), s.oracleLookAheadSamples(),
+            s.inexactOracle(), s.nonFiniteSamples(), dump);
     }
 
     /** Adds the training render's figures (time to dump the instances) to the JSON report. */
@@ -587,121 +594,75 @@ final class LassRun {
         return settings.width() + "x" + settings.height() + ", aa " + settings.aaMin() + " " + settings.aaMax();
     }
 
-    private void describeSession(RenderSummary summary) {
+    /** The session's figures: policy, grid samples, nodes per level and, when it learned, its phases. */
+    private RenderResult.Session describeSession() {
         RenderCounters c = session.counters();
         SamplerSettings s = session.settings();
         LearnBudget.Estimate budget = session.budget();
         if (budget != null && budget.fallsBack()) {
             ruleFallback = true;
         }
-        summary.add("policy", session.policyName() + (budget != null && budget.fallsBack() ? " (Sunflow's contrast rule:"
-            + " learning would not pay for itself)" : ruleFallback ? " (Sunflow's contrast rule: " + backend.describe()
-            + " was not cheaper at its quality)" : backend != null ? " (" + backend.describe() + ", cutoff "
-            + trimmed(cutoff) + ")" : session.policyName().equals("oracle") ? " (" + label.id() + " label, T " + threshold
-            + ", level scale " + rule.levelScale() + ")" : ""));
-        summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", session.primarySamplesPerPixel()));
+        RenderResult.Learning learningFigures = null;
         if ((flags.mode.learn && reused == null) || matchOnly) {
-            describeLearning(s, summary);
+            learningFigures = describeLearning(s);
         }
-        StringBuilder levels = new StringBuilder();
+        java.util.List<RenderResult.Level> levels = new java.util.ArrayList<>();
         for (int i = 0; i < c.levels(); i++) {
-            if (i > 0) {
-                levels.append(", ");
-            }
-            levels.append(String.format(Locale.ROOT, "level %d: %d/%d", c.topLevel + i, c.nodesRefined[i],
-                c.nodesVisited[i]));
+            levels.add(new RenderResult.Level(c.topLevel + i, c.nodesRefined[i], c.nodesVisited[i]));
         }
-        summary.add("nodes refined/visited", c.levels() == 0 ? "none (aa " + s.minDepth + " " + s.maxDepth + ")" : levels.toString());
-        summary.add("time deciding", String.format(Locale.ROOT, "%.2f%% of render thread time", 100 * session.policyShare()));
-        if (c.fullDepthSamples > 0) {
-            summary.add("oracle look-ahead", c.fullDepthSamples + " samples traced to compute labels (not counted as cost)"
-                + (inexactOracle ? "; inexact: the scene's irradiance cache depends on the tracing order" : ""));
-        }
-        if (c.nonFiniteSamples > 0) {
-            summary.add("non-finite samples", Long.toString(c.nonFiniteSamples));
-        }
+        RenderResult.OracleRule oracle = session.policyName().equals("oracle")
+            ? new RenderResult.OracleRule(label.id(), threshold, rule.levelScale()) : null;
+        return new RenderResult.Session(session.policyName(), backend == null ? null : backend.describe(), cutoff, oracle,
+            session.primarySamplesPerPixel(), learningFigures, levels, s.minDepth, s.maxDepth, session.policyShare(),
+            c.fullDepthSamples, inexactOracle, c.nonFiniteSamples, null);
     }
 
     /** The split of a {@code --learn} render: full-depth patches, training, the buckets. */
-    private void describeLearning(SamplerSettings s, RenderSummary summary) {
+    private RenderResult.Learning describeLearning(SamplerSettings s) {
         PhaseStats full = session.fullDepthPhase();
         PhaseStats adaptive = session.adaptivePhase();
         LearnBudget.Estimate budget = session.budget();
         double pixels = (double) s.imageWidth * s.imageHeight;
-        if (budget != null) {
-            summary.add("learning budget", String.format(Locale.ROOT, "on %d probe patches the rule takes %.3f and the"
-                    + " oracle %.3f of full depth's samples: at most %.3f samples/pixel to save, %.0f samples a patch"
-                    + " beyond the rule, %d for training and the match: %s", budget.probed(),
-                budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),
-                budget.oracleSamples() / (double) Math.max(1, budget.fullSamples()), budget.possibleSaving() / pixels,
-                budget.costPerPatch(), budget.fixedCost(), budget.given() ? budget.patches() + " patches (--learn-share)"
-                    : budget.fallsBack() ? "learning would cost more than "
-                    + trimmed(LearnBudget.SHARE_OF_SAVING) + " of that, so the buckets render with the rule"
-                    : budget.patches() + " patches"));
-        }
-        if (full != null) {
-            summary.add("full-depth patches", String.format(Locale.ROOT, "%d of %dx%d pixels (%.2f%% of the image), %.2f s,"
-                    + " %.3f samples/pixel", full.buckets(), LearnPatches.SIDE, LearnPatches.SIDE,
-                100.0 * full.pixels() / ((double) s.imageWidth * s.imageHeight), full.seconds(), full.samplesPerPixel(s)));
-        }
+        RenderResult.Budget probe = budget == null ? null : new RenderResult.Budget(budget.probed(),
+            budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),
+            budget.oracleSamples() / (double) Math.max(1, budget.fullSamples()), budget.possibleSaving() / pixels,
+            budget.costPerPatch(), budget.fixedCost(), budget.patches(), budget.given());
+        RenderResult.Patches patches = full == null ? null : new RenderResult.Patches(full.buckets(), LearnPatches.SIDE,
+            full.pixels() / pixels, full.seconds(), full.samplesPerPixel(s));
+        RenderResult.Training training = null;
         if (learned != null) {
             LoadedData d = learned.data();
-            summary.add("training", String.format(Locale.ROOT, "%.2f s (%.2f s building, %.2f s compiling), %s on %d of"
-                    + " %d instances (%d refine), no cross-validation", session.learnNanos() / 1e9,
-                learned.trainMillis() / 1e3, learning.compileNanos() / 1e9, classifierText(), d.data().numInstances(),
-                d.totalNo() + d.totalYes(), d.totalYes()));
+            training = new RenderResult.Training(session.learnNanos() / 1e9, learned.trainMillis() / 1e3,
+                learning.compileNanos() / 1e9, classifierText(), d.data().numInstances(), d.totalNo() + d.totalYes(),
+                d.totalYes(), learned.constant() ? learned.warnings().get(0) : null);
         }
+        RenderResult.Match match = null;
+        boolean uninformative = false;
         if (learned != null || matchOnly) {
             if (quality != null) {
                 QualityMatch.Cost c = quality.cost();
                 QualityMatch.Cost ref = quality.reference();
-                summary.add("quality match", String.format(Locale.ROOT, "cutoff %s (spread %s) in %.2f s (%d tried): on %d"
-                        + " %s patches error %.4g against contrast %s's %.4g (%s %.3fx allowed, %.0f%% sure) with"
-                        + " %.3fx its samples", trimmed(quality.cutoff()), trimmed(model.info().cutoffSpread()),
-                    learning.matchNanos() / 1e9, quality.evaluated(), learning.matchBuckets(),
-                    learning.heldOut() ? "held-out full-depth" : "training", c.squaredError(),
-                    trimmed(s.contrast), ref.squaredError(), quality.reached() ? "within" : "not within", learning.slack(),
-                    100 * LearnDefaults.MATCH_CONFIDENCE,
-                    c.samples() / (double) Math.max(1, ref.samples())));
+                match = new RenderResult.Match(quality.cutoff(), model.info().cutoffSpread(), learning.matchNanos() / 1e9,
+                    quality.evaluated(), learning.heldOut(), c.squaredError(), ref.squaredError(), quality.reached(),
+                    learning.slack(), LearnDefaults.MATCH_CONFIDENCE, c.samples() / (double) Math.max(1, ref.samples()));
             }
-            if (ruleFallback && quality != null) {
-                summary.add("note", "on the full-depth patches the model " + (quality.reached() ? "needs more samples"
-                    + " than" : "reaches at no cutoff the error of") + " Sunflow's contrast " + trimmed(s.contrast)
-                    + ": the buckets render with the rule (a saved model keeps cutoff " + trimmed(quality.cutoff())
-                    + ")");
-            }
-            if (learning.uninformative()) {
-                summary.add("note", "Sunflow's contrast rule makes no error on the " + learning.matchBuckets()
-                    + " held-out full-depth patches, so they cannot set the cutoff: the model keeps cutoff "
-                    + trimmed(cutoff));
-            }
+            uninformative = learning.uninformative();
         }
-        if (learned != null && learned.constant()) {
-            summary.add("note", learned.warnings().get(0) + " (the training patches hold a single class)");
-        }
-        if (budget != null && full != null) {
-            double extra = budget.costPerPatch() * full.buckets();
-            summary.add("learning cost", String.format(Locale.ROOT, "%.3f samples/pixel beyond the rule's in the patches"
-                    + " (estimated from the probe), %.2f s patches, %.2f s training and match",
-                extra / pixels, full.seconds(), session.learnNanos() / 1e9));
-        }
-        if (adaptive != null) {
-            summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", adaptive.buckets(),
-                adaptive.seconds(), adaptive.samplesPerPixel(s)));
-        }
+        RenderResult.Cost cost = budget == null || full == null ? null : new RenderResult.Cost(
+            budget.costPerPatch() * full.buckets() / pixels, full.seconds(), session.learnNanos() / 1e9);
+        RenderResult.Buckets buckets = adaptive == null ? null : new RenderResult.Buckets(adaptive.buckets(),
+            adaptive.seconds(), adaptive.samplesPerPixel(s));
+        RenderResult.Outcome outcome = budget != null && budget.fallsBack() ? RenderResult.Outcome.RULE_BY_PROBE
+            : ruleFallback ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
+        return new RenderResult.Learning(outcome, s.contrast, probe, patches, training, match, uninformative,
+            learning.matchBuckets(), cost, buckets);
     }
-
 
     private String classifierText() {
         String options = model.info().classifierOptions();
         String name = model.info().classifierClass();
         name = name.substring(name.lastIndexOf('.') + 1);
         return options == null || options.isBlank() ? name : name + " " + options;
-    }
-
-    private static String trimmed(double v) {
-        String text = String.format(Locale.ROOT, "%.4f", v);
-        return text.replaceAll("0+$", "").replaceAll("\\.$", "");
     }
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */

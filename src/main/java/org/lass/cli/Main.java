@@ -2,6 +2,10 @@ package org.lass.cli;
 
 import java.io.PrintStream;
 import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.List;
+
+import org.lass.render.RenderResult;
 
 import org.lass.scene.RenderOptionException;
 import org.lass.scene.SunflowLog;
@@ -50,6 +54,31 @@ public final class Main {
     }
 
     /**
+     * {@code lass render ARGS} in-process, as {@link #run} runs it (same output, errors and exit
+     * code), with the results it printed: one per frame, in order (none when it failed first).
+     */
+    public static Rendered render(String[] renderArgs, PrintStream out, PrintStream err) {
+        List<RenderResult> results = new ArrayList<>();
+        Io io = new Io(out, err);
+        int code;
+        try {
+            String[] args = new String[renderArgs.length + 1];
+            args[0] = "render";
+            System.arraycopy(renderArgs, 0, args, 1, renderArgs.length);
+            code = commandLine(io, new RenderCommand(io).onPrinted(results::add)).execute(args);
+        } catch (VirtualMachineError e) {
+            code = fatal(e, err);
+        }
+        out.flush();
+        err.flush();
+        return new Rendered(code, List.copyOf(results));
+    }
+
+    /** What {@link #render} returns: the exit code and the results printed. */
+    public record Rendered(int code, List<RenderResult> results) {
+    }
+
+    /**
      * An {@link OutOfMemoryError} or {@link StackOverflowError} wherever it was thrown: one line and
      * exit 1, the stack trace only when debugging. What held the memory is unreachable by now.
      */
@@ -76,8 +105,12 @@ public final class Main {
 
     /** The command tree with its error handling; subcommands are registered here, in one place. */
     static CommandLine commandLine(Io io) {
+        return commandLine(io, new RenderCommand(io));
+    }
+
+    private static CommandLine commandLine(Io io, RenderCommand render) {
         CommandLine root = new CommandLine(new LassCommand());
-        root.addSubcommand("render", new RenderCommand(io));
+        root.addSubcommand("render", render);
         root.addSubcommand("demo", new DemoCommand(io));
         root.addSubcommand("bench", new BenchCommand(io));
         root.addSubcommand("preview", new org.lass.gui.PreviewCommand(io.err()));

@@ -12,6 +12,9 @@ import java.util.function.Consumer;
 import org.lass.gui.PreviewWindow;
 import org.lass.io.StopNotice;
 import org.lass.metrics.ErrorReport;
+import org.lass.render.RenderResult;
+import org.lass.render.ResultJson;
+import org.lass.render.SummaryText;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.TeeDisplay;
@@ -29,6 +32,7 @@ import org.lass.scene.SunflowLog;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
 
 /**
  * {@code lass render SCENE [flags]}: renders a scene as Sunflow's command line would and prints
@@ -49,25 +53,59 @@ public final class RenderCommand implements Callable<Integer> {
         this.io = io;
     }
 
+    @Option(names = "--json", description = "Print the result as JSON instead of the text summary: one object on one"
+            + " line per frame, on standard output.")
+    boolean json;
+
+    /** Sees every result {@link #call} prints (null: none), for in-process callers of the command line. */
+    private Consumer<RenderResult> printed;
+
     /**
-     * What a render produced: the scene, its pixels, its cost, the summary printed, lass's session
-     * (null for Sunflow's own sampler) and the error against {@code --reference} (null without one).
+     * What a render produced: the scene, its pixels, its cost, lass's session (null for Sunflow's own
+     * sampler) and the typed result its summary is printed from.
      */
-    public record Result(LoadedScene scene, CapturingDisplay image, RenderStats stats, RenderSummary summary,
-                         RenderSession session, ErrorReport error) {
+    public record Result(LoadedScene scene, CapturingDisplay image, RenderStats stats, RenderSession session,
+                         RenderResult render) {
+        /** The error against {@code --reference}, or null without one. */
+        public ErrorReport error() {
+            return render.reference() == null ? null : render.reference().error();
+        }
+
+        /** The summary lines, formatted from {@link #render}. */
+        public RenderSummary summary() {
+            return SummaryText.of(render);
+        }
+
+        Result withRender(RenderResult r) {
+            return new Result(scene, image, stats, session, r);
+        }
+    }
+
+    /** Hands every result {@link #call} prints to {@code consumer} too. */
+    RenderCommand onPrinted(Consumer<RenderResult> consumer) {
+        this.printed = consumer;
+        return this;
     }
 
     @Override
     public Integer call() {
         if (flags.anim != null) {
-            executeAnimation(result -> io.out().print(result.summary().format()), false);
+            executeAnimation(this::print, false);
             return 0;
         }
         Result result = execute();
         if (result != null) {
-            io.out().print(result.summary().format());
+            print(result);
         }
         return 0;
+    }
+
+    /** The text summary, or with {@code --json} the same result as one line of JSON. */
+    private void print(Result result) {
+        io.out().print(json ? ResultJson.write(result.render()) + System.lineSeparator() : result.summary().format());
+        if (printed != null) {
+            printed.accept(result.render());
+        }
     }
 
     /** Renders as the flags say (one frame; see {@link #executeAnimation} for {@code -anim}); null with {@code -buildonly}. */
@@ -139,7 +177,7 @@ public final class RenderCommand implements Callable<Integer> {
                 if (result == null) {
                     return results;
                 }
-                result.summary().addFirst("frame", frame + " of " + start + ".." + end);
+                result = result.withRender(result.render().withFrame(new RenderResult.Frame(frame, start, end)));
                 if (frame == start) {
                     if (start < end && !result.scene().animated()) {
                         io.err().println("warning: " + flags.scene + " does not read currentFrame(): every frame is the"
@@ -233,18 +271,17 @@ public final class RenderCommand implements Callable<Integer> {
             if (window != null) {
                 window.renderFinished(stats);
             }
-            RenderSummary summary = RenderSummary.of(scene, stats);
-            lass.finish(display, stats, summary, io.out(), io.err());
+            RenderResult result = lass.finish(scene, display, stats, io.err());
             if (output != null) {
                 output.commit();
-                summary.add("output", output.target().toString());
+                result = result.withImage(output.target().toString());
             }
             done = true;
             if (window != null) {
                 io.err().println("close the preview window to finish");
                 window.awaitClosed();
             }
-            return new Result(scene, display, stats, summary, lass.session(), lass.errorReport());
+            return new Result(scene, display, stats, lass.session(), result);
         } catch (IOException e) {
             throw new UncheckedIOException(e.getMessage(), e);
         } catch (InterruptedException e) {

@@ -14,6 +14,7 @@ import java.util.function.DoubleBinaryOperator;
 import java.util.function.ToDoubleFunction;
 
 import org.lass.io.Sha256;
+import org.lass.metrics.ErrorReport;
 import picocli.CommandLine;
 
 /**
@@ -271,13 +272,12 @@ final class ReuseStudy {
     static final double EQUAL_PSNR = 100;
 
     private static Point point(RenderCommand.Result r) {
-        double samples = Double.parseDouble(r.summary().value("primary samples/pixel"));
-        String psnr = r.summary().value("PSNR");
-        if (psnr == null) {
+        double samples = r.render().samples().primarySamplesPerPixel();
+        ErrorReport error = r.error();
+        if (error == null) {
             return new Point(samples, Double.NaN);
         }
-        String db = psnr.replace(" dB", "").trim();
-        return new Point(samples, db.equals("inf") ? EQUAL_PSNR : Double.parseDouble(db));
+        return new Point(samples, Double.isInfinite(error.psnr()) ? EQUAL_PSNR : error.psnr());
     }
 
     /** Samples per pixel at a PSNR, interpolated along the curve (by PSNR); NaN outside the measured range. */

@@ -11,8 +11,6 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.BeforeAll;
@@ -57,18 +55,12 @@ class LassRenderTest {
      */
     static void assertFewerSamplesAtPsnr(String what, CliRun run, CliRun fullRun, double maxShare,
                                          double minPsnr) {
-        double samples = number(run.out(), "grid samples/pixel");
-        double fullSamples = number(fullRun.out(), "grid samples/pixel");
-        double psnr = number(run.out(), "PSNR");
+        double samples = run.session().gridSamplesPerPixel();
+        double fullSamples = fullRun.session().gridSamplesPerPixel();
+        double psnr = run.error().psnr();
         System.out.println(what + " measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
         org.junit.jupiter.api.Assertions.assertTrue(samples < maxShare * fullSamples, samples + " vs " + fullSamples);
         org.junit.jupiter.api.Assertions.assertTrue(psnr > minPsnr, "PSNR " + psnr);
-    }
-
-    static double number(String text, String label) {
-        Matcher m = Pattern.compile("(?m)^" + Pattern.quote(label) + ":\\s+([0-9.]+|inf)").matcher(text);
-        assertTrue(m.find(), "no '" + label + "' line in:\n" + text);
-        return m.group(1).equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(m.group(1));
     }
 
     static int[] pixels(Path png) throws IOException {
@@ -101,9 +93,9 @@ class LassRenderTest {
             folder.resolve("compiled.png").toString()}, SMALL));
         assertEquals(0, compiled.code(), compiled.err());
         assertTrue(compiled.out().contains("compiled J48"), compiled.out());
-        double samples = number(compiled.out(), "grid samples/pixel");
-        double psnr = number(compiled.out(), "PSNR");
-        double fullSamples = number(training.out(), "grid samples/pixel");
+        double samples = compiled.session().gridSamplesPerPixel();
+        double psnr = compiled.error().psnr();
+        double fullSamples = training.session().gridSamplesPerPixel();
         assertTrue(samples < 0.8 * fullSamples, "learned " + samples + " vs full " + fullSamples);
         // Measured 40+ dB on this scene; a policy refining at random would fall well below 30.
         assertTrue(psnr > 33, "PSNR " + psnr);
@@ -112,7 +104,7 @@ class LassRenderTest {
         CliRun weka = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--backend", "weka", "-o", folder.resolve("weka.png").toString()}, SMALL));
         assertEquals(0, weka.code(), weka.err());
-        assertEquals(samples, number(weka.out(), "grid samples/pixel"));
+        assertEquals(samples, weka.session().gridSamplesPerPixel());
         assertArrayEquals(pixels(folder.resolve("compiled.png")), pixels(folder.resolve("weka.png")),
             "compiled and Weka back ends must give the same image");
     }
@@ -126,11 +118,11 @@ class LassRenderTest {
             lass.toString(), "--reference", stock.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(pixels(stock), pixels(lass));
-        assertEquals(Double.POSITIVE_INFINITY, number(r.out(), "PSNR"));
+        assertEquals(Double.POSITIVE_INFINITY, r.error().psnr());
         CliRun oracle = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "oracle", "--threshold",
             "0.02", "--reference", reference.toString()}, SMALL));
         assertEquals(0, oracle.code(), oracle.err());
-        assertTrue(number(oracle.out(), "grid samples/pixel") < number(training.out(), "grid samples/pixel"));
+        assertTrue(oracle.session().gridSamplesPerPixel() < training.session().gridSamplesPerPixel());
         assertTrue(oracle.out().contains("oracle look-ahead"), oracle.out());
     }
 

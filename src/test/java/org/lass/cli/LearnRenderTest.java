@@ -3,6 +3,8 @@ package org.lass.cli;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -13,6 +15,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.model.ModelFile;
+import org.lass.render.RenderResult;
 import org.lass.sampling.LearnPatches;
 import org.lass.sampling.SamplerSettings;
 import org.lass.testkit.CliRun;
@@ -66,8 +69,10 @@ class LearnRenderTest {
             "-o", adaptive.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         // The cutoff the render used travels with the model.
-        assertTrue(line(learnRun.out(), "policy").endsWith("cutoff " + CUTOFF + ")"), learnRun.out());
-        assertTrue(line(r.out(), "policy").endsWith("cutoff " + CUTOFF + ")"), r.out());
+        assertEquals(RenderResult.Outcome.LEARNED, learnRun.session().learning().outcome());
+        assertEquals(Double.parseDouble(CUTOFF), learnRun.session().cutoff());
+        assertNotNull(r.session().model(), r.out());
+        assertEquals(Double.parseDouble(CUTOFF), r.session().cutoff());
         int adaptiveDiffersFromFull = assertPatchesFullThenTheRest(learned, adaptive);
         // Otherwise the comparison could not tell the two phases apart.
         assertTrue(adaptiveDiffersFromFull > 0, "the learned policy skipped nothing");
@@ -82,8 +87,11 @@ class LearnRenderTest {
             image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(LassRenderTest.pixels(learned), LassRenderTest.pixels(image));
-        assertEquals(line(learnRun.out(), "training").replaceAll("^[0-9.]+ s \\([^)]*\\), ", ""),
-            line(r.out(), "training").replaceAll("^[0-9.]+ s \\([^)]*\\), ", ""));
+        // The same training but for its times: classifier and instances.
+        RenderResult.Training two = learnRun.session().learning().training();
+        RenderResult.Training one = r.session().learning().training();
+        assertEquals(List.of(two.classifier(), two.instancesUsed(), two.instances(), two.refine()),
+            List.of(one.classifier(), one.instancesUsed(), one.instances(), one.refine()));
         // The classifier and its header are the same bytes (info.json also holds the creation time).
         for (String entry : new String[] {ModelFile.ENTRY_MODEL, ModelFile.ENTRY_HEADER}) {
             assertArrayEquals(entryBytes(model, entry), entryBytes(oneThreadModel, entry), entry);
@@ -93,18 +101,20 @@ class LearnRenderTest {
     @Test
     void fewerSamplesThanFullDepthAtABoundedError() {
         String out = learnRun.out();
-        double samples = LassRenderTest.number(out, "grid samples/pixel");
-        double fullSamples = LassRenderTest.number(fullRun.out(), "grid samples/pixel");
-        double psnr = LassRenderTest.number(out, "PSNR");
+        double samples = learnRun.session().gridSamplesPerPixel();
+        double fullSamples = fullRun.session().gridSamplesPerPixel();
+        double psnr = learnRun.error().psnr();
         // Measured (REPTree, cutoff 0.4 with spread 0.1, a quarter of the pixels in full-depth patches): 10.69 of full
         // depth's 20.82 samples per pixel (0.51) at 47.53 dB against it; bounds 0.6 (15% over) and 44 dB.
         System.out.println("LearnRenderTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
         assertTrue(samples < 0.6 * fullSamples, "learned " + samples + " vs full " + fullSamples);
         assertTrue(psnr > 44, "PSNR " + psnr);
-        assertTrue(line(out, "full-depth patches").startsWith(patches().size() + " of 8x8 pixels (25.00% of the image)"),
-            out);
-        assertTrue(line(out, "buckets").startsWith("24,"), out);
-        assertTrue(line(out, "training").contains("REPTree -M 20"), out);
+        RenderResult.Learning learning = learnRun.session().learning();
+        assertEquals(patches().size(), learning.patches().count(), out);
+        assertEquals(LearnPatches.SIDE, learning.patches().side());
+        assertEquals(0.25, learning.patches().imageShare(), 1e-9, out);
+        assertEquals(24, learning.buckets().count(), out);
+        assertTrue(learning.training().classifier().contains("REPTree -M 20"), out);
     }
 
     @Test
@@ -115,13 +125,14 @@ class LearnRenderTest {
         CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o",
             ruled.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        assertTrue(line(r.out(), "policy").contains("Sunflow's contrast rule: learning would not pay for itself"), r.out());
-        assertTrue(line(r.out(), "learning budget").endsWith("so the buckets render with the rule"), r.out());
+        RenderResult.Learning probed = r.session().learning();
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, probed.outcome(), r.out());
+        assertTrue(probed.budget().fallsBack() && !probed.budget().given(), r.out());
         // The probe stops after its first patches when they plainly cannot pay, else after all of them.
-        int probe = Integer.parseInt(line(r.out(), "full-depth patches").replaceAll(" .*", ""));
+        int probe = probed.patches().count();
         assertTrue(probe == org.lass.sampling.LearnBudget.EARLY_PROBE || probe == org.lass.sampling.LearnBudget.PROBE,
             r.out());
-        assertFalse(r.out().contains("training:"), r.out());
+        assertNull(probed.training(), r.out());
         Path contrast = folder.resolve("contrast.png");
         CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
@@ -129,8 +140,8 @@ class LearnRenderTest {
         assertPatchesFullThenTheRest(ruled, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W, H)))
             .subList(0, probe));
         // The probe's full-depth patches beyond the rule cost about 2 samples a pixel here, no more.
-        double rule = LassRenderTest.number(c.out(), "grid samples/pixel");
-        double mine = LassRenderTest.number(r.out(), "grid samples/pixel");
+        double rule = c.session().gridSamplesPerPixel();
+        double mine = r.session().gridSamplesPerPixel();
         assertTrue(mine > rule && mine < rule + 2.5, mine + " vs the rule's " + rule);
         // A match without training falls back the same way; it costs less than training, so its probe may go on
         // longer: the rule's pixels beyond its own probe's patches.
@@ -138,8 +149,8 @@ class LearnRenderTest {
         CliRun m = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "-o", matched.toString()}, SMALL));
         assertEquals(0, m.code(), m.err());
-        assertTrue(line(m.out(), "policy").contains("learning would not pay for itself"), m.out());
-        int matchProbe = Integer.parseInt(line(m.out(), "full-depth patches").replaceAll(" .*", ""));
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, m.session().learning().outcome(), m.out());
+        int matchProbe = m.session().learning().patches().count();
         assertPatchesFullThenTheRest(matched, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W,
             H))).subList(0, matchProbe));
     }
@@ -151,7 +162,7 @@ class LearnRenderTest {
         CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o", image.toString()},
             tiny));
         assertEquals(0, r.code(), r.err());
-        assertTrue(line(r.out(), "policy").contains("learning would not pay for itself"), r.out());
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, r.session().learning().outcome(), r.out());
         Path contrast = folder.resolve("tiny-contrast.png");
         CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, tiny));
@@ -169,14 +180,17 @@ class LearnRenderTest {
             "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
             matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        assertTrue(line(r.out(), "quality match").contains("on 24 held-out full-depth patches"), r.out());
-        assertFalse(r.out().contains("training:"), r.out());
+        RenderResult.Learning matching = r.session().learning();
+        assertNotNull(matching.match(), r.out());
+        assertTrue(matching.match().heldOut(), r.out());
+        assertEquals(24, matching.matchPatches(), r.out());
+        assertNull(matching.training(), r.out());
         Path again = folder.resolve("again.png");
         CliRun a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
             rematched.toString(), "-o", again.toString()}, SMALL));
         assertEquals(0, a.code(), a.err());
-        String cutoff = line(r.out(), "quality match").replaceAll("^cutoff ([0-9.]+) .*", "$1");
-        assertTrue(line(a.out(), "policy").endsWith("cutoff " + cutoff + ")"), a.out() + "\n" + r.out());
+        assertEquals(matching.match().cutoff(), a.session().cutoff(), 1e-12, a.out() + "\n" + r.out());
+        assertNotNull(a.session().model(), a.out());
         assertPatchesFullThenTheRest(matched, again);
         // --match is an --adaptive option and sets the cutoff itself.
         assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
@@ -249,19 +263,10 @@ class LearnRenderTest {
         CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", empty, "--learn", "--learn-share",
             "0.5", "--save-model", saved.toString(), "-o", image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
-        assertTrue(line(r.out(), "note").contains("never refines"), r.out());
+        assertTrue(r.session().learning().training().constantNote().contains("never refines"), r.out());
         // The adaptive buckets take one sample per pixel corner and nothing more.
-        assertTrue(line(r.out(), "policy").contains("constant"), r.out());
+        assertTrue(r.session().model().contains("constant"), r.out());
         assertTrue(ModelFile.load(saved).classifier() instanceof org.lass.model.ConstantClassifier);
-    }
-
-    static String line(String text, String label) {
-        for (String l : text.split("\n")) {
-            if (l.startsWith(label + ":")) {
-                return l.substring(label.length() + 1).trim();
-            }
-        }
-        throw new AssertionError("no '" + label + "' line in:\n" + text);
     }
 
     static byte[] entryBytes(Path zip, String entry) throws IOException {

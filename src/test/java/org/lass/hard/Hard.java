@@ -7,8 +7,6 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.lass.metrics.ImageBuffer;
@@ -70,13 +68,6 @@ final class Hard {
     static CliRun render(Path scene, String... args) {
         return cli(Stream.concat(Stream.of("render", scene.toString()), Stream.concat(Stream.of(args), Stream.of("-v", "0")))
             .toArray(String[]::new));
-    }
-
-    /** A figure from the render summary, e.g. {@code grid samples/pixel}; "inf" is infinity. */
-    static double number(String summary, String label) {
-        Matcher m = Pattern.compile("(?m)^" + Pattern.quote(label) + ":\\s+(-?[0-9.]+|inf)").matcher(summary);
-        assertTrue(m.find(), "no '" + label + "' line in:\n" + summary);
-        return m.group(1).equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(m.group(1));
     }
 
     static int[] pixels(Path png) throws IOException {

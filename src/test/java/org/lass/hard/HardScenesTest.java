@@ -100,7 +100,7 @@ class HardScenesTest {
         ArffLoader loader = new ArffLoader();
         loader.setFile(arff(s).toFile());
         Instances data = loader.getDataSet();
-        long instances = (long) Hard.number(training.out(), "training instances");
+        long instances = (long) training.session().trainingDump().instances();
         assertEquals(instances, data.numInstances());
         assertTrue(data.numInstances() > 0);
         for (Instance row : data) {
@@ -132,8 +132,8 @@ class HardScenesTest {
         assertArrayEquals(Files.readAllBytes(stockAdaptive), Files.readAllBytes(contrast), s + ": contrast differs from stock");
         // The training render is a full render too.
         assertArrayEquals(Files.readAllBytes(stock), Files.readAllBytes(fullPng(s)), s + ": training image differs");
-        assertEquals(Hard.number(TRAINING.get(s.file()).out(), "grid samples/pixel"),
-            Hard.number(lass.out(), "grid samples/pixel"));
+        assertEquals(TRAINING.get(s.file()).session().gridSamplesPerPixel(),
+            lass.session().gridSamplesPerPixel());
     }
 
     /** Stock and lass renders give the same bytes twice over and with 1 or 2 threads. */
@@ -178,7 +178,7 @@ class HardScenesTest {
                 + " %4d visible %6.3f spp | full %6.3f spp | non-finite pixels full %d oracle %d learned %d%n",
             s.file(), oracleError.psnr(), oracleError.visibleErrorPixels(), oracleSession.primarySamplesPerPixel(),
             learnedError.psnr(), learnedError.visibleErrorPixels(), learnedSession.primarySamplesPerPixel(),
-            Hard.number(TRAINING.get(s.file()).out(), "grid samples/pixel"), full.nonFinitePixelCount(),
+            TRAINING.get(s.file()).session().gridSamplesPerPixel(), full.nonFinitePixelCount(),
             oracle.nonFinitePixelCount(), learned.nonFinitePixelCount()));
         assertTrue(oracleError.psnr() >= s.oracleMinPsnr(), s + " oracle " + oracleError.format());
         assertTrue(learnedError.psnr() >= s.learnedMinPsnr(), s + " learned " + learnedError.format());

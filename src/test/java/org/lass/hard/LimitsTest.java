@@ -86,7 +86,7 @@ class LimitsTest {
         Path tiny = folder.resolve("tiny.model");
         CliRun train = Hard.render(HAIR, HardScenesTest.concat(size, "--train", tiny.toString(), "--folds", "3",
             "--no-select")).ok();
-        assertTrue(Hard.number(train.out(), "training instances") > 0, train.out());
+        assertTrue(train.session().trainingDump().instances() > 0, train.out());
         assertTrue(Files.size(tiny) > 0);
     }
 
@@ -114,33 +114,31 @@ class LimitsTest {
                 folder.resolve("m.model").toString(), "--folds", "3", "--no-select")).ok();
             Hard.render(GLASS, HardScenesTest.concat(size, "-aa", "" + min, "" + max, "--adaptive",
                 folder.resolve("m.model").toString())).ok();
-            assertTrue(Hard.number(train.out(), "training instances") > 0);
+            assertTrue(train.session().trainingDump().instances() > 0);
         }
     }
 
     @Test
     void labelThresholdsZeroAndOne() throws IOException {
-        double zero = Hard.number(Hard.render(HAIR, "--policy", "oracle", "--threshold", "0", "--reference",
-            shared.resolve("hair-full.png").toString()).ok().out(), "grid samples/pixel");
+        double zero = Hard.render(HAIR, "--policy", "oracle", "--threshold", "0", "--reference",
+            shared.resolve("hair-full.png").toString()).ok().session().gridSamplesPerPixel();
         CliRun atZero = Hard.render(HAIR, "--policy", "oracle", "--threshold", "0", "--reference",
             shared.resolve("hair-full.png").toString()).ok();
-        double middle = Hard.number(Hard.render(HAIR, "--policy", "oracle", "--threshold", "0.05").ok().out(),
-            "grid samples/pixel");
-        double one = Hard.number(Hard.render(HAIR, "--policy", "oracle", "--threshold", "1").ok().out(),
-            "grid samples/pixel");
-        double full = Hard.number(training.ok().out(), "grid samples/pixel");
+        double middle = Hard.render(HAIR, "--policy", "oracle", "--threshold", "0.05").ok().session().gridSamplesPerPixel();
+        double one = Hard.render(HAIR, "--policy", "oracle", "--threshold", "1").ok().session().gridSamplesPerPixel();
+        double full = training.ok().session().gridSamplesPerPixel();
         assertTrue(full >= zero && zero >= middle && middle >= one, full + " >= " + zero + " >= " + middle + " >= " + one);
         // At T = 0 the oracle refines every node whose samples differ at all: no visible error is left.
-        assertEquals(0, Hard.number(atZero.out(), "visible errors"), atZero.out());
-        assertTrue(Hard.number(atZero.out(), "PSNR") >= 50, atZero.out());
+        assertEquals(0, atZero.error().visibleErrorPixels(), atZero.out());
+        assertTrue(atZero.error().psnr() >= 50, atZero.out());
 
         for (String threshold : new String[] {"0", "1"}) {
             Path m = folder.resolve("t" + threshold + ".model");
             CliRun train = Hard.render(HAIR, "--train", m.toString(), "--threshold", threshold, "--folds", "3",
                 "--no-select").ok();
-            assertTrue(Hard.number(train.out(), "training instances") > 0);
+            assertTrue(train.session().trainingDump().instances() > 0);
             CliRun learned = Hard.render(HAIR, "--adaptive", m.toString(), "-o", png("t" + threshold).toString()).ok();
-            assertTrue(Hard.number(learned.out(), "grid samples/pixel") <= full);
+            assertTrue(learned.session().gridSamplesPerPixel() <= full);
         }
     }
 
@@ -151,10 +149,10 @@ class LimitsTest {
         CliRun one = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", "1").ok();
         // Every probability is >= 0: cutoff 0 refines every node, which is the full render.
         assertSameImage(shared.resolve("hair-full.png"), png("c0"), "cutoff 0 is full");
-        double full = Hard.number(training.ok().out(), "grid samples/pixel");
-        assertEquals(full, Hard.number(zero.out(), "grid samples/pixel"));
-        double s5 = Hard.number(half.out(), "grid samples/pixel");
-        double s1 = Hard.number(one.out(), "grid samples/pixel");
+        double full = training.ok().session().gridSamplesPerPixel();
+        assertEquals(full, zero.session().gridSamplesPerPixel());
+        double s5 = half.session().gridSamplesPerPixel();
+        double s1 = one.session().gridSamplesPerPixel();
         assertTrue(full >= s5 && s5 >= s1, full + " >= " + s5 + " >= " + s1);
         // The Weka and compiled back ends decide alike: the same image and the same samples.
         for (String cutoff : new String[] {"0.5", "1"}) {
@@ -164,8 +162,8 @@ class LimitsTest {
                 "compiled", "-o", png("compiled" + cutoff).toString()).ok();
             assertTrue(compiled.out().contains("compiled"), compiled.out());
             assertSameImage(png("weka" + cutoff), png("compiled" + cutoff), "weka against compiled at cutoff " + cutoff);
-            double wekaSamples = Hard.number(weka.out(), "grid samples/pixel");
-            assertEquals(wekaSamples, Hard.number(compiled.out(), "grid samples/pixel"));
+            double wekaSamples = weka.session().gridSamplesPerPixel();
+            assertEquals(wekaSamples, compiled.session().gridSamplesPerPixel());
             assertEquals(cutoff.equals("1") ? s1 : s5, wekaSamples, "the default back end decides as Weka does");
         }
     }
@@ -183,10 +181,10 @@ class LimitsTest {
         }
         // The model was trained at one sample per point; it still applies (only colours differ).
         CliRun learned = Hard.render(HAIR, "-samples", "3", "--adaptive", model.toString()).ok();
-        assertTrue(Hard.number(learned.out(), "grid samples/pixel") > 0);
+        assertTrue(learned.session().gridSamplesPerPixel() > 0);
         CliRun train = Hard.render(HDR, "-samples", "2", "--train", folder.resolve("s.model").toString(),
             "--features", "extended", "--folds", "3", "--no-select", "--arff", folder.resolve("s.arff").toString()).ok();
-        assertTrue(Hard.number(train.out(), "training instances") > 0);
+        assertTrue(train.session().trainingDump().instances() > 0);
         for (String line : Files.readAllLines(folder.resolve("s.arff"))) {
             assertTrue(!line.contains("NaN") && !line.contains("Infinity") && !line.contains("?"), line);
         }

@@ -61,7 +61,7 @@ class NonFiniteTest {
     void lassSamplerCountsAndReportsNonFiniteSamples() {
         for (String policy : new String[] {"full", "contrast", "oracle"}) {
             CliRun r = Hard.render(SCENE, "--policy", policy).ok();
-            assertTrue(Hard.number(r.out(), "non-finite samples") > 0, policy + ":\n" + r.out());
+            assertTrue(r.session().nonFiniteSamples() > 0, policy + ":\n" + r.out());
         }
         CliRun clean = Hard.render(Hard.scene("hdr.sc"), "--policy", "full").ok();
         assertFalse(clean.out().contains("non-finite samples"), clean.out());

@@ -2,27 +2,72 @@ package org.lass.testkit;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
 import java.util.List;
 
 import org.lass.cli.Main;
+import org.lass.metrics.ErrorReport;
+import org.lass.render.RenderResult;
 
 /**
- * One in-process run of the {@code lass} command line: its exit code and what it wrote to standard
- * output and standard error. The one CLI fixture of the tests.
+ * One in-process run of the {@code lass} command line: its exit code, what it wrote to standard
+ * output and standard error and, for {@code lass render}, the typed results it printed. The one CLI
+ * fixture of the tests: read figures from {@link #result}, not from the printed summary.
  */
-public record CliRun(int code, String out, String err) {
-    /** Runs {@code lass ARGS} in this JVM ({@link Main#run}) with both streams captured. */
+public record CliRun(int code, String out, String err, List<RenderResult> results) {
+    public CliRun {
+        results = List.copyOf(results);
+    }
+
+    public CliRun(int code, String out, String err) {
+        this(code, out, err, List.of());
+    }
+
+    /**
+     * Runs {@code lass ARGS} in this JVM with both streams captured: {@link Main#run}, or for
+     * {@code render} {@link Main#render}, which also keeps the results.
+     */
     public static CliRun of(String... args) {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8),
-            new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new CliRun(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+        PrintStream outStream = new PrintStream(out, true, StandardCharsets.UTF_8);
+        PrintStream errStream = new PrintStream(err, true, StandardCharsets.UTF_8);
+        int code;
+        List<RenderResult> results = List.of();
+        if (args.length > 0 && args[0].equals("render")) {
+            Main.Rendered rendered = Main.render(Arrays.copyOfRange(args, 1, args.length), outStream, errStream);
+            code = rendered.code();
+            results = rendered.results();
+        } else {
+            code = Main.run(args, outStream, errStream);
+        }
+        return new CliRun(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8), results);
+    }
+
+    /** The result of a one-frame render (of an animation, its last frame); fails when there is none. */
+    public RenderResult result() {
+        assertFalse(results.isEmpty(), "no render result (exit " + code + "):\n" + err);
+        return results.get(results.size() - 1);
+    }
+
+    /** lass's session of {@link #result} (fails for Sunflow's own sampler). */
+    public RenderResult.Session session() {
+        RenderResult.Session session = result().lass();
+        assertNotNull(session, "not a lass render:\n" + out);
+        return session;
+    }
+
+    /** The error against the reference of {@link #result} (fails without a reference). */
+    public ErrorReport error() {
+        RenderResult.Reference reference = result().reference();
+        assertNotNull(reference, "no reference:\n" + out);
+        return reference.error();
     }
 
     /** The non-blank lines of standard error. */

@@ -1,0 +1,241 @@
+package org.lass.render;
+
+import java.util.List;
+import java.util.Objects;
+
+import org.lass.metrics.ErrorReport;
+
+/**
+ * What one render produced, typed: the figures {@code lass render} prints as its summary
+ * ({@link SummaryText}) and as {@code --json} ({@link ResultJson}), for callers that read them
+ * in-process instead of parsing text. Immutable; only what the render measured, nothing derived
+ * beyond what the summary prints. Sections that do not apply are null (no lass sampler, no
+ * learning, no reference).
+ *
+ * @param frame the frame of an animation ({@code -anim}), or null
+ * @param scene the scene file as given
+ * @param width image width in pixels
+ * @param height image height in pixels
+ * @param sampler Sunflow's sampler name ({@code lass} for lass's policies)
+ * @param aaMin the scene's {@code aa.min}
+ * @param aaMax the scene's {@code aa.max}
+ * @param filter the pixel filter's name
+ * @param samples primary samples and rays
+ * @param wallTimeNanos wall-clock time of the render call
+ * @param lass lass's sampler session (policy, grid samples, learning), or null for Sunflow's own sampler
+ * @param reference the error against {@code --reference}, or null without one
+ * @param files what the render wrote
+ */
+public record RenderResult(Frame frame, String scene, int width, int height, String sampler, int aaMin, int aaMax,
+                           String filter, Samples samples, long wallTimeNanos, Session lass, Reference reference,
+                           Files files) {
+    public RenderResult {
+        Objects.requireNonNull(scene, "scene");
+        Objects.requireNonNull(samples, "samples");
+        Objects.requireNonNull(files, "files");
+    }
+
+    /** Wall time in seconds. */
+    public double wallTimeSeconds() {
+        return wallTimeNanos / 1e9;
+    }
+
+    /** The same result as a frame of an animation. */
+    public RenderResult withFrame(Frame f) {
+        return new RenderResult(f, scene, width, height, sampler, aaMin, aaMax, filter, samples, wallTimeNanos, lass,
+            reference, files);
+    }
+
+    /** The same result with the image file written ({@code -o}). */
+    public RenderResult withImage(String image) {
+        return new RenderResult(frame, scene, width, height, sampler, aaMin, aaMax, filter, samples, wallTimeNanos, lass,
+            reference, files.withImage(image));
+    }
+
+    /** A frame of {@code -anim FIRST LAST}. */
+    public record Frame(int frame, int first, int last) {
+    }
+
+    /**
+     * Sunflow's ray counters of the render.
+     *
+     * @param primarySamplesPerPixel eye rays per image pixel
+     */
+    public record Samples(double primarySamplesPerPixel, long eyeRays, long shadowRays, long reflectionRays,
+                          long glossyRays, long refractionRays, long totalRays) {
+    }
+
+    /**
+     * lass's sampler session.
+     *
+     * @param policy the session's policy name (e.g. {@code contrast}, {@code learned in the render})
+     * @param model the query back end's description when a model decides, else null
+     * @param cutoff the model's cutoff (meaningful with a model)
+     * @param oracleRule the oracle's label settings when the policy is {@code oracle}, else null
+     * @param gridSamplesPerPixel samples the sampler's grid traced per pixel
+     * @param learning the phases of a learning ({@code --learn}) or matching ({@code --match}) render, or null
+     * @param levels nodes refined and visited per level, coarsest first (empty when the grid has one depth)
+     * @param minDepth the grid's coarsest depth
+     * @param maxDepth the grid's finest depth
+     * @param policyShare the share of render thread time spent deciding, in [0, 1]
+     * @param oracleLookAheadSamples samples the oracle traced to compute its labels (not cost), 0 otherwise
+     * @param inexactOracle whether the oracle's image is inexact (an order-dependent shading cache)
+     * @param nonFiniteSamples samples with a non-finite channel
+     * @param trainingDump the instances a {@code --train} render wrote, or null
+     */
+    public record Session(String policy, String model, double cutoff, OracleRule oracleRule, double gridSamplesPerPixel,
+                          Learning learning, List<Level> levels, int minDepth, int maxDepth, double policyShare,
+                          long oracleLookAheadSamples, boolean inexactOracle, long nonFiniteSamples,
+                          TrainingDump trainingDump) {
+        public Session {
+            Objects.requireNonNull(policy, "policy");
+            levels = List.copyOf(levels);
+        }
+    }
+
+    /** The oracle's label: kind, threshold T and level scale. */
+    public record OracleRule(String label, double threshold, double levelScale) {
+    }
+
+    /** Nodes of one level (0 = one pixel) the policy refined, of those it visited. */
+    public record Level(int level, long refined, long visited) {
+    }
+
+    /** The ARFF instances a {@code --train} render wrote. */
+    public record TrainingDump(long instances, long refine, long nonFiniteCorners) {
+    }
+
+    /** How a learning render's buckets were rendered. */
+    public enum Outcome {
+        /** With the learned (or matched) model. */
+        LEARNED,
+        /** With Sunflow's rule: the probe found that learning would not pay for itself. */
+        RULE_BY_PROBE,
+        /** With Sunflow's rule: the model was not cheaper at the rule's quality on the match patches. */
+        RULE_BY_MATCH
+    }
+
+    /**
+     * The phases of a learning render, each null when it did not run.
+     *
+     * @param outcome what the buckets rendered with
+     * @param contrast Sunflow's contrast threshold the learning is priced against
+     * @param budget the probe's figures
+     * @param patches the full-depth patches
+     * @param training the training between the phases ({@code --learn} only)
+     * @param match the quality match
+     * @param uninformative whether the rule made no error on the held-out patches (they could not set the cutoff)
+     * @param matchPatches patches the match was measured on
+     * @param cost what the learning cost beyond the rule
+     * @param buckets the buckets rendered after learning
+     */
+    public record Learning(Outcome outcome, float contrast, Budget budget, Patches patches, Training training,
+                           Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets) {
+        public Learning {
+            Objects.requireNonNull(outcome, "outcome");
+        }
+    }
+
+    /**
+     * The probe ({@code learning budget}): its patches replayed with the rule and the oracle.
+     *
+     * @param probed probe patches
+     * @param ruleShare the rule's samples as a share of full depth's on the probe
+     * @param oracleShare the oracle's samples as a share of full depth's on the probe
+     * @param possibleSavingPerPixel samples per image pixel the labels could save at the rule's quality
+     * @param costPerPatch samples a patch costs beyond the rule's
+     * @param fixedCost training and the match, in samples
+     * @param patches patches to trace in all (0: the buckets render with the rule)
+     * @param given whether the count was given ({@code --learn-share})
+     */
+    public record Budget(int probed, double ruleShare, double oracleShare, double possibleSavingPerPixel,
+                         double costPerPatch, long fixedCost, int patches, boolean given) {
+        /** Whether the probe sent the buckets to the rule. */
+        public boolean fallsBack() {
+            return patches == 0;
+        }
+    }
+
+    /**
+     * The full-depth patches.
+     *
+     * @param count patches traced
+     * @param side a patch's side in pixels
+     * @param imageShare their pixels' share of the image, in [0, 1]
+     */
+    public record Patches(int count, int side, double imageShare, double seconds, double samplesPerPixel) {
+    }
+
+    /**
+     * Training between the phases.
+     *
+     * @param seconds training and compiling, as the render measured it
+     * @param classifier the classifier and its options
+     * @param instancesUsed instances the model was built on
+     * @param instances instances the patches held
+     * @param refine of those, refine instances
+     * @param constantNote the trainer's warning when the patches held a single class, else null
+     */
+    public record Training(double seconds, double buildSeconds, double compileSeconds, String classifier,
+                           int instancesUsed, long instances, long refine, String constantNote) {
+    }
+
+    /**
+     * The quality match: the cutoff whose error on the match patches stays within the rule's.
+     *
+     * @param cutoff the cutoff chosen
+     * @param spread the model's cutoff spread
+     * @param seconds time matching
+     * @param tried cutoffs evaluated
+     * @param heldOut whether the patches were held out of training (else the training patches)
+     * @param error the model's squared error on the patches at the cutoff
+     * @param ruleError the rule's squared error there
+     * @param reached whether the error is within the allowed {@code slack} times the rule's
+     * @param slack the factor of the rule's error allowed
+     * @param confidence the bootstrap confidence required, in [0, 1]
+     * @param sampleRatio the model's samples over the rule's on the patches
+     */
+    public record Match(double cutoff, double spread, double seconds, int tried, boolean heldOut, double error,
+                        double ruleError, boolean reached, double slack, double confidence, double sampleRatio) {
+    }
+
+    /**
+     * What learning cost beyond the rule.
+     *
+     * @param samplesPerPixel samples per image pixel beyond the rule's in the patches (estimated from the probe)
+     * @param patchSeconds time tracing the patches
+     * @param learnSeconds time training and matching
+     */
+    public record Cost(double samplesPerPixel, double patchSeconds, double learnSeconds) {
+    }
+
+    /** The buckets rendered after learning. */
+    public record Buckets(int count, double seconds, double samplesPerPixel) {
+    }
+
+    /** The reference image given and the render's error against it. */
+    public record Reference(String image, ErrorReport error) {
+        public Reference {
+            Objects.requireNonNull(image, "image");
+            Objects.requireNonNull(error, "error");
+        }
+    }
+
+    /**
+     * Files the render wrote, each null when not written.
+     *
+     * @param image the image ({@code -o})
+     * @param heatmap the samples-per-pixel heatmap ({@code --heatmap})
+     * @param model the model ({@code --save-model} or {@code --train})
+     * @param trainingReport {@code --train}'s JSON report
+     * @param arff {@code --train}'s ARFF, when kept ({@code --arff})
+     */
+    public record Files(String image, String heatmap, String model, String trainingReport, String arff) {
+        /** Nothing written. */
+        public static final Files NONE = new Files(null, null, null, null, null);
+
+        public Files withImage(String file) {
+            return new Files(file, heatmap, model, trainingReport, arff);
+        }
+    }
+}

@@ -1,0 +1,167 @@
+package org.lass.render;
+
+import java.util.Locale;
+
+import org.lass.metrics.ErrorReport;
+import org.lass.sampling.LearnBudget;
+import org.lass.scene.RenderSummary;
+
+/**
+ * The summary {@code lass render} prints, formatted from a {@link RenderResult}: the one place its
+ * labels and number formats are written. The text is for people; programs read the result (or
+ * {@code --json}).
+ */
+public final class SummaryText {
+    private SummaryText() {
+    }
+
+    /** The summary lines of {@code result}, in the order {@code lass render} prints them. */
+    public static RenderSummary of(RenderResult result) {
+        RenderSummary summary = new RenderSummary();
+        RenderResult.Frame frame = result.frame();
+        if (frame != null) {
+            summary.add("frame", frame.frame() + " of " + frame.first() + ".." + frame.last());
+        }
+        RenderResult.Samples samples = result.samples();
+        summary.add("scene", result.scene())
+            .add("resolution", result.width() + "x" + result.height())
+            .add("sampler", result.sampler())
+            .add("aa min/max", result.aaMin() + " " + result.aaMax())
+            .add("filter", result.filter())
+            .add("primary samples/pixel", String.format(Locale.ROOT, "%.3f", samples.primarySamplesPerPixel()))
+            .add("eye rays", Long.toString(samples.eyeRays()))
+            .add("total rays", Long.toString(samples.totalRays()))
+            .add("wall time", String.format(Locale.ROOT, "%.3f s", result.wallTimeSeconds()));
+        if (result.lass() != null) {
+            session(result.lass(), summary);
+        }
+        if (result.reference() != null) {
+            ErrorReport report = result.reference().error();
+            summary.add("reference", result.reference().image());
+            summary.add("RMSE", String.format(Locale.ROOT, "%.6f", report.rmse()));
+            summary.add("PSNR", report.psnrText() + " dB");
+            summary.add("largest pixel error", String.format(Locale.ROOT, "%.4f (summed RGB)", report.maxPixelError()));
+            summary.add("visible errors", String.format(Locale.ROOT, "%d pixels (summed RGB error > 0.1)",
+                report.visibleErrorPixels()));
+        }
+        RenderResult.Files files = result.files();
+        if (files.heatmap() != null) {
+            summary.add("heatmap", files.heatmap());
+        }
+        RenderResult.TrainingDump dump = result.lass() == null ? null : result.lass().trainingDump();
+        if (dump != null) {
+            summary.add("training instances", String.format(Locale.ROOT, "%d (%d refine, %d non-finite corners mapped)",
+                dump.instances(), dump.refine(), dump.nonFiniteCorners()));
+        }
+        if (files.model() != null) {
+            summary.add("model", files.model() + (files.trainingReport() == null ? ""
+                : " (report " + files.trainingReport() + ")"));
+        }
+        if (files.arff() != null) {
+            summary.add("arff", files.arff());
+        }
+        if (files.image() != null) {
+            summary.add("output", files.image());
+        }
+        return summary;
+    }
+
+    private static void session(RenderResult.Session s, RenderSummary summary) {
+        RenderResult.Learning learning = s.learning();
+        RenderResult.Outcome outcome = learning == null ? RenderResult.Outcome.LEARNED : learning.outcome();
+        RenderResult.OracleRule oracle = s.oracleRule();
+        summary.add("policy", s.policy() + (outcome == RenderResult.Outcome.RULE_BY_PROBE ? " (Sunflow's contrast rule:"
+            + " learning would not pay for itself)" : outcome == RenderResult.Outcome.RULE_BY_MATCH
+            ? " (Sunflow's contrast rule: " + s.model() + " was not cheaper at its quality)" : s.model() != null ? " ("
+            + s.model() + ", cutoff " + trimmed(s.cutoff()) + ")" : oracle != null ? " (" + oracle.label() + " label, T "
+            + oracle.threshold() + ", level scale " + oracle.levelScale() + ")" : ""));
+        summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", s.gridSamplesPerPixel()));
+        if (learning != null) {
+            learning(learning, s.cutoff(), summary);
+        }
+        StringBuilder levels = new StringBuilder();
+        for (RenderResult.Level level : s.levels()) {
+            if (levels.length() > 0) {
+                levels.append(", ");
+            }
+            levels.append(String.format(Locale.ROOT, "level %d: %d/%d", level.level(), level.refined(), level.visited()));
+        }
+        summary.add("nodes refined/visited", s.levels().isEmpty() ? "none (aa " + s.minDepth() + " " + s.maxDepth() + ")"
+            : levels.toString());
+        summary.add("time deciding", String.format(Locale.ROOT, "%.2f%% of render thread time", 100 * s.policyShare()));
+        if (s.oracleLookAheadSamples() > 0) {
+            summary.add("oracle look-ahead", s.oracleLookAheadSamples() + " samples traced to compute labels (not counted"
+                + " as cost)" + (s.inexactOracle() ? "; inexact: the scene's irradiance cache depends on the tracing order"
+                : ""));
+        }
+        if (s.nonFiniteSamples() > 0) {
+            summary.add("non-finite samples", Long.toString(s.nonFiniteSamples()));
+        }
+    }
+
+    /** The split of a learning render: the probe, full-depth patches, training, the match, the buckets. */
+    private static void learning(RenderResult.Learning l, double cutoff, RenderSummary summary) {
+        RenderResult.Budget budget = l.budget();
+        if (budget != null) {
+            summary.add("learning budget", String.format(Locale.ROOT, "on %d probe patches the rule takes %.3f and the"
+                    + " oracle %.3f of full depth's samples: at most %.3f samples/pixel to save, %.0f samples a patch"
+                    + " beyond the rule, %d for training and the match: %s", budget.probed(), budget.ruleShare(),
+                budget.oracleShare(), budget.possibleSavingPerPixel(), budget.costPerPatch(), budget.fixedCost(),
+                budget.given() ? budget.patches() + " patches (--learn-share)" : budget.fallsBack()
+                    ? "learning would cost more than " + trimmed(LearnBudget.SHARE_OF_SAVING) + " of that, so the buckets render with"
+                    + " the rule" : budget.patches() + " patches"));
+        }
+        RenderResult.Patches patches = l.patches();
+        if (patches != null) {
+            summary.add("full-depth patches", String.format(Locale.ROOT, "%d of %dx%d pixels (%.2f%% of the image), %.2f s,"
+                    + " %.3f samples/pixel", patches.count(), patches.side(), patches.side(), 100.0 * patches.imageShare(),
+                patches.seconds(), patches.samplesPerPixel()));
+        }
+        RenderResult.Training training = l.training();
+        if (training != null) {
+            summary.add("training", String.format(Locale.ROOT, "%.2f s (%.2f s building, %.2f s compiling), %s on %d of"
+                    + " %d instances (%d refine), no cross-validation", training.seconds(), training.buildSeconds(),
+                training.compileSeconds(), training.classifier(), training.instancesUsed(), training.instances(),
+                training.refine()));
+        }
+        RenderResult.Match match = l.match();
+        if (match != null) {
+            summary.add("quality match", String.format(Locale.ROOT, "cutoff %s (spread %s) in %.2f s (%d tried): on %d"
+                    + " %s patches error %.4g against contrast %s's %.4g (%s %.3fx allowed, %.0f%% sure) with"
+                    + " %.3fx its samples", trimmed(match.cutoff()), trimmed(match.spread()), match.seconds(),
+                match.tried(), l.matchPatches(), match.heldOut() ? "held-out full-depth" : "training", match.error(),
+                trimmed(l.contrast()), match.ruleError(), match.reached() ? "within" : "not within", match.slack(),
+                100 * match.confidence(), match.sampleRatio()));
+            if (l.outcome() != RenderResult.Outcome.LEARNED) {
+                summary.add("note", "on the full-depth patches the model " + (match.reached() ? "needs more samples"
+                    + " than" : "reaches at no cutoff the error of") + " Sunflow's contrast " + trimmed(l.contrast())
+                    + ": the buckets render with the rule (a saved model keeps cutoff " + trimmed(match.cutoff()) + ")");
+            }
+        }
+        if (l.uninformative()) {
+            summary.add("note", "Sunflow's contrast rule makes no error on the " + l.matchPatches()
+                + " held-out full-depth patches, so they cannot set the cutoff: the model keeps cutoff "
+                + trimmed(cutoff));
+        }
+        if (training != null && training.constantNote() != null) {
+            summary.add("note", training.constantNote() + " (the training patches hold a single class)");
+        }
+        RenderResult.Cost cost = l.cost();
+        if (cost != null) {
+            summary.add("learning cost", String.format(Locale.ROOT, "%.3f samples/pixel beyond the rule's in the patches"
+                    + " (estimated from the probe), %.2f s patches, %.2f s training and match", cost.samplesPerPixel(),
+                cost.patchSeconds(), cost.learnSeconds()));
+        }
+        RenderResult.Buckets buckets = l.buckets();
+        if (buckets != null) {
+            summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", buckets.count(),
+                buckets.seconds(), buckets.samplesPerPixel()));
+        }
+    }
+
+    /** A number with at most four decimals and no trailing zeros ({@code 0.05}, {@code 2}). */
+    static String trimmed(double v) {
+        String text = String.format(Locale.ROOT, "%.4f", v);
+        return text.replaceAll("0+$", "").replaceAll("\\.$", "");
+    }
+}
