@@ -3,6 +3,7 @@ package org.lass.cli;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -12,6 +13,7 @@ import java.util.Arrays;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.RenderResult;
 import org.lass.testkit.CliRun;
 
 /**
@@ -42,7 +44,7 @@ class AnimationTest {
     void writesOneImagePerFrameWithSunflowsNames() throws IOException {
         for (int frame = 1; frame <= 3; frame++) {
             assertTrue(Files.isRegularFile(shared.resolve(String.format("turn.%04d.png", frame))), "frame " + frame);
-            assertTrue(animation.out().contains("frame:                 " + frame + " of 1..3"), animation.out());
+            assertEquals(new RenderResult.Frame(frame, 1, 3), animation.results().get(frame - 1).frame(), animation.out());
         }
         try (var files = Files.list(shared)) {
             assertEquals(3, files.filter(f -> f.getFileName().toString().startsWith("turn.")).count());
@@ -88,9 +90,12 @@ class AnimationTest {
         CliRun r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", TURNTABLE,
             "-anim", "1", "2", "-o", folder.resolve("learn.#.png").toString()}, learn), SMALL2));
         assertEquals(0, r.code(), r.err());
-        assertTrue(r.out().contains("full-depth patches:"), r.out());
-        assertTrue(r.out().contains("learned (model of frame 1), cutoff matched in this frame"), r.out());
-        assertEquals(2, r.out().lines().filter(l -> l.startsWith("quality match:")).count(), r.out());
+        assertEquals(2, r.results().size(), r.out());
+        assertNotNull(r.results().get(0).lass().learning().patches(), r.out());
+        assertEquals("learned (model of frame 1), cutoff matched in this frame", r.results().get(1).lass().policy());
+        for (RenderResult frame : r.results()) {
+            assertNotNull(frame.lass().learning().match(), r.out());
+        }
         // Frame 2 is frame 1's saved model with its cutoff matched on frame 2's own patches.
         CliRun adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
             "--adaptive", model.toString(), "--match", "--learn-share", "0.25", "-o",

@@ -9,8 +9,6 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.TreeMap;
 import java.util.concurrent.TimeUnit;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -82,10 +80,8 @@ class NonFiniteTest {
     @Test
     void trainingMapsNonFiniteCornersToFiniteFeatures() throws IOException {
         training.ok();
-        Matcher m = Pattern.compile("training instances:\\s+(\\d+) \\((\\d+) refine, (\\d+) non-finite corners mapped\\)")
-            .matcher(training.out());
-        assertTrue(m.find(), training.out());
-        assertTrue(Long.parseLong(m.group(3)) > 0, "non-finite corners must be counted: " + m.group());
+        long nonFiniteCorners = training.session().trainingDump().nonFiniteCorners();
+        assertTrue(nonFiniteCorners > 0, "non-finite corners must be counted:\n" + training.out());
 
         // The same count from the observer itself, and every instance it hands on is finite.
         LoadedScene scene = Hard.load(SCENE);
@@ -100,8 +96,8 @@ class NonFiniteTest {
         Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0)))
             .addObserver(observer), new RenderOptions());
         assertTrue(observer.nonFiniteCorners() > 0);
-        assertEquals(Long.parseLong(m.group(3)), observer.nonFiniteCorners(), "the MEAN and MSE runs see the same corners");
-        assertEquals(Long.parseLong(m.group(1)), rows[0]);
+        assertEquals(nonFiniteCorners, observer.nonFiniteCorners(), "the MEAN and MSE runs see the same corners");
+        assertEquals(training.session().trainingDump().instances(), rows[0]);
     }
 
     @Test
