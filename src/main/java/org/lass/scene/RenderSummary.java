@@ -5,26 +5,11 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * The lines printed after a render: label and value, aligned. {@link #of} fills the standard
- * lines; callers add their own with {@link #add} (policy, nodes refined per level, PSNR...).
+ * The lines printed after a render: label and value, aligned. {@code render.SummaryText} fills them
+ * from a typed render result; {@code lass spark} adds its own with {@link #add}.
  */
 public final class RenderSummary {
     private final List<String[]> lines = new ArrayList<>();
-
-    /** The standard summary of a render of {@code scene}. */
-    public static RenderSummary of(LoadedScene scene, RenderStats stats) {
-        SceneSettings s = stats.settings();
-        return new RenderSummary()
-                .add("scene", scene.file().toString())
-                .add("resolution", s.width() + "x" + s.height())
-                .add("sampler", s.sampler())
-                .add("aa min/max", s.aaMin() + " " + s.aaMax())
-                .add("filter", s.filter())
-                .add("primary samples/pixel", String.format(Locale.ROOT, "%.3f", stats.primarySamplesPerPixel()))
-                .add("eye rays", Long.toString(stats.eyeRays()))
-                .add("total rays", Long.toString(stats.totalRays()))
-                .add("wall time", String.format(Locale.ROOT, "%.3f s", stats.wallTimeSeconds()));
-    }
 
     /** Adds one line. */
     public RenderSummary add(String label, String value) {
