@@ -6,7 +6,7 @@ import java.util.function.Consumer;
 /**
  * The preview window's pixel inspector controller: which render and pixel a click on the image
  * area means (in a comparison, the side it falls on), the inspection on the renderer's thread, and
- * the text it shows. The window owns the inspector tab and hands in how to show a text there.
+ * the text it shows. The view controller hands in how to show a text in the inspector tab.
  */
 final class PixelInspection {
     /** A pixel of one render. */
@@ -15,7 +15,6 @@ final class PixelInspection {
 
     private final PreviewRenderer renderer;
     private final Consumer<String> show;
-    private volatile PixelInspector.PixelReport last;
 
     /**
      * @param renderer the window's own renderer, or null for an attached window (nothing to inspect)
@@ -63,7 +62,6 @@ final class PixelInspection {
         renderer.submit(() -> {
             try {
                 PixelInspector.PixelReport report = PixelInspector.inspect(source, x, y);
-                last = report;
                 show.accept(report.text(renderSamples));
                 done.complete(report);
             } catch (RuntimeException | LinkageError e) {
@@ -72,10 +70,5 @@ final class PixelInspection {
             }
         });
         return done;
-    }
-
-    /** The last report, or null. */
-    PixelInspector.PixelReport last() {
-        return last;
     }
 }

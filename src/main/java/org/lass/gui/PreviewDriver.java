@@ -5,15 +5,16 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
 
-import org.lass.scene.RenderStats;
-import org.sunflow.core.Display;
-
 /**
  * What a program may do with a preview window from outside, as a user would with the mouse and
- * keyboard: the screenshot tool and the real-window tests drive {@link PreviewWindow} through this
- * and nothing else. Every method may be called from any thread.
+ * keyboard: the screenshot tool and the real-window tests drive a window through this
+ * ({@link PreviewWindow#driver()}) and nothing else. Every method may be called from any thread.
+ * A render driven elsewhere is fed through {@link PreviewWindow} itself (its display, its end),
+ * as {@code lass render --preview} does.
  */
 public interface PreviewDriver {
+    // ---- what the window shows (read only; the models are the window's own) ---------------
+
     /** The model the window draws (policy A). */
     PreviewModel model();
 
@@ -26,35 +27,7 @@ public interface PreviewDriver {
     /** The window's console. */
     ConsoleModel console();
 
-    /** The display a caller-driven render writes into ({@link PreviewWindow#attach}). */
-    Display display();
-
-    /** The caller-driven render returned; {@code stats} may be null when unknown. */
-    void renderFinished(RenderStats stats);
-
-    /** The caller-driven render failed with this reason. */
-    void renderFailed(String reason);
-
-    /** Renders the editor's text with the chosen policy (as Render does). */
-    void renderCurrent();
-
-    /** Renders the editor's text with policies {@code a} and {@code b} side by side (as Compare does). */
-    void compare(PolicyChoice a, PolicyChoice b);
-
-    /** The compare mode (as the mode selector does). */
-    void setCompareMode(CompareModel.Mode mode);
-
-    /** The policy chosen in the policy box (Render's). */
-    PolicyChoice policy();
-
-    /** Waits until the current own jobs ended (at most {@code millis}, 0 forever); true when they did. */
-    boolean awaitRender(long millis) throws InterruptedException;
-
-    /** Switches the view (as the view selector does). */
-    void setView(PreviewModel.View view);
-
-    /** Writes the image (8-bit PNG with alpha) atomically. */
-    void saveImage(Path target) throws IOException;
+    // ---- the editor -----------------------------------------------------------------------
 
     /** The editor's text. */
     String editorText();
@@ -74,6 +47,28 @@ public interface PreviewDriver {
     /** The editor line highlighted as an error (1-based), or 0. */
     int highlightedLine();
 
+    // ---- renders and the comparison -------------------------------------------------------
+
+    /** Renders the editor's text with the chosen policy (as Render does). */
+    void renderCurrent();
+
+    /** Renders the editor's text with policies {@code a} and {@code b} one after the other (as Compare does). */
+    void compare(PolicyChoice a, PolicyChoice b);
+
+    /** The compare mode (as the mode selector does). */
+    void setCompareMode(CompareModel.Mode mode);
+
+    /** The policy chosen in the policy box (Render's). */
+    PolicyChoice policy();
+
+    /** Waits until the current own jobs ended (at most {@code millis}, 0 forever); true when they did. */
+    boolean awaitRender(long millis) throws InterruptedException;
+
+    // ---- the view -------------------------------------------------------------------------
+
+    /** Switches the view (as the view selector does). */
+    void setView(PreviewModel.View view);
+
     /** Fits the image into the image area (as Fit does). */
     void zoomFit();
 
@@ -89,6 +84,8 @@ public interface PreviewDriver {
     /** Inspects pixel ({@code x}, {@code y}) of {@code target} (as a click does) and waits for the report. */
     PixelInspector.PixelReport inspectAndWait(PreviewModel target, int x, int y) throws InterruptedException;
 
+    // ---- the window on screen -------------------------------------------------------------
+
     /** The image area's rectangle on screen (the whole viewport of the zoom). */
     Rectangle imageAreaOnScreen();
 
@@ -101,11 +98,8 @@ public interface PreviewDriver {
     /** Resizes the window (the image area grows with it). */
     void setWindowSize(int width, int height);
 
-    /** Closes the window (as its close button does). */
+    /** Closes the window (as its close button does, without asking about unsaved changes). */
     void close();
-
-    /** Waits until the window is closed (by the user or {@link #close()}). */
-    void awaitClosed() throws InterruptedException;
 
     /** Waits at most {@code millis} for the window to close; true when it did. */
     boolean awaitClosed(long millis) throws InterruptedException;

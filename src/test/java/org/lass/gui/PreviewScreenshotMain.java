@@ -116,9 +116,9 @@ public final class PreviewScreenshotMain {
         if (attached) {
             shown = renderAttached(request, out, reference, referenceName);
         } else if (tour) {
-            shown = PreviewWindow.open(null, request, reference, referenceName);
+            shown = PreviewWindow.open(null, request, reference, referenceName).driver();
         } else {
-            shown = PreviewWindow.open(request, null, reference, referenceName);
+            shown = PreviewWindow.open(request, null, reference, referenceName).driver();
         }
         try {
             if (window != null) {
@@ -273,7 +273,7 @@ public final class PreviewScreenshotMain {
         RenderSession session = new RenderSession(request.policy().policyName(),
                 request.policy().factory(settings.aaMin(), settings.aaMax())).register();
         scene.apply(new RenderOptions().parameter(RenderSession.OPTION, session.id()));
-        PreviewDriver window = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
+        PreviewWindow window = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
         CapturingDisplay display = new CapturingDisplay(window.display());
         try {
             RenderStats stats = Renderer.render(scene, display);
@@ -289,7 +289,7 @@ public final class PreviewScreenshotMain {
             captured.setRgb(p % display.width(), p / display.width(), rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
         }
         ImageIo.writePng(captured.toDisplayImage(), out.resolve("captured.png"));
-        return window;
+        return window.driver();
     }
 
     private static BufferedImage capture(Robot robot, Rectangle area) {
