@@ -27,7 +27,7 @@
     <scala.binary.version>2.13</scala.binary.version>
     <!-- What Spark needs opened on Java 17: the one list. The Spark tests run it in the test JVM; the
          build copies it into org/lass/spark/add-opens.txt (a filtered resource), which the launcher
-         reads for ./lass spark and which SparkOpensTest holds SparkRender's executor flags to. -->
+         reads for ./lass spark and the Spark driver for its executors (spark.JavaOpens). -->
     <spark.opens>--add-opens=java.base/java.lang=ALL-UNNAMED --add-opens=java.base/java.lang.invoke=ALL-UNNAMED --add-opens=java.base/java.lang.reflect=ALL-UNNAMED --add-opens=java.base/java.io=ALL-UNNAMED --add-opens=java.base/java.net=ALL-UNNAMED --add-opens=java.base/java.nio=ALL-UNNAMED --add-opens=java.base/java.util=ALL-UNNAMED --add-opens=java.base/java.util.concurrent=ALL-UNNAMED --add-opens=java.base/sun.nio.ch=ALL-UNNAMED --add-opens=java.base/sun.nio.cs=ALL-UNNAMED --add-opens=java.base/sun.security.action=ALL-UNNAMED --add-opens=java.base/sun.util.calendar=ALL-UNNAMED</spark.opens>
     <!-- Test logging without jqwik's INFO notes (src/test/resources/logging.properties). -->
     <surefire.logging>-Djava.util.logging.config.file=${project.basedir}/src/test/resources/logging.properties</surefire.logging>

@@ -3,7 +3,6 @@ package org.lass.model;
 import java.lang.reflect.Field;
 import java.util.ArrayDeque;
 import java.util.Deque;
-import org.lass.features.FeatureSchema;
 import weka.classifiers.trees.J48;
 import weka.classifiers.trees.j48.BinC45Split;
 import weka.classifiers.trees.j48.C45Split;
@@ -60,10 +59,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
     /** As {@link #compile(J48, Instances)} with a given method size (tests exercise the splitting with small ones). */
     static CompiledJ48Backend compile(J48 j48, Instances header, int nodesPerMethod) {
         WekaSchema.requireClassLast(header);
-        int yes = header.classAttribute().indexOfValue(FeatureSchema.CLASS_YES);
-        if (yes < 0) {
-            throw new IllegalArgumentException("class attribute has no value 'yes'");
-        }
+        int yes = WekaSchema.yesIndex(header);
         Generator g = new Generator(header, yes, j48.getUseLaplace(), nodesPerMethod);
         String source = g.generate(root(j48));
         try {

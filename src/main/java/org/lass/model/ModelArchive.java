@@ -72,14 +72,14 @@ final class ModelArchive {
             ZipEntry headerEntry = zip.getEntry(ENTRY_HEADER);
             ZipEntry modelEntry = zip.getEntry(ENTRY_MODEL);
             if (infoEntry == null || headerEntry == null || modelEntry == null) {
-                throw new ModelFileException("not a lass model file: " + file + " (a zip without "
-                    + ENTRY_INFO + ", " + ENTRY_HEADER + " and " + ENTRY_MODEL + ")");
+                throw notAModel(file, "a zip without "
+                    + ENTRY_INFO + ", " + ENTRY_HEADER + " and " + ENTRY_MODEL);
             }
             ModelInfo info;
             try {
                 info = ModelInfo.fromJson(readText(file, zip, infoEntry, MAX_INFO_BYTES));
             } catch (IllegalArgumentException e) {
-                throw new ModelFileException("not a lass model file: " + file + " (bad " + ENTRY_INFO + ": " + e.getMessage() + ")");
+                throw notAModel(file, "bad " + ENTRY_INFO + ": " + e.getMessage());
             }
             if (info.formatVersion() != ModelInfo.FORMAT_VERSION) {
                 throw new ModelFileException("model file " + file + " has format version " + info.formatVersion()
@@ -94,7 +94,7 @@ final class ModelArchive {
             } catch (ModelFileException e) {
                 throw e;
             } catch (IOException | RuntimeException e) {
-                throw new ModelFileException("not a lass model file: " + file + " (bad " + ENTRY_HEADER + ": " + e.getMessage() + ")");
+                throw notAModel(file, "bad " + ENTRY_HEADER + ": " + e.getMessage());
             }
             String mismatch = WekaSchema.firstMismatch(header, FeatureSchema.of(info.featureSet()));
             if (mismatch != null) {
@@ -113,22 +113,22 @@ final class ModelArchive {
             } catch (ModelFileException e) {
                 throw e;
             } catch (SafeObjects.RefusedClassException e) {
-                throw new ModelFileException("refused model file " + file + ": " + ENTRY_MODEL + " names class "
+                throw refused(file, ENTRY_MODEL + " names class "
                     + e.classname + ", which a lass model does not need (only Weka's classes and Java collections"
                     + " are read)");
             } catch (java.io.InvalidClassException e) {
-                throw new ModelFileException("refused model file " + file + ": " + ENTRY_MODEL + " exceeds the limits"
+                throw refused(file, ENTRY_MODEL + " exceeds the limits"
                     + " of a model (" + e.getMessage() + ")");
             } catch (IOException | ClassNotFoundException | RuntimeException e) {
-                throw new ModelFileException("not a lass model file: " + file + " (cannot read " + ENTRY_MODEL + ": " + e + ")");
+                throw notAModel(file, "cannot read " + ENTRY_MODEL + ": " + e);
             }
             if (!(model instanceof Classifier c)) {
-                throw new ModelFileException("not a lass model file: " + file + " (" + ENTRY_MODEL + " holds "
-                    + model.getClass().getName() + ", not a Weka classifier)");
+                throw notAModel(file, ENTRY_MODEL + " holds "
+                    + model.getClass().getName() + ", not a Weka classifier");
             }
             return new Contents(c, header, info);
         } catch (ZipException e) {
-            throw new ModelFileException("not a lass model file: " + file + " (not a readable zip: " + e.getMessage() + ")");
+            throw notAModel(file, "not a readable zip: " + e.getMessage());
         } catch (ModelFileException e) {
             throw e;
         } catch (IOException e) {
@@ -188,8 +188,18 @@ final class ModelArchive {
         };
     }
 
+    /** The one wording of a file that is not a lass model, with what is wrong with it. */
+    private static ModelFileException notAModel(Path file, String why) {
+        return new ModelFileException("not a lass model file: " + file + " (" + why + ")");
+    }
+
+    /** The one wording of a model file refused for what it holds (a class or a size beyond a model's). */
+    private static ModelFileException refused(Path file, String why) {
+        return new ModelFileException("refused model file " + file + ": " + why);
+    }
+
     private static ModelFileException tooLarge(Path file, ZipEntry entry, long limit) {
-        return new ModelFileException("refused model file " + file + ": its entry " + entry.getName()
+        return refused(file, "its entry " + entry.getName()
             + " inflates past " + limit + " bytes, more than a lass model holds");
     }
 

@@ -38,11 +38,7 @@ public final class WekaBackend implements RefineClassifier {
         this.instance = new DenseInstance(1.0, values);
         this.instance.setDataset(this.header);
         this.score = header.classAttribute().isNumeric();
-        int yes = score ? -1 : header.classAttribute().indexOfValue(org.lass.features.FeatureSchema.CLASS_YES);
-        if (!score && yes < 0) {
-            throw new IllegalArgumentException("class attribute has no value 'yes'");
-        }
-        this.yesIndex = yes;
+        this.yesIndex = score ? -1 : WekaSchema.yesIndex(header);
     }
 
     @Override

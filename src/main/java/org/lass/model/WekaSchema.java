@@ -26,6 +26,15 @@ public final class WekaSchema {
         }
     }
 
+    /** The index of the class value {@code yes} in a class model's header; an error when it has none. */
+    static int yesIndex(Instances header) {
+        int yes = header.classAttribute().indexOfValue(FeatureSchema.CLASS_YES);
+        if (yes < 0) {
+            throw new IllegalArgumentException("class attribute has no value '" + FeatureSchema.CLASS_YES + "'");
+        }
+        return yes;
+    }
+
     /** An empty Weka header: the schema's numeric features in order, then the nominal class {no, yes}. */
     public static Instances header(FeatureSchema schema) {
         return header(schema, ModelTarget.CLASS);

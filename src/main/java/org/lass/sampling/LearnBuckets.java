@@ -12,15 +12,20 @@ public final class LearnBuckets {
     private LearnBuckets() {
     }
 
+    /** The one check of a learning share (of buckets or of pixels): in (0, 1). */
+    static void requireShare(double share) {
+        if (!(share > 0 && share < 1)) {
+            throw new IllegalArgumentException("the learning share must be in (0, 1), got " + share);
+        }
+    }
+
     /**
      * The chosen buckets of a {@code bucketsX} x {@code bucketsY} grid, row-major.
      *
      * @throws IllegalArgumentException when the share is not in (0, 1)
      */
     public static boolean[] select(int bucketsX, int bucketsY, double share) {
-        if (!(share > 0 && share < 1)) {
-            throw new IllegalArgumentException("the learning share must be in (0, 1), got " + share);
-        }
+        requireShare(share);
         int period = (int) Math.max(1, Math.round(1 / share));
         int stride = stride(period);
         boolean[] chosen = new boolean[bucketsX * bucketsY];

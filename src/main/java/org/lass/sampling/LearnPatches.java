@@ -56,9 +56,7 @@ public final class LearnPatches {
 
     /** Patches covering about {@code share} of a {@code width} x {@code height} image's pixels (at least 2). */
     public static int count(int width, int height, double share) {
-        if (!(share > 0 && share < 1)) {
-            throw new IllegalArgumentException("the learning share must be in (0, 1), got " + share);
-        }
+        LearnBuckets.requireShare(share);
         return (int) Math.max(2, Math.round(share * width * (double) height / (SIDE * SIDE)));
     }
 

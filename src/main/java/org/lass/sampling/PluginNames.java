@@ -7,7 +7,11 @@ import java.util.List;
 import org.sunflow.system.Plugins;
 import org.sunflow.util.FastHashMap;
 
-/** The names registered in one of Sunflow's plugin tables, for error messages and help. */
+/**
+ * The one reflective reader of Sunflow's plugin tables ({@code Plugins.pluginClasses}, which
+ * Sunflow keeps private): the names registered, for error messages and help, and the table itself
+ * for the loader that replaces one of Sunflow's own plugins.
+ */
 public final class PluginNames {
     private PluginNames() {
     }
@@ -16,16 +20,26 @@ public final class PluginNames {
     public static List<String> of(Plugins<?> plugins) {
         List<String> names = new ArrayList<>();
         try {
-            Field f = Plugins.class.getDeclaredField("pluginClasses");
-            f.setAccessible(true);
-            FastHashMap<?, ?> map = (FastHashMap<?, ?>) f.get(plugins);
-            for (FastHashMap.Entry<?, ?> e : map) {
-                names.add(String.valueOf(e.getKey()));
+            for (FastHashMap.Entry<String, ?> e : table(plugins)) {
+                names.add(e.getKey());
             }
         } catch (ReflectiveOperationException | ClassCastException e) {
             return List.of();
         }
         Collections.sort(names);
         return names;
+    }
+
+    /**
+     * The live table of names to plugin classes of {@code plugins}.
+     *
+     * @throws ReflectiveOperationException when this Sunflow build has no such field or hides it
+     * @throws ClassCastException when the field is not the table this was written against
+     */
+    @SuppressWarnings("unchecked")
+    public static <T> FastHashMap<String, Class<? extends T>> table(Plugins<T> plugins) throws ReflectiveOperationException {
+        Field f = Plugins.class.getDeclaredField("pluginClasses");
+        f.setAccessible(true);
+        return (FastHashMap<String, Class<? extends T>>) f.get(plugins);
     }
 }

@@ -1,6 +1,5 @@
 package org.lass.scene;
 
-import java.lang.reflect.Field;
 import java.util.List;
 
 import org.lass.sampling.PluginNames;
@@ -8,7 +7,6 @@ import org.sunflow.PluginRegistry;
 import org.sunflow.core.parser.SCAsciiParser;
 import org.sunflow.core.parser.SCBinaryParser;
 import org.sunflow.system.Plugins;
-import org.sunflow.util.FastHashMap;
 
 /** Registration of the scene parsers the Debian Sunflow build leaves out, and plugin name lists. */
 public final class SunflowPlugins {
@@ -34,12 +32,9 @@ public final class SunflowPlugins {
     }
 
     /** Puts {@code type} in place of a plugin Sunflow registered itself (registerPlugin would warn about it). */
-    @SuppressWarnings("unchecked")
     private static <T> void replace(Plugins<T> plugins, String name, Class<? extends T> type) {
         try {
-            Field classes = Plugins.class.getDeclaredField("pluginClasses");
-            classes.setAccessible(true);
-            ((FastHashMap<String, Class<? extends T>>) classes.get(plugins)).put(name, type);
+            PluginNames.table(plugins).put(name, type);
         } catch (ReflectiveOperationException | RuntimeException e) {
             throw new IllegalStateException("cannot replace Sunflow's " + name + " plugin in this Sunflow build: " + e, e);
         }

@@ -28,20 +28,6 @@ import org.sunflow.image.Color;
  * time of each stage and the executors used.
  */
 final class SparkRender {
-    /** JVM flags Spark needs on Java 17 (driver and executors). */
-    static final String JAVA_OPENS = String.join(" ",
-        "--add-opens=java.base/java.lang=ALL-UNNAMED",
-        "--add-opens=java.base/java.lang.invoke=ALL-UNNAMED",
-        "--add-opens=java.base/java.lang.reflect=ALL-UNNAMED",
-        "--add-opens=java.base/java.io=ALL-UNNAMED",
-        "--add-opens=java.base/java.net=ALL-UNNAMED",
-        "--add-opens=java.base/java.nio=ALL-UNNAMED",
-        "--add-opens=java.base/java.util=ALL-UNNAMED",
-        "--add-opens=java.base/java.util.concurrent=ALL-UNNAMED",
-        "--add-opens=java.base/sun.nio.ch=ALL-UNNAMED",
-        "--add-opens=java.base/sun.nio.cs=ALL-UNNAMED",
-        "--add-opens=java.base/sun.security.action=ALL-UNNAMED",
-        "--add-opens=java.base/sun.util.calendar=ALL-UNNAMED");
     private static final String LOG_CONFIG = "org/lass/spark/log4j2-lass.properties";
 
     private SparkRender() {
@@ -249,7 +235,7 @@ final class SparkRender {
         conf.setIfMissing("spark.ui.showConsoleProgress", "false");
         String opens = conf.get("spark.executor.extraJavaOptions", "");
         if (!opens.contains("--add-opens=java.base/sun.nio.ch")) {
-            conf.set("spark.executor.extraJavaOptions", (opens + " " + JAVA_OPENS).trim());
+            conf.set("spark.executor.extraJavaOptions", (opens + " " + JavaOpens.flags()).trim());
         }
         String jars = System.getProperty("lass.spark.jars");
         if (!master.startsWith("local") && !conf.contains("spark.jars") && jars != null && !jars.isBlank()) {

@@ -1,8 +1,8 @@
 package org.lass.training;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.lass.model.ArffInput;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
@@ -65,9 +65,7 @@ public final class ArffSample {
      */
     public static LoadedData load(Path arff, int maxInstances, long seed, FeatureSet expected, Double threshold,
                                   double levelScale) throws IOException {
-        if (!Files.isRegularFile(arff)) {
-            throw new IOException("ARFF file not found: " + arff);
-        }
+        ArffSet.requireFiles(List.of(arff));
         InstanceSample sample = null;
         Instances structure;
         FeatureSet set;

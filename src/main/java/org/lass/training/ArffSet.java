@@ -85,15 +85,27 @@ public final class ArffSet {
         return info == null ? Map.of() : JsonText.toMap(info);
     }
 
-    private static List<Input> read(List<Path> arffs) throws IOException {
+    /**
+     * The one check of the ARFFs a training reads: at least one, each an existing file.
+     *
+     * @throws IllegalArgumentException for none
+     * @throws IOException naming the first that is not a file
+     */
+    static void requireFiles(List<Path> arffs) throws IOException {
         if (arffs.isEmpty()) {
             throw new IllegalArgumentException("no ARFF given");
         }
-        List<Input> inputs = new ArrayList<>();
         for (Path arff : arffs) {
             if (!Files.isRegularFile(arff)) {
                 throw new IOException("ARFF file not found: " + arff);
             }
+        }
+    }
+
+    private static List<Input> read(List<Path> arffs) throws IOException {
+        requireFiles(arffs);
+        List<Input> inputs = new ArrayList<>();
+        for (Path arff : arffs) {
             ModelInfo info = ArffInfo.read(arff);
             ArffSample.targetOf(arff);
             try (ArffInput in = ArffInput.open(arff)) {

@@ -2,7 +2,6 @@ package org.lass.training;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Instant;
 import java.util.ArrayList;
@@ -67,9 +66,7 @@ public final class Trainer {
     public static TrainingResult trainFromArffs(List<Path> arffs, Path modelOut, TrainerOptions opts,
                                                 ModelInfo partialInfo) throws IOException {
         opts.validate();
-        if (arffs.isEmpty()) {
-            throw new IllegalArgumentException("no ARFF given");
-        }
+        ArffSet.requireFiles(arffs);
         ForkJoinPool pool = new ForkJoinPool(opts.threads);
         try {
             return pool.submit(() -> {
@@ -113,11 +110,6 @@ public final class Trainer {
         long start = System.nanoTime();
         List<String> warnings = new ArrayList<>();
 
-        for (Path file : arffs) {
-            if (!Files.isRegularFile(file)) {
-                throw new IOException("ARFF file not found: " + file);
-            }
-        }
         boolean several = arffs.size() > 1;
         if (several) {
             String mismatch = ArffSet.firstMismatch(arffs);

@@ -29,6 +29,7 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
+import org.lass.testkit.ProjectDir;
 
 /**
  * The context order (coarse grid first, a refined node's five new points before its children)
@@ -39,7 +40,7 @@ import org.lass.scene.SceneLoader;
  */
 @Timeout(value = 120, unit = TimeUnit.SECONDS)
 class ContextOrderTest {
-    private static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    private static final Path PROJECT = ProjectDir.path();
     private static final int W = 40;
     private static final int H = 24;
 

@@ -25,6 +25,7 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
+import org.lass.testkit.ProjectDir;
 import org.sunflow.core.Options;
 
 /**
@@ -34,7 +35,7 @@ import org.sunflow.core.Options;
  */
 @Timeout(value = 180, unit = TimeUnit.SECONDS)
 class LearnPatchesTest {
-    private static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    private static final Path PROJECT = ProjectDir.path();
     private static final int W = 80;
     private static final int H = 48;
 

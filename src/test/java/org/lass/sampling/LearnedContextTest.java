@@ -30,6 +30,7 @@ import org.lass.training.Balance;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
+import org.lass.testkit.ProjectDir;
 
 /**
  * Context models end to end on a small render of gumbo_teapot: trained from the training pass,
@@ -39,7 +40,7 @@ import org.lass.training.TrainingResult;
  */
 @Timeout(value = 240, unit = TimeUnit.SECONDS)
 class LearnedContextTest {
-    private static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    private static final Path PROJECT = ProjectDir.path();
     private static final int W = 96;
     private static final int H = 54;
     private static final LabelRule RULE = new LabelRule(LabelKind.MEAN, 0.05, 2);

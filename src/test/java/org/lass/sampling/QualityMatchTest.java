@@ -24,6 +24,7 @@ import org.lass.training.Balance;
 import org.lass.training.InstanceSample;
 import org.lass.training.LearnDefaults;
 import org.lass.training.Trainer;
+import org.lass.testkit.ProjectDir;
 
 /**
  * The quality match replays policies on recorded full-depth buckets: its samples equal those of a
@@ -33,7 +34,7 @@ import org.lass.training.Trainer;
  * stops at the largest cutoff that meets its target.
  */
 class QualityMatchTest {
-    private static final Path PROJECT = Path.of(System.getProperty("lass.project.dir", "."));
+    private static final Path PROJECT = ProjectDir.path();
     private static final int W = 80;
     private static final int H = 48;
     static LoadedScene scene;

@@ -10,6 +10,7 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
+import org.lass.testkit.ProjectDir;
 
 /**
  * The stock-Sunflow reference renders kept under {@code src/test/resources/reference/}: each small
@@ -54,11 +55,11 @@ final class ReferenceRenders {
     }
 
     static Path scenes() {
-        return Path.of(System.getProperty("lass.project.dir", ".")).resolve("scenes");
+        return ProjectDir.resolve("scenes");
     }
 
     static Path folder() {
-        return Path.of(System.getProperty("lass.project.dir", ".")).resolve("src/test/resources/reference");
+        return ProjectDir.resolve("src/test/resources/reference");
     }
 
     /** Renders every case with Sunflow's bucket sampler into the reference folder. */

@@ -112,7 +112,7 @@ final class SparkCluster implements AutoCloseable {
     private Process start(String name, String mainClass, String... args) throws IOException {
         List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
             "-Xmx512m"));
-        command.addAll(List.of(SparkRender.JAVA_OPENS.split(" ")));
+        command.addAll(List.of(JavaOpens.flags().split(" ")));
         command.add("-cp");
         command.add(sparkHome.resolve("jars").toString() + "/*");
         command.add(mainClass);
