@@ -302,8 +302,8 @@ public final class BucketRender {
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
             }
-            String options = model.info().classifierOptions();
-            String name = model.info().classifierClass();
+            String options = model.info().provenance().classifierOptions();
+            String name = model.info().provenance().classifierClass();
             name = name.substring(name.lastIndexOf('.') + 1);
             description = (options == null || options.isBlank() ? name : name + " " + options)
                 + (rule ? ", not cheaper than Sunflow's rule at its quality: the rule renders" : "");

@@ -375,8 +375,8 @@ final class LassRun {
             backend = reusedBackend;
             if (flags.cutoff != null) {
                 session = new RenderSession("learned (model of frame " + reusedFrom + ")", parse(() ->
-                    LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale(),
-                        model.info().cutoffSpread())));
+                    LearnedPolicy.factory(model.schema(), backend, cutoff, model.labels().levelScale(),
+                        model.labels().cutoffSpread())));
             } else {
                 // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
                 prepareMatch("learned (model of frame " + reusedFrom + "), cutoff matched in this frame");
@@ -399,13 +399,13 @@ final class LassRun {
                 && !backend.describe().toLowerCase(Locale.ROOT).contains("constant")) {
                 throw new UsageException("--backend compiled needs a J48, REPTree, RandomForest or AdditiveRegression"
                     + " (over REPTrees) model; " + flags.mode.adaptive + " holds "
-                    + model.info().classifierClass());
+                    + model.info().provenance().classifierClass());
             }
             if (backend.predictsScore()) {
-                cutoff = flags.cutoff != null ? flags.cutoff : model.info().cutoff() != null ? model.info().cutoff()
-                    : model.info().threshold() != null ? model.info().threshold() : 0.1;
-            } else if (flags.cutoff == null && model.info().cutoff() != null) {
-                cutoff = model.info().cutoff();
+                cutoff = flags.cutoff != null ? flags.cutoff : model.labels().cutoff() != null ? model.labels().cutoff()
+                    : model.labels().threshold() != null ? model.labels().threshold() : 0.1;
+            } else if (flags.cutoff == null && model.labels().cutoff() != null) {
+                cutoff = model.labels().cutoff();
             } else if (cutoff > 1) {
                 throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
             }
@@ -414,7 +414,7 @@ final class LassRun {
                 prepareMatch("learned, cutoff matched in the render");
             } else {
                 session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
-                    modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
+                    modelCutoff, model.labels().levelScale(), model.labels().cutoffSpread())));
             }
         } else {
             Policies policy = flags.mode.policy == null ? Policies.CONTRAST : flags.mode.policy;
@@ -657,7 +657,7 @@ final class LassRun {
                 QualityMatch.Cost ref = quality.reference();
                 summary.add("quality match", String.format(Locale.ROOT, "cutoff %s (spread %s) in %.2f s (%d tried): on %d"
                         + " %s patches error %.4g against contrast %s's %.4g (%s %.3fx allowed, %.0f%% sure) with"
-                        + " %.3fx its samples", trimmed(quality.cutoff()), trimmed(model.info().cutoffSpread()),
+                        + " %.3fx its samples", trimmed(quality.cutoff()), trimmed(model.labels().cutoffSpread()),
                     learning.matchNanos() / 1e9, quality.evaluated(), learning.matchBuckets(),
                     learning.heldOut() ? "held-out full-depth" : "training", c.squaredError(),
                     trimmed(s.contrast), ref.squaredError(), quality.reached() ? "within" : "not within", learning.slack(),
@@ -693,8 +693,8 @@ final class LassRun {
 
 
     private String classifierText() {
-        String options = model.info().classifierOptions();
-        String name = model.info().classifierClass();
+        String options = model.info().provenance().classifierOptions();
+        String name = model.info().provenance().classifierClass();
         name = name.substring(name.lastIndexOf('.') + 1);
         return options == null || options.isBlank() ? name : name + " " + options;
     }

@@ -119,8 +119,8 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
         if (model != null) {
             model.checkFits(minDepth, maxDepth, null, null, null);
-            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff, model.info().levelScale(),
-                model.info().cutoffSpread());
+            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff, model.labels().levelScale(),
+                model.labels().cutoffSpread());
         }
         return Policies.factory(policyName, rule());
     }

@@ -85,7 +85,7 @@ final class ModelArchive {
                 throw new ModelFileException("model file " + file + " has format version " + info.formatVersion()
                     + ", this lass reads version " + ModelInfo.FORMAT_VERSION);
             }
-            if (info.featureSet() == null) {
+            if (info.labels().featureSet() == null) {
                 throw new ModelFileException("model file " + file + " does not name its feature set");
             }
             Instances header;
@@ -96,10 +96,10 @@ final class ModelArchive {
             } catch (IOException | RuntimeException e) {
                 throw notAModel(file, "bad " + ENTRY_HEADER + ": " + e.getMessage());
             }
-            String mismatch = WekaSchema.firstMismatch(header, FeatureSchema.of(info.featureSet()));
+            String mismatch = WekaSchema.firstMismatch(header, FeatureSchema.of(info.labels().featureSet()));
             if (mismatch != null) {
                 throw new ModelFileException("model file " + file + ": header does not fit the "
-                    + info.featureSet().id() + " feature set: " + mismatch);
+                    + info.labels().featureSet().id() + " feature set: " + mismatch);
             }
             header.setClassIndex(header.numAttributes() - 1);
             try {

@@ -8,8 +8,6 @@ import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import weka.classifiers.Classifier;
-import weka.classifiers.meta.CostSensitiveClassifier;
-import weka.classifiers.trees.J48;
 import weka.core.Instances;
 import weka.core.OptionHandler;
 import weka.core.Utils;
@@ -54,11 +52,11 @@ public final class ModelFile {
      */
     public static ModelFile of(Classifier classifier, Instances header, ModelInfo info) {
         Objects.requireNonNull(classifier, "classifier");
-        if (info.featureSet() == null) {
+        if (info.labels().featureSet() == null) {
             throw new IllegalArgumentException("model metadata must name the feature set");
         }
         Instances h = new Instances(header, 0);
-        WekaSchema.check(h, FeatureSchema.of(info.featureSet()));
+        WekaSchema.check(h, FeatureSchema.of(info.labels().featureSet()));
         return new ModelFile(classifier, h, withTarget(info, h, "model metadata"), null);
     }
 
@@ -75,8 +73,13 @@ public final class ModelFile {
         return info;
     }
 
+    /** The label settings of its metadata: what a render must match to use it. */
+    public LabelSettings labels() {
+        return info.labels();
+    }
+
     public FeatureSchema schema() {
-        return FeatureSchema.of(info.featureSet());
+        return FeatureSchema.of(info.labels().featureSet());
     }
 
     /** Where the model was loaded from or last saved to, or {@code null}. */
@@ -108,19 +111,20 @@ public final class ModelFile {
      */
     static ModelInfo withTarget(ModelInfo info, Instances header, String what) {
         ModelTarget fromHeader = ModelTarget.of(header);
-        if (info.target() == null) {
+        if (info.labels().target() == null) {
             return info.toBuilder().target(fromHeader).build();
         }
-        if (info.target() != fromHeader) {
-            throw new IllegalArgumentException(what + " says target " + info.target().id() + " but its header's last attribute is '"
-                + header.attribute(header.numAttributes() - 1).name() + "' (target " + fromHeader.id() + ")");
+        if (info.labels().target() != fromHeader) {
+            throw new IllegalArgumentException(what + " says target " + info.labels().target().id()
+                + " but its header's last attribute is '" + header.attribute(header.numAttributes() - 1).name()
+                + "' (target " + fromHeader.id() + ")");
         }
         return info;
     }
 
     /** What the model predicts (class or score), from its header. */
     public ModelTarget target() {
-        return info.target();
+        return info.labels().target();
     }
 
     /**
@@ -129,7 +133,7 @@ public final class ModelFile {
      * the model (imported models) is not compared.
      */
     public List<String> fitProblems(int minDepth, int maxDepth, FeatureSet featureSet, LabelKind labelKind, Double threshold) {
-        return ModelFit.problems(info, minDepth, maxDepth, featureSet, labelKind, threshold);
+        return ModelFit.problems(info.labels(), minDepth, maxDepth, featureSet, labelKind, threshold);
     }
 
     /** Throws {@link ModelMismatchException} naming each item of {@link #fitProblems}. */
@@ -141,13 +145,9 @@ public final class ModelFile {
     }
 
     /**
-     * A query back end: with {@code preferCompiled}, a J48, REPTree, RandomForest or
-     * AdditiveRegression over REPTrees (plain, or inside a {@link CostSensitiveClassifier} that
-     * reweights rather than minimising expected cost) compiled with Janino, and a
-     * {@link ConstantClassifier} as a constant; otherwise, for every other classifier, and for a
-     * tree ensemble whose structure the compiler does not handle, the {@link WekaBackend}. For a
-     * score model ({@link ModelTarget#SCORE}) the back end {@linkplain RefineClassifier#predictsScore()
-     * predicts the score}.
+     * A query back end for the classifier: with {@code preferCompiled}, compiled with Janino where
+     * {@link QueryBackends} can (J48, REPTree, RandomForest, AdditiveRegression over REPTrees, a
+     * constant), else Weka's own; a score model's back end predicts the score.
      */
     public RefineClassifier backend(boolean preferCompiled) {
         return QueryBackends.of(classifier, header, preferCompiled);

@@ -13,26 +13,25 @@ final class ModelFit {
     private ModelFit() {
     }
 
-    /** Every way a model with {@code info} does not fit the render; empty when it fits. */
-    static List<String> problems(ModelInfo info, int minDepth, int maxDepth, FeatureSet featureSet, LabelKind labelKind,
+    /** Every way a model with these label settings does not fit the render; empty when it fits. */
+    static List<String> problems(LabelSettings labels, int minDepth, int maxDepth, FeatureSet featureSet, LabelKind labelKind,
                                  Double threshold) {
         List<String> problems = new ArrayList<>();
-        if (info.aaMaxDepth() != null && info.aaMaxDepth() != maxDepth) {
-            problems.add("model was trained at aa depth " + info.aaMaxDepth() + ", render uses depth " + maxDepth);
+        if (labels.aaMaxDepth() != null && labels.aaMaxDepth() != maxDepth) {
+            problems.add("model was trained at aa depth " + labels.aaMaxDepth() + ", render uses depth " + maxDepth);
         }
-        if (info.aaMinDepth() != null && info.aaMinDepth() != minDepth) {
-            problems.add("model was trained at aa min depth " + info.aaMinDepth() + ", render uses min depth " + minDepth);
+        if (labels.aaMinDepth() != null && labels.aaMinDepth() != minDepth) {
+            problems.add("model was trained at aa min depth " + labels.aaMinDepth() + ", render uses min depth " + minDepth);
         }
-        if (featureSet != null && info.featureSet() != featureSet) {
-            problems.add("model uses the " + info.featureSet().id() + " feature set, render uses " + featureSet.id());
+        if (featureSet != null && labels.featureSet() != featureSet) {
+            problems.add("model uses the " + labels.featureSet().id() + " feature set, render uses " + featureSet.id());
         }
-        if (labelKind != null && info.labelKind() != null && info.labelKind() != labelKind) {
-            problems.add("model was trained on " + info.labelKind().id() + " labels, render asks for " + labelKind.id());
+        if (labelKind != null && labels.labelKind() != null && labels.labelKind() != labelKind) {
+            problems.add("model was trained on " + labels.labelKind().id() + " labels, render asks for " + labelKind.id());
         }
-        if (threshold != null && info.threshold() != null && Double.compare(info.threshold(), threshold) != 0) {
-            problems.add("model was trained at threshold " + info.threshold() + ", render asks for " + threshold);
+        if (threshold != null && labels.threshold() != null && Double.compare(labels.threshold(), threshold) != 0) {
+            problems.add("model was trained at threshold " + labels.threshold() + ", render asks for " + threshold);
         }
         return problems;
     }
-
 }

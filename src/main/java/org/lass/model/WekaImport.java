@@ -57,7 +57,7 @@ final class WekaImport {
             arffHeader.setClassIndex(arffHeader.numAttributes() - 1);
             boolean score = ModelTarget.of(arffHeader) == ModelTarget.SCORE;
             ModelInfo comments = ArffInfo.read(arff);
-            Double threshold = comments == null ? null : comments.threshold();
+            Double threshold = comments == null ? null : comments.labels().threshold();
             if (score && threshold == null) {
                 throw new IllegalArgumentException("score ARFF " + arff + " does not give its label threshold"
                     + " (no lass-info comment): cannot count refine instances");
@@ -90,7 +90,7 @@ final class WekaImport {
             .instances(no, yes)
             .wekaVersion(weka.core.Version.VERSION)
             .createdAt(Instant.now().toString())
-            .origin(ModelInfo.ORIGIN_IMPORTED)
+            .origin(Provenance.ORIGIN_IMPORTED)
             .build()
             .mergedWith(fromComments, "the Weka model", "the ARFF comments");
         return ModelFile.of(classifier, arffHeader, info);

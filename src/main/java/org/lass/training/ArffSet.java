@@ -14,6 +14,7 @@ import org.lass.io.Sha256;
 import org.lass.model.ArffInfo;
 import org.lass.model.ArffInput;
 import org.lass.model.ModelInfo;
+import org.lass.model.Provenance;
 import weka.core.DenseInstance;
 import weka.core.Instance;
 import weka.core.Instances;
@@ -157,7 +158,7 @@ public final class ArffSet {
         long keptYes = 0;
         long skipped = 0;
         List<Part> parts = new ArrayList<>();
-        List<ModelInfo.TrainingScene> scenes = new ArrayList<>();
+        List<Provenance.TrainingScene> scenes = new ArrayList<>();
         for (int i = 0; i < loaded.size(); i++) {
             LoadedData d = loaded.get(i);
             // Every scene carries total / k: a small render counts as much as a large one.
@@ -172,11 +173,11 @@ public final class ArffSet {
             keptYes += d.keptYes();
             skipped += d.skippedMissingClass();
             ModelInfo info = ArffInfo.read(arffs.get(i));
-            String scene = info != null && info.trainingScene() != null ? info.trainingScene()
+            String scene = info != null && info.provenance().trainingScene() != null ? info.provenance().trainingScene()
                 : arffs.get(i).getFileName().toString();
-            String sha = info == null ? null : info.trainingSceneSha256();
+            String sha = info == null ? null : info.provenance().trainingSceneSha256();
             parts.add(new Part(arffs.get(i), scene, sha, d, 1.0 / arffs.size()));
-            scenes.add(new ModelInfo.TrainingScene(scene, sha, arffs.get(i).getFileName().toString(), d.totalNo(),
+            scenes.add(new Provenance.TrainingScene(scene, sha, arffs.get(i).getFileName().toString(), d.totalNo(),
                 d.totalYes()));
         }
         ModelInfo base = ArffInfo.read(arffs.get(0));

@@ -68,9 +68,9 @@ public final class ArffStreamWriter implements AutoCloseable {
         if (modelTarget == null) {
             throw new IllegalArgumentException("the ARFF target must be class or score");
         }
-        if (info != null && info.target() != null && info.target() != modelTarget) {
-            throw new IllegalArgumentException("metadata says target " + info.target().id() + ", writer was asked for "
-                + modelTarget.id());
+        if (info != null && info.labels().target() != null && info.labels().target() != modelTarget) {
+            throw new IllegalArgumentException("metadata says target " + info.labels().target().id()
+                + ", writer was asked for " + modelTarget.id());
         }
         this.target = target;
         this.schema = schema;

@@ -67,9 +67,10 @@ public final class InRenderLearning implements Learner {
         this.given = null;
         this.givenBackend = null;
         ModelInfo info = plan.info();
-        boolean score = info.target() == ModelTarget.SCORE;
-        sample = new InstanceSample(plan.maxInstances(), plan.seed(), score, info.threshold(), info.levelScale());
-        nodes = new TrainingObserver(FeatureSchema.of(info.featureSet()), plan.rule(), sample::accept);
+        boolean score = info.labels().target() == ModelTarget.SCORE;
+        sample = new InstanceSample(plan.maxInstances(), plan.seed(), score, info.labels().threshold(),
+            info.labels().levelScale());
+        nodes = new TrainingObserver(FeatureSchema.of(info.labels().featureSet()), plan.rule(), sample::accept);
         int n = plan.patches();
         // A model does better on the patches it was trained on than elsewhere: with two or more,
         // even patches train and odd ones set the cutoff, so the match measures it out of sample.
@@ -111,7 +112,7 @@ public final class InRenderLearning implements Learner {
         heldOut = true;
         match = new QualityMatch(plan.patches(), Math.max(1, plan.patches()), plan.threads());
         observer = counted(match);
-        spread = queried.predictsScore() ? 0 : given.info().cutoffSpread() > 0 ? given.info().cutoffSpread()
+        spread = queried.predictsScore() ? 0 : given.labels().cutoffSpread() > 0 ? given.labels().cutoffSpread()
             : LearnDefaults.CUTOFF_SPREAD;
         cutoff = plan.defaultCutoff();
     }
@@ -155,12 +156,13 @@ public final class InRenderLearning implements Learner {
             phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth patches");
             long matchStart = System.nanoTime();
             quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
-                queried, file.info().levelScale(), spread, info.threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+                queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE,
+                settings);
             matched(matchStart, cutoff);
         }
         if (!trained.constant()) {
             file = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder()
-                .cutoff(info.target() == ModelTarget.CLASS || quality != null ? cutoff : null)
+                .cutoff(info.labels().target() == ModelTarget.CLASS || quality != null ? cutoff : null)
                 .cutoffSpread(spread > 0 ? spread : null).build());
         }
         model = file;
@@ -170,23 +172,23 @@ public final class InRenderLearning implements Learner {
             // The model matches the rule at no cutoff, or only with more samples: the rule is the cheaper one.
             return Policies.factory("contrast", plan.rule());
         }
-        return LearnedPolicy.factory(file.schema(), queried, cutoff, file.info().levelScale(), spread);
+        return LearnedPolicy.factory(file.schema(), queried, cutoff, file.labels().levelScale(), spread);
     }
 
     private PolicyFactory matchGiven(SamplerSettings settings) {
         phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth patches");
         long matchStart = System.nanoTime();
         quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
-            givenBackend, given.info().levelScale(), spread, given.info().threshold() == null ? plan.info().threshold()
-            : given.info().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+            givenBackend, given.labels().levelScale(), spread, given.labels().threshold() == null
+            ? plan.info().labels().threshold() : given.labels().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
         backend = givenBackend;
-        matched(matchStart, given.info().cutoff() != null ? given.info().cutoff() : plan.defaultCutoff());
+        matched(matchStart, given.labels().cutoff() != null ? given.labels().cutoff() : plan.defaultCutoff());
         model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
             .cutoffSpread(spread > 0 ? spread : null).build());
         if (ruleFallback) {
             return Policies.factory("contrast", plan.rule());
         }
-        return LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.info().levelScale(), spread);
+        return LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.labels().levelScale(), spread);
     }
 
     /** Takes the match's result, or keeps {@code otherwise} when the rule made no error on the match buckets. */

@@ -14,9 +14,9 @@ record Labels(ModelTarget target, double threshold, LabelKind kind, double level
     static final Labels CLASS = new Labels(ModelTarget.CLASS, Double.NaN, null, 1.0);
 
     static Labels of(ModelTarget target, ModelInfo known, Balance balance, Path arff) {
-        Double threshold = known == null ? null : known.threshold();
-        LabelKind kind = known == null ? null : known.labelKind();
-        double scale = known == null ? org.lass.features.LabelRule.PAPER_LEVEL_SCALE : known.levelScale();
+        Double threshold = known == null ? null : known.labels().threshold();
+        LabelKind kind = known == null ? null : known.labels().labelKind();
+        double scale = known == null ? org.lass.features.LabelRule.PAPER_LEVEL_SCALE : known.labels().levelScale();
         if (target == ModelTarget.CLASS) {
             if (balance == Balance.ERROR) {
                 throw new IllegalArgumentException("balance error weighs nodes by their label score, which a class ARFF"

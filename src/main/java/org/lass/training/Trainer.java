@@ -16,6 +16,7 @@ import org.lass.model.ArffInfo;
 import org.lass.model.ConstantClassifier;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.model.Provenance;
 import org.lass.model.ModelSizes;
 import org.lass.model.ModelTarget;
 import org.lass.model.WekaSchema;
@@ -121,9 +122,9 @@ public final class Trainer {
         ModelInfo fromArff = ArffInfo.read(arff);
         ModelInfo known = partialInfo == null ? fromArff : partialInfo.mergedWith(fromArff, "the caller", "the ARFF");
         ModelTarget target = ArffSample.targetOf(arff);
-        if (known != null && known.target() != null && known.target() != target) {
-            throw new IllegalArgumentException("the metadata says target " + known.target().id() + " but ARFF " + arff
-                + " has the " + target.id() + " target '" + target.attributeName() + "'");
+        if (known != null && known.labels().target() != null && known.labels().target() != target) {
+            throw new IllegalArgumentException("the metadata says target " + known.labels().target().id()
+                + " but ARFF " + arff + " has the " + target.id() + " target '" + target.attributeName() + "'");
         }
         ClassifierSpec spec = ClassifierSpec.parse(opts.classifier, target);
         Labels labels = Labels.of(target, known, opts.balance, arff);
@@ -131,15 +132,17 @@ public final class Trainer {
         List<ArffSet.Part> parts = null;
         if (several) {
             ArffSet.Merged merged = ArffSet.load(arffs, opts.maxInstances, opts.seed,
-                known == null ? null : known.featureSet(), labels.score() ? labels.threshold() : null, labels.levelScale());
+                known == null ? null : known.labels().featureSet(), labels.score() ? labels.threshold() : null,
+                labels.levelScale());
             loaded = merged.data();
             parts = merged.parts();
             ModelInfo scenes = merged.info();
             known = (known == null ? ModelInfo.builder().build() : known).toBuilder()
-                .trainingScene(scenes.trainingScene(), scenes.trainingSceneSha256())
-                .trainingScenes(scenes.trainingScenes()).build();
+                .trainingScene(scenes.provenance().trainingScene(), scenes.provenance().trainingSceneSha256())
+                .trainingScenes(scenes.provenance().trainingScenes()).build();
         } else {
-            loaded = ArffSample.load(arff, opts.maxInstances, opts.seed, known == null ? null : known.featureSet(),
+            loaded = ArffSample.load(arff, opts.maxInstances, opts.seed,
+                known == null ? null : known.labels().featureSet(),
                 labels.score() ? labels.threshold() : null, labels.levelScale());
         }
         if (loaded.skippedMissingClass() > 0) {
@@ -251,7 +254,7 @@ public final class Trainer {
             .crossValidation(cvInfo)
             .wekaVersion(weka.core.Version.VERSION)
             .createdAt(Instant.now().toString())
-            .origin(ModelInfo.ORIGIN_TRAINED)
+            .origin(Provenance.ORIGIN_TRAINED)
             .build();
         ModelFile model = ModelFile.of(finalModel, header, info).save(modelOut);
         Path reportPath = modelOut.resolveSibling(modelOut.getFileName() + ".json");
@@ -313,14 +316,14 @@ public final class Trainer {
      */
     public static FixedTraining trainFixed(InstanceSample sample, String classifier, Balance balance, ModelInfo info) {
         long start = System.nanoTime();
-        if (info.featureSet() == null || info.target() == null) {
+        if (info.labels().featureSet() == null || info.labels().target() == null) {
             throw new IllegalArgumentException("fixed training needs the feature set and the target");
         }
-        ModelTarget target = info.target();
+        ModelTarget target = info.labels().target();
         ClassifierSpec spec = ClassifierSpec.parse(classifier, target);
         Labels labels = Labels.of(target, info, balance, null);
-        Instances structure = WekaSchema.header(FeatureSchema.of(info.featureSet()), target);
-        LoadedData loaded = sample.toData(structure, info.featureSet(), "the training patches");
+        Instances structure = WekaSchema.header(FeatureSchema.of(info.labels().featureSet()), target);
+        LoadedData loaded = sample.toData(structure, info.labels().featureSet(), "the training patches");
         List<String> warnings = new ArrayList<>();
         Classifier model;
         boolean constant = false;
@@ -339,7 +342,7 @@ public final class Trainer {
             .instances(loaded.totalNo(), loaded.totalYes())
             .wekaVersion(weka.core.Version.VERSION)
             .createdAt(Instant.now().toString())
-            .origin(ModelInfo.ORIGIN_TRAINED)
+            .origin(Provenance.ORIGIN_TRAINED)
             .build();
         ModelFile file = ModelFile.of(model, structure, full);
         return new FixedTraining(file, loaded, constant, List.copyOf(warnings), (System.nanoTime() - start) / 1_000_000);

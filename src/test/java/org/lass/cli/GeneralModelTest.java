@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.io.JsonText;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.model.Provenance;
 import org.lass.testkit.CliRun;
 
 /**
@@ -63,14 +64,14 @@ class GeneralModelTest {
             "--classifier", "reptree", "--max-instances", "2000");
         assertEquals(0, r.code(), r.err());
         ModelInfo info = ModelFile.load(model).info();
-        List<ModelInfo.TrainingScene> scenes = info.trainingScenes();
+        List<Provenance.TrainingScene> scenes = info.provenance().trainingScenes();
         assertEquals(2, scenes.size());
         assertEquals(MainTest.EDGES, scenes.get(0).scene());
         assertEquals(GLASS, scenes.get(1).scene());
-        assertTrue(info.trainingScene().startsWith("general: 2 scenes (edges.sc, glass.sc)"), info.trainingScene());
-        assertEquals(64, info.trainingSceneSha256().length());
+        assertTrue(info.provenance().trainingScene().startsWith("general: 2 scenes (edges.sc, glass.sc)"), info.provenance().trainingScene());
+        assertEquals(64, info.provenance().trainingSceneSha256().length());
         // 32x24 pixels, 5 nodes each at aa 0 2: 3840 instances a scene, of which each keeps half of 2000.
-        assertEquals(2 * 3840, info.instancesNo() + info.instancesYes());
+        assertEquals(2 * 3840, info.provenance().instancesNo() + info.provenance().instancesYes());
         List<Map<String, Object>> inputs = (List<Map<String, Object>>) report(model).get("inputs");
         assertEquals(2, inputs.size());
         for (Map<String, Object> in : inputs) {
@@ -79,7 +80,7 @@ class GeneralModelTest {
             assertEquals(3840, ((Number) in.get("no")).longValue() + ((Number) in.get("yes")).longValue());
         }
         // A plain fit: no cross-validation unless --report asks.
-        assertNull(info.crossValidation());
+        assertNull(info.provenance().crossValidation());
         assertFalse(report(model).containsKey("crossValidation") && report(model).get("crossValidation") != null);
         assertFalse(r.out().contains("Cross-validation"), r.out());
 
@@ -91,7 +92,7 @@ class GeneralModelTest {
         Map<String, Object> cv = (Map<String, Object>) report(reported).get("crossValidation");
         assertNotNull(cv);
         assertEquals(3, ((Number) cv.get("folds")).intValue());
-        assertNotNull(ModelFile.load(reported).info().crossValidation().get("f1"));
+        assertNotNull(ModelFile.load(reported).info().provenance().crossValidation().get("f1"));
     }
 
     @Test
@@ -119,7 +120,7 @@ class GeneralModelTest {
     void theShippedGeneralModelRendersWithFewerSamplesThanFullDepth() throws IOException {
         Path general = MainTest.PROJECT.resolve("models/general-context-reptree-t0.05.model");
         ModelInfo info = ModelFile.load(general).info();
-        assertEquals(7, info.trainingScenes().size());
+        assertEquals(7, info.provenance().trainingScenes().size());
         String gumbo = MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
         String[] size = {"-resolution", "96", "54", "-aa", "0", "2", "-v", "0"};
         Path full = folder.resolve("full.png");

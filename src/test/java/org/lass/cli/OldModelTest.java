@@ -29,11 +29,11 @@ class OldModelTest {
     @Test
     void loadsAndRendersTheSameImage() throws IOException {
         ModelFile model = ModelFile.load(MODEL);
-        assertEquals(FeatureSet.CONTEXT, model.info().featureSet());
+        assertEquals(FeatureSet.CONTEXT, model.labels().featureSet());
         assertEquals(ModelTarget.CLASS, model.target());
-        assertEquals(0.4, model.info().cutoff());
-        assertEquals(2.0, model.info().levelScale());
-        assertEquals(Integer.valueOf(2), model.info().aaMaxDepth());
+        assertEquals(0.4, model.labels().cutoff());
+        assertEquals(2.0, model.labels().levelScale());
+        assertEquals(Integer.valueOf(2), model.labels().aaMaxDepth());
         Path png = folder.resolve("now.png");
         CliRun r = MainTest.run("render", LassRenderTest.GLASS, "-resolution", "48", "36", "-aa", "0", "2", "-filter", "gaussian", "-v", "0",
             "--adaptive", MODEL.toString(), "-o", png.toString());

@@ -28,7 +28,7 @@ class ScoreTrainingCliTest {
             "--folds", "3", "-aa", "0", "2", "--arff", arff.toString()})).ok();
         assertTrue(Files.readString(arff).contains("@attribute label_score numeric"));
         ModelFile model = ModelFile.load(first);
-        assertEquals(ModelTarget.SCORE, model.info().target());
+        assertEquals(ModelTarget.SCORE, model.labels().target());
         RefineClassifier backend = model.backend(true);
         assertInstanceOf(CompiledTreesBackend.class, backend);
         assertTrue(backend.predictsScore());

@@ -55,8 +55,8 @@ class JsonTextTest {
             .crossValidation(new LinkedHashMap<>(Map.of("f1", 0.5))).build();
         ModelInfo back = ModelInfo.fromJson(info.toJson());
         assertEquals(info, back);
-        assertEquals(FeatureSet.CONTEXT, back.featureSet());
-        assertEquals(0.4, back.cutoff());
+        assertEquals(FeatureSet.CONTEXT, back.labels().featureSet());
+        assertEquals(0.4, back.labels().cutoff());
         String text = info.toJson();
         assertTrue(text.startsWith("{\n  \"formatVersion\": 1,\n  \"origin\": null,\n  \"featureSet\": \"context\","), text);
         assertTrue(ModelInfo.builder().build().toJson().indexOf("levelScale") < 0, "absent level scale is left out");

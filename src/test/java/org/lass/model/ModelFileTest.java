@@ -35,7 +35,7 @@ class ModelFileTest {
         return ModelInfo.builder().featureSet(set).labelKind(LabelKind.MEAN).aaDepths(0, 2).threshold(0.1)
             .classifier(J48.class.getName(), "-C 0.25 -M 2").trainingScene("scenes/x.sc", "ab12")
             .instances(900L, 100L).wekaVersion(weka.core.Version.VERSION).createdAt("2025-01-01T00:00:00Z")
-            .origin(ModelInfo.ORIGIN_TRAINED).build();
+            .origin(Provenance.ORIGIN_TRAINED).build();
     }
 
     private static ModelFile trained(FeatureSet set) throws Exception {
@@ -227,10 +227,10 @@ class ModelFileTest {
         Path weka = dir.resolve("explorer.model");
         SerializationHelper.writeAll(weka.toString(), new Object[] {j48, new Instances(data, 0)});
         ModelFile imported = ModelFile.importWekaModel(weka, arff);
-        assertEquals(ModelInfo.ORIGIN_IMPORTED, imported.info().origin());
-        assertEquals(Integer.valueOf(2), imported.info().aaMaxDepth());
+        assertEquals(Provenance.ORIGIN_IMPORTED, imported.info().provenance().origin());
+        assertEquals(Integer.valueOf(2), imported.info().labels().aaMaxDepth());
         long yes = data.stream().filter(x -> x.classValue() == 1).count();
-        assertEquals(Long.valueOf(yes), imported.info().instancesYes());
+        assertEquals(Long.valueOf(yes), imported.info().provenance().instancesYes());
         assertTrue(imported.info().unknownFields().contains("trainingScene"));
         assertFalse(imported.info().unknownFields().contains("featureSet"));
         imported.save(dir.resolve("imported.model"));

@@ -44,7 +44,7 @@ public final class StoredModelGenerator {
             .trainingScene("synthetic (org.lass.model.SyntheticData, seed 77)", null)
             .instances(data.stream().filter(x -> x.classValue() == 0).count(), data.stream().filter(x -> x.classValue() == 1).count())
             .wekaVersion(weka.core.Version.VERSION).createdAt(java.time.Instant.now().toString())
-            .origin(ModelInfo.ORIGIN_TRAINED).build();
+            .origin(Provenance.ORIGIN_TRAINED).build();
         ModelFile model = ModelFile.of(j48, data, info).save(folder.resolve(MODEL));
         RefineClassifier weka = model.backend(false);
         StringBuilder csv = new StringBuilder("# P(refine) of the stored model for StoredModelGenerator.probes(), one per line\n");

@@ -83,9 +83,9 @@ class ArffStreamWriterTest {
             assertEquals(500, n);
         }
         ModelInfo back = ArffInfo.read(file);
-        assertEquals(set, back.featureSet());
-        assertEquals(LabelKind.MSE, back.labelKind());
-        assertEquals(Integer.valueOf(2), back.aaMaxDepth());
+        assertEquals(set, back.labels().featureSet());
+        assertEquals(LabelKind.MSE, back.labels().labelKind());
+        assertEquals(Integer.valueOf(2), back.labels().aaMaxDepth());
     }
 
     @Test

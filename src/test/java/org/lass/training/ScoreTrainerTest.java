@@ -100,9 +100,9 @@ class ScoreTrainerTest {
         assertTrue(text.contains("correlation") && text.contains("refine when predicted score >= 0.1 = T"), text);
 
         ModelFile model = ModelFile.load(out);
-        assertEquals(ModelTarget.SCORE, model.info().target());
+        assertEquals(ModelTarget.SCORE, model.labels().target());
         assertEquals(ModelTarget.SCORE, model.target());
-        assertNotNull(model.info().crossValidation().get("rmse"));
+        assertNotNull(model.info().provenance().crossValidation().get("rmse"));
         RefineClassifier fast = model.backend(true);
         assertTrue(fast.predictsScore());
         RefineClassifier weka = model.backend(false);
@@ -171,7 +171,7 @@ class ScoreTrainerTest {
             RefineClassifier compiled = r.model().backend(true);
             assertInstanceOf(CompiledTreesBackend.class, compiled);
             assertTrue(!compiled.predictsScore());
-            assertEquals(ModelTarget.CLASS, ModelFile.load(dir.resolve("c.model")).info().target());
+            assertEquals(ModelTarget.CLASS, ModelFile.load(dir.resolve("c.model")).info().labels().target());
         }
     }
 

@@ -84,11 +84,11 @@ class TrainerTest {
         Path out = dir.resolve("m.model");
         TrainingResult r = Trainer.trainFromArff(data, out, quick(), partial);
         ModelFile loaded = ModelFile.load(out);
-        assertEquals(FeatureSet.EXTENDED, loaded.info().featureSet());
-        assertEquals(Integer.valueOf(2), loaded.info().aaMaxDepth());
-        assertEquals("deadbeef", loaded.info().trainingSceneSha256());
-        assertEquals(r.report().countsYes(), loaded.info().instancesYes().longValue());
-        assertNotNull(loaded.info().crossValidation().get("f1"));
+        assertEquals(FeatureSet.EXTENDED, loaded.info().labels().featureSet());
+        assertEquals(Integer.valueOf(2), loaded.info().labels().aaMaxDepth());
+        assertEquals("deadbeef", loaded.info().provenance().trainingSceneSha256());
+        assertEquals(r.report().countsYes(), loaded.info().provenance().instancesYes().longValue());
+        assertNotNull(loaded.info().provenance().crossValidation().get("f1"));
         assertInstanceOf(J48.class, loaded.classifier());
         Map<String, Object> json = JsonText.readObject(Files.readString(dir.resolve("m.model.json")));
         assertEquals(out.toString(), json.get("model"));
