@@ -302,10 +302,7 @@ public final class BucketRender {
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
             }
-            String options = model.info().provenance().classifierOptions();
-            String name = model.info().provenance().classifierClass();
-            name = name.substring(name.lastIndexOf('.') + 1);
-            description = (options == null || options.isBlank() ? name : name + " " + options)
+            description = model.info().provenance().classifierText()
                 + (rule ? ", not cheaper than Sunflow's rule at its quality: the rule renders" : "");
         }
         return new Learned(driverRun.cutoff(), description, driverRun.learnPatches(), traced, rule, seconds);

@@ -43,6 +43,18 @@ public record Provenance(String origin, String classifierClass, String classifie
     }
 
     /**
+     * The classifier as a summary names it: its simple class name, then its options when it has
+     * any ({@code J48 -C 0.25 -M 2}); {@code unknown} when the class is not recorded.
+     */
+    public String classifierText() {
+        if (classifierClass == null) {
+            return "unknown";
+        }
+        String name = classifierClass.substring(classifierClass.lastIndexOf('.') + 1);
+        return classifierOptions == null || classifierOptions.isBlank() ? name : name + " " + classifierOptions;
+    }
+
+    /**
      * One scene of a model trained on several: its path and content hash as its ARFF records them
      * (the ARFF's name when it records none), and its instance counts before sampling.
      */

@@ -33,6 +33,8 @@ class ModelInfoTest {
         assertEquals("a.B", provenance.classifierClass());
         assertEquals(List.of(new Provenance.TrainingScene("a", "b", "c", 1L, 2L)), provenance.trainingScenes());
         assertEquals(Provenance.ORIGIN_TRAINED, provenance.origin());
+        assertEquals("B -x", provenance.classifierText());
+        assertEquals("J48", ModelInfo.builder().classifier("weka.classifiers.trees.J48", "").build().provenance().classifierText());
         assertEquals(info, info.toBuilder().build());
     }
 
