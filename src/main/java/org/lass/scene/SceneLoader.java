@@ -78,27 +78,27 @@ public final class SceneLoader {
     private static SunflowAPI loadSceneFile(Path file) {
         SunflowAPI api = new SunflowAPI();
         addSearchPaths(api, file);
-        LineTrackingScParser.takeProblems();
-        LineTrackingScParser.takeTexturePlaces();
-        LineTrackingScParser.takeExplained();
+        ParseProblems.takeProblems();
+        ParseProblems.takeTexturePlaces();
+        ParseProblems.takeExplained();
         List<String> problems = new ArrayList<>();
         boolean ok;
         try (SunflowLog.Capture capture = SunflowLog.capture()) {
             ok = quietly(() -> api.include(file.toAbsolutePath().toString()));
-            problems.addAll(LineTrackingScParser.takeProblems());
+            problems.addAll(ParseProblems.takeProblems());
             collectProblems(capture, problems);
             if (problems.isEmpty() && !ok) {
                 problems.add("Sunflow could not parse " + file);
             }
         } catch (RuntimeException e) {
-            LineTrackingScParser.takeProblems();
-            LineTrackingScParser.takeTexturePlaces();
+            ParseProblems.takeProblems();
+            ParseProblems.takeTexturePlaces();
             throw new SceneException("malformed scene " + file + ": " + e, e);
         }
         if (!problems.isEmpty()) {
             throw new SceneException("malformed scene: " + joined(shorten(file, problems)));
         }
-        problems.addAll(undecodableTextures(api, file, LineTrackingScParser.takeTexturePlaces()));
+        problems.addAll(undecodableTextures(api, file, ParseProblems.takeTexturePlaces()));
         if (!problems.isEmpty()) {
             throw new SceneException("bad texture: " + joined(shorten(file, problems)));
         }
@@ -255,9 +255,9 @@ public final class SceneLoader {
         }
         addSearchPaths(api, file);
         api.currentFrame(frame);
-        LineTrackingScParser.takeProblems();
-        LineTrackingScParser.takeTexturePlaces();
-        LineTrackingScParser.takeExplained();
+        ParseProblems.takeProblems();
+        ParseProblems.takeTexturePlaces();
+        ParseProblems.takeExplained();
         List<String> problems = new ArrayList<>();
         try (SunflowLog.Capture capture = SunflowLog.capture()) {
             try {
@@ -269,13 +269,13 @@ public final class SceneLoader {
                 throw new SceneException("scene script " + fileName + " failed in build()"
                         + scriptLine(e, fileName) + ": " + e, e);
             }
-            problems.addAll(LineTrackingScParser.takeProblems());
+            problems.addAll(ParseProblems.takeProblems());
             collectProblems(capture, problems);
         }
         if (!problems.isEmpty()) {
             throw new SceneException("scene script " + fileName + ": " + joined(problems));
         }
-        problems.addAll(undecodableTextures(api, file, LineTrackingScParser.takeTexturePlaces()));
+        problems.addAll(undecodableTextures(api, file, ParseProblems.takeTexturePlaces()));
         if (!problems.isEmpty()) {
             throw new SceneException("bad texture: " + joined(problems));
         }
@@ -291,7 +291,7 @@ public final class SceneLoader {
 
     /** Errors, and warnings about things Sunflow did not recognise or find, count as problems. */
     private static void collectProblems(SunflowLog.Capture capture, List<String> problems) {
-        java.util.Set<String> explained = LineTrackingScParser.takeExplained();
+        java.util.Set<String> explained = ParseProblems.takeExplained();
         for (SunflowLog.Message message : capture.messages()) {
             if (explained.contains(message.text())) {
                 continue;
