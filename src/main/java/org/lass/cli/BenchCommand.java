@@ -1,5 +1,8 @@
 package org.lass.cli;
 
+import org.lass.render.UsageException;
+import org.lass.render.Io;
+
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;

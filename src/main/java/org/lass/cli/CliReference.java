@@ -1,5 +1,7 @@
 package org.lass.cli;
 
+import org.lass.render.Io;
+
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.PrintStream;

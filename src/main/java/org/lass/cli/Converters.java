@@ -1,5 +1,7 @@
 package org.lass.cli;
 
+import org.lass.render.Backend;
+
 import java.util.function.Function;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;

@@ -1,5 +1,7 @@
 package org.lass.cli;
 
+import org.lass.render.Io;
+
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -10,7 +12,12 @@ import java.util.concurrent.Callable;
 import org.lass.io.AtomicFile;
 import org.lass.metrics.ErrorReport;
 import org.lass.scene.RenderSummary;
-import picocli.CommandLine;
+import org.lass.render.ImageSettings;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.render.Rendered;
+import org.lass.sampling.Policies;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
@@ -64,34 +71,35 @@ public final class DemoCommand implements Callable<Integer> {
         Path home = home();
         Path out = home.resolve("out/demo");
         Files.createDirectories(out);
-        String scene = home.resolve(SCENE).toString();
+        Path scene = home.resolve(SCENE);
         Path reference = out.resolve("reference.png");
         Path model = out.resolve("gumbo_teapot-learned.model");
         Files.deleteIfExists(model); // an earlier run's model is not this run's
-        String[] common = {"-resolution", Integer.toString(resolution[0]), Integer.toString(resolution[1]),
-            "-aa", "0", "2", "-threads", Integer.toString(threads), "-v", Integer.toString(verbosity)};
+        ImageSettings image = ImageSettings.SCENE.withResolution(resolution[0], resolution[1]).withAntiAliasing(0, 2)
+            .withThreads(threads).withVerbosity(verbosity);
+        // Sunflow's own adaptive sampler at contrast 0.1, through its bucket sampler.
+        ImageSettings stock = image.withSampler("bucket").withContrast(0.1f);
+        PolicyChoice full = new PolicyChoice.BuiltIn(Policies.FULL);
         List<Line> lines = new ArrayList<>();
 
         io.err().println("[demo] 1/5 full-depth render (the reference the others are measured against) ...");
-        lines.add(line("full depth (aa 2 2, reference)", render(concat(new String[] {scene, "--policy", "full", "-o",
-            reference.toString()}, common))));
+        lines.add(line("full depth (aa 2 2, reference)", render(job(scene, image, full, new Outputs(reference, null, null,
+            null, null)))));
 
         io.err().println("[demo] 2/5 lass --learn: full-depth patches, the probe, training and the match, the buckets ...");
-        RenderCommand.Result learned = render(concat(new String[] {scene, "--learn", "--save-model", model.toString(),
-            "--reference", reference.toString(), "--heatmap", out.resolve("learned-heatmap.png").toString(),
-            "-o", out.resolve("learned.png").toString()}, common));
+        Rendered learned = render(job(scene, image, new PolicyChoice.Learn(null, null, null), new Outputs(
+            out.resolve("learned.png"), out.resolve("learned-heatmap.png"), reference, model, null)));
         Line learnedLine = line("lass --learn (training included)", learned);
         lines.add(learnedLine);
 
         io.err().println("[demo] 3/5 Sunflow's own adaptive sampler (contrast 0.1) ...");
-        Line stockLine = line("Sunflow bucket, contrast 0.1", render(concat(new String[] {scene, "-sampler", "bucket",
-            "-contrast", "0.1", "--reference", reference.toString(), "-o", out.resolve("sunflow-contrast.png").toString()},
-            common)));
+        Line stockLine = line("Sunflow bucket, contrast 0.1", render(job(scene, stock, new PolicyChoice.Stock(),
+            new Outputs(out.resolve("sunflow-contrast.png"), null, reference, null, null))));
         lines.add(stockLine);
 
         io.err().println("[demo] 4/5 Sunflow's rule through lass's sampler, for its heatmap ...");
-        RenderCommand.Result heat = render(concat(new String[] {scene, "--policy", "contrast", "--heatmap",
-            out.resolve("sunflow-contrast-heatmap.png").toString()}, common));
+        Rendered heat = render(job(scene, image, new PolicyChoice.BuiltIn(Policies.CONTRAST),
+            Outputs.NONE.withHeatmap(out.resolve("sunflow-contrast-heatmap.png"))));
         io.err().println(String.format(Locale.ROOT, "[demo] contrast policy samples/pixel %.3f",
             heat.render().lass().gridSamplesPerPixel()));
 
@@ -101,16 +109,16 @@ public final class DemoCommand implements Callable<Integer> {
             + " on two other cameras (no training, its cutoff matched there), against Sunflow's rule ...");
         List<Line[]> reuse = new ArrayList<>();
         for (String view : VIEWS) {
-            String viewScene = home.resolve("scenes/gumbo_view_" + view + ".sc").toString();
+            Path viewScene = home.resolve("scenes/gumbo_view_" + view + ".sc");
             Path viewReference = out.resolve("view-" + view + "-reference.png");
-            render(concat(new String[] {viewScene, "--policy", "full", "-o", viewReference.toString()}, common));
-            Line reused = line(view + " view: lass --adaptive --match", render(concat(new String[] {viewScene,
-                "--adaptive", reusedModel.toString(), "--match", "--reference", viewReference.toString(), "-o",
-                out.resolve("view-" + view + "-learned.png").toString()}, common)));
-            Line stock = line(view + " view: Sunflow contrast 0.1", render(concat(new String[] {viewScene, "-sampler",
-                "bucket", "-contrast", "0.1", "--reference", viewReference.toString(), "-o",
-                out.resolve("view-" + view + "-sunflow-contrast.png").toString()}, common)));
-            reuse.add(new Line[] {reused, stock});
+            render(job(viewScene, image, full, Outputs.NONE.withImage(viewReference)));
+            Line reused = line(view + " view: lass --adaptive --match", render(job(viewScene, image,
+                new PolicyChoice.Match(reusedModel, null, null), new Outputs(out.resolve("view-" + view + "-learned.png"),
+                null, viewReference, null, null))));
+            Line stockView = line(view + " view: Sunflow contrast 0.1", render(job(viewScene, stock,
+                new PolicyChoice.Stock(), new Outputs(out.resolve("view-" + view + "-sunflow-contrast.png"), null,
+                viewReference, null, null))));
+            reuse.add(new Line[] {reused, stockView});
         }
 
         StringBuilder table = new StringBuilder();
@@ -157,21 +165,16 @@ public final class DemoCommand implements Callable<Integer> {
         return 0;
     }
 
-    private RenderCommand.Result render(String[] args) {
-        RenderCommand render = new RenderCommand(io);
-        new CommandLine(render).parseArgs(args);
-        return render.execute();
+    private static RenderJob job(Path scene, ImageSettings image, PolicyChoice policy, Outputs outputs) {
+        return RenderJob.of(scene).withImage(image).withPolicy(policy).withOutputs(outputs);
     }
 
-    private static String[] concat(String[] a, String[] b) {
-        String[] r = new String[a.length + b.length];
-        System.arraycopy(a, 0, r, 0, a.length);
-        System.arraycopy(b, 0, r, a.length, b.length);
-        return r;
+    private Rendered render(RenderJob job) {
+        return job.renderOne(io);
     }
 
     /** A table line from the render's own figures; PSNR and visible errors when it had a reference. */
-    private static Line line(String method, RenderCommand.Result result) {
+    private static Line line(String method, Rendered result) {
         ErrorReport error = result.error();
         return new Line(method, result.render().wallTimeSeconds(), result.render().samples().primarySamplesPerPixel(),
             error == null ? "(ref)" : error.psnrText(), error == null ? "" : Long.toString(error.visibleErrorPixels()));

@@ -1,11 +1,20 @@
 package org.lass.cli;
 
+import org.lass.render.Backend;
+import org.lass.render.UsageException;
+
 import java.nio.file.Path;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.model.ModelTarget;
+import org.lass.render.LabelSettings;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.render.TrainingSettings;
 import org.lass.sampling.Policies;
 import org.lass.training.Balance;
+import org.lass.training.RenderDefaults;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Option;
 
@@ -74,7 +83,7 @@ public final class LassFlags {
         description = "With --train: keep the training instances in FILE (.arff or .arff.gz). Default: a temporary file.")
     Path arff;
 
-    @Option(names = "--folds", paramLabel = "K", defaultValue = "10",
+    @Option(names = "--folds", paramLabel = "K", defaultValue = "" + RenderDefaults.FOLDS,
         description = "With --train: cross-validation folds. Default: ${DEFAULT-VALUE}.")
     int folds;
 
@@ -140,6 +149,48 @@ public final class LassFlags {
 
     @Option(names = "--preview", description = "Show the render in a live preview window.")
     boolean preview;
+
+    /**
+     * The policy, labels, training settings and files these flags ask for, with {@code sunflow}'s
+     * scene, image and frames: a {@link RenderJob}. Combinations the job's types cannot hold (a
+     * cutoff without a model, --match without --adaptive) are refused here, with the same messages
+     * as before; values are checked when the job runs.
+     */
+    RenderJob toJob(RenderFlags sunflow) {
+        Mode m = mode;
+        if (match && m.adaptive == null) {
+            throw new UsageException("--match needs --adaptive MODEL (--learn matches its own model)");
+        }
+        if (match && cutoff != null) {
+            throw new UsageException("--match sets the cutoff: give --match or --cutoff, not both");
+        }
+        if (!m.learn && !match && learnShare != null) {
+            throw new UsageException("--learn-share needs --learn or --adaptive MODEL --match");
+        }
+        if (cutoff != null && m.adaptive == null && m.train == null && !m.learn) {
+            throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
+                + " figures)");
+        }
+        PolicyChoice policy;
+        if (m.train != null) {
+            policy = new PolicyChoice.Train(m.train, cutoff);
+        } else if (m.learn) {
+            policy = new PolicyChoice.Learn(cutoff, learnShare, backend);
+        } else if (m.adaptive != null) {
+            policy = match ? new PolicyChoice.Match(m.adaptive, learnShare, backend)
+                : new PolicyChoice.Learned(m.adaptive, cutoff, backend);
+        } else if (m.policy != null) {
+            policy = new PolicyChoice.BuiltIn(m.policy);
+        } else {
+            policy = new PolicyChoice.Stock();
+        }
+        int[] a = sunflow.anim;
+        RenderJob.Frames frames = a == null ? null : new RenderJob.Frames(a[a.length - 2], a[a.length - 1]);
+        return new RenderJob(sunflow.scene, frames, sunflow.toImageSettings(), policy,
+            new LabelSettings(label, threshold, levelScale),
+            new TrainingSettings(classifier, folds, seed, balance, maxInstances, select && !noSelect, target, features),
+            new Outputs(sunflow.output, heatmap, reference, saveModel, arff));
+    }
 
     /** Whether any flag needs lass's own sampler. */
     boolean usesLassSampler() {

@@ -1,5 +1,8 @@
 package org.lass.cli;
 
+import org.lass.render.UsageException;
+import org.lass.render.Io;
+
 import java.io.PrintStream;
 import java.io.PrintWriter;
 import java.util.ArrayList;
@@ -115,7 +118,7 @@ public final class Main {
         root.addSubcommand("bench", new BenchCommand(io));
         root.addSubcommand("preview", new org.lass.gui.PreviewCommand(io.err()));
         root.addSubcommand("train", new TrainCommand(io));
-        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(io));
+        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(io, RenderCommand::sparkJob));
         root.setPosixClusteredShortOptionsAllowed(false);
         root.setOut(new PrintWriter(io.out(), true));
         root.setErr(new PrintWriter(io.err(), true));

@@ -1,7 +1,10 @@
 package org.lass.cli;
 
+import org.lass.render.UsageException;
+
 import java.nio.file.Path;
 
+import org.lass.render.ImageSettings;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 
@@ -140,58 +143,26 @@ public final class RenderFlags {
 
     /** The overrides these flags ask for (not validated yet); a repeated flag's last value wins, as in Sunflow. */
     RenderOptions toRenderOptions() {
-        RenderOptions options = new RenderOptions();
-        if (resolution != null) {
-            options.resolution(resolution[resolution.length - 2], resolution[resolution.length - 1]);
-        }
-        if (antiAliasing != null) {
-            options.antiAliasing(antiAliasing[antiAliasing.length - 2], antiAliasing[antiAliasing.length - 1]);
-        }
-        if (samples != null) {
-            options.samples(samples);
-        }
-        if (contrast != null) {
-            options.contrast(contrast);
-        }
-        if (filter != null) {
-            options.filter(filter);
-        }
+        return toImageSettings().toRenderOptions();
+    }
+
+    /** The image settings these flags ask for; a repeated flag's last value wins, as in Sunflow. */
+    ImageSettings toImageSettings() {
+        Integer width = resolution == null ? null : resolution[resolution.length - 2];
+        Integer height = resolution == null ? null : resolution[resolution.length - 1];
+        Integer aaMin = antiAliasing == null ? null : antiAliasing[antiAliasing.length - 2];
+        Integer aaMax = antiAliasing == null ? null : antiAliasing[antiAliasing.length - 1];
         String samplerName = samplerName();
-        if (samplerName != null) {
-            options.sampler(samplerName);
-        }
-        if (bucket != null) {
-            options.bucket(parseBucketSize(bucket[bucket.length - 2]), bucket[bucket.length - 1]);
-        }
-        if (threads != null) {
-            options.threads(threads);
-        }
+        Integer bucketSize = bucket == null ? null : parseBucketSize(bucket[bucket.length - 2]);
+        String bucketOrder = bucket == null ? null : bucket[bucket.length - 1];
         if (highPriority && lowPriority) {
             throw new UsageException("-hipri and -lopri contradict each other");
         }
-        if (highPriority || lowPriority) {
-            options.parameter("threads.lowPriority", !highPriority);
-        }
-        if (showAntiAliasing) {
-            options.parameter("aa.display", true);
-        }
-        if (noGlobalIllumination && pathGiSamples != null) {
-            throw new UsageException("-nogi and -pathgi contradict each other");
-        }
-        options.noGlobalIllumination(noGlobalIllumination);
-        if (pathGiSamples != null) {
-            if (pathGiSamples < 1) {
-                throw new UsageException("-pathgi needs at least 1 sample, got " + pathGiSamples);
-            }
-            options.parameter("gi.engine", "path");
-            options.parameter("gi.path.samples", pathGiSamples);
-        }
-        options.noCaustics(noCaustics);
+        Boolean low = highPriority || lowPriority ? !highPriority : null;
         QuickShader quick = quickShader();
-        if (quick != null) {
-            options.quickShader(quick, quickAmbientOcclusion == null ? 0 : quickAmbientOcclusion);
-        }
-        return options;
+        return new ImageSettings(width, height, aaMin, aaMax, threads, samplerName, filter, contrast, samples, bucketSize,
+            bucketOrder, low, showAntiAliasing, noGlobalIllumination, noCaustics, pathGiSamples, quick,
+            quickAmbientOcclusion == null ? 0 : quickAmbientOcclusion, verbosity, progress, buildOnly);
     }
 
     private QuickShader quickShader() {

@@ -1,5 +1,7 @@
 package org.lass.cli;
 
+import org.lass.render.Io;
+
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
@@ -14,7 +16,19 @@ import java.util.function.DoubleBinaryOperator;
 import java.util.function.ToDoubleFunction;
 
 import org.lass.io.Sha256;
+import org.lass.features.FeatureSet;
+import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorReport;
+import org.lass.render.ImageSettings;
+import org.lass.render.LabelSettings;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.render.Rendered;
+import org.lass.render.TrainingSettings;
+import org.lass.sampling.Policies;
+import org.lass.training.Balance;
+import org.lass.training.RenderDefaults;
 import picocli.CommandLine;
 
 /**
@@ -176,10 +190,19 @@ final class ReuseStudy {
         }
         Files.createDirectories(arff.getParent());
         io.err().println("[reuse] full-depth ARFF of " + spec[0]);
-        RenderCommand command = new RenderCommand(new Io(new PrintStream(PrintStream.nullOutputStream()),
-            new PrintStream(PrintStream.nullOutputStream())));
-        new CommandLine(command).parseArgs(args.toArray(new String[0]));
-        command.execute();
+        // The job GENERAL_ARFF_FLAGS name (the key above keeps their text, so earlier stamps stay valid).
+        ImageSettings image = ImageSettings.SCENE.withAntiAliasing(0, 2).withThreads(threads).withVerbosity(0);
+        if (spec[1] != null) {
+            image = image.withResolution(Integer.parseInt(spec[1]), Integer.parseInt(spec[2]));
+        }
+        RenderJob job = RenderJob.of(scene).withImage(image)
+            .withPolicy(new PolicyChoice.Train(work.resolve("general").resolve(name + ".model"), null))
+            .withLabels(new LabelSettings(LabelKind.MEAN, 0.05, 2.0))
+            .withTraining(new TrainingSettings("reptree", 2, RenderDefaults.SEED, Balance.WEIGHT, 20_000, false, null,
+                FeatureSet.CONTEXT))
+            .withOutputs(new Outputs(null, null, null, null, arff));
+        PrintStream nowhere = new PrintStream(PrintStream.nullOutputStream());
+        job.renderOne(new Io(nowhere, nowhere));
         org.lass.io.AtomicFile.writeString(stamp, key, "ARFF stamp");
         return arff;
     }
@@ -207,7 +230,7 @@ final class ReuseStudy {
     private Path learnModel(Target t, int w, int h, String name) {
         Path model = work.resolve(name + ".model");
         io.err().println("[reuse] --learn " + t.label() + " at " + w + "x" + h + " -> " + model.getFileName());
-        render(t, w, h, "--learn", "--save-model", model.toString());
+        render(t, w, h, new PolicyChoice.Learn(null, null, null), new Outputs(null, null, null, model, null));
         return model;
     }
 
@@ -217,13 +240,15 @@ final class ReuseStudy {
         Path reference = work.resolve(t.label().replace(' ', '-') + "-" + width + "x" + height + "-reference.png");
         io.err().println("[reuse] " + t.label() + ": full-depth reference, contrast curve, own model curve");
         if (referencesRendered.add(reference)) {
-            render(t, width, height, "--policy", "full", "-o", reference.toString());
+            render(t, width, height, new PolicyChoice.BuiltIn(Policies.FULL), Outputs.NONE.withImage(reference));
         }
         List<Point> contrast = new ArrayList<>();
         Point atTenth = null;
         for (double c : CONTRASTS) {
-            Point p = point(render(t, width, height, "-sampler", "bucket", "-contrast", Double.toString(c), "--reference",
-                reference.toString()));
+            // As the command line parses -contrast: the decimal text to a float.
+            Point p = point(render(t, width, height, ImageSettings.SCENE.withSampler("bucket")
+                .withContrast(Float.parseFloat(Double.toString(c))), new PolicyChoice.Stock(),
+                Outputs.NONE.withReference(reference)));
             contrast.add(p);
             if (c == 0.1) {
                 atTenth = p;
@@ -248,30 +273,32 @@ final class ReuseStudy {
     private List<Point> curve(Target t, Path model, Path reference, double[] cutoffs) {
         List<Point> points = new ArrayList<>();
         for (double c : cutoffs) {
-            points.add(point(render(t, t.width(), t.height(), "--adaptive", model.toString(), "--cutoff", Double.toString(c),
-                "--reference", reference.toString())));
+            points.add(point(render(t, t.width(), t.height(), new PolicyChoice.Learned(model, c, null),
+                Outputs.NONE.withReference(reference))));
         }
         return points;
     }
 
-    private RenderCommand.Result render(Target t, int w, int h, String... flags) {
-        List<String> args = new ArrayList<>(List.of(home.resolve(t.scene()).toString(), "-resolution",
-            Integer.toString(w), Integer.toString(h), "-aa", "0", "2", "-threads", Integer.toString(threads), "-v", "0"));
+    /** A render of the target at {@code w} x {@code h}, aa 0 2, with {@code policy}; its last frame's result. */
+    private Rendered render(Target t, int w, int h, PolicyChoice policy, Outputs outputs) {
+        return render(t, w, h, ImageSettings.SCENE, policy, outputs);
+    }
+
+    private Rendered render(Target t, int w, int h, ImageSettings base, PolicyChoice policy, Outputs outputs) {
+        RenderJob job = RenderJob.of(home.resolve(t.scene())).withImage(base.withResolution(w, h).withAntiAliasing(0, 2)
+            .withThreads(threads).withVerbosity(0)).withPolicy(policy).withOutputs(outputs);
         if (t.frame() != null) {
-            args.addAll(List.of("-anim", t.frame().toString(), t.frame().toString()));
+            job = job.withFrames(new RenderJob.Frames(t.frame(), t.frame()));
         }
-        args.addAll(Arrays.asList(flags));
-        RenderCommand command = new RenderCommand(new Io(new PrintStream(PrintStream.nullOutputStream()), io.err()));
-        new CommandLine(command).parseArgs(args.toArray(new String[0]));
-        List<RenderCommand.Result> results = t.frame() == null ? List.of(command.execute())
-            : command.executeAnimation(r -> { });
+        List<Rendered> results = job.render(new Io(new PrintStream(PrintStream.nullOutputStream()), io.err()), null,
+            r -> { }, true);
         return results.get(results.size() - 1);
     }
 
     /** PSNR of a render equal to its reference (infinite), as the curves read it. */
     static final double EQUAL_PSNR = 100;
 
-    private static Point point(RenderCommand.Result r) {
+    private static Point point(Rendered r) {
         double samples = r.render().samples().primarySamplesPerPixel();
         ErrorReport error = r.error();
         if (error == null) {

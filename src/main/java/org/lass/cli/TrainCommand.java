@@ -1,5 +1,10 @@
 package org.lass.cli;
 
+import org.lass.render.Checks;
+import org.lass.training.RenderDefaults;
+import org.lass.render.UsageException;
+import org.lass.render.Io;
+
 import org.lass.training.ArffSample;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -34,7 +39,7 @@ public final class TrainCommand implements Callable<Integer> {
     @Option(names = {"-o", "--output"}, paramLabel = "MODEL", required = true, description = "Model file to write (its report goes to MODEL.json).")
     Path output;
 
-    @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = "j48",
+    @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = RenderDefaults.TRAIN_CLASSIFIER,
         description = "j48, nb, reptree, rf, boost (class or score ARFF), m5p (score ARFF), or "
             + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
     String classifier;
@@ -55,7 +60,7 @@ public final class TrainCommand implements Callable<Integer> {
             + "node leaves). Default: ${DEFAULT-VALUE}.")
     Balance balance;
 
-    @Option(names = "--max-instances", paramLabel = "N", defaultValue = "400000",
+    @Option(names = "--max-instances", paramLabel = "N", defaultValue = "" + RenderDefaults.TRAIN_MAX_INSTANCES,
         description = "Most instances loaded (all positives, weighted negatives), split evenly over the ARFFs. "
             + "Default: ${DEFAULT-VALUE}.")
     int maxInstances;
@@ -68,7 +73,7 @@ public final class TrainCommand implements Callable<Integer> {
     @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")
     boolean noSelect;
 
-    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
+    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "" + RenderDefaults.CUTOFF,
         description = "With --report: cutoff of the headline cross-validation figures. Default: ${DEFAULT-VALUE}.")
     double cutoff;
 
@@ -86,7 +91,7 @@ public final class TrainCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        LassRun.requireWritableTarget(output, "-o");
+        Checks.requireWritableTarget(output, "-o");
         if (importModel != null) {
             if (arffs != null && !arffs.isEmpty()) {
                 throw new UsageException("--import takes its ARFF through --arff, not as a parameter");
@@ -121,7 +126,7 @@ public final class TrainCommand implements Callable<Integer> {
         // The ARFF's header says what the model predicts (class or score); options are checked against it.
         ModelTarget target = ArffSample.targetOf(arffs.get(0));
         boolean selecting = select && !noSelect;
-        TrainerOptions opts = LassRun.trainerOptions(classifier, folds, seed, maxInstances, balance, selecting, cutoff,
+        TrainerOptions opts = Checks.trainerOptions(classifier, folds, seed, maxInstances, balance, selecting, cutoff,
             target);
         opts.crossValidate = report;
         TrainingResult result = Trainer.trainFromArffs(arffs, output, opts, null);

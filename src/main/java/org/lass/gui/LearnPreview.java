@@ -21,7 +21,7 @@ import org.lass.sampling.SamplerSettings;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneSettings;
 import org.lass.training.Balance;
-import org.lass.training.LearnDefaults;
+import org.lass.training.RenderDefaults;
 import org.lass.training.InRenderLearning;
 import org.lass.training.Trainer;
 
@@ -35,13 +35,13 @@ import org.lass.training.Trainer;
 final class LearnPreview {
     /** {@code render --learn}'s defaults. */
     static final double SHARE = LearnPatches.DEFAULT_SHARE;
-    static final double THRESHOLD = LearnDefaults.THRESHOLD;
-    static final double CUTOFF = LearnDefaults.CUTOFF;
-    static final int MAX_INSTANCES = LearnDefaults.MAX_INSTANCES;
-    static final String CLASSIFIER = LearnDefaults.CLASSIFIER;
-    static final long SEED = LearnDefaults.SEED;
-    static final Balance BALANCE = LearnDefaults.BALANCE;
-    static final FeatureSet FEATURES = LearnDefaults.FEATURES;
+    static final double THRESHOLD = RenderDefaults.LEARN_THRESHOLD;
+    static final double CUTOFF = RenderDefaults.LEARN_CUTOFF;
+    static final int MAX_INSTANCES = RenderDefaults.LEARN_MAX_INSTANCES;
+    static final String CLASSIFIER = RenderDefaults.LEARN_CLASSIFIER;
+    static final long SEED = RenderDefaults.SEED;
+    static final Balance BALANCE = RenderDefaults.BALANCE;
+    static final FeatureSet FEATURES = RenderDefaults.FEATURES;
 
     private final PreviewModel model;
     private final SceneSettings settings;

@@ -8,7 +8,7 @@ import org.apache.spark.SparkEnv;
 import org.apache.spark.TaskContext;
 import org.apache.spark.api.java.function.Function;
 import org.apache.spark.broadcast.Broadcast;
-import org.lass.cli.BucketRender;
+import org.lass.render.BucketRender;
 import org.lass.scene.SunflowLog;
 
 /**
@@ -19,7 +19,7 @@ import org.lass.scene.SunflowLog;
 final class RenderTiles implements Function<TileTask, TileResult> {
     private static final long serialVersionUID = 1L;
 
-    private final List<String> renderArgs;
+    private final BucketRender.TaskJob job;
     private final Broadcast<SceneBundle> scene;
     private final Broadcast<ShippedFile> model;
     private final String sharedScene;
@@ -34,7 +34,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
     private final int requestedPatches;
     private final int tracedPatches;
 
-    RenderTiles(List<String> renderArgs, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
+    RenderTiles(BucketRender.TaskJob job, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
                 String sharedModel, String driverFolder, int bucketsX, int bucketsY, int verbosity,
                 BucketRender.Stage stage, double cutoff, int frame, int requestedPatches, int tracedPatches) {
         this.frame = frame;
@@ -42,7 +42,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
         this.tracedPatches = tracedPatches;
         this.stage = stage;
         this.cutoff = cutoff;
-        this.renderArgs = List.copyOf(renderArgs);
+        this.job = job;
         this.scene = scene;
         this.model = model;
         this.sharedScene = sharedScene;
@@ -84,7 +84,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
             Path modelFile = model != null ? model.value().file() : sharedModel == null ? null : Path.of(sharedModel);
             TaskContext context = TaskContext.get();
             int threads = context == null ? 1 : Math.max(1, context.cpus());
-            BucketRender render = BucketRender.forTask(renderArgs, sceneFile, modelFile, threads, stage, cutoff, frame,
+            BucketRender render = BucketRender.forTask(job, sceneFile, modelFile, threads, stage, cutoff, frame,
                 requestedPatches, tracedPatches);
             TileDisplay display = new TileDisplay();
             BucketRender.Rendered out = render.render(bucketsX, bucketsY, task.mask(bucketsX * bucketsY), display);

@@ -6,14 +6,15 @@ import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
-import org.lass.cli.Main;
+import org.lass.render.ImageSettings;
+import org.lass.render.Io;
+import org.lass.render.Outputs;
+import org.lass.render.RenderJob;
 import org.lass.io.AtomicFile;
 
 /**
@@ -30,27 +31,29 @@ public final class SparkBench {
     public static String run(Path scene, int width, int height, int aaMin, int aaMax, String filter, int repeats,
                              Path out, PrintStream log) throws IOException {
         Files.createDirectories(out);
-        List<String> common = List.of(scene.toString(), "-resolution", Integer.toString(width), Integer.toString(height),
-            "-aa", Integer.toString(aaMin), Integer.toString(aaMax), "-filter", filter, "-v", "0");
-        Map<String, List<String>> runs = new LinkedHashMap<>();
-        runs.put("render (2 threads)", concat(List.of("render"), common, List.of("-threads", "0")));
-        runs.put("spark local[1]", concat(List.of("spark"), common, List.of("--master", "local[1]")));
-        runs.put("spark local[2]", concat(List.of("spark"), common, List.of("--master", "local[2]")));
+        RenderJob common = RenderJob.of(scene).withImage(ImageSettings.SCENE.withResolution(width, height)
+            .withAntiAliasing(aaMin, aaMax).withFilter(filter).withVerbosity(0));
+        Map<String, String> runs = new LinkedHashMap<>();
+        runs.put("render (2 threads)", null);
+        runs.put("spark local[1]", "local[1]");
+        runs.put("spark local[2]", "local[2]");
         Map<String, double[]> seconds = new LinkedHashMap<>();
         Map<String, String> stages = new LinkedHashMap<>();
         runs.keySet().forEach(k -> seconds.put(k, new double[repeats]));
         byte[] reference = null;
         for (int round = -1; round < repeats; round++) {
-            for (Map.Entry<String, List<String>> e : runs.entrySet()) {
+            for (Map.Entry<String, String> e : runs.entrySet()) {
                 Path image = out.resolve("image-" + e.getKey().replaceAll("[^a-z0-9]+", "_") + ".png");
-                List<String> args = concat(e.getValue(), List.of("-o", image.toString()));
+                RenderJob job = common.withOutputs(Outputs.NONE.withImage(image));
                 ByteArrayOutputStream text = new ByteArrayOutputStream();
+                Io io = new Io(new PrintStream(text, true, StandardCharsets.UTF_8), log);
                 long t0 = System.nanoTime();
-                int code = Main.run(args.toArray(String[]::new), new PrintStream(text, true, StandardCharsets.UTF_8), log);
-                double s = (System.nanoTime() - t0) / 1e9;
-                if (code != 0) {
-                    throw new IllegalStateException("bench run failed (" + String.join(" ", args) + ")");
+                if (e.getValue() == null) {
+                    job.withImage(job.image().withThreads(0)).run(io.out(), log);
+                } else if (SparkCommand.run(job, e.getValue(), io) != 0) {
+                    throw new IllegalStateException("bench run failed (" + e.getKey() + ")");
                 }
+                double s = (System.nanoTime() - t0) / 1e9;
                 byte[] bytes = Files.readAllBytes(image);
                 if (reference == null) {
                     reference = bytes;
@@ -86,16 +89,6 @@ public final class SparkBench {
         md.append("\nEvery image equals the plain render's bytes.\n");
         AtomicFile.writeString(out.resolve("README.md"), md.toString(), "spark bench report");
         return md.toString();
-    }
-
-    private static List<String> concat(List<String> a, List<String> b) {
-        List<String> out = new ArrayList<>(a);
-        out.addAll(b);
-        return out;
-    }
-
-    private static List<String> concat(List<String> a, List<String> b, List<String> c) {
-        return concat(concat(a, b), c);
     }
 
     private static double median(double[] values) {

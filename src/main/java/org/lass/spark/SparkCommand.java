@@ -4,8 +4,11 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.lass.cli.Io;
-import org.lass.cli.UsageException;
+import java.util.function.Function;
+
+import org.lass.render.Io;
+import org.lass.render.RenderJob;
+import org.lass.render.UsageException;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -54,14 +57,36 @@ public final class SparkCommand implements Callable<Integer> {
     List<String> conf = new ArrayList<>();
 
     private final Io io;
+    /** The front end's translation of {@link #renderArgs} into a job (lass render's flags). */
+    private final Function<List<String>, RenderJob> parser;
+    /** The job, when a caller gives it typed instead of as render flags. */
+    private RenderJob job;
 
-    public SparkCommand(Io io) {
+    public SparkCommand(Io io, Function<List<String>, RenderJob> parser) {
         this.io = io;
+        this.parser = parser;
     }
 
-    /** The command line of this command: render flags it does not know pass through, in order, to the scene's list. */
-    public static picocli.CommandLine commandLine(Io io) {
-        picocli.CommandLine commandLine = new picocli.CommandLine(new SparkCommand(io));
+    /** {@code lass spark} of a typed job on {@code master} (null: the default), as the command would run it. */
+    public static int run(RenderJob job, String master, Io io) {
+        SparkCommand command = new SparkCommand(io, null);
+        command.job = job;
+        command.master = master;
+        command.renderArgs = List.of(job.scene().toString());
+        return command.call();
+    }
+
+    /** The job to render: the given one, or the render flags translated. */
+    RenderJob job() {
+        return job != null ? job : parser.apply(renderArgs);
+    }
+
+    /**
+     * The command line of this command: render flags it does not know pass through, in order, to the
+     * scene's list, and {@code parser} turns that list into the job.
+     */
+    public static picocli.CommandLine commandLine(Io io, Function<List<String>, RenderJob> parser) {
+        picocli.CommandLine commandLine = new picocli.CommandLine(new SparkCommand(io, parser));
         commandLine.setUnmatchedOptionsArePositionalParams(true);
         return commandLine;
     }

@@ -11,9 +11,9 @@ import org.apache.spark.api.java.JavaSparkContext;
 import org.apache.spark.broadcast.Broadcast;
 import org.apache.spark.scheduler.SparkListener;
 import org.apache.spark.scheduler.SparkListenerTaskEnd;
-import org.lass.cli.BucketRender;
-import org.lass.cli.Io;
-import org.lass.cli.UsageException;
+import org.lass.render.BucketRender;
+import org.lass.render.Io;
+import org.lass.render.UsageException;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.ImageFile;
 import org.lass.scene.RenderSummary;
@@ -59,7 +59,7 @@ final class SparkRender {
     static int run(SparkCommand command, Io io) {
         quietSparkLogs();
         long start = System.nanoTime();
-        BucketRender render = BucketRender.parse(command.renderArgs);
+        BucketRender render = BucketRender.of(command.job());
         if (render.output() == null) {
             throw new UsageException("lass spark needs -o FILE: the driver writes the assembled image there");
         }
@@ -106,7 +106,7 @@ final class SparkRender {
                         try {
                             if (!render.learning()) {
                                 tasks = TileTask.split(plan.buckets(), tileCount);
-                                RenderTiles function = new RenderTiles(command.renderArgs, sceneBroadcast, modelBroadcast,
+                                RenderTiles function = new RenderTiles(render.taskJob(), sceneBroadcast, modelBroadcast,
                                     sceneAbsolute.toString(), sharedModel, sceneAbsolute.getParent().toString(),
                                     plan.bucketsX(), plan.bucketsY(), render.verbosity(), BucketRender.Stage.RENDER, 0,
                                     frame, 0, 0);
@@ -214,7 +214,7 @@ final class SparkRender {
         Broadcast<ShippedFile> learnedModel = learned.rule() ? null : sc.broadcast(ShippedFile.of(modelFile));
         List<TileTask> split = TileTask.split(plan.buckets(), tileCount);
         String dir = sceneAbsolute.getParent().toString();
-        RenderTiles buckets = new RenderTiles(command.renderArgs, sceneBroadcast, learnedModel, sceneAbsolute.toString(),
+        RenderTiles buckets = new RenderTiles(render.taskJob(), sceneBroadcast, learnedModel, sceneAbsolute.toString(),
             null, dir, plan.bucketsX(), plan.bucketsY(), render.verbosity(), BucketRender.Stage.LEARNED,
             learned.cutoff(), org.lass.scene.SceneLoader.DEFAULT_FRAME, learned.requestedPatches(),
             learned.tracedPatches());

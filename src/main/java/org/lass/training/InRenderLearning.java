@@ -92,7 +92,7 @@ public final class InRenderLearning implements Learner {
                 }
             });
         }
-        spread = score ? 0 : LearnDefaults.CUTOFF_SPREAD;
+        spread = score ? 0 : RenderDefaults.CUTOFF_SPREAD;
         cutoff = plan.fixedCutoff() != null ? plan.fixedCutoff() : plan.defaultCutoff();
     }
 
@@ -112,7 +112,7 @@ public final class InRenderLearning implements Learner {
         match = new QualityMatch(plan.patches(), Math.max(1, plan.patches()), plan.threads());
         observer = counted(match);
         spread = queried.predictsScore() ? 0 : given.info().cutoffSpread() > 0 ? given.info().cutoffSpread()
-            : LearnDefaults.CUTOFF_SPREAD;
+            : RenderDefaults.CUTOFF_SPREAD;
         cutoff = plan.defaultCutoff();
     }
 
@@ -155,7 +155,7 @@ public final class InRenderLearning implements Learner {
             phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth patches");
             long matchStart = System.nanoTime();
             quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
-                queried, file.info().levelScale(), spread, info.threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+                queried, file.info().levelScale(), spread, info.threshold()), slack, RenderDefaults.MATCH_CONFIDENCE, settings);
             matched(matchStart, cutoff);
         }
         if (!trained.constant()) {
@@ -178,7 +178,7 @@ public final class InRenderLearning implements Learner {
         long matchStart = System.nanoTime();
         quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
             givenBackend, given.info().levelScale(), spread, given.info().threshold() == null ? plan.info().threshold()
-            : given.info().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+            : given.info().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE, settings);
         backend = givenBackend;
         matched(matchStart, given.info().cutoff() != null ? given.info().cutoff() : plan.defaultCutoff());
         model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)

@@ -13,7 +13,7 @@ public final class TrainerOptions {
      * ({@code j48 -C 0.1 -M 5}), or a Weka class name with options
      * ({@code weka.classifiers.trees.RandomForest -I 50}).
      */
-    public String classifier = "j48";
+    public String classifier = RenderDefaults.TRAIN_CLASSIFIER;
     /**
      * For a plain {@code j48} (no options): choose pruning confidence and min leaf size by CV (smallest
      * tree within {@link #f1Tolerance} of the best F1). True here, but the command line sets it only
@@ -31,13 +31,13 @@ public final class TrainerOptions {
     /** Seed for subsampling and cross-validation; same seed, same figures. */
     public long seed = 1;
     /** Largest number of instances kept in memory; above it all positives and a seeded random subset of negatives are kept. */
-    public int maxInstances = 400_000;
+    public int maxInstances = RenderDefaults.TRAIN_MAX_INSTANCES;
     /** Class balance for training: none, weight, cost or error (evaluation always uses the true class proportions). */
     public Balance balance = Balance.WEIGHT;
     /** Cutoffs on P(refine) at which the report gives precision and recall of the refine class. */
     public double[] cutoffs = {0.1, 0.2, 0.3, 0.5, 0.7};
     /** The cutoff of the headline figures (accuracy, kappa, precision, recall, F1, confusion matrix): refine when P(refine) >= cutoff. */
-    public double cutoff = 0.5;
+    public double cutoff = RenderDefaults.CUTOFF;
     /** J48 selection: a tree's refine-class F1 may be this much below the best and still be chosen (0.002 = 0.2 points). */
     public double f1Tolerance = 0.002;
     /** J48 selection grid: pruning confidences (J48 -C, each in (0, 0.5]). */

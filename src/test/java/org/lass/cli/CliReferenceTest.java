@@ -1,5 +1,7 @@
 package org.lass.cli;
 
+import org.lass.render.Io;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 

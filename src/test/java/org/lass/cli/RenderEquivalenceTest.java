@@ -1,5 +1,7 @@
 package org.lass.cli;
 
+import org.lass.render.Io;
+
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
@@ -40,7 +42,7 @@ class RenderEquivalenceTest {
         RenderCommand command = new RenderCommand(new Io(nowhere, nowhere));
         new CommandLine(command).parseArgs(scene.toString(), "-resolution", "32", "24", "-aa", "0", "2",
                 "-sampler", "bucket", "-threads", "2", "-v", "0", "-o", lassPng.toString());
-        RenderCommand.Result lass = command.execute();
+        org.lass.render.Rendered lass = command.execute();
 
         // The same scene straight through Sunflow: its own parser, options and bucket sampler.
         Path directPng = folder.resolve("direct.png");

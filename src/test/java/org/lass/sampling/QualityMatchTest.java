@@ -22,7 +22,7 @@ import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
 import org.lass.training.Balance;
 import org.lass.training.InstanceSample;
-import org.lass.training.LearnDefaults;
+import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 
 /**
@@ -91,16 +91,16 @@ class QualityMatchTest {
     /** A context REPTree trained on the recorded buckets, as render --learn trains one. */
     static QualityMatch.LearnedModel trained(double spread) {
         FeatureSchema schema = FeatureSchema.of(FeatureSet.CONTEXT);
-        LabelRule rule = new LabelRule(LabelKind.MEAN, LearnDefaults.THRESHOLD, 2);
-        InstanceSample sample = new InstanceSample(20_000, 1, false, LearnDefaults.THRESHOLD, 2);
+        LabelRule rule = new LabelRule(LabelKind.MEAN, RenderDefaults.LEARN_THRESHOLD, 2);
+        InstanceSample sample = new InstanceSample(20_000, 1, false, RenderDefaults.LEARN_THRESHOLD, 2);
         TrainingObserver observer = new TrainingObserver(schema, rule, sample::accept);
         RenderSession session = new RenderSession("full", s -> new FullPolicy()).addObserver(observer);
         render(session);
         ModelInfo info = ModelInfo.builder().featureSet(FeatureSet.CONTEXT).labelKind(LabelKind.MEAN)
-            .threshold(LearnDefaults.THRESHOLD).levelScale(2.0).target(ModelTarget.CLASS).build();
+            .threshold(RenderDefaults.LEARN_THRESHOLD).levelScale(2.0).target(ModelTarget.CLASS).build();
         Trainer.FixedTraining t = Trainer.trainFixed(sample, "reptree", Balance.WEIGHT, info);
         assertFalse(t.constant());
-        return new QualityMatch.LearnedModel(schema, t.model().backend(true), 2, spread, LearnDefaults.THRESHOLD);
+        return new QualityMatch.LearnedModel(schema, t.model().backend(true), 2, spread, RenderDefaults.LEARN_THRESHOLD);
     }
 
     @Test

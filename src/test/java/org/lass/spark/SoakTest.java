@@ -22,7 +22,7 @@ import org.jfree.data.xy.XYSeriesCollection;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.cli.BucketRender;
+import org.lass.render.BucketRender;
 import org.lass.cli.Main;
 import org.lass.gui.PolicyChoice;
 import org.lass.gui.PreviewModel;
@@ -90,11 +90,12 @@ class SoakTest {
         List<String> common = List.of("-resolution", "32", "24", "-bucket", "16", "row", "-v", "0");
         List<String> adaptiveArgs = concat(List.of(scene, "--adaptive", modelPath.toString()), common);
         List<String> contrastArgs = concat(List.of(scene, "--policy", "contrast"), common);
-        BucketRender.Plan plan = BucketRender.parse(adaptiveArgs).plan(new PrintStream(PrintStream.nullOutputStream()), 1);
+        BucketRender adaptiveRender = BucketRender.of(org.lass.cli.RenderCommand.sparkJob(adaptiveArgs));
+        BucketRender.Plan plan = adaptiveRender.plan(new PrintStream(PrintStream.nullOutputStream()), 1);
         String dir = Path.of(scene).toAbsolutePath().getParent().toString();
-        RenderTiles adaptive = new RenderTiles(adaptiveArgs, null, null, scene, modelPath.toString(), dir, plan.bucketsX(),
+        RenderTiles adaptive = new RenderTiles(adaptiveRender.taskJob(), null, null, scene, modelPath.toString(), dir, plan.bucketsX(),
             plan.bucketsY(), 0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
-        RenderTiles contrast = new RenderTiles(contrastArgs, null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
+        RenderTiles contrast = new RenderTiles(BucketRender.of(org.lass.cli.RenderCommand.sparkJob(contrastArgs)).taskJob(), null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
             0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         TileTask all = TileTask.split(plan.buckets(), 1).get(0);
         List<PolicyChoice> previews = List.of(PolicyChoice.learned(model, 0.5), PolicyChoice.learn(),

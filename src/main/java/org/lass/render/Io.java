@@ -1,4 +1,4 @@
-package org.lass.cli;
+package org.lass.render;
 
 import java.io.PrintStream;
 

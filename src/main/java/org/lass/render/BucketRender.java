@@ -1,10 +1,9 @@
-package org.lass.cli;
+package org.lass.render;
 
 import java.io.IOException;
 import java.io.PrintStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
-import java.util.List;
 
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnBuckets;
@@ -19,32 +18,21 @@ import org.lass.scene.SceneSettings;
 import org.lass.scene.SunflowLog;
 import org.sunflow.core.Display;
 
-import picocli.CommandLine;
-import picocli.CommandLine.Command;
-import picocli.CommandLine.Mixin;
 
 /**
- * A render of some buckets of a frame with {@code lass render}'s flags, for distributed renders
- * ({@code lass spark}): the driver checks the flags and the scene once ({@link #plan}), each task
- * renders its buckets with the same flags ({@link #render}). Always lass's sampler: without a
- * policy flag, {@code --policy contrast}, which equals Sunflow's bucket sampler bit for bit.
+ * A render of some buckets of a frame of a {@link RenderJob}, for distributed renders
+ * ({@code lass spark}): the driver checks the job and the scene once ({@link #plan}), each task
+ * renders its buckets with the same settings ({@link #render}), built from {@link #taskJob} and the
+ * task's own copies of the scene and model. Always lass's sampler: without a lass policy,
+ * {@code contrast}, which equals Sunflow's bucket sampler bit for bit.
  */
 public final class BucketRender {
     /** Flags of {@code lass render} that make no sense for a distributed render. */
     private static final String UNSUPPORTED = "--train, --heatmap, --reference, --preview, -buildonly, -ipr, -showaa";
 
-    @Command(name = "lass spark")
-    static final class Flags {
-        @Mixin
-        RenderFlags render = new RenderFlags();
-
-        @Mixin
-        LassFlags lass = new LassFlags();
-    }
-
     /** What a task renders: a plain render's buckets, or {@code --learn}'s buckets after the driver learned. */
     public enum Stage {
-        /** The flags' policy (or model). */
+        /** The job's policy (or model). */
         RENDER,
         /**
          * {@code --learn}'s buckets: the model the driver learned (shipped as a file) at its cutoff,
@@ -53,7 +41,18 @@ public final class BucketRender {
         LEARNED
     }
 
-    private final Flags flags;
+    /**
+     * What travels to the tasks: the job without its files (the scene and the model are the task's
+     * copies, no image is written there).
+     *
+     * @param policy the job's policy, its model file left out
+     */
+    public record TaskJob(ImageSettings image, PolicyChoice policy, LabelSettings labels, TrainingSettings training)
+        implements java.io.Serializable {
+        private static final long serialVersionUID = 1L;
+    }
+
+    private final RenderJob job;
     private Stage stage = Stage.RENDER;
     private int frame = SceneLoader.DEFAULT_FRAME;
     private int requestedPatches;
@@ -61,23 +60,29 @@ public final class BucketRender {
     private LassRun driverRun;
     private LoadedScene driverScene;
 
-    private BucketRender(Flags flags) {
-        this.flags = flags;
+    private BucketRender(RenderJob job) {
+        this.job = job;
     }
 
-    /** Parses {@code SCENE [render flags]}; bad flags are a {@link UsageException} naming the flag. */
-    public static BucketRender parse(List<String> args) {
-        BucketRender render = new BucketRender(parseRaw(args));
-        render.check();
-        return render;
+    /** The driver's render of {@code job}; settings a distributed render cannot take are a {@link UsageException}. */
+    public static BucketRender of(RenderJob job) {
+        return new BucketRender(check(job, Stage.RENDER));
+    }
+
+    /** The job's settings for the tasks. */
+    public TaskJob taskJob() {
+        PolicyChoice p = job.policy();
+        PolicyChoice shipped = p instanceof PolicyChoice.Learned l ? l.withModel(null)
+            : p instanceof PolicyChoice.Match m ? m.withModel(null) : p;
+        return new TaskJob(job.image(), shipped, job.labels(), job.training());
     }
 
     /**
-     * The flags of a task: as given to the driver, with the scene and the model read from the
-     * task's own copies and the given number of render threads; no image file.
+     * A task's render: the driver's settings, with the scene and the model read from the task's
+     * own copies and the given number of render threads; no image file.
      */
-    public static BucketRender forTask(List<String> args, Path sceneFile, Path modelFile, int threads) {
-        return forTask(args, sceneFile, modelFile, threads, Stage.RENDER, 0, SceneLoader.DEFAULT_FRAME, 0, 0);
+    public static BucketRender forTask(TaskJob task, Path sceneFile, Path modelFile, int threads) {
+        return forTask(task, sceneFile, modelFile, threads, Stage.RENDER, 0, SceneLoader.DEFAULT_FRAME, 0, 0);
     }
 
     /**
@@ -85,125 +90,115 @@ public final class BucketRender {
      * driver learned and {@code cutoff} its cutoff (a null model: Sunflow's rule), and the first
      * {@code tracedPatches} of {@code requestedPatches} patches are the driver's.
      */
-    public static BucketRender forTask(List<String> args, Path sceneFile, Path modelFile, int threads, Stage stage,
+    public static BucketRender forTask(TaskJob task, Path sceneFile, Path modelFile, int threads, Stage stage,
                                        double cutoff, int frame, int requestedPatches, int tracedPatches) {
-        Flags flags = parseRaw(args);
-        flags.render.anim = null;
-        flags.render.scene = sceneFile;
-        flags.render.output = null;
-        flags.render.threads = threads;
+        PolicyChoice policy = task.policy();
+        LabelSettings labels = task.labels();
+        TrainingSettings training = task.training();
         if (stage == Stage.LEARNED) {
-            LassFlags l = flags.lass;
-            l.mode.learn = false;
-            l.learnShare = null;
-            l.saveModel = null;
-            l.target = null;
-            l.match = false;
-            l.mode.adaptive = modelFile;
-            l.cutoff = modelFile == null ? null : cutoff;
+            Backend backend = policy instanceof PolicyChoice.Learn l ? l.backend() : null;
+            training = new TrainingSettings(training.classifier(), training.folds(), training.seed(), training.balance(),
+                training.maxInstances(), training.selectJ48(), null, training.features());
             if (modelFile == null) {
-                l.mode.policy = org.lass.sampling.Policies.CONTRAST;
-                l.threshold = null;
+                policy = new PolicyChoice.BuiltIn(org.lass.sampling.Policies.CONTRAST);
+                labels = labels.withThreshold(null);
+            } else {
+                policy = new PolicyChoice.Learned(modelFile, cutoff, backend);
             }
-        } else if (flags.lass.mode.adaptive != null) {
-            flags.lass.mode.adaptive = modelFile;
+        } else if (policy instanceof PolicyChoice.Learned l) {
+            policy = l.withModel(modelFile);
+        } else if (policy instanceof PolicyChoice.Match m) {
+            policy = m.withModel(modelFile);
         }
-        BucketRender render = new BucketRender(flags);
+        RenderJob job = new RenderJob(sceneFile, null, task.image().withThreads(threads), policy, labels, training,
+            Outputs.NONE);
+        BucketRender render = new BucketRender(check(job, stage));
         render.stage = stage;
         render.frame = frame;
         render.requestedPatches = requestedPatches;
         render.tracedPatches = tracedPatches;
-        render.check();
         return render;
     }
 
-    private static Flags parseRaw(List<String> args) {
-        Flags flags = new Flags();
-        CommandLine commandLine = new CommandLine(flags);
-        commandLine.setPosixClusteredShortOptionsAllowed(false);
-        try {
-            commandLine.parseArgs(args.toArray(String[]::new));
-        } catch (CommandLine.ParameterException e) {
-            throw new UsageException(e.getMessage());
-        }
-        return flags;
-    }
-
-    private void check() {
-        RenderFlags r = flags.render;
-        LassFlags l = flags.lass;
-        if (l.mode.train != null || l.heatmap != null || l.reference != null || l.preview || r.buildOnly || r.ipr
-            || r.showAntiAliasing) {
+    /** Refuses what a distributed render cannot do; the job with lass's sampler (contrast without a lass policy). */
+    private static RenderJob check(RenderJob job, Stage stage) {
+        ImageSettings r = job.image();
+        Outputs o = job.outputs();
+        if (job.policy() instanceof PolicyChoice.Train || o.heatmap() != null || o.reference() != null || r.buildOnly()
+            || "ipr".equals(r.sampler()) || r.showAntiAliasing()) {
             throw new UsageException("lass spark does not take " + UNSUPPORTED + " (render locally for those)");
         }
-        if (r.anim != null && stage == Stage.RENDER) {
-            int start = r.anim[r.anim.length - 2];
-            int end = r.anim[r.anim.length - 1];
-            if (start > end || start < 0 || (long) end - start >= RenderCommand.MAX_FRAMES) {
+        RenderJob.Frames frames = job.frames();
+        if (frames != null && stage == Stage.RENDER) {
+            int start = frames.start();
+            int end = frames.end();
+            if (start > end || start < 0 || (long) end - start >= RenderJob.Frames.MAX) {
                 throw new UsageException("-anim " + start + " " + end + ": give 0 <= START <= END, at most "
-                    + RenderCommand.MAX_FRAMES + " frames");
+                    + RenderJob.Frames.MAX + " frames");
             }
-            if (l.mode.learn) {
+            if (job.policy() instanceof PolicyChoice.Learn) {
                 throw new UsageException("lass spark does not take --learn with -anim yet: learn on one frame with"
                     + " --save-model, then lass spark -anim ... --adaptive MODEL");
             }
-            if (r.output != null && start < end && !r.output.getFileName().toString().contains("#")) {
+            if (o.image() != null && start < end && !o.image().getFileName().toString().contains("#")) {
                 throw new UsageException("-anim writes one image per frame: put a # for the frame number in -o's file"
                     + " name, e.g. -o frame.#.png");
             }
         }
-        if (r.sampler != null && !r.sampler.equals(LassSampler.NAME) && !r.sampler.equals("bucket")) {
-            throw new UsageException("lass spark renders with lass's bucket sampler, not -sampler " + r.sampler);
+        if (r.sampler() != null && !r.sampler().equals(LassSampler.NAME) && !r.sampler().equals("bucket")) {
+            throw new UsageException("lass spark renders with lass's bucket sampler, not -sampler " + r.sampler());
         }
-        r.sampler = null;
-        if (!l.usesLassSampler()) {
-            l.mode.policy = org.lass.sampling.Policies.CONTRAST;
+        RenderJob checked = job.withImage(r.withSampler(null));
+        if (!checked.usesLassSampler()) {
+            checked = checked.withPolicy(new PolicyChoice.BuiltIn(org.lass.sampling.Policies.CONTRAST));
         }
-        new LassRun(l).validate(r);
+        new LassRun(checked).validate();
+        return checked;
     }
 
     /** The scene file given. */
     public Path scene() {
-        return flags.render.scene;
+        return job.scene();
     }
 
     /** The model file of {@code --adaptive}, or null. */
     public Path model() {
-        return flags.lass.mode.adaptive;
+        PolicyChoice p = job.policy();
+        return p instanceof PolicyChoice.Learned l ? l.model() : p instanceof PolicyChoice.Match m ? m.model() : null;
     }
 
     /** The image file of {@code -o}, or null. */
     public Path output() {
-        return flags.render.output;
+        return job.outputs().image();
     }
 
     /** The frames to render: {@code -anim}'s range, or Sunflow's default frame. */
     public int[] frames() {
-        int[] a = flags.render.anim;
+        RenderJob.Frames a = job.frames();
         if (a == null) {
             return new int[] {SceneLoader.DEFAULT_FRAME};
         }
-        return java.util.stream.IntStream.rangeClosed(a[a.length - 2], a[a.length - 1]).toArray();
+        return java.util.stream.IntStream.rangeClosed(a.start(), a.end()).toArray();
     }
 
     /** Whether {@code -anim} was given. */
     public boolean animation() {
-        return flags.render.anim != null;
+        return job.frames() != null;
     }
 
     /** The image file of one frame: {@code -o} with {@code -anim}'s # replaced by the frame number. */
     public Path output(int frameNumber) {
-        return flags.render.anim == null ? flags.render.output : RenderCommand.framePath(flags.render.output, frameNumber);
+        return job.frames() == null ? output() : JobRunner.framePath(output(), frameNumber);
     }
 
     /** Sunflow's log verbosity asked for ({@code -v}). */
     public int verbosity() {
-        return flags.render.verbosity;
+        return job.image().verbosity();
     }
 
     /** Whether {@code -progress} was given. */
     public boolean progress() {
-        return flags.render.progress;
+        return job.image().progress();
     }
 
     /**
@@ -228,22 +223,22 @@ public final class BucketRender {
 
     /** As {@link #plan(PrintStream)}, for one frame of {@code -anim}. */
     public Plan plan(PrintStream err, int frameNumber) {
-        LoadedScene scene = SceneLoader.load(flags.render.scene, frameNumber);
-        scene.apply(flags.render.toRenderOptions().validate());
+        LoadedScene scene = SceneLoader.load(job.scene(), frameNumber);
+        scene.apply(job.image().toRenderOptions().validate());
         String sceneSampler = scene.settings().sampler();
         if (!sceneSampler.equals("bucket") && !sceneSampler.equals(LassSampler.NAME)) {
-            throw new UsageException("scene " + flags.render.scene + " asks for Sunflow's '" + sceneSampler + "' sampler;"
+            throw new UsageException("scene " + job.scene() + " asks for Sunflow's '" + sceneSampler + "' sampler;"
                 + " lass spark renders with lass's bucket sampler (give -sampler bucket to render it that way)");
         }
-        LassRun lass = new LassRun(flags.lass);
-        lass.validate(flags.render);
+        LassRun lass = new LassRun(job);
+        lass.validate();
         boolean keep = false;
         try {
             RenderOptions options = lass.prepare(scene, err);
             scene.apply(options);
             SceneSettings s = scene.settings();
             String policy = lass.session().policyName();
-            if (flags.lass.mode.learn) {
+            if (learning()) {
                 driverRun = lass; // learns before the buckets' stage
                 driverScene = scene;
                 keep = true;
@@ -261,7 +256,7 @@ public final class BucketRender {
 
     /** Whether this is a {@code --learn} render (two stages). */
     public boolean learning() {
-        return flags.lass.mode.learn;
+        return job.policy() instanceof PolicyChoice.Learn;
     }
 
     /**
@@ -313,7 +308,7 @@ public final class BucketRender {
 
     /** {@code --save-model}'s file, or null. */
     public Path saveModelTarget() {
-        return flags.lass.saveModel;
+        return job.outputs().savedModel();
     }
 
     /** Ends the driver's part of a {@code --learn} render (releases its session). */
@@ -340,11 +335,11 @@ public final class BucketRender {
     public Rendered render(int bucketsX, int bucketsY, boolean[] mask, Display display) {
         SunflowLog.install();
         LassSampler.register();
-        LassRun lass = new LassRun(flags.lass);
-        lass.validate(flags.render);
+        LassRun lass = new LassRun(job);
+        lass.validate();
         try {
-            LoadedScene scene = SceneLoader.load(flags.render.scene, frame);
-            scene.apply(flags.render.toRenderOptions().validate());
+            LoadedScene scene = SceneLoader.load(job.scene(), frame);
+            scene.apply(job.image().toRenderOptions().validate());
             scene.apply(lass.prepare(scene, System.err));
             RenderSession session = lass.session();
             session.onlyBuckets(bucketsX, bucketsY, mask);
@@ -362,7 +357,8 @@ public final class BucketRender {
 
     /** The policy as the summary shows it: the policy name, or the model file. */
     public String describe() {
-        return flags.lass.mode.learn ? "learned in the render" : flags.lass.mode.adaptive != null ? "learned ("
-            + flags.lass.mode.adaptive + ")" : String.valueOf(flags.lass.mode.policy);
+        PolicyChoice p = job.policy();
+        return learning() ? "learned in the render" : model() != null ? "learned (" + model() + ")"
+            : p instanceof PolicyChoice.BuiltIn b ? String.valueOf(b.policy()) : "null";
     }
 }

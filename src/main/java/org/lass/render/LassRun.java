@@ -1,4 +1,4 @@
-package org.lass.cli;
+package org.lass.render;
 
 import org.lass.training.ClassifierSpec;
 import org.lass.training.LoadedData;
@@ -43,30 +43,34 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.RenderStats;
 import org.lass.scene.SceneSettings;
-import org.lass.render.RenderResult;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Balance;
 import org.lass.training.InRenderLearning;
-import org.lass.training.LearnDefaults;
+import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
 
 /**
- * The lass part of one {@code lass render}: checks lass's flags, sets up the render session (policy,
+ * The lass part of one {@code lass render}: checks the job's lass values, sets up the render session (policy,
  * training writer, model), and after the render trains, writes the heatmap and compares with the
  * reference. Flags are checked before anything is rendered, so a bad one costs nothing.
  */
 final class LassRun {
     /** {@code --learn}'s defaults (shared with {@code preview --learn}). */
-    static final double LEARN_THRESHOLD = LearnDefaults.THRESHOLD;
-    static final double LEARN_CUTOFF = LearnDefaults.CUTOFF;
-    static final int LEARN_MAX_INSTANCES = LearnDefaults.MAX_INSTANCES;
-    static final String LEARN_CLASSIFIER = LearnDefaults.CLASSIFIER;
-    static final String TRAIN_CLASSIFIER = "j48";
-    static final int TRAIN_MAX_INSTANCES = 400_000;
-
-    private final LassFlags flags;
+    private final RenderJob job;
+    private final Outputs out;
+    private final LabelSettings labels;
+    private final TrainingSettings training;
+    /** The policy's parts, null (or false) where the policy has none. */
+    private final Policies builtIn;
+    private final Path trainModel;
+    private final Path givenModel;
+    private final boolean learnMode;
+    private final boolean match;
+    private final Double givenCutoff;
+    private final Double givenShare;
+    private final Backend backendChoice;
     private RenderSession session;
     private ArffStreamWriter arffWriter;
     private TrainingObserver trainingObserver;
@@ -102,8 +106,23 @@ final class LassRun {
     private RefineClassifier reusedBackend;
     private int reusedFrom;
 
-    LassRun(LassFlags flags) {
-        this.flags = flags;
+    LassRun(RenderJob job) {
+        this.job = job;
+        this.out = job.outputs();
+        this.labels = job.labels();
+        this.training = job.training();
+        PolicyChoice p = job.policy();
+        builtIn = p instanceof PolicyChoice.BuiltIn b ? b.policy() : null;
+        trainModel = p instanceof PolicyChoice.Train t ? t.model() : null;
+        givenModel = p instanceof PolicyChoice.Learned l ? l.model() : p instanceof PolicyChoice.Match m ? m.model() : null;
+        learnMode = p instanceof PolicyChoice.Learn;
+        match = p instanceof PolicyChoice.Match;
+        givenCutoff = p instanceof PolicyChoice.Learned l ? l.cutoff() : p instanceof PolicyChoice.Train t ? t.cutoff()
+            : p instanceof PolicyChoice.Learn l ? l.cutoff() : null;
+        givenShare = p instanceof PolicyChoice.Learn l ? l.share() : p instanceof PolicyChoice.Match m ? m.share() : null;
+        Backend b = p instanceof PolicyChoice.Learned l ? l.backend() : p instanceof PolicyChoice.Match m ? m.backend()
+            : p instanceof PolicyChoice.Learn l ? l.backend() : null;
+        backendChoice = b == null ? Backend.AUTO : b;
     }
 
     /** The frames a model this run learns will render: an animation's first frame learns for all of them. */
@@ -114,11 +133,11 @@ final class LassRun {
 
     /**
      * A run for a later frame of {@code -anim}: with {@code --learn} and the model the first frame
-     * learned, it renders with that model as {@code --adaptive} would; otherwise as {@code flags} say.
+     * learned, it renders with that model as {@code --adaptive} would; otherwise as {@code job} says.
      */
-    static LassRun reusing(LassFlags flags, LassRun first, int fromFrame) {
-        LassRun run = new LassRun(flags);
-        if (flags.mode.learn && first.learned != null) {
+    static LassRun reusing(RenderJob job, LassRun first, int fromFrame) {
+        LassRun run = new LassRun(job);
+        if (run.learnMode && first.learned != null) {
             run.reused = first.model;
             run.reusedBackend = first.backend;
             run.reusedFrom = fromFrame;
@@ -126,150 +145,89 @@ final class LassRun {
         return run;
     }
 
-    /** Checks the flags on their own, before the scene is loaded. */
-    void validate(RenderFlags sunflowFlags) {
-        LassFlags f = flags;
-        if (f.match && f.mode.adaptive == null) {
+    /** Checks the job's values on their own, before the scene is loaded (the command line's messages). */
+    void validate() {
+        if (match && givenModel == null) {
             throw new UsageException("--match needs --adaptive MODEL (--learn matches its own model)");
         }
-        if (f.match && f.cutoff != null) {
+        if (match && givenCutoff != null) {
             throw new UsageException("--match sets the cutoff: give --match or --cutoff, not both");
         }
-        if (!f.mode.learn && !f.match && f.learnShare != null) {
+        if (!learnMode && !match && givenShare != null) {
             throw new UsageException("--learn-share needs --learn or --adaptive MODEL --match");
         }
-        if (!f.mode.learn && !f.match && f.saveModel != null) {
+        if (!learnMode && !match && out.savedModel() != null) {
             throw new UsageException("--save-model needs --learn or --adaptive MODEL --match (--train writes its model"
                 + " itself)");
         }
-        if (f.learnShare != null && !(f.learnShare > 0 && f.learnShare < 1)) {
-            throw new UsageException("--learn-share must be in (0, 1), got " + f.learnShare);
+        if (givenShare != null && !(givenShare > 0 && givenShare < 1)) {
+            throw new UsageException("--learn-share must be in (0, 1), got " + givenShare);
         }
-        learnShare = f.learnShare == null ? LearnPatches.DEFAULT_SHARE : f.learnShare;
-        if (f.usesLassSampler() && sunflowFlags.sampler != null && !LassSampler.NAME.equals(sunflowFlags.sampler)) {
-            throw new UsageException("-sampler " + sunflowFlags.sampler + " conflicts with lass's flags, which use the "
+        learnShare = givenShare == null ? LearnPatches.DEFAULT_SHARE : givenShare;
+        if (job.usesLassSampler() && job.image().sampler() != null && !LassSampler.NAME.equals(job.image().sampler())) {
+            throw new UsageException("-sampler " + job.image().sampler() + " conflicts with lass's flags, which use the "
                 + LassSampler.NAME + " sampler");
         }
-        label = f.label == null ? LabelKind.MEAN : f.label;
-        threshold = f.threshold != null ? f.threshold : f.mode.learn ? LEARN_THRESHOLD : 0.1;
+        label = labels.label() == null ? LabelKind.MEAN : labels.label();
+        threshold = labels.threshold() != null ? labels.threshold() : learnMode ? RenderDefaults.LEARN_THRESHOLD
+            : RenderDefaults.THRESHOLD;
         if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw new UsageException("--threshold must be a finite number >= 0, got " + f.threshold);
+            throw new UsageException("--threshold must be a finite number >= 0, got " + labels.threshold());
         }
-        double scale = f.levelScale == null ? LabelRule.DEFAULT_LEVEL_SCALE : f.levelScale;
-        rule = parse(() -> new LabelRule(label, threshold, scale));
-        featureSet = f.features;
-        if (f.cutoff != null && !(f.cutoff >= 0 && f.cutoff < Double.POSITIVE_INFINITY)) {
-            throw new UsageException("--cutoff must be a finite number >= 0, got " + f.cutoff);
+        double scale = labels.levelScale() == null ? LabelRule.DEFAULT_LEVEL_SCALE : labels.levelScale();
+        rule = Checks.parse(() -> new LabelRule(label, threshold, scale));
+        featureSet = training.features();
+        if (givenCutoff != null && !(givenCutoff >= 0 && givenCutoff < Double.POSITIVE_INFINITY)) {
+            throw new UsageException("--cutoff must be a finite number >= 0, got " + givenCutoff);
         }
-        if (f.cutoff != null && f.mode.adaptive == null && f.mode.train == null && !f.mode.learn) {
+        if (givenCutoff != null && givenModel == null && trainModel == null && !learnMode) {
             throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
                 + " figures)");
         }
-        if (f.cutoff != null && f.mode.train != null && f.cutoff > 1) {
-            throw new UsageException("--cutoff must be in [0, 1] with --train, got " + f.cutoff);
+        if (givenCutoff != null && trainModel != null && givenCutoff > 1) {
+            throw new UsageException("--cutoff must be in [0, 1] with --train, got " + givenCutoff);
         }
-        cutoff = f.cutoff != null ? f.cutoff : f.mode.learn ? LEARN_CUTOFF : 0.5;
-        if (f.heatmap != null) {
-            requirePngTarget(f.heatmap, "--heatmap");
+        cutoff = givenCutoff != null ? givenCutoff : learnMode ? RenderDefaults.LEARN_CUTOFF : RenderDefaults.CUTOFF;
+        if (out.heatmap() != null) {
+            Checks.requirePngTarget(out.heatmap(), "--heatmap");
         }
-        if (f.reference != null && !Files.isRegularFile(f.reference)) {
-            throw new UsageException("reference image not found: " + f.reference);
+        if (out.reference() != null && !Files.isRegularFile(out.reference())) {
+            throw new UsageException("reference image not found: " + out.reference());
         }
-        if (f.mode.train != null) {
-            requireWritableTarget(f.mode.train, "--train");
-            if (f.arff != null) {
-                requireWritableTarget(f.arff, "--arff");
+        TrainingSettings t = training;
+        if (trainModel != null) {
+            Checks.requireWritableTarget(trainModel, "--train");
+            if (out.arff() != null) {
+                Checks.requireWritableTarget(out.arff(), "--arff");
             }
-            target = f.target == null ? ModelTarget.CLASS : f.target;
-            trainerOptions = trainerOptions(f.classifier != null ? f.classifier : TRAIN_CLASSIFIER, f.folds, f.seed,
-                f.maxInstances == null ? TRAIN_MAX_INSTANCES : f.maxInstances, f.balance, f.select && !f.noSelect, cutoff, target);
-        } else if (f.mode.learn) {
-            target = f.target == null ? ModelTarget.CLASS : f.target;
+            target = t.target() == null ? ModelTarget.CLASS : t.target();
+            trainerOptions = Checks.trainerOptions(t.classifier() != null ? t.classifier() : RenderDefaults.TRAIN_CLASSIFIER,
+                t.folds(), t.seed(), t.maxInstances() == null ? RenderDefaults.TRAIN_MAX_INSTANCES : t.maxInstances(),
+                t.balance(), t.selectJ48(), cutoff, target);
+        } else if (learnMode) {
+            target = t.target() == null ? ModelTarget.CLASS : t.target();
             if (target == ModelTarget.CLASS && cutoff > 1) {
                 throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
             }
-            if (target == ModelTarget.SCORE && f.cutoff == null) {
+            if (target == ModelTarget.SCORE && givenCutoff == null) {
                 cutoff = threshold;
             }
             // Checks classifier, balance and instance limit as training would; the cutoff here is the report's only.
-            trainerOptions = trainerOptions(f.classifier != null ? f.classifier : LEARN_CLASSIFIER, f.folds, f.seed,
-                f.maxInstances == null ? LEARN_MAX_INSTANCES : f.maxInstances, f.balance, false, 0.5, target);
+            trainerOptions = Checks.trainerOptions(t.classifier() != null ? t.classifier() : RenderDefaults.LEARN_CLASSIFIER,
+                t.folds(), t.seed(), t.maxInstances() == null ? RenderDefaults.LEARN_MAX_INSTANCES : t.maxInstances(),
+                t.balance(), false, RenderDefaults.CUTOFF, target);
             featureSet = featureSet == null ? FeatureSet.CONTEXT : featureSet;
-            if (f.saveModel != null) {
-                requireWritableTarget(f.saveModel, "--save-model");
+            if (out.savedModel() != null) {
+                Checks.requireWritableTarget(out.savedModel(), "--save-model");
             }
-        } else if (f.target != null) {
+        } else if (t.target() != null) {
             throw new UsageException("--target is a training option: use it with --train or --learn");
         }
-        if (f.mode.adaptive != null && !Files.isRegularFile(f.mode.adaptive)) {
-            throw new UsageException("model file not found: " + f.mode.adaptive);
+        if (givenModel != null && !Files.isRegularFile(givenModel)) {
+            throw new UsageException("model file not found: " + givenModel);
         }
-        if (f.match && f.saveModel != null) {
-            requireWritableTarget(f.saveModel, "--save-model");
-        }
-    }
-
-    /**
-     * Trainer settings from command-line values, checked (classifier name and options included);
-     * shared by {@code render --train} and {@code train}. Bad values are usage errors.
-     */
-    static TrainerOptions trainerOptions(String classifier, int folds, long seed, int maxInstances, Balance balance,
-                                         boolean selectJ48, double cutoff) {
-        return trainerOptions(classifier, folds, seed, maxInstances, balance, selectJ48, cutoff, ModelTarget.CLASS);
-    }
-
-    /** As above, for training data with the given target (the classifier and the balance must suit it). */
-    static TrainerOptions trainerOptions(String classifier, int folds, long seed, int maxInstances, Balance balance,
-                                         boolean selectJ48, double cutoff, ModelTarget target) {
-        TrainerOptions opts = new TrainerOptions();
-        opts.classifier = classifier;
-        opts.folds = folds;
-        opts.seed = seed;
-        opts.maxInstances = maxInstances;
-        opts.balance = balance;
-        opts.selectJ48 = selectJ48;
-        opts.cutoff = cutoff;
-        parse(opts::validate);
-        parse(() -> ClassifierSpec.parse(classifier, target));
-        if (opts.balance == Balance.ERROR && target != ModelTarget.SCORE) {
-            throw new UsageException("--balance error weighs nodes by their label score: it needs the score target"
-                + " (--target score when rendering, or a score ARFF)");
-        }
-        if (opts.balance == Balance.COST && target == ModelTarget.SCORE) {
-            throw new UsageException("--balance cost needs the class target; for score models use none, weight or error");
-        }
-        return opts;
-    }
-
-    private interface Check<T> {
-        T get();
-    }
-
-    private static <T> T parse(Check<T> check) {
-        try {
-            return check.get();
-        } catch (IllegalArgumentException e) {
-            throw new UsageException(e.getMessage());
-        }
-    }
-
-    private static void requirePngTarget(Path file, String flag) {
-        if (!file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
-            throw new UsageException(flag + " writes a PNG: give a .png file name, got " + file);
-        }
-        requireWritableTarget(file, flag);
-    }
-
-    static void requireWritableTarget(Path file, String flag) {
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent == null || !Files.isDirectory(parent)) {
-            throw new UsageException(flag + ": folder does not exist: " + parent);
-        }
-        if (!Files.isWritable(parent)) {
-            throw new UsageException(flag + ": folder is not writable: " + parent);
-        }
-        if (Files.isDirectory(file)) {
-            throw new UsageException(flag + ": " + file + " is a folder");
+        if (match && out.savedModel() != null) {
+            Checks.requireWritableTarget(out.savedModel(), "--save-model");
         }
     }
 
@@ -283,14 +241,14 @@ final class LassRun {
      */
     void addTo(org.lass.scene.RenderBudget budget) {
         long pixels = budget.pixels();
-        if (flags.heatmap != null && active()) {
+        if (out.heatmap() != null && active()) {
             int scale = Math.max(1, Math.min(8, 640 / Math.max(1, budget.settings().width())));
             budget.add("heatmap", pixels * (8 + 4L * scale * scale));
         }
-        if (flags.reference != null) {
+        if (out.reference() != null) {
             budget.add("reference image", pixels * 36);
         }
-        if (flags.mode.train == null && !flags.mode.learn) {
+        if (trainModel == null && !learnMode) {
             return;
         }
         FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
@@ -299,7 +257,8 @@ final class LassRun {
         double bucketNodes = budget.bucketPixels() * budget.nodesPerPixel();
         // Rows of a bucket grow by doubling (up to twice their size); one per thread and as many waiting.
         budget.add("training rows of buckets", (long) (2 * budget.threads() * 2 * bucketNodes * rowBytes));
-        long max = flags.maxInstances != null ? flags.maxInstances : flags.mode.learn ? LEARN_MAX_INSTANCES : TRAIN_MAX_INSTANCES;
+        long max = training.maxInstances() != null ? training.maxInstances() : learnMode ? RenderDefaults.LEARN_MAX_INSTANCES
+            : RenderDefaults.TRAIN_MAX_INSTANCES;
         double kept = Math.min(2.0 * max, nodes);
         budget.add("training instances", (long) (2 * kept * (rowBytes + ROW_OVERHEAD_BYTES)));
     }
@@ -315,7 +274,7 @@ final class LassRun {
 
     /** Whether this render uses lass's sampler (and so a session). */
     boolean active() {
-        return flags.usesLassSampler();
+        return job.usesLassSampler();
     }
 
     /**
@@ -324,16 +283,16 @@ final class LassRun {
      */
     RenderOptions prepare(LoadedScene scene, PrintStream err) throws IOException {
         settings = scene.settings();
-        if (flags.reference != null) {
+        if (out.reference() != null) {
             // A reference of another size is refused from its header, before its pixels are decoded.
-            int[] size = ImageIo.size(flags.reference);
+            int[] size = ImageIo.size(out.reference());
             if (size != null && (size[0] != settings.width() || size[1] != settings.height())) {
-                throw new UsageException("reference " + flags.reference + " is " + size[0] + "x" + size[1]
+                throw new UsageException("reference " + out.reference() + " is " + size[0] + "x" + size[1]
                     + ", the render is " + settings.width() + "x" + settings.height());
             }
-            referenceImage = ImageIo.readBuffer(flags.reference);
+            referenceImage = ImageIo.readBuffer(out.reference());
             if (referenceImage.width() != settings.width() || referenceImage.height() != settings.height()) {
-                throw new UsageException("reference " + flags.reference + " is " + referenceImage.width() + "x"
+                throw new UsageException("reference " + out.reference() + " is " + referenceImage.width() + "x"
                     + referenceImage.height() + ", the render is " + settings.width() + "x" + settings.height());
             }
         }
@@ -343,7 +302,7 @@ final class LassRun {
         // The grid as the sampler will read it (Sunflow's keys, defaults and clamping): the fit
         // check and the recorded depths use these values, not the scene's raw ones.
         grid = new SamplerSettings(SceneSettings.options(scene.api()), settings.width(), settings.height());
-        if (flags.mode.train != null) {
+        if (trainModel != null) {
             if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
                 throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth
                     + ": training needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
@@ -351,11 +310,11 @@ final class LassRun {
             FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
             featureSet = fs;
             FeatureSchema schema = FeatureSchema.of(fs);
-            if (flags.arff != null) {
-                arffPath = flags.arff;
+            if (out.arff() != null) {
+                arffPath = out.arff();
             } else {
-                Path dir = flags.mode.train.toAbsolutePath().getParent();
-                arffPath = Files.createTempFile(dir, "." + flags.mode.train.getFileName() + ".", ".arff.gz");
+                Path dir = trainModel.toAbsolutePath().getParent();
+                arffPath = Files.createTempFile(dir, "." + trainModel.getFileName() + ".", ".arff.gz");
                 Files.delete(arffPath);
                 temporaryArff = true;
             }
@@ -367,51 +326,51 @@ final class LassRun {
             model = reused;
             model.checkFits(grid.minDepth, grid.maxDepth, featureSet, null, null);
             backend = reusedBackend;
-            if (flags.cutoff != null) {
-                session = new RenderSession("learned (model of frame " + reusedFrom + ")", parse(() ->
+            if (givenCutoff != null) {
+                session = new RenderSession("learned (model of frame " + reusedFrom + ")", Checks.parse(() ->
                     LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale(),
                         model.info().cutoffSpread())));
             } else {
                 // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
                 prepareMatch("learned (model of frame " + reusedFrom + "), cutoff matched in this frame");
             }
-        } else if (flags.mode.learn) {
+        } else if (learnMode) {
             prepareLearning(scene);
-        } else if (flags.mode.adaptive != null) {
-            model = ModelFile.load(flags.mode.adaptive);
-            model.checkFits(grid.minDepth, grid.maxDepth, featureSet, flags.label == null ? null : label,
-                flags.threshold);
-            boolean compiled = flags.backend != Backend.WEKA;
+        } else if (givenModel != null) {
+            model = ModelFile.load(givenModel);
+            model.checkFits(grid.minDepth, grid.maxDepth, featureSet, labels.label() == null ? null : label,
+                labels.threshold());
+            boolean compiled = backendChoice != Backend.WEKA;
             try {
                 backend = model.backend(compiled);
             } catch (RuntimeException e) {
                 // A classifier whose structure does not fit its header (a damaged or hand-made file).
-                throw new org.lass.model.ModelFileException("model file " + flags.mode.adaptive + " cannot be queried: "
+                throw new org.lass.model.ModelFileException("model file " + givenModel + " cannot be queried: "
                     + (e.getMessage() == null ? e.toString() : e.getMessage()));
             }
-            if (flags.backend == Backend.COMPILED && !backend.describe().toLowerCase(Locale.ROOT).contains("compiled")
+            if (backendChoice == Backend.COMPILED && !backend.describe().toLowerCase(Locale.ROOT).contains("compiled")
                 && !backend.describe().toLowerCase(Locale.ROOT).contains("constant")) {
                 throw new UsageException("--backend compiled needs a J48, REPTree, RandomForest or AdditiveRegression"
-                    + " (over REPTrees) model; " + flags.mode.adaptive + " holds "
+                    + " (over REPTrees) model; " + givenModel + " holds "
                     + model.info().classifierClass());
             }
             if (backend.predictsScore()) {
-                cutoff = flags.cutoff != null ? flags.cutoff : model.info().cutoff() != null ? model.info().cutoff()
-                    : model.info().threshold() != null ? model.info().threshold() : 0.1;
-            } else if (flags.cutoff == null && model.info().cutoff() != null) {
+                cutoff = givenCutoff != null ? givenCutoff : model.info().cutoff() != null ? model.info().cutoff()
+                    : model.info().threshold() != null ? model.info().threshold() : RenderDefaults.THRESHOLD;
+            } else if (givenCutoff == null && model.info().cutoff() != null) {
                 cutoff = model.info().cutoff();
             } else if (cutoff > 1) {
                 throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
             }
             double modelCutoff = cutoff;
-            if (flags.match) {
+            if (match) {
                 prepareMatch("learned, cutoff matched in the render");
             } else {
-                session = new RenderSession("learned", parse(() -> LearnedPolicy.factory(model.schema(), backend,
+                session = new RenderSession("learned", Checks.parse(() -> LearnedPolicy.factory(model.schema(), backend,
                     modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
             }
         } else {
-            Policies policy = flags.mode.policy == null ? Policies.CONTRAST : flags.mode.policy;
+            Policies policy = builtIn == null ? Policies.CONTRAST : builtIn;
             session = new RenderSession(policy.id(), policy.factory(rule));
             if (policy == Policies.ORACLE && scene.usesOrderDependentCache()) {
                 inexactOracle = true;
@@ -432,8 +391,8 @@ final class LassRun {
         choosePatches("--learn");
         ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, trainerOptions.classifier,
-            trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, flags.backend != Backend.WEKA,
-            flags.cutoff, cutoff, learnPatches, settings.threads() > 0 ? settings.threads()
+            trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, backendChoice != Backend.WEKA,
+            givenCutoff, cutoff, learnPatches, settings.threads() > 0 ? settings.threads()
             : Runtime.getRuntime().availableProcessors()), phase -> { });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(learningPlan());
     }
@@ -447,7 +406,7 @@ final class LassRun {
             throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth + ": " + flag
                 + " needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
         }
-        learnPatches = flags.learnShare == null ? LearnPatches.defaultCount(settings.width(), settings.height())
+        learnPatches = givenShare == null ? LearnPatches.defaultCount(settings.width(), settings.height())
             : LearnPatches.count(settings.width(), settings.height(), learnShare);
     }
 
@@ -460,14 +419,14 @@ final class LassRun {
         matchOnly = true;
         ModelFile given = model;
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
-            flags.backend != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
+            backendChoice != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
             ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
         session = new RenderSession(policyName, s -> new FullPolicy()).learnFirst(learningPlan());
     }
 
     /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
     private LearnPlan learningPlan() {
-        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed, flags.learnShare == null,
+        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed, givenShare == null,
             learning.observer(), grid -> {
             PolicyFactory adaptive = learning.learn(grid);
             learned = learning.training();
@@ -508,23 +467,23 @@ final class LassRun {
             if (referenceImage != null) {
                 ImageBuffer test = referenceImage.isLinear() ? display.toLinearImage() : display.toWrittenImage();
                 ErrorReport error = ErrorMetrics.compare(test, referenceImage);
-                reference = new RenderResult.Reference(flags.reference.toString(), error);
+                reference = new RenderResult.Reference(out.reference().toString(), error);
             }
             String heatmap = null;
-            if (flags.heatmap != null && session != null) {
+            if (out.heatmap() != null && session != null) {
                 int max = 1 << (2 * Math.max(0, settings.aaMax()));
                 Heatmap.of(session.samplesPerPixel(), settings.width(), settings.height(), "primary samples / pixel")
                     .withScale(Math.max(1, Math.min(8, 640 / Math.max(1, settings.width()))))
                     .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
-                    .writePng(flags.heatmap);
-                heatmap = flags.heatmap.toString();
+                    .writePng(out.heatmap());
+                heatmap = out.heatmap().toString();
             }
             String savedModel = null;
             String trainingReport = null;
             String arff = null;
-            if ((learned != null || (matchOnly && reused == null)) && flags.saveModel != null) {
-                model = model.save(flags.saveModel);
-                savedModel = flags.saveModel.toString();
+            if ((learned != null || (matchOnly && reused == null)) && out.savedModel() != null) {
+                model = model.save(out.savedModel());
+                savedModel = out.savedModel().toString();
             }
             if (arffWriter != null) {
                 arffWriter.close();
@@ -532,13 +491,13 @@ final class LassRun {
                 described = withDump(described, new RenderResult.TrainingDump(trainingObserver.instances(),
                     trainingObserver.positives(), trainingObserver.nonFiniteCorners()));
                 try {
-                    TrainingResult result = Trainer.trainFromArff(arffPath, flags.mode.train, trainerOptions, null);
+                    TrainingResult result = Trainer.trainFromArff(arffPath, trainModel, trainerOptions, null);
                     addDumpFigures(Path.of(result.report().reportPath()), stats);
                     err.print(result.report().toText());
                     err.printf(Locale.ROOT, "Dump           %d instances in %.1f s of full-depth rendering (%.0f instances/s)%n",
                         trainingObserver.instances(), stats.wallTimeSeconds(),
                         trainingObserver.instances() / Math.max(1e-9, stats.wallTimeSeconds()));
-                    savedModel = flags.mode.train.toString();
+                    savedModel = trainModel.toString();
                     trainingReport = result.report().reportPath();
                     if (!temporaryArff) {
                         arff = arffPath.toString();
@@ -603,7 +562,7 @@ final class LassRun {
             ruleFallback = true;
         }
         RenderResult.Learning learningFigures = null;
-        if ((flags.mode.learn && reused == null) || matchOnly) {
+        if ((learnMode && reused == null) || matchOnly) {
             learningFigures = describeLearning(s);
         }
         java.util.List<RenderResult.Level> levels = new java.util.ArrayList<>();
@@ -644,7 +603,7 @@ final class LassRun {
                 QualityMatch.Cost ref = quality.reference();
                 match = new RenderResult.Match(quality.cutoff(), model.info().cutoffSpread(), learning.matchNanos() / 1e9,
                     quality.evaluated(), learning.heldOut(), c.squaredError(), ref.squaredError(), quality.reached(),
-                    learning.slack(), LearnDefaults.MATCH_CONFIDENCE, c.samples() / (double) Math.max(1, ref.samples()));
+                    learning.slack(), RenderDefaults.MATCH_CONFIDENCE, c.samples() / (double) Math.max(1, ref.samples()));
             }
             uninformative = learning.uninformative();
         }

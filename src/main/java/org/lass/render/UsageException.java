@@ -1,4 +1,4 @@
-package org.lass.cli;
+package org.lass.render;
 
 /** A command was called with flags that do not fit together; exit code 2. */
 public class UsageException extends RuntimeException {

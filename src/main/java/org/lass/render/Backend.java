@@ -1,9 +1,9 @@
-package org.lass.cli;
+package org.lass.render;
 
 import java.util.Locale;
 
 /** {@code --backend}: which query back end answers a model's refine questions. */
-enum Backend {
+public enum Backend {
     /** Compiled when the model's structure allows it, Weka otherwise. */
     AUTO,
     /** Weka's own classifier. */
@@ -11,7 +11,7 @@ enum Backend {
     /** Janino-compiled trees; an error for a model that cannot be compiled. */
     COMPILED;
 
-    String id() {
+    public String id() {
         return name().toLowerCase(Locale.ROOT);
     }
 
@@ -20,7 +20,7 @@ enum Backend {
         return id();
     }
 
-    static Backend parse(String text) {
+    public static Backend parse(String text) {
         for (Backend b : values()) {
             if (b.id().equalsIgnoreCase(text.trim())) {
                 return b;

@@ -1,0 +1,29 @@
+package org.lass.render;
+
+import org.lass.metrics.ErrorReport;
+import org.lass.sampling.RenderSession;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderStats;
+import org.lass.scene.RenderSummary;
+
+/**
+ * One frame a {@link RenderJob} rendered: the scene, its pixels, its cost, lass's session (null for
+ * Sunflow's own sampler) and the typed result its summary is printed from.
+ */
+public record Rendered(LoadedScene scene, CapturingDisplay image, RenderStats stats, RenderSession session,
+                       RenderResult render) {
+    /** The error against the reference, or null without one. */
+    public ErrorReport error() {
+        return render.reference() == null ? null : render.reference().error();
+    }
+
+    /** The summary lines, formatted from {@link #render}. */
+    public RenderSummary summary() {
+        return SummaryText.of(render);
+    }
+
+    Rendered withRender(RenderResult r) {
+        return new Rendered(scene, image, stats, session, r);
+    }
+}
