@@ -18,7 +18,6 @@ import org.lass.scene.SceneSettings;
 import org.lass.scene.SunflowLog;
 import org.sunflow.core.Display;
 
-
 /**
  * A render of some buckets of a frame of a {@link RenderJob}, for distributed renders
  * ({@code lass spark}): the driver checks the job and the scene once ({@link #plan}), each task

@@ -1,25 +1,17 @@
 package org.lass.render;
 
-import org.lass.training.ClassifierSpec;
 import org.lass.training.LoadedData;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.LinkedHashMap;
-import java.util.Locale;
-import java.util.Map;
-import org.lass.io.AtomicFile;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
-import org.lass.io.JsonText;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
 import org.lass.metrics.ImageBuffer;
-import org.lass.metrics.ImageIo;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
@@ -37,45 +29,31 @@ import org.lass.sampling.QualityMatch;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.TrainingObserver;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.RenderStats;
 import org.lass.scene.SceneSettings;
-import org.lass.training.ArffStreamWriter;
-import org.lass.training.Balance;
 import org.lass.training.InRenderLearning;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
-import org.lass.training.TrainingResult;
 
 /**
- * The lass part of one {@code lass render}: checks the job's lass values, sets up the render session (policy,
- * training writer, model), and after the render trains, writes the heatmap and compares with the
- * reference. Flags are checked before anything is rendered, so a bad one costs nothing.
+ * The lass part of one frame of a {@link RenderJob}: checks the job's values ({@link JobValues})
+ * before anything is rendered, so a bad one costs nothing; sets up the render session per mode
+ * (built-in policy, training through {@link TrainingDump}, a given model through {@link GivenModel},
+ * learning or matching in the render: {@code prepareLearning}, {@code prepareMatch},
+ * {@code learningPlan}); after the render trains, writes the heatmap and the model, compares with
+ * the reference and describes the session ({@code describeLearning}).
  */
 final class LassRun {
-    /** {@code --learn}'s defaults (shared with {@code preview --learn}). */
     private final RenderJob job;
-    private final Outputs out;
-    private final LabelSettings labels;
-    private final TrainingSettings training;
-    /** The policy's parts, null (or false) where the policy has none. */
-    private final Policies builtIn;
-    private final Path trainModel;
-    private final Path givenModel;
-    private final boolean learnMode;
-    private final boolean match;
-    private final Double givenCutoff;
-    private final Double givenShare;
-    private final Backend backendChoice;
+    /** The job's values, checked and with their defaults (set by {@link #validate}). */
+    private JobValues v;
     private RenderSession session;
-    private ArffStreamWriter arffWriter;
-    private TrainingObserver trainingObserver;
-    private Path arffPath;
-    private boolean temporaryArff;
+    /** A training render's instances and its training ({@code --train}). */
+    private TrainingDump dump;
     private ModelFile model;
     private RefineClassifier backend;
     private FeatureSet featureSet;
@@ -108,21 +86,6 @@ final class LassRun {
 
     LassRun(RenderJob job) {
         this.job = job;
-        this.out = job.outputs();
-        this.labels = job.labels();
-        this.training = job.training();
-        PolicyChoice p = job.policy();
-        builtIn = p instanceof PolicyChoice.BuiltIn b ? b.policy() : null;
-        trainModel = p instanceof PolicyChoice.Train t ? t.model() : null;
-        givenModel = p instanceof PolicyChoice.Learned l ? l.model() : p instanceof PolicyChoice.Match m ? m.model() : null;
-        learnMode = p instanceof PolicyChoice.Learn;
-        match = p instanceof PolicyChoice.Match;
-        givenCutoff = p instanceof PolicyChoice.Learned l ? l.cutoff() : p instanceof PolicyChoice.Train t ? t.cutoff()
-            : p instanceof PolicyChoice.Learn l ? l.cutoff() : null;
-        givenShare = p instanceof PolicyChoice.Learn l ? l.share() : p instanceof PolicyChoice.Match m ? m.share() : null;
-        Backend b = p instanceof PolicyChoice.Learned l ? l.backend() : p instanceof PolicyChoice.Match m ? m.backend()
-            : p instanceof PolicyChoice.Learn l ? l.backend() : null;
-        backendChoice = b == null ? Backend.AUTO : b;
     }
 
     /** The frames a model this run learns will render: an animation's first frame learns for all of them. */
@@ -137,7 +100,7 @@ final class LassRun {
      */
     static LassRun reusing(RenderJob job, LassRun first, int fromFrame) {
         LassRun run = new LassRun(job);
-        if (run.learnMode && first.learned != null) {
+        if (job.policy() instanceof PolicyChoice.Learn && first.learned != null) {
             run.reused = first.model;
             run.reusedBackend = first.backend;
             run.reusedFrom = fromFrame;
@@ -147,120 +110,20 @@ final class LassRun {
 
     /** Checks the job's values on their own, before the scene is loaded (the command line's messages). */
     void validate() {
-        if (match && givenModel == null) {
-            throw new UsageException("--match needs --adaptive MODEL (--learn matches its own model)");
-        }
-        if (match && givenCutoff != null) {
-            throw new UsageException("--match sets the cutoff: give --match or --cutoff, not both");
-        }
-        if (!learnMode && !match && givenShare != null) {
-            throw new UsageException("--learn-share needs --learn or --adaptive MODEL --match");
-        }
-        if (!learnMode && !match && out.savedModel() != null) {
-            throw new UsageException("--save-model needs --learn or --adaptive MODEL --match (--train writes its model"
-                + " itself)");
-        }
-        if (givenShare != null && !(givenShare > 0 && givenShare < 1)) {
-            throw new UsageException("--learn-share must be in (0, 1), got " + givenShare);
-        }
-        learnShare = givenShare == null ? LearnPatches.DEFAULT_SHARE : givenShare;
-        if (job.usesLassSampler() && job.image().sampler() != null && !LassSampler.NAME.equals(job.image().sampler())) {
-            throw new UsageException("-sampler " + job.image().sampler() + " conflicts with lass's flags, which use the "
-                + LassSampler.NAME + " sampler");
-        }
-        label = labels.label() == null ? LabelKind.MEAN : labels.label();
-        threshold = labels.threshold() != null ? labels.threshold() : learnMode ? RenderDefaults.LEARN_THRESHOLD
-            : RenderDefaults.THRESHOLD;
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw new UsageException("--threshold must be a finite number >= 0, got " + labels.threshold());
-        }
-        double scale = labels.levelScale() == null ? LabelRule.DEFAULT_LEVEL_SCALE : labels.levelScale();
-        rule = Checks.parse(() -> new LabelRule(label, threshold, scale));
-        featureSet = training.features();
-        if (givenCutoff != null && !(givenCutoff >= 0 && givenCutoff < Double.POSITIVE_INFINITY)) {
-            throw new UsageException("--cutoff must be a finite number >= 0, got " + givenCutoff);
-        }
-        if (givenCutoff != null && givenModel == null && trainModel == null && !learnMode) {
-            throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
-                + " figures)");
-        }
-        if (givenCutoff != null && trainModel != null && givenCutoff > 1) {
-            throw new UsageException("--cutoff must be in [0, 1] with --train, got " + givenCutoff);
-        }
-        cutoff = givenCutoff != null ? givenCutoff : learnMode ? RenderDefaults.LEARN_CUTOFF : RenderDefaults.CUTOFF;
-        if (out.heatmap() != null) {
-            Checks.requirePngTarget(out.heatmap(), "--heatmap");
-        }
-        if (out.reference() != null && !Files.isRegularFile(out.reference())) {
-            throw new UsageException("reference image not found: " + out.reference());
-        }
-        TrainingSettings t = training;
-        if (trainModel != null) {
-            Checks.requireWritableTarget(trainModel, "--train");
-            if (out.arff() != null) {
-                Checks.requireWritableTarget(out.arff(), "--arff");
-            }
-            target = t.target() == null ? ModelTarget.CLASS : t.target();
-            trainerOptions = Checks.trainerOptions(t.classifier() != null ? t.classifier() : RenderDefaults.TRAIN_CLASSIFIER,
-                t.folds(), t.seed(), t.maxInstances() == null ? RenderDefaults.TRAIN_MAX_INSTANCES : t.maxInstances(),
-                t.balance(), t.selectJ48(), cutoff, target);
-        } else if (learnMode) {
-            target = t.target() == null ? ModelTarget.CLASS : t.target();
-            if (target == ModelTarget.CLASS && cutoff > 1) {
-                throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
-            }
-            if (target == ModelTarget.SCORE && givenCutoff == null) {
-                cutoff = threshold;
-            }
-            // Checks classifier, balance and instance limit as training would; the cutoff here is the report's only.
-            trainerOptions = Checks.trainerOptions(t.classifier() != null ? t.classifier() : RenderDefaults.LEARN_CLASSIFIER,
-                t.folds(), t.seed(), t.maxInstances() == null ? RenderDefaults.LEARN_MAX_INSTANCES : t.maxInstances(),
-                t.balance(), false, RenderDefaults.CUTOFF, target);
-            featureSet = featureSet == null ? FeatureSet.CONTEXT : featureSet;
-            if (out.savedModel() != null) {
-                Checks.requireWritableTarget(out.savedModel(), "--save-model");
-            }
-        } else if (t.target() != null) {
-            throw new UsageException("--target is a training option: use it with --train or --learn");
-        }
-        if (givenModel != null && !Files.isRegularFile(givenModel)) {
-            throw new UsageException("model file not found: " + givenModel);
-        }
-        if (match && out.savedModel() != null) {
-            Checks.requireWritableTarget(out.savedModel(), "--save-model");
-        }
+        v = new JobValues(job);
+        label = v.label;
+        threshold = v.threshold;
+        rule = v.rule;
+        featureSet = v.featureSet;
+        cutoff = v.cutoff;
+        target = v.target;
+        trainerOptions = v.trainerOptions;
+        learnShare = v.learnShare;
     }
 
-    /** Bytes of one instance row held in memory: Weka's dense instance (values, weight, object headers). */
-    static final int ROW_OVERHEAD_BYTES = 64;
-
-    /**
-     * Adds what lass's flags hold beside the image and the grids: the heatmap, the reference image,
-     * and for training the buckets' instance rows waiting for their turn and the instances the trainer
-     * keeps (at most twice {@code --max-instances}, each with the copies cross-validation makes).
-     */
+    /** Adds what the job holds beside the image and the grids to the memory estimate. */
     void addTo(org.lass.scene.RenderBudget budget) {
-        long pixels = budget.pixels();
-        if (out.heatmap() != null && active()) {
-            int scale = Math.max(1, Math.min(8, 640 / Math.max(1, budget.settings().width())));
-            budget.add("heatmap", pixels * (8 + 4L * scale * scale));
-        }
-        if (out.reference() != null) {
-            budget.add("reference image", pixels * 36);
-        }
-        if (trainModel == null && !learnMode) {
-            return;
-        }
-        FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
-        long rowBytes = (FeatureSchema.of(fs).size() + 1) * 8L;
-        double nodes = pixels * budget.nodesPerPixel();
-        double bucketNodes = budget.bucketPixels() * budget.nodesPerPixel();
-        // Rows of a bucket grow by doubling (up to twice their size); one per thread and as many waiting.
-        budget.add("training rows of buckets", (long) (2 * budget.threads() * 2 * bucketNodes * rowBytes));
-        long max = training.maxInstances() != null ? training.maxInstances() : learnMode ? RenderDefaults.LEARN_MAX_INSTANCES
-            : RenderDefaults.TRAIN_MAX_INSTANCES;
-        double kept = Math.min(2.0 * max, nodes);
-        budget.add("training instances", (long) (2 * kept * (rowBytes + ROW_OVERHEAD_BYTES)));
+        v.addTo(budget);
     }
 
     /** The session of this render once prepared (null for Sunflow's own samplers). */
@@ -283,18 +146,8 @@ final class LassRun {
      */
     RenderOptions prepare(LoadedScene scene, PrintStream err) throws IOException {
         settings = scene.settings();
-        if (out.reference() != null) {
-            // A reference of another size is refused from its header, before its pixels are decoded.
-            int[] size = ImageIo.size(out.reference());
-            if (size != null && (size[0] != settings.width() || size[1] != settings.height())) {
-                throw new UsageException("reference " + out.reference() + " is " + size[0] + "x" + size[1]
-                    + ", the render is " + settings.width() + "x" + settings.height());
-            }
-            referenceImage = ImageIo.readBuffer(out.reference());
-            if (referenceImage.width() != settings.width() || referenceImage.height() != settings.height()) {
-                throw new UsageException("reference " + out.reference() + " is " + referenceImage.width() + "x"
-                    + referenceImage.height() + ", the render is " + settings.width() + "x" + settings.height());
-            }
+        if (v.out.reference() != null) {
+            referenceImage = GivenModel.reference(v.out.reference(), settings);
         }
         if (!active()) {
             return null;
@@ -302,31 +155,20 @@ final class LassRun {
         // The grid as the sampler will read it (Sunflow's keys, defaults and clamping): the fit
         // check and the recorded depths use these values, not the scene's raw ones.
         grid = new SamplerSettings(SceneSettings.options(scene.api()), settings.width(), settings.height());
-        if (trainModel != null) {
+        if (v.trainModel != null) {
             if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
                 throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth
                     + ": training needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
             }
             FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
             featureSet = fs;
-            FeatureSchema schema = FeatureSchema.of(fs);
-            if (out.arff() != null) {
-                arffPath = out.arff();
-            } else {
-                Path dir = trainModel.toAbsolutePath().getParent();
-                arffPath = Files.createTempFile(dir, "." + trainModel.getFileName() + ".", ".arff.gz");
-                Files.delete(arffPath);
-                temporaryArff = true;
-            }
-            ModelInfo info = trainingInfo(scene);
-            arffWriter = new ArffStreamWriter(arffPath, schema, info, target);
-            trainingObserver = new TrainingObserver(schema, rule, arffWriter::write);
-            session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(trainingObserver);
+            dump = TrainingDump.open(v.trainModel, v.out.arff(), FeatureSchema.of(fs), trainingInfo(scene), target, rule);
+            session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(dump.observer());
         } else if (reused != null) {
             model = reused;
             model.checkFits(grid.minDepth, grid.maxDepth, featureSet, null, null);
             backend = reusedBackend;
-            if (givenCutoff != null) {
+            if (v.givenCutoff != null) {
                 session = new RenderSession("learned (model of frame " + reusedFrom + ")", Checks.parse(() ->
                     LearnedPolicy.factory(model.schema(), backend, cutoff, model.info().levelScale(),
                         model.info().cutoffSpread())));
@@ -334,43 +176,22 @@ final class LassRun {
                 // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
                 prepareMatch("learned (model of frame " + reusedFrom + "), cutoff matched in this frame");
             }
-        } else if (learnMode) {
+        } else if (v.learnMode) {
             prepareLearning(scene);
-        } else if (givenModel != null) {
-            model = ModelFile.load(givenModel);
-            model.checkFits(grid.minDepth, grid.maxDepth, featureSet, labels.label() == null ? null : label,
-                labels.threshold());
-            boolean compiled = backendChoice != Backend.WEKA;
-            try {
-                backend = model.backend(compiled);
-            } catch (RuntimeException e) {
-                // A classifier whose structure does not fit its header (a damaged or hand-made file).
-                throw new org.lass.model.ModelFileException("model file " + givenModel + " cannot be queried: "
-                    + (e.getMessage() == null ? e.toString() : e.getMessage()));
-            }
-            if (backendChoice == Backend.COMPILED && !backend.describe().toLowerCase(Locale.ROOT).contains("compiled")
-                && !backend.describe().toLowerCase(Locale.ROOT).contains("constant")) {
-                throw new UsageException("--backend compiled needs a J48, REPTree, RandomForest or AdditiveRegression"
-                    + " (over REPTrees) model; " + givenModel + " holds "
-                    + model.info().classifierClass());
-            }
-            if (backend.predictsScore()) {
-                cutoff = givenCutoff != null ? givenCutoff : model.info().cutoff() != null ? model.info().cutoff()
-                    : model.info().threshold() != null ? model.info().threshold() : RenderDefaults.THRESHOLD;
-            } else if (givenCutoff == null && model.info().cutoff() != null) {
-                cutoff = model.info().cutoff();
-            } else if (cutoff > 1) {
-                throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
-            }
+        } else if (v.givenModel != null) {
+            GivenModel given = GivenModel.load(v, grid, featureSet, label, cutoff);
+            model = given.model();
+            backend = given.backend();
+            cutoff = given.cutoff();
             double modelCutoff = cutoff;
-            if (match) {
+            if (v.match) {
                 prepareMatch("learned, cutoff matched in the render");
             } else {
                 session = new RenderSession("learned", Checks.parse(() -> LearnedPolicy.factory(model.schema(), backend,
                     modelCutoff, model.info().levelScale(), model.info().cutoffSpread())));
             }
         } else {
-            Policies policy = builtIn == null ? Policies.CONTRAST : builtIn;
+            Policies policy = v.builtIn == null ? Policies.CONTRAST : v.builtIn;
             session = new RenderSession(policy.id(), policy.factory(rule));
             if (policy == Policies.ORACLE && scene.usesOrderDependentCache()) {
                 inexactOracle = true;
@@ -391,8 +212,8 @@ final class LassRun {
         choosePatches("--learn");
         ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, trainerOptions.classifier,
-            trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, backendChoice != Backend.WEKA,
-            givenCutoff, cutoff, learnPatches, settings.threads() > 0 ? settings.threads()
+            trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, v.backendChoice != Backend.WEKA,
+            v.givenCutoff, cutoff, learnPatches, settings.threads() > 0 ? settings.threads()
             : Runtime.getRuntime().availableProcessors()), phase -> { });
         session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(learningPlan());
     }
@@ -406,7 +227,7 @@ final class LassRun {
             throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth + ": " + flag
                 + " needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
         }
-        learnPatches = givenShare == null ? LearnPatches.defaultCount(settings.width(), settings.height())
+        learnPatches = v.givenShare == null ? LearnPatches.defaultCount(settings.width(), settings.height())
             : LearnPatches.count(settings.width(), settings.height(), learnShare);
     }
 
@@ -419,14 +240,14 @@ final class LassRun {
         matchOnly = true;
         ModelFile given = model;
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
-            backendChoice != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
+            v.backendChoice != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
             ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
         session = new RenderSession(policyName, s -> new FullPolicy()).learnFirst(learningPlan());
     }
 
     /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
     private LearnPlan learningPlan() {
-        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed, givenShare == null,
+        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed, v.givenShare == null,
             learning.observer(), grid -> {
             PolicyFactory adaptive = learning.learn(grid);
             learned = learning.training();
@@ -447,8 +268,8 @@ final class LassRun {
 
     /** The render failed or was cancelled: remove what was half-written. */
     void abort() {
-        if (arffWriter != null) {
-            arffWriter.abort();
+        if (dump != null) {
+            dump.abort();
         }
         if (session != null) {
             session.unregister();
@@ -467,46 +288,31 @@ final class LassRun {
             if (referenceImage != null) {
                 ImageBuffer test = referenceImage.isLinear() ? display.toLinearImage() : display.toWrittenImage();
                 ErrorReport error = ErrorMetrics.compare(test, referenceImage);
-                reference = new RenderResult.Reference(out.reference().toString(), error);
+                reference = new RenderResult.Reference(v.out.reference().toString(), error);
             }
             String heatmap = null;
-            if (out.heatmap() != null && session != null) {
+            if (v.out.heatmap() != null && session != null) {
                 int max = 1 << (2 * Math.max(0, settings.aaMax()));
                 Heatmap.of(session.samplesPerPixel(), settings.width(), settings.height(), "primary samples / pixel")
                     .withScale(Math.max(1, Math.min(8, 640 / Math.max(1, settings.width()))))
                     .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
-                    .writePng(out.heatmap());
-                heatmap = out.heatmap().toString();
+                    .writePng(v.out.heatmap());
+                heatmap = v.out.heatmap().toString();
             }
             String savedModel = null;
             String trainingReport = null;
             String arff = null;
-            if ((learned != null || (matchOnly && reused == null)) && out.savedModel() != null) {
-                model = model.save(out.savedModel());
-                savedModel = out.savedModel().toString();
+            if ((learned != null || (matchOnly && reused == null)) && v.out.savedModel() != null) {
+                model = model.save(v.out.savedModel());
+                savedModel = v.out.savedModel().toString();
             }
-            if (arffWriter != null) {
-                arffWriter.close();
-                arffWriter = null;
-                described = withDump(described, new RenderResult.TrainingDump(trainingObserver.instances(),
-                    trainingObserver.positives(), trainingObserver.nonFiniteCorners()));
-                try {
-                    TrainingResult result = Trainer.trainFromArff(arffPath, trainModel, trainerOptions, null);
-                    addDumpFigures(Path.of(result.report().reportPath()), stats);
-                    err.print(result.report().toText());
-                    err.printf(Locale.ROOT, "Dump           %d instances in %.1f s of full-depth rendering (%.0f instances/s)%n",
-                        trainingObserver.instances(), stats.wallTimeSeconds(),
-                        trainingObserver.instances() / Math.max(1e-9, stats.wallTimeSeconds()));
-                    savedModel = trainModel.toString();
-                    trainingReport = result.report().reportPath();
-                    if (!temporaryArff) {
-                        arff = arffPath.toString();
-                    }
-                } finally {
-                    if (temporaryArff) {
-                        Files.deleteIfExists(arffPath);
-                    }
-                }
+            if (dump != null) {
+                described = withDump(described, dump.figures());
+                TrainingDump.Trained trained = dump.train(trainerOptions, stats, settingsText(), err);
+                dump = null;
+                savedModel = trained.model();
+                trainingReport = trained.report();
+                arff = trained.arff();
             }
             SceneSettings s = stats.settings();
             return new RenderResult(null, scene.file().toString(), s.width(), s.height(), s.sampler(), s.aaMin(),
@@ -527,28 +333,6 @@ final class LassRun {
             s.inexactOracle(), s.nonFiniteSamples(), dump);
     }
 
-    /** Adds the training render's figures (time to dump the instances) to the JSON report. */
-    private void addDumpFigures(Path report, RenderStats stats) throws IOException {
-        Map<String, Object> json = JsonText.readObject(Files.readString(report));
-        Map<String, Object> dump = new LinkedHashMap<>();
-        dump.put("scene", settingsText());
-        dump.put("renderMillis", stats.wallTimeNanos() / 1_000_000);
-        dump.put("instances", trainingObserver.instances());
-        dump.put("refine", trainingObserver.positives());
-        dump.put("instancesPerSecond", trainingObserver.instances() / Math.max(1e-9, stats.wallTimeSeconds()));
-        dump.put("nonFiniteCorners", trainingObserver.nonFiniteCorners());
-        long[] perLevel = trainingObserver.instancesPerLevel();
-        Map<String, Object> levels = new LinkedHashMap<>();
-        for (int level = 0; level < perLevel.length; level++) {
-            if (perLevel[level] > 0) {
-                levels.put(Integer.toString(level), perLevel[level]);
-            }
-        }
-        dump.put("instancesPerLevel", levels);
-        json.put("dump", dump);
-        AtomicFile.writeString(report, JsonText.write(json) + "\n", "training report");
-    }
-
     private String settingsText() {
         return settings.width() + "x" + settings.height() + ", aa " + settings.aaMin() + " " + settings.aaMax();
     }
@@ -562,7 +346,7 @@ final class LassRun {
             ruleFallback = true;
         }
         RenderResult.Learning learningFigures = null;
-        if ((learnMode && reused == null) || matchOnly) {
+        if ((v.learnMode && reused == null) || matchOnly) {
             learningFigures = describeLearning(s);
         }
         java.util.List<RenderResult.Level> levels = new java.util.ArrayList<>();
