@@ -49,8 +49,8 @@ public final class LassFlags {
     }
 
     @Option(names = "--threshold", paramLabel = "T",
-        description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: 0.1 "
-            + "(0.05 with --learn).")
+        description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: "
+            + RenderDefaults.THRESHOLD + " (" + RenderDefaults.LEARN_THRESHOLD + " with --learn).")
     Double threshold;
 
     @Option(names = "--level-scale", paramLabel = "F",
@@ -65,8 +65,8 @@ public final class LassFlags {
 
     @Option(names = "--classifier", paramLabel = "SPEC",
         description = "With --train or --learn: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
-            + "'weka.classifiers.CLASS OPTIONS'. Default: j48 with --train (fixed -C 0.25 -M 25 unless --select), "
-            + "reptree (-M 20) with --learn.")
+            + "'weka.classifiers.CLASS OPTIONS'. Default: " + RenderDefaults.TRAIN_CLASSIFIER + " with --train (fixed"
+            + " -C 0.25 -M 25 unless --select), " + RenderDefaults.LEARN_CLASSIFIER + " (-M 20) with --learn.")
     String classifier;
 
     @Option(names = "--target", paramLabel = "WHAT", converter = Converters.Target.class,
@@ -99,7 +99,8 @@ public final class LassFlags {
 
     @Option(names = "--max-instances", paramLabel = "N",
         description = "With --train or --learn: most instances Weka loads (all positives, a weighted sample of "
-            + "negatives). Default: 400000 (--train), 20000 (--learn).")
+            + "negatives). Default: " + RenderDefaults.TRAIN_MAX_INSTANCES + " (--train), "
+            + RenderDefaults.LEARN_MAX_INSTANCES + " (--learn).")
     Integer maxInstances;
 
     @Option(names = "--select", description = "With --train and a plain j48: choose pruning confidence and leaf size by "
@@ -127,7 +128,7 @@ public final class LassFlags {
 
     @Option(names = "--cutoff", paramLabel = "P",
         description = "With --adaptive or --learn: refine when the model's probability of refine is at least P "
-            + "(default: the model's own, else 0.5; with --learn the one whose error on the held-out patches"
+            + "(default: the model's own, else " + RenderDefaults.CUTOFF + "; with --learn the one whose error on the held-out patches"
             + " matches Sunflow's contrast rule at the render's -contrast, with fewest samples); "
             + "for a model of the label score, when the predicted score is at least P*F^level (default: the model's "
             + "label threshold T and level scale F).")

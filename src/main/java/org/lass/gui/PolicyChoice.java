@@ -21,9 +21,9 @@ import org.lass.sampling.PolicyFactory;
 public record PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff,
         LabelKind label) {
     /** Label threshold when none is given (DESIGN.md). */
-    public static final double DEFAULT_THRESHOLD = 0.1;
+    public static final double DEFAULT_THRESHOLD = org.lass.training.RenderDefaults.THRESHOLD;
     /** Probability cutoff of the learned policy when none is given. */
-    public static final double DEFAULT_CUTOFF = 0.5;
+    public static final double DEFAULT_CUTOFF = org.lass.training.RenderDefaults.CUTOFF;
     /** {@code --learn}: full-depth patches, the probe, training, then the buckets ({@link LearnPreview}). */
     public static final String LEARN = "learn";
     /** Sunflow's progressive sampler, for a quick look (no lass sampler, no sample counts). */

@@ -80,11 +80,11 @@ public final class PreviewCommand implements Callable<Integer> {
             description = "Label of the oracle policy: mean or mse. Default: ${DEFAULT-VALUE}.")
     String label;
 
-    @Option(names = "--threshold", paramLabel = "T", defaultValue = "0.1",
+    @Option(names = "--threshold", paramLabel = "T", defaultValue = "" + org.lass.training.RenderDefaults.THRESHOLD,
             description = "Label threshold of the oracle policy (summed |RGB| difference). Default: ${DEFAULT-VALUE}.")
     double threshold;
 
-    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "0.5",
+    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "" + org.lass.training.RenderDefaults.CUTOFF,
             description = "Probability of refine at or above which the learned policy refines. Default: ${DEFAULT-VALUE}.")
     double cutoff;
 
