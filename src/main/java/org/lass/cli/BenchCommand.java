@@ -1,8 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.UsageException;
-import org.lass.render.Io;
-
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -12,6 +9,8 @@ import org.lass.io.AtomicFile;
 import org.lass.bench.BenchRunner;
 import org.lass.bench.Calibration;
 import org.lass.bench.PaperTable;
+import org.lass.render.Io;
+import org.lass.render.UsageException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;

@@ -1,7 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Io;
-
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.PrintStream;
@@ -11,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 
 import org.lass.io.AtomicFile;
+import org.lass.render.Io;
 
 import picocli.CommandLine;
 

@@ -1,11 +1,10 @@
 package org.lass.cli;
 
-import org.lass.render.Backend;
-
 import java.util.function.Function;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.model.ModelTarget;
+import org.lass.render.Backend;
 import org.lass.sampling.Policies;
 import org.lass.training.Balance;
 import picocli.CommandLine.ITypeConverter;

@@ -1,7 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Io;
-
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -11,6 +9,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.lass.io.AtomicFile;
 import org.lass.metrics.ErrorReport;
+import org.lass.render.Io;
 import org.lass.scene.RenderSummary;
 import org.lass.render.ImageSettings;
 import org.lass.render.Outputs;

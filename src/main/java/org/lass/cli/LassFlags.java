@@ -1,17 +1,16 @@
 package org.lass.cli;
 
-import org.lass.render.Backend;
-import org.lass.render.UsageException;
-
 import java.nio.file.Path;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.model.ModelTarget;
+import org.lass.render.Backend;
 import org.lass.render.LabelSettings;
 import org.lass.render.Outputs;
 import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
 import org.lass.render.TrainingSettings;
+import org.lass.render.UsageException;
 import org.lass.sampling.Policies;
 import org.lass.training.Balance;
 import org.lass.training.RenderDefaults;

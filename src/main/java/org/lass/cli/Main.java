@@ -1,15 +1,14 @@
 package org.lass.cli;
 
-import org.lass.render.UsageException;
-import org.lass.render.Io;
-
 import java.io.PrintStream;
 import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.lass.render.Io;
 import org.lass.render.RenderResult;
 
+import org.lass.render.UsageException;
 import org.lass.scene.RenderOptionException;
 import org.lass.scene.SunflowLog;
 

@@ -1,10 +1,9 @@
 package org.lass.cli;
 
-import org.lass.render.UsageException;
-
 import java.nio.file.Path;
 
 import org.lass.render.ImageSettings;
+import org.lass.render.UsageException;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 

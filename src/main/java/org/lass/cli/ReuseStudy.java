@@ -1,7 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Io;
-
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
@@ -20,6 +18,7 @@ import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorReport;
 import org.lass.render.ImageSettings;
+import org.lass.render.Io;
 import org.lass.render.LabelSettings;
 import org.lass.render.Outputs;
 import org.lass.render.PolicyChoice;

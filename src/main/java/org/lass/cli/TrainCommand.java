@@ -1,10 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Checks;
-import org.lass.training.RenderDefaults;
-import org.lass.render.UsageException;
-import org.lass.render.Io;
-
 import org.lass.training.ArffSample;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -12,8 +7,12 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
+import org.lass.render.Checks;
+import org.lass.render.Io;
+import org.lass.render.UsageException;
 import org.lass.training.ArffSet;
 import org.lass.training.Balance;
+import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;

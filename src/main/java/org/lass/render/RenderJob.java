@@ -5,14 +5,19 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.function.Consumer;
 
+import org.lass.metrics.ImageBuffer;
+import org.lass.sampling.RenderSession;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderStats;
 import org.lass.scene.SceneLoader;
+import org.sunflow.core.Display;
 
 /**
  * One render as lass's front ends ask for it, typed: the scene, the image settings, the policy, the
  * label and training settings, and what to write. Every front end (the command line, the demo,
  * the studies, Spark's driver and tasks) builds one of these and calls {@link #run}; defaults are
- * {@code training.RenderDefaults}'s, values are checked once when the job runs ({@code LassRun.validate}
- * and the records' constructors), with the command line's messages.
+ * {@code training.RenderDefaults}'s, values are checked once when the job runs ({@link JobValues}, and
+ * the records' constructors for what a record alone can tell), with the command line's messages.
  *
  * @param scene the scene file (.sc, .sca, .scb or .java)
  * @param frames the frames of an animated scene, or null for one image of Sunflow's default frame
@@ -105,17 +110,16 @@ public record RenderJob(Path scene, Frames frames, ImageSettings image, PolicyCh
     /** A live view of a render (the preview window), opened after the scene is prepared. */
     public interface Viewer {
         /** Opens the view of one render; {@code reference} and its name may be null. */
-        View open(org.lass.scene.LoadedScene scene, org.lass.sampling.RenderSession session,
-                  org.lass.metrics.ImageBuffer reference, String referenceName);
+        View open(LoadedScene scene, RenderSession session, ImageBuffer reference, String referenceName);
     }
 
     /** One open view: where the pixels go, and the render's end. */
     public interface View {
-        org.sunflow.core.Display display();
+        Display display();
 
         void renderFailed(String message);
 
-        void renderFinished(org.lass.scene.RenderStats stats);
+        void renderFinished(RenderStats stats);
 
         /** After the result is complete: waits until the user closes the view. */
         void awaitClosed() throws InterruptedException;

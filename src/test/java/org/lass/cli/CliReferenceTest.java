@@ -1,7 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Io;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
+import org.lass.render.Io;
 import org.lass.testkit.ProjectDir;
 
 /** docs/cli.md is generated from picocli's usage help; this fails when it no longer matches the code. */

@@ -1,7 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Io;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -15,6 +13,7 @@ import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.Io;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 

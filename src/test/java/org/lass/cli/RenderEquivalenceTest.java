@@ -1,7 +1,5 @@
 package org.lass.cli;
 
-import org.lass.render.Io;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
@@ -16,6 +14,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.Io;
 import org.lass.scene.SunflowLog;
 import org.sunflow.SunflowAPI;
 import org.sunflow.core.Display;
