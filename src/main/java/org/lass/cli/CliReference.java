@@ -9,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 
 import org.lass.io.AtomicFile;
+import org.lass.render.Io;
 
 import picocli.CommandLine;
 

@@ -5,8 +5,10 @@ import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.lass.render.Io;
 import org.lass.render.RenderResult;
 
+import org.lass.render.UsageException;
 import org.lass.scene.RenderOptionException;
 import org.lass.scene.SunflowLog;
 
@@ -115,7 +117,7 @@ public final class Main {
         root.addSubcommand("bench", new BenchCommand(io));
         root.addSubcommand("preview", new org.lass.gui.PreviewCommand(io.err()));
         root.addSubcommand("train", new TrainCommand(io));
-        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(io));
+        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(io, RenderCommand::sparkJob));
         root.setPosixClusteredShortOptionsAllowed(false);
         root.setOut(new PrintWriter(io.out(), true));
         root.setErr(new PrintWriter(io.err(), true));

@@ -93,7 +93,7 @@ public final class InRenderLearning implements Learner {
                 }
             });
         }
-        spread = score ? 0 : LearnDefaults.CUTOFF_SPREAD;
+        spread = score ? 0 : RenderDefaults.CUTOFF_SPREAD;
         cutoff = plan.fixedCutoff() != null ? plan.fixedCutoff() : plan.defaultCutoff();
     }
 
@@ -113,7 +113,7 @@ public final class InRenderLearning implements Learner {
         match = new QualityMatch(plan.patches(), Math.max(1, plan.patches()), plan.threads());
         observer = counted(match);
         spread = queried.predictsScore() ? 0 : given.labels().cutoffSpread() > 0 ? given.labels().cutoffSpread()
-            : LearnDefaults.CUTOFF_SPREAD;
+            : RenderDefaults.CUTOFF_SPREAD;
         cutoff = plan.defaultCutoff();
     }
 
@@ -156,7 +156,7 @@ public final class InRenderLearning implements Learner {
             phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth patches");
             long matchStart = System.nanoTime();
             quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
-                queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE,
+                queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE,
                 settings);
             matched(matchStart, cutoff);
         }
@@ -180,7 +180,7 @@ public final class InRenderLearning implements Learner {
         long matchStart = System.nanoTime();
         quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
             givenBackend, given.labels().levelScale(), spread, given.labels().threshold() == null
-            ? plan.info().labels().threshold() : given.labels().threshold()), slack, LearnDefaults.MATCH_CONFIDENCE, settings);
+            ? plan.info().labels().threshold() : given.labels().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE, settings);
         backend = givenBackend;
         matched(matchStart, given.labels().cutoff() != null ? given.labels().cutoff() : plan.defaultCutoff());
         model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)

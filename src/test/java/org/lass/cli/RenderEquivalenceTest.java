@@ -14,6 +14,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.Io;
 import org.lass.scene.SunflowLog;
 import org.sunflow.SunflowAPI;
 import org.sunflow.core.Display;
@@ -40,7 +41,7 @@ class RenderEquivalenceTest {
         RenderCommand command = new RenderCommand(new Io(nowhere, nowhere));
         new CommandLine(command).parseArgs(scene.toString(), "-resolution", "32", "24", "-aa", "0", "2",
                 "-sampler", "bucket", "-threads", "2", "-v", "0", "-o", lassPng.toString());
-        RenderCommand.Result lass = command.execute();
+        org.lass.render.Rendered lass = command.execute();
 
         // The same scene straight through Sunflow: its own parser, options and bucket sampler.
         Path directPng = folder.resolve("direct.png");
