@@ -121,6 +121,14 @@ public final class LassFlags {
         + "stays within Sunflow's contrast rule's, then every bucket. For a model made on another scene, view or size.")
     boolean match;
 
+    @Option(names = "--quality", paramLabel = "DB",
+        description = "Render to this PSNR against the full-depth render (peak 1, dB, in (0, 100]) instead of to a "
+            + "threshold: learn as --learn does (with --adaptive MODEL, match that model instead), then render the "
+            + "buckets in four waves with whichever of the model and Sunflow's rule the held-out patches find cheaper "
+            + "at DB, each wave's setting corrected by what the waves before it measured of their own error. The "
+            + "summary states the image's estimated PSNR with its 90% interval and whether the target holds.")
+    Double quality;
+
     @Option(names = "--save-model", paramLabel = "MODEL",
         description = "With --learn: write the trained model (a lass model file, for --adaptive).")
     Path saveModel;
@@ -158,26 +166,35 @@ public final class LassFlags {
      */
     RenderJob toJob(RenderFlags sunflow) {
         Mode m = mode;
+        if (quality != null && (m.policy != null || m.train != null)) {
+            throw new UsageException("--quality learns or matches a model: use it alone, with --learn or with --adaptive"
+                + " MODEL, not with --" + (m.policy != null ? "policy" : "train"));
+        }
+        if (quality != null && cutoff != null) {
+            throw new UsageException("--quality sets the cutoff: give --quality or --cutoff, not both");
+        }
         if (match && m.adaptive == null) {
             throw new UsageException("--match needs --adaptive MODEL (--learn matches its own model)");
         }
         if (match && cutoff != null) {
             throw new UsageException("--match sets the cutoff: give --match or --cutoff, not both");
         }
-        if (!m.learn && !match && learnShare != null) {
+        if (!m.learn && !match && quality == null && learnShare != null) {
             throw new UsageException("--learn-share needs --learn or --adaptive MODEL --match");
         }
         if (cutoff != null && m.adaptive == null && m.train == null && !m.learn) {
             throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
                 + " figures)");
         }
+        boolean learn = m.learn || quality != null && m.adaptive == null;
+        boolean matching = match || quality != null && m.adaptive != null;
         PolicyChoice policy;
         if (m.train != null) {
             policy = new PolicyChoice.Train(m.train, cutoff);
-        } else if (m.learn) {
-            policy = new PolicyChoice.Learn(cutoff, learnShare, backend);
+        } else if (learn) {
+            policy = new PolicyChoice.Learn(cutoff, learnShare, backend, quality);
         } else if (m.adaptive != null) {
-            policy = match ? new PolicyChoice.Match(m.adaptive, learnShare, backend)
+            policy = matching ? new PolicyChoice.Match(m.adaptive, learnShare, backend, quality)
                 : new PolicyChoice.Learned(m.adaptive, cutoff, backend);
         } else if (m.policy != null) {
             policy = new PolicyChoice.BuiltIn(m.policy);
@@ -194,6 +211,7 @@ public final class LassFlags {
 
     /** Whether any flag needs lass's own sampler. */
     boolean usesLassSampler() {
-        return mode.policy != null || mode.train != null || mode.adaptive != null || mode.learn || heatmap != null;
+        return mode.policy != null || mode.train != null || mode.adaptive != null || mode.learn || quality != null
+            || heatmap != null;
     }
 }

@@ -32,6 +32,8 @@ final class JobValues {
     final boolean match;
     final Double givenCutoff;
     final Double givenShare;
+    /** The PSNR to render to ({@code --quality}), or null. */
+    final Double quality;
     final Backend backendChoice;
     /** The label and its rule. */
     final LabelKind label;
@@ -61,6 +63,13 @@ final class JobValues {
         givenCutoff = p instanceof PolicyChoice.Learned l ? l.cutoff() : p instanceof PolicyChoice.Train t ? t.cutoff()
             : p instanceof PolicyChoice.Learn l ? l.cutoff() : null;
         givenShare = p instanceof PolicyChoice.Learn l ? l.share() : p instanceof PolicyChoice.Match m ? m.share() : null;
+        quality = p instanceof PolicyChoice.Learn l ? l.quality() : p instanceof PolicyChoice.Match m ? m.quality() : null;
+        if (quality != null && !(quality > 0 && quality <= 100)) {
+            throw new UsageException("--quality must be a PSNR in (0, 100] dB, got " + quality);
+        }
+        if (quality != null && givenCutoff != null) {
+            throw new UsageException("--quality sets the cutoff: give --quality or --cutoff, not both");
+        }
         Backend b = p instanceof PolicyChoice.Learned l ? l.backend() : p instanceof PolicyChoice.Match m ? m.backend()
             : p instanceof PolicyChoice.Learn l ? l.backend() : null;
         backendChoice = b == null ? Backend.AUTO : b;

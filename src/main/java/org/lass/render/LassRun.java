@@ -25,7 +25,11 @@ import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.PhaseStats;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.Policies;
+import org.lass.sampling.Learner;
 import org.lass.sampling.QualityMatch;
+import org.lass.sampling.QualityProbes;
+import org.lass.sampling.QualityTarget;
+import org.lass.sampling.WaveControl;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
@@ -214,8 +218,8 @@ final class LassRun {
         learning = new InRenderLearning(new InRenderLearning.Plan(info, rule, trainerOptions.classifier,
             trainerOptions.balance, trainerOptions.maxInstances, trainerOptions.seed, v.backendChoice != Backend.WEKA,
             v.givenCutoff, cutoff, learnPatches, settings.threads() > 0 ? settings.threads()
-            : Runtime.getRuntime().availableProcessors()), phase -> { });
-        session = new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(learningPlan());
+            : Runtime.getRuntime().availableProcessors(), v.quality), phase -> { });
+        session = probed(new RenderSession("learned in the render", s -> new FullPolicy()).learnFirst(learningPlan()));
     }
 
     /**
@@ -241,23 +245,36 @@ final class LassRun {
         ModelFile given = model;
         learning = new InRenderLearning(new InRenderLearning.Plan(given.info(), rule, null, null, 0, 0,
             v.backendChoice != Backend.WEKA, null, cutoff, learnPatches, settings.threads() > 0
-            ? settings.threads() : Runtime.getRuntime().availableProcessors()), given, backend, phase -> { });
-        session = new RenderSession(policyName, s -> new FullPolicy()).learnFirst(learningPlan());
+            ? settings.threads() : Runtime.getRuntime().availableProcessors(), v.quality), given, backend, phase -> { });
+        session = probed(new RenderSession(policyName, s -> new FullPolicy()).learnFirst(learningPlan()));
+    }
+
+    /** A render to a PSNR measures its own error while it renders ({@link QualityProbes}). */
+    private RenderSession probed(RenderSession s) {
+        return v.quality == null ? s : s.probing(QualityProbes.forImage(grid));
     }
 
     /** The two phases over {@link #learning}: between them it learns (or matches), and this run takes its results. */
     private LearnPlan learningPlan() {
-        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed, v.givenShare == null,
-            learning.observer(), grid -> {
-            PolicyFactory adaptive = learning.learn(grid);
-            learned = learning.training();
-            model = learning.model();
-            backend = learning.backend();
-            cutoff = learning.cutoff();
-            quality = learning.quality();
-            ruleFallback = learning.ruleFallback();
-            return adaptive;
-        });
+        return new LearnPlan(learnPatches, rule, !matchOnly, matchOnly ? 1 : framesServed,
+            v.givenShare == null && v.quality == null, learning.observer(), new Learner() {
+                @Override
+                public PolicyFactory learn(SamplerSettings grid) throws Exception {
+                    PolicyFactory adaptive = learning.learn(grid);
+                    learned = learning.training();
+                    model = learning.model();
+                    backend = learning.backend();
+                    cutoff = learning.cutoff();
+                    quality = learning.quality();
+                    ruleFallback = learning.ruleFallback();
+                    return adaptive;
+                }
+
+                @Override
+                public WaveControl waves() {
+                    return learning.waves();
+                }
+            });
     }
 
     private ModelInfo trainingInfo(LoadedScene scene) {
@@ -398,7 +415,27 @@ final class LassRun {
         RenderResult.Outcome outcome = budget != null && budget.fallsBack() ? RenderResult.Outcome.RULE_BY_PROBE
             : ruleFallback ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
         return new RenderResult.Learning(outcome, s.contrast, probe, patches, training, match, uninformative,
-            learning.matchBuckets(), cost, buckets);
+            learning.matchBuckets(), cost, buckets, describeQuality());
+    }
+
+    /** A render to a PSNR: what it chose, and what its probes measured of the whole image. */
+    private RenderResult.Quality describeQuality() {
+        QualityTarget.Choice c = learning.target();
+        QualityProbes probes = session.probes();
+        if (c == null || probes == null || probes.totals().buckets() == 0) {
+            return null;
+        }
+        QualityProbes.Totals t = probes.totals();
+        QualityProbes.Estimate e = QualityProbes.estimate(t, QualityTarget.CONFIDENCE);
+        String waves = learning.waveLog() == null ? "" : learning.waveLog().replace("contrast x",
+            "contrast " + SummaryText.trimmed(session.settings().contrast) + " x");
+        String policy = switch (c.kind()) {
+            case LEARNED -> "the model";
+            case RULE -> "Sunflow's rule";
+            case FULL -> "full depth: neither the model nor the rule meets the target on the held-out patches";
+        };
+        return new RenderResult.Quality(c.target(), policy, waves, e.psnr(), e.lowerPsnr(), e.upperPsnr(), e.confidence(),
+            t.drawn(), t.traced(), e.lowerPsnr() >= c.target());
     }
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */

@@ -40,13 +40,21 @@ public sealed interface PolicyChoice extends Serializable {
         }
     }
 
-    /** A given model whose cutoff this render sets ({@code --adaptive --match}); {@code share} null for the default. */
-    record Match(Path model, Double share, Backend backend) implements PolicyChoice {
+    /**
+     * A given model whose cutoff this render sets ({@code --adaptive --match}); {@code share} null
+     * for the default; {@code quality} a PSNR to render to ({@code --quality}), or null to match
+     * Sunflow's rule.
+     */
+    record Match(Path model, Double share, Backend backend, Double quality) implements PolicyChoice {
         private static final long serialVersionUID = 1L;
+
+        public Match(Path model, Double share, Backend backend) {
+            this(model, share, backend, null);
+        }
 
         /** The same match over another copy of the model. */
         public Match withModel(Path file) {
-            return new Match(file, share, backend);
+            return new Match(file, share, backend, quality);
         }
     }
 
@@ -55,8 +63,16 @@ public sealed interface PolicyChoice extends Serializable {
         private static final long serialVersionUID = 1L;
     }
 
-    /** Learn inside the render ({@code --learn}); {@code cutoff} null for the matched one, {@code share} null for the default. */
-    record Learn(Double cutoff, Double share, Backend backend) implements PolicyChoice {
+    /**
+     * Learn inside the render ({@code --learn}); {@code cutoff} null for the matched one, {@code
+     * share} null for the default; {@code quality} a PSNR to render to ({@code --quality}), or null
+     * to match Sunflow's rule.
+     */
+    record Learn(Double cutoff, Double share, Backend backend, Double quality) implements PolicyChoice {
         private static final long serialVersionUID = 1L;
+
+        public Learn(Double cutoff, Double share, Backend backend) {
+            this(cutoff, share, backend, null);
+        }
     }
 }

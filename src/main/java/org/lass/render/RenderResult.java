@@ -128,12 +128,32 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param matchPatches patches the match was measured on
      * @param cost what the learning cost beyond the rule
      * @param buckets the buckets rendered after learning
+     * @param quality a render to a PSNR's target and estimate, or null
      */
     public record Learning(Outcome outcome, float contrast, Budget budget, Patches patches, Training training,
-                           Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets) {
+                           Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets,
+                           Quality quality) {
         public Learning {
             Objects.requireNonNull(outcome, "outcome");
         }
+    }
+
+    /**
+     * A render to a PSNR ({@code --quality}): what rendered the buckets and what the image's probes
+     * measured of its error.
+     *
+     * @param target the PSNR asked for, dB
+     * @param policy the family the held-out patches chose: "model", "rule" or "full depth"
+     * @param waves each wave's setting and the ratio of measured to predicted error it was set with
+     * @param estimate the image's estimated PSNR against full depth
+     * @param lower the PSNR it meets with {@code confidence}
+     * @param upper the PSNR it stays under with {@code confidence}
+     * @param drawn pixels the probes drew
+     * @param traced samples they traced
+     * @param met whether the image meets the target with {@code confidence}
+     */
+    public record Quality(double target, String policy, String waves, double estimate, double lower, double upper,
+                          double confidence, long drawn, long traced, boolean met) {
     }
 
     /**

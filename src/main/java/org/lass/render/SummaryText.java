@@ -107,7 +107,8 @@ public final class SummaryText {
                     + " oracle %.3f of full depth's samples: at most %.3f samples/pixel to save, %.0f samples a patch"
                     + " beyond the rule, %d for training and the match: %s", budget.probed(), budget.ruleShare(),
                 budget.oracleShare(), budget.possibleSavingPerPixel(), budget.costPerPatch(), budget.fixedCost(),
-                budget.given() ? budget.patches() + " patches (--learn-share)" : budget.fallsBack()
+                budget.given() ? budget.patches() + " patches (" + (l.quality() != null ? "--quality" : "--learn-share")
+                    + ")" : budget.fallsBack()
                     ? "learning would cost more than " + trimmed(LearnBudget.SHARE_OF_SAVING) + " of that, so the buckets render with"
                     + " the rule" : budget.patches() + " patches"));
         }
@@ -146,6 +147,17 @@ public final class SummaryText {
         if (training != null && training.constantNote() != null) {
             summary.add("note", training.constantNote() + " (the training patches hold a single class)");
         }
+        RenderResult.Quality q = l.quality();
+        if (q != null) {
+            summary.add("quality target", String.format(Locale.ROOT, "%s dB: %s%s", trimmed(q.target()), q.policy(),
+                q.waves().isEmpty() ? "" : " (" + q.waves() + ")"));
+            summary.add("estimated PSNR", String.format(Locale.ROOT, "%s (%s to %s at %.0f%% confidence): %d pixels drawn"
+                    + " over the image, %d samples traced to measure them", db(q.estimate()), db(q.lower()), db(q.upper()),
+                100 * q.confidence(), q.drawn(), q.traced()));
+            summary.add("quality met", q.met() ? String.format(Locale.ROOT, "yes, with %.0f%% confidence", 100 * q.confidence())
+                : q.estimate() >= q.target() ? String.format(Locale.ROOT, "by the estimate, but not with %.0f%% confidence",
+                100 * q.confidence()) : "no: the estimate is under the target");
+        }
         RenderResult.Cost cost = l.cost();
         if (cost != null) {
             summary.add("learning cost", String.format(Locale.ROOT, "%.3f samples/pixel beyond the rule's in the patches"
@@ -157,6 +169,10 @@ public final class SummaryText {
             summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", buckets.count(),
                 buckets.seconds(), buckets.samplesPerPixel()));
         }
+    }
+
+    private static String db(double v) {
+        return Double.isInfinite(v) ? "inf dB" : String.format(Locale.ROOT, "%.2f dB", v);
     }
 
     /** A number with at most four decimals and no trailing zeros ({@code 0.05}, {@code 2}). */

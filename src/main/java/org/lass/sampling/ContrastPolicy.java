@@ -7,15 +7,31 @@ import org.sunflow.image.Color;
 /**
  * Sunflow's own rule: refine when any pair of corners differs in instance or shader, has colour
  * contrast above the level's threshold (which doubles per level), differs in alpha by more than
- * the threshold relative to their sum, or has normals whose dot product is below 0.9.
+ * the threshold relative to their sum, or has normals whose dot product is below 0.9. A scale
+ * other than 1 is the rule at another {@code -contrast} (the render's times the scale), as
+ * {@code --quality} calibrates it; the instance, shader and normal tests do not depend on it.
  */
 public final class ContrastPolicy implements RefinePolicy {
     private final Color first = new Color();
     private final Color second = new Color();
+    private final float scale;
+
+    /** The rule at the render's own contrast threshold. */
+    public ContrastPolicy() {
+        this(1);
+    }
+
+    /** The rule at {@code scale} times the render's contrast threshold. */
+    public ContrastPolicy(float scale) {
+        if (!(scale > 0) || Float.isInfinite(scale)) {
+            throw new IllegalArgumentException("a contrast scale must be a positive number, got " + scale);
+        }
+        this.scale = scale;
+    }
 
     @Override
     public String name() {
-        return "contrast";
+        return scale == 1 ? "contrast" : "contrast x" + scale;
     }
 
     @Override
@@ -25,7 +41,7 @@ public final class ContrastPolicy implements RefinePolicy {
         int c01 = node.corner01();
         int c10 = node.corner10();
         int c11 = node.corner11();
-        float t = node.contrastThreshold;
+        float t = scale == 1 ? node.contrastThreshold : node.contrastThreshold * scale;
         // Same pair order as Sunflow, so short-circuiting sees the same values.
         return differs(g, c00, c01, t) || differs(g, c00, c10, t) || differs(g, c00, c11, t)
             || differs(g, c01, c11, t) || differs(g, c10, c11, t) || differs(g, c01, c10, t);

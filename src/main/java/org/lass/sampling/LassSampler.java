@@ -178,6 +178,11 @@ public final class LassSampler implements ImageSampler {
         }
         long learnNanos = System.nanoTime() - t0;
         int buckets = bucketCoords.length / 2;
+        WaveControl control = budget.fallsBack() ? null : plan.learner().waves();
+        if (control != null && session.probes() != null) {
+            return renderWaves(control, full.stats, learnNanos, display, samplesPerPixel, total, threadCount, progress,
+                traced);
+        }
         int[] all = new int[buckets];
         for (int b = 0; b < buckets; b++) {
             all[b] = b;
@@ -186,6 +191,57 @@ public final class LassSampler implements ImageSampler {
             threadCount, progress, traced);
         session.learned(full.stats, learnNanos, adaptive.stats);
         return adaptive.failure;
+    }
+
+    /**
+     * The buckets in {@link WaveControl#WAVES} waves of a spread order, each with the policy the
+     * control sets from the probes' totals of the waves before it. The totals are summed in bucket
+     * order, so the policies, and the image, do not depend on the threads.
+     */
+    private Throwable renderWaves(WaveControl control, PhaseStats patches, long learnNanos, Display display,
+                                  int[] samplesPerPixel, RenderCounters total, int threadCount, Progress progress,
+                                  PatchSamples traced) {
+        SamplerSettings s = settings;
+        int buckets = bucketCoords.length / 2;
+        int[] order = WaveControl.spreadOrder(buckets);
+        int[] starts = WaveControl.waveStarts(buckets);
+        PhaseStats done = null;
+        long controlNanos = 0;
+        for (int w = 0; w < WaveControl.WAVES.length; w++) {
+            int[] wave = java.util.Arrays.copyOfRange(order, starts[w], starts[w + 1]);
+            if (wave.length == 0) {
+                continue;
+            }
+            long pixelsLeft = 0;
+            for (int k = starts[w]; k < buckets; k++) {
+                pixelsLeft += bucketPixels(order[k]);
+            }
+            long c0 = System.nanoTime();
+            PolicyFactory policy;
+            try {
+                policy = control.policy(w, session.probes().totals(), pixelsLeft, s);
+            } catch (RuntimeException e) {
+                session.learned(patches, learnNanos, done);
+                return e;
+            }
+            controlNanos += System.nanoTime() - c0;
+            PhaseResult r = runPhase(wave, policy, session.observers(), display, samplesPerPixel, total, threadCount,
+                progress, traced);
+            done = done == null ? r.stats : done.plus(r.stats);
+            if (r.failure != null || stopped()) {
+                session.learned(patches, learnNanos + controlNanos, done);
+                return r.failure;
+            }
+        }
+        session.learned(patches, learnNanos + controlNanos, done);
+        return null;
+    }
+
+    private long bucketPixels(int b) {
+        SamplerSettings s = settings;
+        int x0 = bucketCoords[2 * b] * s.bucketSize;
+        int y0 = bucketCoords[2 * b + 1] * s.bucketSize;
+        return (long) Math.min(s.bucketSize, s.imageWidth - x0) * Math.min(s.bucketSize, s.imageHeight - y0);
     }
 
     /** The first {@code traced} of a learning render's {@code requested} patches that lie in this render's buckets. */
@@ -296,7 +352,7 @@ public final class LassSampler implements ImageSampler {
         for (int t = 0; t < threadCount; t++) {
             RefinePolicy policy = policies.create(s);
             Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay())
-                .reusing(traced), display, dispatcher, observers);
+                .reusing(traced).probing(session.probes()), display, dispatcher, observers);
             w.setPriority(scene.getThreadPriority());
             workers.add(w);
             w.start();

@@ -12,4 +12,9 @@ public interface Learner {
      * @return the policy factory of the adaptive buckets
      */
     PolicyFactory learn(SamplerSettings settings) throws Exception;
+
+    /** The control that sets the buckets' policy wave by wave after {@link #learn}, or null (one policy for all). */
+    default WaveControl waves() {
+        return null;
+    }
 }

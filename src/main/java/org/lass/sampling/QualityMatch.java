@@ -193,7 +193,7 @@ public final class QualityMatch implements BucketObserver {
     public record LearnedModel(FeatureSchema schema, RefineClassifier classifier, double levelScale, double spread,
                                double threshold) {
         /** Cutoff u of the search, in [0, 1], as the policy's cutoff (P(refine) or a score threshold). */
-        double cutoffAt(double u) {
+        public double cutoffAt(double u) {
             return classifier.predictsScore() ? threshold * Math.pow(2, 6 * u - 3) : u;
         }
     }
@@ -224,24 +224,43 @@ public final class QualityMatch implements BucketObserver {
         java.util.function.Predicate<Cost> within = c -> confidence == 0.5
             ? c.squaredError() <= reached.squaredError() * slack
             : ratioQuantile(c.bucketErrors(), reached.bucketErrors(), confidence) <= slack;
-        DoubleFunction<PolicyFactory> at = u -> s -> new ReplayedModel(model, model.cutoffAt(u), outputs, s);
-        int evaluated = 0;
-        Cost most = cost(at.apply(0), settings);
-        evaluated++;
+        Search found = search(u -> modelAt(model, model.cutoffAt(u), outputs), within, settings);
+        return new Match(model.cutoffAt(found.at()), found.cost(), reached, found.reached(), found.evaluated());
+    }
+
+    /**
+     * Where a one-parameter family of policies meets {@code within}: u in [0, 1], with policies
+     * that refine less (fewer samples, more error) as u grows.
+     *
+     * @param at the largest u whose policy is within, or 0 (marked not reached) when none is
+     * @param cost that policy's cost on the kept buckets
+     * @param evaluated policies replayed
+     */
+    public record Search(double at, Cost cost, boolean reached, int evaluated) {
+    }
+
+    /**
+     * The largest u of {@code family} whose cost is {@code within}, by bisection to 1/2^{@link
+     * #SEARCH_STEPS} (the error is taken to grow with u).
+     */
+    public Search search(DoubleFunction<PolicyFactory> family, java.util.function.Predicate<Cost> within,
+                  SamplerSettings settings) {
+        int evaluated = 1;
+        Cost most = cost(family.apply(0), settings);
         if (!within.test(most)) {
-            return new Match(model.cutoffAt(0), most, reached, false, evaluated);
+            return new Search(0, most, false, evaluated);
+        }
+        Cost least = cost(family.apply(1), settings);
+        evaluated++;
+        if (within.test(least)) {
+            return new Search(1, least, true, evaluated);
         }
         double lo = 0;
         Cost loCost = most;
         double hi = 1;
-        Cost least = cost(at.apply(1), settings);
-        evaluated++;
-        if (within.test(least)) {
-            return new Match(model.cutoffAt(1), least, reached, true, evaluated);
-        }
         for (int k = 0; k < SEARCH_STEPS; k++) {
             double mid = (lo + hi) / 2;
-            Cost c = cost(at.apply(mid), settings);
+            Cost c = cost(family.apply(mid), settings);
             evaluated++;
             if (within.test(c)) {
                 lo = mid;
@@ -250,7 +269,32 @@ public final class QualityMatch implements BucketObserver {
                 hi = mid;
             }
         }
-        return new Match(model.cutoffAt(lo), loCost, reached, true, evaluated);
+        return new Search(lo, loCost, true, evaluated);
+    }
+
+    /** The replayed policy of {@code model} at {@code cutoff}, from outputs computed once. */
+    private static PolicyFactory modelAt(LearnedModel model, double cutoff, Map<SampleGrid, double[][]> outputs) {
+        return s -> new ReplayedModel(model, cutoff, outputs, s);
+    }
+
+    /** The model's outputs on every kept grid, computed once for the replays of {@link #learnedFamily}. */
+    public Map<SampleGrid, double[][]> modelOutputs(LearnedModel model, SamplerSettings settings) {
+        return outputs(model, settings);
+    }
+
+    /** The family of {@code model}'s replayed policies over its cutoff search range ({@link LearnedModel#cutoffAt}). */
+    public static DoubleFunction<PolicyFactory> learnedFamily(LearnedModel model, Map<SampleGrid, double[][]> outputs) {
+        return u -> modelAt(model, model.cutoffAt(u), outputs);
+    }
+
+    /** The pixels of each kept bucket, in sequence order (as {@link Cost#bucketErrors}). */
+    public double[] bucketPixels() {
+        List<Recorded> buckets = recordedBuckets();
+        double[] pixels = new double[buckets.size()];
+        for (int b = 0; b < pixels.length; b++) {
+            pixels[b] = (double) buckets.get(b).geometry().width() * buckets.get(b).geometry().height();
+        }
+        return pixels;
     }
 
     /** Bootstrap resamples of the kept buckets in {@link #ratioQuantile}. */
@@ -285,8 +329,7 @@ public final class QualityMatch implements BucketObserver {
 
     /** What {@code model} at {@code cutoff} costs on the kept buckets, replayed from its precomputed outputs. */
     Cost replayedCost(LearnedModel model, double cutoff, SamplerSettings settings) {
-        Map<SampleGrid, double[][]> outputs = outputs(model, settings);
-        return cost(s -> new ReplayedModel(model, cutoff, outputs, s), settings);
+        return cost(modelAt(model, cutoff, outputs(model, settings)), settings);
     }
 
     /** The model's output for every decision node of every kept grid, by level slot and grid point. */

@@ -29,6 +29,7 @@ public final class RenderSession {
     private volatile long renderNanos;
     private volatile int threads;
     private volatile LearnPlan learnPlan;
+    private volatile QualityProbes probes;
     private volatile PhaseStats fullDepthPhase;
     private volatile LearnBudget.Estimate budget;
     private volatile int[] reusePatches;
@@ -100,6 +101,17 @@ public final class RenderSession {
     public RenderSession learnFirst(LearnPlan plan) {
         this.learnPlan = plan;
         return this;
+    }
+
+    /** The buckets measure their error at these probes' points (not the patches, which are full depth). */
+    public RenderSession probing(QualityProbes probes) {
+        this.probes = probes;
+        return this;
+    }
+
+    /** The probes, or null. */
+    public QualityProbes probes() {
+        return probes;
     }
 
     /**

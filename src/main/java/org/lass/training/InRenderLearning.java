@@ -12,8 +12,10 @@ import org.lass.sampling.Learner;
 import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.QualityMatch;
+import org.lass.sampling.QualityTarget;
 import org.lass.sampling.SamplerSettings;
 import org.lass.sampling.TrainingObserver;
+import org.lass.sampling.WaveControl;
 import org.lass.model.ModelInfo;
 
 /**
@@ -26,9 +28,21 @@ import org.lass.model.ModelInfo;
  * line cannot drift apart.
  */
 public final class InRenderLearning implements Learner {
-    /** What the learning is asked to do. */
+    /**
+     * What the learning is asked to do.
+     *
+     * @param quality a PSNR the rest of the image must meet ({@code --quality}), or null to match
+     *     Sunflow's rule at the render's own threshold
+     */
     public record Plan(ModelInfo info, LabelRule rule, String classifier, Balance balance, int maxInstances, long seed,
-                       boolean compiled, Double fixedCutoff, double defaultCutoff, int patches, int threads) {
+                       boolean compiled, Double fixedCutoff, double defaultCutoff, int patches, int threads,
+                       Double quality) {
+        /** A plan that matches the rule (no quality target). */
+        public Plan(ModelInfo info, LabelRule rule, String classifier, Balance balance, int maxInstances, long seed,
+                    boolean compiled, Double fixedCutoff, double defaultCutoff, int patches, int threads) {
+            this(info, rule, classifier, balance, maxInstances, seed, compiled, fixedCutoff, defaultCutoff, patches,
+                threads, null);
+        }
     }
 
     private final Plan plan;
@@ -49,6 +63,8 @@ public final class InRenderLearning implements Learner {
     private volatile ModelFile model;
     private volatile RefineClassifier backend;
     private volatile QualityMatch.Match quality;
+    private volatile QualityTarget.Choice target;
+    private volatile Aim aim;
     private volatile boolean ruleFallback;
     private volatile double cutoff;
     private long compileNanos;
@@ -139,8 +155,20 @@ public final class InRenderLearning implements Learner {
         return observer;
     }
 
+    /**
+     * Learns (or matches) and returns the buckets' policy; the match patches' errors under that
+     * policy are kept for the whole-image estimate ({@link #chosenCost}), then their grids dropped.
+     */
     @Override
     public PolicyFactory learn(SamplerSettings settings) throws Exception {
+        PolicyFactory chosen = choose(settings);
+        if (match != null && aim == null) {
+            match.clear();
+        }
+        return chosen;
+    }
+
+    private PolicyFactory choose(SamplerSettings settings) throws Exception {
         setSlack(settings);
         if (given != null) {
             return matchGiven(settings);
@@ -152,7 +180,12 @@ public final class InRenderLearning implements Learner {
         long compileStart = System.nanoTime();
         RefineClassifier queried = file.backend(plan.compiled());
         compileNanos = System.nanoTime() - compileStart;
-        if (match != null && !trained.constant()) {
+        if (plan.quality() != null && match != null) {
+            phases.accept("choosing the policy that meets " + plan.quality() + " dB on the held-out full-depth patches");
+            long matchStart = System.nanoTime();
+            aimed(settings, trained.constant() ? null : new QualityMatch.LearnedModel(file.schema(), queried,
+                file.labels().levelScale(), spread, info.labels().threshold()), matchStart);
+        } else if (match != null && !trained.constant()) {
             phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth patches");
             long matchStart = System.nanoTime();
             quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
@@ -162,12 +195,15 @@ public final class InRenderLearning implements Learner {
         }
         if (!trained.constant()) {
             file = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder()
-                .cutoff(info.labels().target() == ModelTarget.CLASS || quality != null ? cutoff : null)
+                .cutoff(info.labels().target() == ModelTarget.CLASS || quality != null || target != null ? cutoff : null)
                 .cutoffSpread(spread > 0 ? spread : null).build());
         }
         model = file;
         backend = queried;
         training = trained;
+        if (target != null) {
+            return target.policy(LearnedPolicy.factory(file.schema(), queried, cutoff, file.labels().levelScale(), spread));
+        }
         if (ruleFallback) {
             // The model matches the rule at no cutoff, or only with more samples: the rule is the cheaper one.
             return Policies.factory("contrast", plan.rule());
@@ -176,6 +212,16 @@ public final class InRenderLearning implements Learner {
     }
 
     private PolicyFactory matchGiven(SamplerSettings settings) {
+        if (plan.quality() != null) {
+            phases.accept("choosing the policy that meets " + plan.quality() + " dB on the full-depth patches");
+            aimed(settings, new QualityMatch.LearnedModel(given.schema(), givenBackend, given.labels().levelScale(), spread,
+                given.labels().threshold() == null ? plan.info().labels().threshold() : given.labels().threshold()), System.nanoTime());
+            backend = givenBackend;
+            model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
+                .cutoffSpread(spread > 0 ? spread : null).build());
+            return target.policy(LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.labels().levelScale(),
+                spread));
+        }
         phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth patches");
         long matchStart = System.nanoTime();
         quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
@@ -191,11 +237,27 @@ public final class InRenderLearning implements Learner {
         return LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.labels().levelScale(), spread);
     }
 
+    /**
+     * Chooses, on the match patches, what renders the rest of the image at the plan's quality: the
+     * model (null: none) at a cutoff, the rule at a contrast, or full depth.
+     */
+    private void aimed(SamplerSettings settings, QualityMatch.LearnedModel learnedModel, long matchStart) {
+        target = QualityTarget.choose(match, learnedModel, plan.quality(), 1 / slack, QualityTarget.CONFIDENCE, settings);
+        if (target.kind() != QualityTarget.Kind.FULL) {
+            aim = new Aim(target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null, settings);
+        }
+        matchNanos = System.nanoTime() - matchStart;
+        matchedBuckets = match.buckets();
+        if (target.kind() == QualityTarget.Kind.LEARNED) {
+            cutoff = target.setting();
+        }
+        ruleFallback = target.kind() == QualityTarget.Kind.RULE;
+    }
+
     /** Takes the match's result, or keeps {@code otherwise} when the rule made no error on the match buckets. */
     private void matched(long matchStart, double otherwise) {
         matchNanos = System.nanoTime() - matchStart;
         matchedBuckets = match.buckets();
-        match.clear();
         if (quality.reference().squaredError() > 0) {
             cutoff = quality.cutoff();
             ruleFallback = quality.referenceIsCheaper();
@@ -224,6 +286,17 @@ public final class InRenderLearning implements Learner {
     /** The quality match, or null (a fixed cutoff, a constant model, or before training ended). */
     public QualityMatch.Match quality() {
         return quality;
+    }
+
+    /** The wave control of a render to a quality, or null. */
+    @Override
+    public WaveControl waves() {
+        return aim;
+    }
+
+    /** What a quality target chose, or null (no target, or before training ended). */
+    public QualityTarget.Choice target() {
+        return target;
     }
 
     /** Whether the adaptive buckets render with the contrast rule: the model was not cheaper at its quality. */
@@ -265,5 +338,83 @@ public final class InRenderLearning implements Learner {
 
     public long matchNanos() {
         return matchNanos;
+    }
+
+    /**
+     * Renders the buckets to the plan's quality wave by wave: the held-out patches predict the
+     * error per pixel of each setting of the chosen family (the model's cutoff, or the rule's
+     * contrast); the probes of the waves rendered so far say how far the image's own error is from
+     * that prediction (their ratio), and each wave takes the setting with fewest samples whose
+     * corrected prediction keeps the whole image within the target, or full depth when none does
+     * (a target the family cannot reach: full depth is the reference, so it reaches any).
+     */
+    private final class Aim implements WaveControl {
+        /** The image aims this far above the target (dB), for the error of the last waves' correction. */
+        static final double MARGIN_DB = 0.2;
+        private final QualityMatch.LearnedModel learned;
+        private final java.util.function.DoubleFunction<PolicyFactory> replayed;
+        private final double[] pixels;
+        private final double budget;
+        private final double imagePixels;
+        private double predictedDone;
+        private long pixelsDone;
+        private double lastPerPixel;
+        private final StringBuilder log = new StringBuilder();
+
+        Aim(QualityMatch.LearnedModel learned, SamplerSettings s) {
+            this.learned = learned;
+            this.replayed = learned == null ? u -> QualityTarget.rule(QualityTarget.ruleScaleAt(u))
+                : QualityMatch.learnedFamily(learned, match.modelOutputs(learned, s));
+            this.pixels = match.bucketPixels();
+            this.imagePixels = (double) s.imageWidth * s.imageHeight;
+            this.budget = 3 * imagePixels * Math.pow(10, -(plan.quality() + MARGIN_DB) / 10);
+        }
+
+        /** Predicted summed squared error per pixel (RGB summed) of the family at u, from the held-out patches. */
+        private double perPixel(QualityMatch.Cost c) {
+            double p = 0;
+            for (double v : pixels) {
+                p += v;
+            }
+            return p > 0 ? c.squaredError() / p : 0;
+        }
+
+        @Override
+        public PolicyFactory policy(int wave, org.lass.sampling.QualityProbes.Totals soFar, long pixelsLeft,
+                                    SamplerSettings s) {
+            long rendered = soFar.points();
+            predictedDone += lastPerPixel * (rendered - pixelsDone);
+            pixelsDone = rendered;
+            double measured = soFar.meanError() * rendered;
+            double ratio = wave == 0 || predictedDone <= 0 ? 1 : measured / predictedDone;
+            // A wave compensates for the error of those before it, but never aims below a quarter of the
+            // image's mean allowance: the waves' measurements are noisy, and full depth is dear.
+            double floor = budget / (4 * imagePixels);
+            double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
+            PolicyFactory chosen;
+            QualityMatch.Search found = match.search(replayed, c -> ratio * perPixel(c) <= allowed, s);
+            if (!found.reached()) {
+                lastPerPixel = 0;
+                chosen = s2 -> new org.lass.sampling.FullPolicy();
+                log.append(String.format(java.util.Locale.ROOT, "%swave %d: full depth (ratio %.3g)", wave == 0 ? "" : "; ",
+                    wave + 1, ratio));
+            } else {
+                lastPerPixel = perPixel(found.cost());
+                double setting = learned != null ? learned.cutoffAt(found.at()) : QualityTarget.ruleScaleAt(found.at());
+                chosen = learned != null ? LearnedPolicy.factory(model.schema(), backend, setting,
+                    model.labels().levelScale(), spread) : QualityTarget.rule(setting);
+                log.append(String.format(java.util.Locale.ROOT, "%swave %d: %s %.4g (ratio %.3g)", wave == 0 ? "" : "; ",
+                    wave + 1, learned != null ? "cutoff" : "contrast x", setting, ratio));
+            }
+            if (wave == WaveControl.WAVES.length - 1) {
+                match.clear();
+            }
+            return chosen;
+        }
+    }
+
+    /** What the waves of a render to a quality chose, in order, or null. */
+    public String waveLog() {
+        return aim == null ? null : aim.log.toString();
     }
 }

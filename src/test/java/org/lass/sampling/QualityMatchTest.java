@@ -35,8 +35,8 @@ import org.lass.testkit.ProjectDir;
  */
 class QualityMatchTest {
     private static final Path PROJECT = ProjectDir.path();
-    private static final int W = 80;
-    private static final int H = 48;
+    static final int W = 80;
+    static final int H = 48;
     static LoadedScene scene;
     static QualityMatch match;
     static ImageBuffer full;

@@ -1,0 +1,192 @@
+package org.lass.sampling;
+
+import java.util.TreeMap;
+
+/**
+ * Measures a render's error against full depth over the whole image while it renders, so that
+ * what lass says of an image's quality is not extrapolated from a few patches. In every bucket,
+ * after the policy has decided, a seeded hash of each pixel's position draws a share of the
+ * pixels; for each, a few of the points its filter weighs that the policy filled by interpolation
+ * are drawn by weight, traced, compared with their filled colour and put back (the image is the
+ * one the policy gives; points the policy traced have no error).
+ *
+ * <p>A pixel is the weighted mean of its points, so its linear error is the weighted mean of
+ * theirs and its squared error a sum over pairs of points. The products of two drawn points'
+ * errors (distinct points) and each drawn point's weight times its own squared error (a point with
+ * itself) have that sum as expectation; the display colour is reached through the encoding's
+ * slope at the pixel's colour. The drawn pixels are a sample of the image spread by a hash, and
+ * each one's estimate is independent of the others', so their mean has the normal interval of a
+ * mean ({@link #estimate}).
+ *
+ * <p>Totals are summed in bucket order, so they do not depend on the threads.
+ */
+public final class QualityProbes {
+    private final double rate;
+    private final TreeMap<Long, long[]> counts = new TreeMap<>();
+    private final TreeMap<Long, double[]> errors = new TreeMap<>();
+
+    /** Pixels drawn over an image by {@link #forImage}: at most {@link #POINTS} samples each. */
+    public static final long DRAWS = 16_384;
+
+    /** Probes drawing about {@link #DRAWS} of an image's pixels (all of them in a small image). */
+    public static QualityProbes forImage(SamplerSettings s) {
+        return new QualityProbes(Math.min(1, DRAWS / ((double) s.imageWidth * s.imageHeight)), POINTS);
+    }
+
+    /** Filled points traced per drawn pixel. */
+    public static final int POINTS = 4;
+
+    private final int pointsPerPixel;
+
+    /**
+     * @param rate the share of pixels drawn, in (0, 1]
+     * @param pointsPerPixel filled points drawn per drawn pixel (at least 2), or 0 for all of them
+     *     (the pixel's error exactly, at a dear price: for tests)
+     */
+    public QualityProbes(double rate, int pointsPerPixel) {
+        if (!(rate > 0 && rate <= 1)) {
+            throw new IllegalArgumentException("a probe rate must be in (0, 1], got " + rate);
+        }
+        if (pointsPerPixel == 1 || pointsPerPixel < 0) {
+            throw new IllegalArgumentException("probes need 0 (all) or at least 2 points a pixel, got " + pointsPerPixel);
+        }
+        this.rate = rate;
+        this.pointsPerPixel = pointsPerPixel;
+    }
+
+    public int pointsPerPixel() {
+        return pointsPerPixel;
+    }
+
+    public double rate() {
+        return rate;
+    }
+
+    /** A non-zero key for pixel (x, y) when it is drawn (its points are drawn from the key), else 0. */
+    long draw(int x, int y) {
+        long h = mix(((long) x << 32) ^ (y & 0xffffffffL) ^ 0x6C617373L);
+        return (h >>> 11) * 0x1.0p-53 < rate ? h | 1 : 0;
+    }
+
+    /** Uniform number k in [0, 1) of a drawn pixel's key. */
+    static double uniform(long key, int k) {
+        return (mix(key + 0x9E3779B97F4A7C15L * (k + 1)) >>> 11) * 0x1.0p-53;
+    }
+
+    private static long mix(long z) {
+        z = (z ^ (z >>> 30)) * 0xbf58476d1ce4e5b9L;
+        z = (z ^ (z >>> 27)) * 0x94d049bb133111ebL;
+        return z ^ (z >>> 31);
+    }
+
+    /**
+     * One bucket's probes.
+     *
+     * @param points its pixels
+     * @param drawn those drawn
+     * @param traced the samples traced to measure them
+     * @param squaredError the drawn pixels' estimated squared display-referred errors, RGB summed
+     * @param squaredErrorSquared the sum of each drawn pixel's estimate squared (for the variance)
+     */
+    void record(int bx, int by, long points, long drawn, long traced, double squaredError, double squaredErrorSquared) {
+        long key = ((long) by << 32) | bx;
+        synchronized (counts) {
+            counts.put(key, new long[] {points, drawn, traced});
+            errors.put(key, new double[] {squaredError, squaredErrorSquared});
+        }
+    }
+
+    /**
+     * What the probes measured over the buckets rendered so far.
+     *
+     * @param points the pixels of those buckets
+     * @param drawn the pixels drawn
+     * @param traced the samples traced (the probes' cost)
+     * @param meanError the mean squared error of a drawn pixel (RGB summed)
+     * @param meanErrorSe its standard error
+     */
+    public record Totals(long buckets, long points, long drawn, long traced, double meanError, double meanErrorSe) {
+        /** The estimated summed squared error of every pixel of those buckets. */
+        public double pixelError() {
+            return meanError * points;
+        }
+    }
+
+    public Totals totals() {
+        long points = 0;
+        long drawn = 0;
+        long traced = 0;
+        double sum = 0;
+        double sumSquares = 0;
+        int buckets;
+        synchronized (counts) {
+            buckets = counts.size();
+            for (long key : counts.keySet()) {
+                long[] c = counts.get(key);
+                double[] e = errors.get(key);
+                points += c[0];
+                drawn += c[1];
+                traced += c[2];
+                sum += e[0];
+                sumSquares += e[1];
+            }
+        }
+        double mean = drawn == 0 ? 0 : sum / drawn;
+        double variance = drawn < 2 ? 0 : Math.max(0, (sumSquares - drawn * mean * mean) / (drawn - 1));
+        return new Totals(buckets, points, drawn, traced, mean, drawn == 0 ? 0 : Math.sqrt(variance / drawn));
+    }
+
+    /**
+     * A whole-image estimate: PSNR (peak 1) of the image against its full-depth render.
+     *
+     * @param psnr the point estimate
+     * @param lowerPsnr the PSNR the image meets with {@code confidence}
+     * @param upperPsnr the PSNR it stays under with {@code confidence}
+     * @param probes pixels drawn
+     */
+    public record Estimate(double psnr, double lowerPsnr, double upperPsnr, double confidence, long probes) {
+    }
+
+    /**
+     * The image's PSNR from the probes' totals: the mean of the drawn pixels' error products is
+     * the mean squared error of a pixel (RGB summed); its interval is the normal one of a mean of
+     * {@code drawn} independent draws.
+     */
+    public static Estimate estimate(Totals totals, double confidence) {
+        if (!(confidence >= 0.5 && confidence < 1)) {
+            throw new IllegalArgumentException("a confidence must be in [0.5, 1), got " + confidence);
+        }
+        double z = normalQuantile(confidence);
+        double mean = Math.max(0, totals.meanError());
+        double high = mean + z * totals.meanErrorSe();
+        double low = Math.max(0, mean - z * totals.meanErrorSe());
+        return new Estimate(psnr(mean / 3), psnr(high / 3), psnr(low / 3), confidence, totals.drawn());
+    }
+
+    /** The standard normal quantile at p in [0.5, 1), by bisection on the error function's series. */
+    static double normalQuantile(double p) {
+        double lo = 0;
+        double hi = 10;
+        for (int k = 0; k < 60; k++) {
+            double mid = (lo + hi) / 2;
+            if (normalCdf(mid) < p) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return (lo + hi) / 2;
+    }
+
+    /** The standard normal distribution function (Abramowitz and Stegun 26.2.17, error below 1e-7). */
+    static double normalCdf(double x) {
+        double t = 1 / (1 + 0.2316419 * Math.abs(x));
+        double poly = t * (0.319381530 + t * (-0.356563782 + t * (1.781477937 + t * (-1.821255978 + t * 1.330274429))));
+        double tail = Math.exp(-x * x / 2) / Math.sqrt(2 * Math.PI) * poly;
+        return x >= 0 ? 1 - tail : tail;
+    }
+
+    static double psnr(double mse) {
+        return mse <= 0 ? Double.POSITIVE_INFINITY : 10 * Math.log10(1 / mse);
+    }
+}

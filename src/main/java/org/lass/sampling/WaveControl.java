@@ -1,0 +1,53 @@
+package org.lass.sampling;
+
+/**
+ * Sets the policy of a render's buckets wave by wave from what the buckets already rendered
+ * measured of their own error ({@link QualityProbes}): the buckets come in {@link #WAVES} waves,
+ * each a spread subset of the image, and before each the control is told the probes' totals so
+ * far. A render to a quality the user names ({@code --quality}) uses it to correct the patches'
+ * prediction of its error with what the image itself shows.
+ */
+public interface WaveControl {
+    /** Shares of the buckets in each wave: the first waves small, so the last decides with most known. */
+    double[] WAVES = {0.125, 0.125, 0.25, 0.5};
+
+    /**
+     * The policy of wave {@code wave}.
+     *
+     * @param soFar the probes' totals over the buckets rendered so far (empty before the first wave)
+     * @param pixelsLeft pixels of the buckets not yet rendered, this wave's included
+     */
+    PolicyFactory policy(int wave, QualityProbes.Totals soFar, long pixelsLeft, SamplerSettings settings);
+
+    /**
+     * The buckets 0 .. n-1 in a spread order (bit-reversed indices): every prefix covers the image,
+     * so each wave is a sample of the whole of it.
+     */
+    static int[] spreadOrder(int n) {
+        int bits = 32 - Integer.numberOfLeadingZeros(Math.max(1, n - 1));
+        int[] order = new int[n];
+        int k = 0;
+        for (int i = 0; i < 1 << bits && k < n; i++) {
+            int r = Integer.reverse(i) >>> (32 - bits);
+            if (bits == 0) {
+                r = i;
+            }
+            if (r < n) {
+                order[k++] = r;
+            }
+        }
+        return order;
+    }
+
+    /** Where each wave starts in the spread order of {@code n} buckets, and n at the end. */
+    static int[] waveStarts(int n) {
+        int[] starts = new int[WAVES.length + 1];
+        double cumulative = 0;
+        for (int w = 0; w < WAVES.length; w++) {
+            starts[w] = (int) Math.round(cumulative * n);
+            cumulative += WAVES[w];
+        }
+        starts[WAVES.length] = n;
+        return starts;
+    }
+}
