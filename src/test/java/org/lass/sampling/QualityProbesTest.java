@@ -8,14 +8,13 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.Arrays;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ImageBuffer;
 
 /**
- * The probes measure the image's error against full depth: with every pixel drawn and all its
- * filled points traced they give the image's PSNR (up to the display encoding taken at each
- * pixel's slope); with a few points a pixel they stay within their interval of it; they never
- * change the image; and the estimate is the mean and normal interval it says it is.
+ * The probes measure the image's error against full depth as the two images are written (8-bit
+ * display colour): with every pixel drawn and all its filled points traced they give that PSNR
+ * (the rounding taken in expectation); with a few points a pixel they stay within their interval
+ * of it; they never change the image; and the estimate is the mean and normal interval it says.
  */
 class QualityProbesTest {
     static ImageBuffer full;
@@ -38,11 +37,11 @@ class QualityProbesTest {
     void everyPointOfEveryPixelGivesTheImagesPsnr() {
         ImageBuffer[] image = new ImageBuffer[1];
         QualityProbes.Totals t = probed(new QualityProbes(1, 0), image);
-        double truth = ErrorMetrics.compare(plain, full).psnr();
+        double truth = psnr8(plain, full);
         QualityProbes.Estimate e = QualityProbes.estimate(t, 0.9);
         assertEquals((long) QualityMatchTest.W * QualityMatchTest.H, t.drawn());
         assertTrue(truth < 60, "the contrast rule should miss something at this size: " + truth);
-        // The one approximation left: each pixel's display error from its linear error at the pixel's slope.
+        // Exact but for the 8-bit rounding, taken in expectation over where its steps fall: 0.3 dB.
         assertEquals(truth, e.psnr(), 0.3, "exact probes: " + e + " against " + truth);
         assertArrayEquals(plain.displayPixels(), image[0].displayPixels(), "probes changed the image");
     }
@@ -51,13 +50,25 @@ class QualityProbesTest {
     void aFewPointsAPixelStayWithinTheirInterval() {
         ImageBuffer[] image = new ImageBuffer[1];
         QualityProbes.Totals t = probed(new QualityProbes(0.5, QualityProbes.POINTS), image);
-        double truth = ErrorMetrics.compare(plain, full).psnr();
+        double truth = psnr8(plain, full);
         QualityProbes.Estimate e = QualityProbes.estimate(t, 0.9);
         assertTrue(e.lowerPsnr() <= truth && truth <= e.upperPsnr(), e + " against " + truth);
         // Drawn pixels are about half of them; traced samples at most POINTS each.
         assertEquals(0.5, t.drawn() / (double) t.points(), 0.05);
         assertTrue(t.traced() <= QualityProbes.POINTS * t.drawn());
         assertArrayEquals(plain.displayPixels(), image[0].displayPixels(), "probes changed the image");
+    }
+
+    /** The PSNR of the two images as written and read back: 8 bits a channel, display colour. */
+    static double psnr8(ImageBuffer a, ImageBuffer b) {
+        float[] x = a.displayPixels();
+        float[] y = b.displayPixels();
+        double sum = 0;
+        for (int i = 0; i < x.length; i++) {
+            double d = ((int) (x[i] * 255 + 0.5f) - (int) (y[i] * 255 + 0.5f)) / 255.0;
+            sum += d * d;
+        }
+        return 10 * Math.log10(x.length / sum);
     }
 
     @Test

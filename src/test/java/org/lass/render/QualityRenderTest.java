@@ -1,0 +1,89 @@
+package org.lass.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.lass.testkit.CliRun;
+import org.lass.testkit.ProjectDir;
+
+/**
+ * {@code render --quality DB}: a small render asked for 40 dB lands within half a decibel of it
+ * against the full-depth render (the issue's bound) and its own estimate's interval holds the PSNR
+ * measured; a target no policy short of full depth reaches is said not to be met; bad targets and
+ * combinations are usage errors.
+ */
+class QualityRenderTest {
+    static final String SCENE = ProjectDir.resolve("scenes/gumbo_teapot.sc").toString();
+    static final String[] SIZE = {"-resolution", "160", "90", "-aa", "0", "2", "-threads", "2", "-v", "0"};
+    @TempDir
+    static Path folder;
+    static Path reference;
+
+    @BeforeAll
+    static void fullDepth() {
+        reference = folder.resolve("full.png");
+        CliRun.of(concat(new String[] {"render", SCENE, "-resolution", "160", "90", "-aa", "2", "2", "-sampler", "bucket",
+            "-v", "0", "-o", reference.toString()})).ok();
+    }
+
+    private static CliRun quality(String target) {
+        return CliRun.of(concat(new String[] {"render", SCENE, "--quality", target, "--reference", reference.toString(),
+            "-o", folder.resolve("q" + target + ".png").toString()}, SIZE)).ok();
+    }
+
+    @Test
+    void aTargetIsReachedWithinHalfADecibelAndItsEstimateHoldsIt() {
+        CliRun run = quality("40");
+        RenderResult.Quality q = run.session().learning().quality();
+        assertNotNull(q, run.out());
+        double measured = run.error().psnr();
+        assertEquals(40, measured, 0.5, run.out());
+        assertTrue(q.lower() <= measured && measured <= q.upper(), q + " against " + measured);
+        assertEquals(40, q.target());
+        assertFalse(q.waves().isEmpty(), "the buckets render in waves");
+        // Fewer samples than refining everything: the target is met, not exceeded at full depth's price.
+        assertTrue(run.result().lass().gridSamplesPerPixel() < 15, run.out());
+    }
+
+    @Test
+    void aTargetOutOfReachIsSaidNotToBeMet() {
+        CliRun run = quality("100");
+        RenderResult.Quality q = run.session().learning().quality();
+        assertFalse(q.met(), q.toString());
+        assertTrue(q.estimate() < 100 && run.error().psnr() < 100, q + " / " + run.error().psnr());
+        assertTrue(run.out().contains("quality met:           no"), run.out());
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"NaN", "-3", "0", "100.5", "Infinity"})
+    void badTargetsAreUsageErrors(String target) {
+        CliRun run = CliRun.of("render", SCENE, "--quality", target, "-o", folder.resolve("bad.png").toString());
+        assertEquals(2, run.code(), run.err());
+        assertTrue(run.errorLine().contains("--quality must be a PSNR in (0, 100] dB"), run.err());
+    }
+
+    @Test
+    void aTargetSetsTheCutoffAndNeedsALearnedPolicy() {
+        String out = folder.resolve("bad.png").toString();
+        assertTrue(CliRun.of("render", SCENE, "--quality", "40", "--cutoff", "0.3", "-o", out).errorLine()
+            .contains("give --quality or --cutoff, not both"));
+        assertTrue(CliRun.of("render", SCENE, "--quality", "40", "--policy", "contrast", "-o", out).errorLine()
+            .contains("not with --policy"));
+        assertTrue(CliRun.of("render", SCENE, "--quality", "40", "--train", folder.resolve("m.model").toString(), "-o",
+            out).errorLine().contains("not with --train"));
+    }
+
+    private static String[] concat(String[] a, String... b) {
+        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, all, a.length, b.length);
+        return all;
+    }
+}
