@@ -25,12 +25,18 @@ public final class QualityProbes {
     private final TreeMap<Long, long[]> counts = new TreeMap<>();
     private final TreeMap<Long, double[]> errors = new TreeMap<>();
 
-    /** Pixels drawn over an image by {@link #forImage}: at most {@link #POINTS} samples each. */
+    /** Fewest pixels drawn over an image by {@link #forImage}: at most {@link #POINTS} samples each. */
     public static final long DRAWS = 16_384;
+    /**
+     * Least share of the pixels drawn: an image's error sits in few pixels, and a mean over a small
+     * share of them falls short of it more often than not (the larger the image, the more so).
+     */
+    public static final double SHARE = 0.125;
 
-    /** Probes drawing about {@link #DRAWS} of an image's pixels (all of them in a small image). */
+    /** Probes drawing {@link #SHARE} of an image's pixels, at least {@link #DRAWS} (all of a small image). */
     public static QualityProbes forImage(SamplerSettings s) {
-        return new QualityProbes(Math.min(1, DRAWS / ((double) s.imageWidth * s.imageHeight)), POINTS);
+        double pixels = (double) s.imageWidth * s.imageHeight;
+        return new QualityProbes(Math.min(1, Math.max(SHARE, DRAWS / pixels)), POINTS);
     }
 
     /** Filled points traced per drawn pixel. */
