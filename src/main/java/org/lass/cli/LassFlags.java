@@ -126,7 +126,7 @@ public final class LassFlags {
             + "threshold: learn as --learn does (with --adaptive MODEL, match that model instead), then render the "
             + "buckets in four waves with whichever of the model and Sunflow's rule the held-out patches find cheaper "
             + "at DB, each wave's setting corrected by what the waves before it measured of their own error. The "
-            + "summary states the image's estimated PSNR with its 90% interval and whether the target holds.")
+            + "summary states the image's estimated PSNR with its 90%% interval and whether the target holds.")
     Double quality;
 
     @Option(names = "--save-model", paramLabel = "MODEL",

@@ -127,6 +127,11 @@ public final class BucketRender {
             || "ipr".equals(r.sampler()) || r.showAntiAliasing()) {
             throw new UsageException("lass spark does not take " + UNSUPPORTED + " (render locally for those)");
         }
+        if (job.policy() instanceof PolicyChoice.Learn l && l.quality() != null
+            || job.policy() instanceof PolicyChoice.Match m && m.quality() != null) {
+            throw new UsageException("lass spark does not take --quality yet: its waves set each part of the image from"
+                + " the probes of all parts rendered before, which tasks rendering apart do not see; render locally");
+        }
         RenderJob.Frames frames = job.frames();
         if (frames != null && stage == Stage.RENDER) {
             int start = frames.start();
