@@ -67,3 +67,8 @@ for entry in "${scenes[@]}"; do
     echo "| $name | $size | $target | $p | $e ($lo to $hi) | $met | $s, $t s | $rule | ${ratio:--} |"
   done
 done
+if [ -f target/classpath.txt ]; then
+  java -cp "$(cat target/classpath.txt)" scripts/QualityPlot.java "$csv_dir" docs/results/images/quality.png
+  echo
+  echo "![PSNR reached minus the target; time and samples over the rule's](images/quality.png)"
+fi
