@@ -35,7 +35,7 @@ final class BucketRefiner {
     private PatchSamples patches;
     private long replaySamples;
     private QualityProbes probes;
-    private SampleGrid probeScratch;
+    private PixelProbe probe;
     /** The current bucket's traced patches, or null. */
     private java.util.List<PatchSamples.Known> known;
 
@@ -126,7 +126,10 @@ final class BucketRefiner {
             known = null;
         }
         if (probes != null) {
-            probe(bx, by, bw, bh, border);
+            if (probe == null) {
+                probe = new PixelProbe(settings, probes, this::trace);
+            }
+            counters.probeSamples += probe.measure(grid, bx, by, bw, bh, border);
         }
         counters.buckets++;
         BucketGeometry geometry = new BucketGeometry(x0, y0, bw, bh, gw, gh, border, s);
@@ -159,238 +162,6 @@ final class BucketRefiner {
                 refine(x, y, s.maxStep, s.topThreshold);
             }
         }
-    }
-
-    /**
-     * For each drawn pixel of the bucket, two of its filter's points drawn by their weights: each
-     * the policy filled is traced, compared with its filled colour and put back as it was (the
-     * image does not change). The pixel is the weighted mean of its points, so its squared error
-     * is the sum over pairs of points of weight times weight times error times error: the two
-     * points' error product when they differ estimates the pairs of distinct points, and each
-     * point's weight times its own squared error the pairs of a point with itself, so that one
-     * lone point in error costs no variance. Summed over drawn pixels, an estimate of the image's
-     * error with no model of how errors cluster.
-     */
-    private void probe(int bx, int by, int bw, int bh, int border) {
-        SamplerSettings s = settings;
-        if (probeScratch == null) {
-            probeScratch = new SampleGrid(1, 1, 0, 0);
-        }
-        int fs = s.filterBorder;
-        int side = 2 * fs + 1;
-        float[] weights = new float[side * side];
-        int[] points = new int[side * side];
-        float[] first = new float[3];
-        float[] second = new float[3];
-        double[] slope = new double[3];
-        double[] lastError = new double[3];
-        int[] picked = new int[Math.max(2, probes.pointsPerPixel())];
-        float[][] errs = new float[Math.max(2, probes.pointsPerPixel())][3];
-        int sps = s.subpixelsPerPixel;
-        int shift = border - fs;
-        int x0 = bx * s.bucketSize;
-        int y0 = by * s.bucketSize;
-        long drawn = 0;
-        long traced = 0;
-        double sum = 0;
-        double sumSquares = 0;
-        float cy = s.imageHeight - (y0 + 0.5f);
-        for (int y = 0; y < bh; y++, cy--) {
-            float cx = x0 + 0.5f;
-            for (int x = 0; x < bw; x++, cx++) {
-                long draw = probes.draw(x0 + x, y0 + y);
-                if (draw == 0) {
-                    continue;
-                }
-                drawn++;
-                int n = 0;
-                float total = 0;
-                float filled = 0;
-                double vr = 0;
-                double vg = 0;
-                double vb = 0;
-                for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
-                    for (int i = -fs, p = x * sps + shift + sy * grid.width; i <= fs; i++, p++) {
-                        float dx = grid.rasterX[p] - cx;
-                        float dy = grid.rasterY[p] - cy;
-                        if (Math.abs(dx) > s.filterHalfSize || Math.abs(dy) > s.filterHalfSize) {
-                            continue;
-                        }
-                        float f = s.filter.get(dx, dy);
-                        if (grid.hasColour(p)) {
-                            vr += f * grid.red[p];
-                            vg += f * grid.green[p];
-                            vb += f * grid.blue[p];
-                        }
-                        total += f;
-                        // Only filled points can be in error: the draws are among them.
-                        if (f > 0 && grid.state[p] != SampleGrid.SAMPLED) {
-                            filled += f;
-                            weights[n] = filled;
-                            points[n++] = p;
-                        }
-                    }
-                }
-                if (n == 0) {
-                    continue;
-                }
-                double[] v = {vr / total, vg / total, vb / total};
-                double share = filled / total;
-                double e;
-                if (probes.pointsPerPixel() == 0) {
-                    // Every point: the pixel's linear error exactly, at the slope.
-                    double lr = 0;
-                    double lg = 0;
-                    double lb = 0;
-                    for (int k = 0; k < n; k++) {
-                        traced += probeError(points[k], first);
-                        double a = weightOf(weights, k, filled);
-                        lr += a * first[0];
-                        lg += a * first[1];
-                        lb += a * first[2];
-                    }
-                    secants(v, share * lr, share * lg, share * lb, slope);
-                    lastError[0] = share * lr;
-                    lastError[1] = share * lg;
-                    lastError[2] = share * lb;
-                    e = slope[0] * slope[0] * lr * lr + slope[1] * slope[1] * lg * lg + slope[2] * slope[2] * lb * lb;
-                } else {
-                    int m = probes.pointsPerPixel();
-                    for (int k = 0; k < m; k++) {
-                        picked[k] = pick(weights, n, filled, QualityProbes.uniform(draw, k));
-                        boolean seen = false;
-                        for (int j = 0; j < k; j++) {
-                            if (picked[j] == picked[k]) {
-                                System.arraycopy(errs[j], 0, errs[k], 0, 3);
-                                seen = true;
-                                break;
-                            }
-                        }
-                        if (!seen) {
-                            traced += probeError(points[picked[k]], errs[k]);
-                        }
-                    }
-                    double lr = 0;
-                    double lg = 0;
-                    double lb = 0;
-                    for (int k = 0; k < m; k++) {
-                        lr += errs[k][0];
-                        lg += errs[k][1];
-                        lb += errs[k][2];
-                    }
-                    secants(v, share * lr / m, share * lg / m, share * lb / m, slope);
-                    lastError[0] = share * lr / m;
-                    lastError[1] = share * lg / m;
-                    lastError[2] = share * lb / m;
-                    double self = 0;
-                    double cross = 0;
-                    for (int k = 0; k < m; k++) {
-                        self += weightOf(weights, picked[k], filled) * dot(errs[k], errs[k], slope);
-                        for (int j = k + 1; j < m; j++) {
-                            if (picked[j] != picked[k]) {
-                                cross += dot(errs[k], errs[j], slope);
-                            }
-                        }
-                    }
-                    e = self / m + cross / (m * (m - 1) / 2.0);
-                }
-                // The draws estimate the error of the filled points' weighted mean; the pixel's is that times their share.
-                e *= share * share;
-                e += quantization(v, slope, lastError);
-                if (Double.isFinite(e)) {
-                    sum += e;
-                    sumSquares += e * e;
-                }
-            }
-        }
-        counters.probeSamples += traced;
-        probes.record(bx, by, (long) bw * bh, drawn, traced, sum, sumSquares);
-    }
-
-    /** Point k's share of the filter's weight, from the cumulative weights. */
-    private static double weightOf(float[] cumulative, int k, float total) {
-        return (cumulative[k] - (k == 0 ? 0 : cumulative[k - 1])) / (double) total;
-    }
-
-    private static double dot(float[] a, float[] b, double[] slope) {
-        return slope[0] * slope[0] * a[0] * b[0] + slope[1] * slope[1] * a[1] * b[1] + slope[2] * slope[2] * a[2] * b[2];
-    }
-
-    /**
-     * What writing the two images in 8 bits adds to a pixel's squared error, in expectation over
-     * where the rounding steps fall: a display difference of x steps of 1/255 becomes floor(x) or
-     * floor(x) + 1 steps, adding f(1 - f) squared steps, f the fraction of x. An image is compared
-     * as it is written (an 8-bit PNG against the full-depth one), so the estimate includes it.
-     */
-    private static double quantization(double[] v, double[] slope, double[] error) {
-        double sum = 0;
-        for (int c = 0; c < 3; c++) {
-            double x = Math.abs(slope[c] * error[c]) * 255;
-            if (!Double.isFinite(x) || x == 0) {
-                continue;
-            }
-            double f = x - Math.floor(x);
-            sum += f * (1 - f) / (255.0 * 255.0);
-        }
-        return sum;
-    }
-
-    /**
-     * The display encoding's slope between each channel's colour v and v plus its estimated error
-     * (the secant: the encoding bends, and clips at white), or its slope at v for a tiny error.
-     */
-    private static void secants(double[] v, double lr, double lg, double lb, double[] out) {
-        double[] l = {lr, lg, lb};
-        for (int c = 0; c < 3; c++) {
-            double to = Math.max(0, v[c] + l[c]);
-            double d = to - v[c];
-            out[c] = Math.abs(d) < 1e-6 || !Double.isFinite(d) ? slope((float) v[c])
-                : (DisplayColour.encode((float) to) - DisplayColour.encode((float) v[c])) / d;
-        }
-    }
-
-    /** The display encoding's slope at a linear value (its last step below white for a clipped one). */
-    private static double slope(float linear) {
-        float v = Float.isFinite(linear) ? Math.max(0f, Math.min(linear, 0.999f)) : 0.999f;
-        float h = Math.max(1e-4f, v * 1e-2f);
-        return (DisplayColour.encode(v + h) - DisplayColour.encode(v)) / h;
-    }
-
-    /** The index of the point whose cumulative weight first exceeds u times the total. */
-    private static int pick(float[] cumulative, int n, float total, double u) {
-        double target = u * total;
-        int lo = 0;
-        int hi = n - 1;
-        while (lo < hi) {
-            int mid = (lo + hi) >>> 1;
-            if (cumulative[mid] > target) {
-                hi = mid;
-            } else {
-                lo = mid + 1;
-            }
-        }
-        return lo;
-    }
-
-    /**
-     * The display-colour error of point i (traced minus as the policy left it) into {@code out};
-     * 1 when the point had to be traced, 0 when the policy had traced it (no error).
-     */
-    private int probeError(int i, float[] out) {
-        if (grid.state[i] == SampleGrid.SAMPLED) {
-            out[0] = 0;
-            out[1] = 0;
-            out[2] = 0;
-            return 0;
-        }
-        probeScratch.copySample(grid, i, 0);
-        grid.state[i] = SampleGrid.EMPTY;
-        trace(grid, i);
-        out[0] = grid.red[i] - probeScratch.red[0];
-        out[1] = grid.green[i] - probeScratch.green[0];
-        out[2] = grid.blue[i] - probeScratch.blue[0];
-        grid.copySample(probeScratch, 0, i);
-        return 1;
     }
 
     /**
