@@ -351,8 +351,16 @@ public final class InRenderLearning implements Learner {
     private final class Aim implements WaveControl {
         /** The image aims this far above the target (dB), for the error of the last waves' correction. */
         static final double MARGIN_DB = 0.2;
-        private final QualityMatch.LearnedModel learned;
-        private final java.util.function.DoubleFunction<PolicyFactory> replayed;
+        /**
+         * A model whose waves measure more than this times the error the patches predicted is
+         * misjudged by them (a wave's own noise is within about a factor of two), and the rest of the
+         * image renders with the rule's family instead.
+         */
+        static final double SWITCH_RATIO = 4;
+        private QualityMatch.LearnedModel learned;
+        private java.util.function.DoubleFunction<PolicyFactory> replayed;
+        private double measuredBase;
+        private int familyWave;
         private final double[] pixels;
         private final double budget;
         private final double imagePixels;
@@ -386,25 +394,37 @@ public final class InRenderLearning implements Learner {
             predictedDone += lastPerPixel * (rendered - pixelsDone);
             pixelsDone = rendered;
             double measured = soFar.meanError() * rendered;
-            double ratio = wave == 0 || predictedDone <= 0 ? 1 : measured / predictedDone;
+            double ratio = wave == familyWave || predictedDone <= 0 ? 1 : (measured - measuredBase) / predictedDone;
+            if (learned != null && ratio > SWITCH_RATIO) {
+                // The patches misjudge the model here: the rule's family from now on, its ratio measured afresh.
+                log.append(String.format(java.util.Locale.ROOT, "%swave %d: the model measured %.3g times its"
+                    + " prediction, so the rule", wave == 0 ? "" : "; ", wave + 1, ratio));
+                learned = null;
+                replayed = u -> QualityTarget.rule(QualityTarget.ruleScaleAt(u));
+                measuredBase = measured;
+                predictedDone = 0;
+                familyWave = wave;
+                ratio = 1;
+            }
+            final double r = ratio;
             // A wave compensates for the error of those before it, but never aims below a quarter of the
             // image's mean allowance: the waves' measurements are noisy, and full depth is dear.
             double floor = budget / (4 * imagePixels);
             double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
             PolicyFactory chosen;
-            QualityMatch.Search found = match.search(replayed, c -> ratio * perPixel(c) <= allowed, s);
+            QualityMatch.Search found = match.search(replayed, c -> r * perPixel(c) <= allowed, s);
             if (!found.reached()) {
                 lastPerPixel = 0;
                 chosen = s2 -> new org.lass.sampling.FullPolicy();
-                log.append(String.format(java.util.Locale.ROOT, "%swave %d: full depth (ratio %.3g)", wave == 0 ? "" : "; ",
-                    wave + 1, ratio));
+                log.append(String.format(java.util.Locale.ROOT, "%swave %d: full depth (ratio %.3g)",
+                    log.length() == 0 ? "" : "; ", wave + 1, ratio));
             } else {
                 lastPerPixel = perPixel(found.cost());
                 double setting = learned != null ? learned.cutoffAt(found.at()) : QualityTarget.ruleScaleAt(found.at());
                 chosen = learned != null ? LearnedPolicy.factory(model.schema(), backend, setting,
                     model.labels().levelScale(), spread) : QualityTarget.rule(setting);
-                log.append(String.format(java.util.Locale.ROOT, "%swave %d: %s %.4g (ratio %.3g)", wave == 0 ? "" : "; ",
-                    wave + 1, learned != null ? "cutoff" : "contrast x", setting, ratio));
+                log.append(String.format(java.util.Locale.ROOT, "%swave %d: %s %.4g (ratio %.3g)",
+                    log.length() == 0 ? "" : "; ", wave + 1, learned != null ? "cutoff" : "contrast x", setting, ratio));
             }
             if (wave == WaveControl.WAVES.length - 1) {
                 match.clear();
