@@ -422,10 +422,10 @@ final class LassRun {
     private RenderResult.Quality describeQuality() {
         QualityTarget.Choice c = learning.target();
         QualityProbes probes = session.probes();
-        if (c == null || probes == null || probes.totals().buckets() == 0) {
+        QualityProbes.Totals t = probes == null ? null : probes.totals();
+        if (c == null || t == null || t.buckets() == 0) {
             return null;
         }
-        QualityProbes.Totals t = probes.totals();
         QualityProbes.Estimate e = QualityProbes.estimate(t, QualityTarget.CONFIDENCE);
         String waves = learning.waveLog() == null ? "" : learning.waveLog().replace("contrast x",
             "contrast " + SummaryText.trimmed(session.settings().contrast) + " x");

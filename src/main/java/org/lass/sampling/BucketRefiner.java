@@ -129,7 +129,7 @@ final class BucketRefiner {
             if (probe == null) {
                 probe = new PixelProbe(settings, probes, this::trace);
             }
-            counters.probeSamples += probe.measure(grid, bx, by, bw, bh, border);
+            probe.measure(grid, bx, by, bw, bh, border);
         }
         counters.buckets++;
         BucketGeometry geometry = new BucketGeometry(x0, y0, bw, bh, gw, gh, border, s);

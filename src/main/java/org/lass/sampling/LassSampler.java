@@ -201,7 +201,6 @@ public final class LassSampler implements ImageSampler {
     private Throwable renderWaves(WaveControl control, PhaseStats patches, long learnNanos, Display display,
                                   int[] samplesPerPixel, RenderCounters total, int threadCount, Progress progress,
                                   PatchSamples traced) {
-        SamplerSettings s = settings;
         int buckets = bucketCoords.length / 2;
         int[] order = WaveControl.spreadOrder(buckets);
         int[] starts = WaveControl.waveStarts(buckets);
@@ -212,14 +211,10 @@ public final class LassSampler implements ImageSampler {
             if (wave.length == 0) {
                 continue;
             }
-            long pixelsLeft = 0;
-            for (int k = starts[w]; k < buckets; k++) {
-                pixelsLeft += bucketPixels(order[k]);
-            }
             long c0 = System.nanoTime();
             PolicyFactory policy;
             try {
-                policy = control.policy(w, session.probes().totals(), pixelsLeft, s);
+                policy = control.policy(w, session.probes().totals(), settings);
             } catch (RuntimeException e) {
                 session.learned(patches, learnNanos, done);
                 return e;
@@ -369,9 +364,7 @@ public final class LassSampler implements ImageSampler {
         total.add(phase);
         long pixels = 0;
         for (int b : buckets) {
-            int x0 = bucketCoords[2 * b] * s.bucketSize;
-            int y0 = bucketCoords[2 * b + 1] * s.bucketSize;
-            pixels += (long) Math.min(s.bucketSize, s.imageWidth - x0) * Math.min(s.bucketSize, s.imageHeight - y0);
+            pixels += bucketPixels(b);
         }
         return new PhaseResult(new PhaseStats(buckets.length, pixels, phase, System.nanoTime() - start), failure);
     }

@@ -36,7 +36,7 @@ final class PixelProbe {
      * lone point in error costs no variance. Summed over drawn pixels, an estimate of the image's
      * error with no model of how errors cluster.
      */
-    long measure(SampleGrid g, int bx, int by, int bw, int bh, int border) {
+    void measure(SampleGrid g, int bx, int by, int bw, int bh, int border) {
         grid = g;
         SamplerSettings s = settings;
         int fs = s.filterBorder;
@@ -168,7 +168,6 @@ final class PixelProbe {
         }
         probes.record(bx, by, (long) bw * bh, drawn, traced, sum, sumSquares);
         grid = null;
-        return traced;
     }
 
     /** Point k's share of the filter's weight, from the cumulative weights. */

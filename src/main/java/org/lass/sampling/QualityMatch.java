@@ -219,7 +219,7 @@ public final class QualityMatch implements BucketObserver {
         if (!(confidence >= 0.5 && confidence < 1)) {
             throw new IllegalArgumentException("the match confidence must be in [0.5, 1), got " + confidence);
         }
-        Map<SampleGrid, double[][]> outputs = outputs(model, settings);
+        Map<SampleGrid, double[][]> outputs = modelOutputs(model, settings);
         Cost reached = cost(reference, settings);
         java.util.function.Predicate<Cost> within = c -> confidence == 0.5
             ? c.squaredError() <= reached.squaredError() * slack
@@ -277,11 +277,6 @@ public final class QualityMatch implements BucketObserver {
         return s -> new ReplayedModel(model, cutoff, outputs, s);
     }
 
-    /** The model's outputs on every kept grid, computed once for the replays of {@link #learnedFamily}. */
-    public Map<SampleGrid, double[][]> modelOutputs(LearnedModel model, SamplerSettings settings) {
-        return outputs(model, settings);
-    }
-
     /** The family of {@code model}'s replayed policies over its cutoff search range ({@link LearnedModel#cutoffAt}). */
     public static DoubleFunction<PolicyFactory> learnedFamily(LearnedModel model, Map<SampleGrid, double[][]> outputs) {
         return u -> modelAt(model, model.cutoffAt(u), outputs);
@@ -329,11 +324,14 @@ public final class QualityMatch implements BucketObserver {
 
     /** What {@code model} at {@code cutoff} costs on the kept buckets, replayed from its precomputed outputs. */
     Cost replayedCost(LearnedModel model, double cutoff, SamplerSettings settings) {
-        return cost(modelAt(model, cutoff, outputs(model, settings)), settings);
+        return cost(modelAt(model, cutoff, modelOutputs(model, settings)), settings);
     }
 
-    /** The model's output for every decision node of every kept grid, by level slot and grid point. */
-    private Map<SampleGrid, double[][]> outputs(LearnedModel model, SamplerSettings s) {
+    /**
+     * The model's output for every decision node of every kept grid, by level slot and grid point:
+     * computed once, so that replays of {@link #learnedFamily} need no query.
+     */
+    public Map<SampleGrid, double[][]> modelOutputs(LearnedModel model, SamplerSettings s) {
         List<Recorded> buckets = recordedBuckets();
         double[][][] all = new double[buckets.size()][][];
         ThreadLocal<FeatureExtractor> extractors = ThreadLocal.withInitial(() -> new FeatureExtractor(model.schema()));

@@ -64,10 +64,6 @@ public final class QualityProbes {
         return pointsPerPixel;
     }
 
-    public double rate() {
-        return rate;
-    }
-
     /** A non-zero key for pixel (x, y) when it is drawn (its points are drawn from the key), else 0. */
     long draw(int x, int y) {
         long h = mix(((long) x << 32) ^ (y & 0xffffffffL) ^ 0x6C617373L);
@@ -112,10 +108,6 @@ public final class QualityProbes {
      * @param meanErrorSe its standard error
      */
     public record Totals(long buckets, long points, long drawn, long traced, double meanError, double meanErrorSe) {
-        /** The estimated summed squared error of every pixel of those buckets. */
-        public double pixelError() {
-            return meanError * points;
-        }
     }
 
     public Totals totals() {
@@ -192,6 +184,7 @@ public final class QualityProbes {
         return x >= 0 ? 1 - tail : tail;
     }
 
+    /** PSNR (peak 1) of a per-channel mean squared error; infinite for none. */
     static double psnr(double mse) {
         return mse <= 0 ? Double.POSITIVE_INFINITY : 10 * Math.log10(1 / mse);
     }

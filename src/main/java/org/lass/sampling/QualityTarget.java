@@ -1,6 +1,5 @@
 package org.lass.sampling;
 
-import java.util.Locale;
 import java.util.Map;
 import java.util.function.DoubleFunction;
 import java.util.function.Predicate;
@@ -14,7 +13,7 @@ import org.lass.grid.SampleGrid;
  * the two; when neither meets it even refining all it can, the rest of the image renders at full
  * depth, which is the reference and so meets any target.
  *
- * <p>The whole-image estimate ({@link #estimate}): the patches' pixels end at full depth, so
+ * <p>The whole-image bound ({@link #lowerPsnr}): the patches' pixels end at full depth, so
  * they have no error; every other pixel is taken to err as the held-out patches' pixels do on
  * average. Its lower bound is a bootstrap over the patches (each patch one draw: their positions
  * are a spread sample of the image, a patch's pixels are not independent of each other).
@@ -32,36 +31,14 @@ public final class QualityTarget {
     }
 
     /**
-     * An estimate of the whole image's PSNR (peak 1, against the full-depth render).
-     *
-     * @param psnr the point estimate
-     * @param lowerPsnr the bound the whole image meets with {@code confidence}
-     * @param patches the patches it comes from
-     */
-    public record Estimate(double psnr, double lowerPsnr, double confidence, int patches) {
-        /** "46.10 dB (at least 45.20 dB at 90% confidence, 48 patches)". */
-        public String text() {
-            return String.format(Locale.ROOT, "%s (at least %s at %.0f%% confidence, %d patches)", db(psnr), db(lowerPsnr),
-                100 * confidence, patches);
-        }
-
-        public static String db(double v) {
-            return Double.isInfinite(v) ? "inf dB" : String.format(Locale.ROOT, "%.2f dB", v);
-        }
-    }
-
-    /**
-     * What renders the rest of the image, and why.
+     * What renders the rest of the image.
      *
      * @param setting the model's cutoff (LEARNED), the rule's contrast scale (RULE), NaN (FULL)
-     * @param estimate the chosen policy's estimate; for FULL, the most refining candidate's
-     * @param samples the chosen policy's samples on the patches (FULL: every point)
-     * @param learnedSamples the model's samples at its setting, or -1 when it did not reach the target
-     *     (or there was no model)
-     * @param ruleSamples the rule's, or -1 when it did not reach the target
+     * @param family the chosen family's policies replayed on the patches, by u in [0, 1] as the
+     *     search ran over them (null for FULL), so that the waves search the same family again
+     *     without querying the model anew
      */
-    public record Choice(double target, Kind kind, double setting, Estimate estimate, long samples, long learnedSamples,
-                         long ruleSamples) {
+    public record Choice(double target, Kind kind, double setting, DoubleFunction<PolicyFactory> family) {
         /** The policy the rest of the image renders with, for {@code model} (null unless LEARNED). */
         public PolicyFactory policy(PolicyFactory model) {
             return switch (kind) {
@@ -69,11 +46,6 @@ public final class QualityTarget {
                 case RULE -> rule(setting);
                 case FULL -> s -> new FullPolicy();
             };
-        }
-
-        /** Whether a policy short of full depth met the target on the patches. */
-        public boolean reached() {
-            return kind != Kind.FULL;
         }
     }
 
@@ -92,34 +64,28 @@ public final class QualityTarget {
     }
 
     /**
-     * The whole image's PSNR from the patches' errors: the mean squared error of their pixels
-     * (summed over RGB, as {@link BucketRefiner} measures, so divided by 3 for the per-channel
-     * mean), times the share of the image outside every full-depth patch.
+     * The PSNR the whole image meets with {@code confidence}, from the patches' errors: the mean
+     * squared error of their pixels (summed over RGB, as {@link BucketRefiner} measures, so
+     * divided by 3 for the per-channel mean) at the bootstrap's quantile, times the share of the
+     * image outside every full-depth patch.
      *
      * @param errors each patch's summed squared display-referred error
      * @param pixels each patch's pixels
      * @param restShare the share of the image's pixels outside all full-depth patches, in [0, 1]
      */
-    public static Estimate estimate(double[] errors, double[] pixels, double restShare, double confidence) {
+    static double lowerPsnr(double[] errors, double[] pixels, double restShare, double confidence) {
         if (errors.length == 0 || errors.length != pixels.length) {
             throw new IllegalArgumentException("an estimate needs the errors and pixels of the same patches");
         }
         if (!(restShare >= 0 && restShare <= 1) || !(confidence >= 0.5 && confidence < 1)) {
             throw new IllegalArgumentException("rest share " + restShare + " or confidence " + confidence + " out of range");
         }
-        double e = 0;
-        double p = 0;
-        for (int i = 0; i < errors.length; i++) {
-            e += errors[i];
-            p += pixels[i];
-        }
-        double mse = restShare * e / (3 * p);
-        double high = restShare * QualityMatch.ratioQuantile(errors, pixels, confidence) / 3;
-        return new Estimate(psnr(mse), psnr(high), confidence, errors.length);
+        return QualityProbes.psnr(restShare * QualityMatch.ratioQuantile(errors, pixels, confidence) / 3);
     }
 
-    static double psnr(double mse) {
-        return mse <= 0 ? Double.POSITIVE_INFINITY : 10 * Math.log10(1 / mse);
+    /** Sunflow's rule over its contrast scales, by u in [0, 1] (more refining at 0). */
+    public static DoubleFunction<PolicyFactory> ruleFamily() {
+        return u -> rule(ruleScaleAt(u));
     }
 
     /**
@@ -136,31 +102,20 @@ public final class QualityTarget {
             throw new IllegalArgumentException("a quality target must be a positive number of dB, got " + target);
         }
         double[] pixels = match.bucketPixels();
-        Predicate<QualityMatch.Cost> meets = c -> estimate(c.bucketErrors(), pixels, restShare, confidence).lowerPsnr()
-            >= target;
-        QualityMatch.Search rule = match.search(u -> rule(ruleScaleAt(u)), meets, settings);
-        QualityMatch.Search learned = null;
+        Predicate<QualityMatch.Cost> meets = c -> lowerPsnr(c.bucketErrors(), pixels, restShare, confidence) >= target;
+        DoubleFunction<PolicyFactory> ruleFamily = ruleFamily();
+        QualityMatch.Search rule = match.search(ruleFamily, meets, settings);
         if (model != null) {
             Map<SampleGrid, double[][]> outputs = match.modelOutputs(model, settings);
             DoubleFunction<PolicyFactory> family = QualityMatch.learnedFamily(model, outputs);
-            learned = match.search(family, meets, settings);
+            QualityMatch.Search learned = match.search(family, meets, settings);
+            if (learned.reached() && (!rule.reached() || learned.cost().samples() < rule.cost().samples())) {
+                return new Choice(target, Kind.LEARNED, model.cutoffAt(learned.at()), family);
+            }
         }
-        long ruleSamples = rule.reached() ? rule.cost().samples() : -1;
-        long learnedSamples = learned != null && learned.reached() ? learned.cost().samples() : -1;
-        if (learnedSamples >= 0 && (ruleSamples < 0 || learnedSamples < ruleSamples)) {
-            return new Choice(target, Kind.LEARNED, model.cutoffAt(learned.at()),
-                estimate(learned.cost().bucketErrors(), pixels, restShare, confidence), learnedSamples, learnedSamples,
-                ruleSamples);
+        if (rule.reached()) {
+            return new Choice(target, Kind.RULE, ruleScaleAt(rule.at()), ruleFamily);
         }
-        if (ruleSamples >= 0) {
-            return new Choice(target, Kind.RULE, ruleScaleAt(rule.at()),
-                estimate(rule.cost().bucketErrors(), pixels, restShare, confidence), ruleSamples, learnedSamples,
-                ruleSamples);
-        }
-        QualityMatch.Cost closest = learned != null && learned.cost().squaredError() < rule.cost().squaredError()
-            ? learned.cost() : rule.cost();
-        QualityMatch.Cost full = match.cost(s -> new FullPolicy(), settings);
-        return new Choice(target, Kind.FULL, Double.NaN, estimate(closest.bucketErrors(), pixels, restShare, confidence),
-            full.samples(), learnedSamples, ruleSamples);
+        return new Choice(target, Kind.FULL, Double.NaN, null);
     }
 }

@@ -12,8 +12,6 @@ public final class RenderCounters {
     public long samplesTaken;
     /** Samples traced only to give a policy the full depth (oracle); not part of its cost. */
     public long fullDepthSamples;
-    /** Samples traced to measure the image's error ({@link QualityProbes}); not in the image. */
-    public long probeSamples;
     /** Samples whose radiance was NaN or infinite. */
     public long nonFiniteSamples;
     /** Time in the policy, estimated from one decision in sixteen (scaled), summed over threads. */
@@ -37,7 +35,6 @@ public final class RenderCounters {
         }
         samplesTaken += other.samplesTaken;
         fullDepthSamples += other.fullDepthSamples;
-        probeSamples += other.probeSamples;
         nonFiniteSamples += other.nonFiniteSamples;
         policyNanos += other.policyNanos;
         buckets += other.buckets;

@@ -14,10 +14,10 @@ public interface WaveControl {
     /**
      * The policy of wave {@code wave}.
      *
-     * @param soFar the probes' totals over the buckets rendered so far (empty before the first wave)
-     * @param pixelsLeft pixels of the buckets not yet rendered, this wave's included
+     * @param soFar the probes' totals over the buckets rendered so far (empty before the first wave;
+     *     its pixels are those of the buckets rendered, so the image's others are still to come)
      */
-    PolicyFactory policy(int wave, QualityProbes.Totals soFar, long pixelsLeft, SamplerSettings settings);
+    PolicyFactory policy(int wave, QualityProbes.Totals soFar, SamplerSettings settings);
 
     /**
      * The buckets 0 .. n-1 in a spread order (bit-reversed indices): every prefix covers the image,

@@ -156,8 +156,8 @@ public final class InRenderLearning implements Learner {
     }
 
     /**
-     * Learns (or matches) and returns the buckets' policy; the match patches' errors under that
-     * policy are kept for the whole-image estimate ({@link #chosenCost}), then their grids dropped.
+     * Learns (or matches) and returns the buckets' policy; the match patches' grids are dropped
+     * then, unless the waves of a quality target search them again (they drop them after the last).
      */
     @Override
     public PolicyFactory learn(SamplerSettings settings) throws Exception {
@@ -244,7 +244,7 @@ public final class InRenderLearning implements Learner {
     private void aimed(SamplerSettings settings, QualityMatch.LearnedModel learnedModel, long matchStart) {
         target = QualityTarget.choose(match, learnedModel, plan.quality(), 1 / slack, QualityTarget.CONFIDENCE, settings);
         if (target.kind() != QualityTarget.Kind.FULL) {
-            aim = new Aim(target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null, settings);
+            aim = new Aim(target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null, target.family(), settings);
         }
         matchNanos = System.nanoTime() - matchStart;
         matchedBuckets = match.buckets();
@@ -369,10 +369,14 @@ public final class InRenderLearning implements Learner {
         private double lastPerPixel;
         private final StringBuilder log = new StringBuilder();
 
-        Aim(QualityMatch.LearnedModel learned, SamplerSettings s) {
+        /**
+         * @param learned the model (null: the rule renders)
+         * @param replayed the chosen family replayed on the match patches ({@link QualityTarget.Choice#family})
+         */
+        Aim(QualityMatch.LearnedModel learned, java.util.function.DoubleFunction<PolicyFactory> replayed,
+            SamplerSettings s) {
             this.learned = learned;
-            this.replayed = learned == null ? u -> QualityTarget.rule(QualityTarget.ruleScaleAt(u))
-                : QualityMatch.learnedFamily(learned, match.modelOutputs(learned, s));
+            this.replayed = replayed;
             this.pixels = match.bucketPixels();
             this.imagePixels = (double) s.imageWidth * s.imageHeight;
             this.budget = 3 * imagePixels * Math.pow(10, -(plan.quality() + MARGIN_DB) / 10);
@@ -388,9 +392,9 @@ public final class InRenderLearning implements Learner {
         }
 
         @Override
-        public PolicyFactory policy(int wave, org.lass.sampling.QualityProbes.Totals soFar, long pixelsLeft,
-                                    SamplerSettings s) {
+        public PolicyFactory policy(int wave, org.lass.sampling.QualityProbes.Totals soFar, SamplerSettings s) {
             long rendered = soFar.points();
+            double pixelsLeft = imagePixels - rendered;
             predictedDone += lastPerPixel * (rendered - pixelsDone);
             pixelsDone = rendered;
             double measured = soFar.meanError() * rendered;
@@ -400,7 +404,7 @@ public final class InRenderLearning implements Learner {
                 log.append(String.format(java.util.Locale.ROOT, "%swave %d: the model measured %.3g times its"
                     + " prediction, so the rule", wave == 0 ? "" : "; ", wave + 1, ratio));
                 learned = null;
-                replayed = u -> QualityTarget.rule(QualityTarget.ruleScaleAt(u));
+                replayed = QualityTarget.ruleFamily();
                 measuredBase = measured;
                 predictedDone = 0;
                 familyWave = wave;
