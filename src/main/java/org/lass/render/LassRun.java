@@ -435,7 +435,7 @@ final class LassRun {
             case FULL -> "full depth: neither the model nor the rule meets the target on the held-out patches";
         };
         return new RenderResult.Quality(c.target(), policy, waves, e.psnr(), e.lowerPsnr(), e.upperPsnr(), e.confidence(),
-            t.drawn(), t.traced(), e.lowerPsnr() >= c.target());
+            t.drawn(), t.traced(), e.lowerPsnr() >= c.target(), Boolean.TRUE.equals(learning.wavesAtCheapest()));
     }
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */

@@ -151,9 +151,11 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param drawn pixels the probes drew
      * @param traced samples they traced
      * @param met whether the image meets the target with {@code confidence}
+     * @param cheapest whether every wave took its family's cheapest setting: the image is past the
+     *     target at the least the render traces, so a lower target would cost no less
      */
     public record Quality(double target, String policy, String waves, double estimate, double lower, double upper,
-                          double confidence, long drawn, long traced, boolean met) {
+                          double confidence, long drawn, long traced, boolean met, boolean cheapest) {
     }
 
     /**

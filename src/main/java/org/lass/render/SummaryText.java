@@ -157,6 +157,10 @@ public final class SummaryText {
             summary.add("quality met", q.met() ? String.format(Locale.ROOT, "yes, with %.0f%% confidence", 100 * q.confidence())
                 : q.estimate() >= q.target() ? String.format(Locale.ROOT, "by the estimate, but not with %.0f%% confidence",
                 100 * q.confidence()) : "no: the estimate is under the target");
+            if (q.cheapest()) {
+                summary.add("quality note", "every wave took the cheapest setting of its family, so the image lies"
+                    + " above the target at the least this render traces: a lower target would cost no less");
+            }
         }
         RenderResult.Cost cost = l.cost();
         if (cost != null) {

@@ -8,8 +8,13 @@ package org.lass.sampling;
  * prediction of its error with what the image itself shows.
  */
 public interface WaveControl {
-    /** Shares of the buckets in each wave: the first waves small, so the last decides with most known. */
-    double[] WAVES = {0.125, 0.125, 0.25, 0.5};
+    /**
+     * Shares of the buckets in each wave. The first waves are small, so a family the patches misjudge
+     * costs little; the last are small too, because a wave's own error departs from its prediction by
+     * about a decibel (its buckets are a sample of the image), and what the last wave departs by is
+     * never corrected: it moves the image by that wave's share.
+     */
+    double[] WAVES = {0.125, 0.125, 0.25, 0.25, 0.125, 0.0625, 0.0625};
 
     /**
      * The policy of wave {@code wave}.

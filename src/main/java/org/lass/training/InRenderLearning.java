@@ -367,6 +367,8 @@ public final class InRenderLearning implements Learner {
         private double predictedDone;
         private long pixelsDone;
         private double lastPerPixel;
+        /** Whether every wave so far took the family's cheapest setting. */
+        private boolean cheapest = true;
         private final StringBuilder log = new StringBuilder();
 
         /**
@@ -417,6 +419,7 @@ public final class InRenderLearning implements Learner {
             double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
             PolicyFactory chosen;
             QualityMatch.Search found = match.search(replayed, c -> r * perPixel(c) <= allowed, s);
+            cheapest &= found.reached() && found.at() == 1;
             if (!found.reached()) {
                 lastPerPixel = 0;
                 chosen = s2 -> new org.lass.sampling.FullPolicy();
@@ -440,5 +443,13 @@ public final class InRenderLearning implements Learner {
     /** What the waves of a render to a quality chose, in order, or null. */
     public String waveLog() {
         return aim == null ? null : aim.log.toString();
+    }
+
+    /**
+     * Whether every wave of a render to a quality took its family's cheapest setting (the image is
+     * past the target at the least the family traces), or null when it rendered no waves.
+     */
+    public Boolean wavesAtCheapest() {
+        return aim == null ? null : aim.cheapest;
     }
 }

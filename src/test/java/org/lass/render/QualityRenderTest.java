@@ -17,7 +17,8 @@ import org.lass.testkit.ProjectDir;
 /**
  * {@code render --quality DB}: a small render asked for 40 dB lands within half a decibel of it
  * against the full-depth render (the issue's bound) and its own estimate's interval holds the PSNR
- * measured; a target no policy short of full depth reaches is said not to be met; bad targets and
+ * measured; a target no policy short of full depth reaches is said not to be met, and one under what
+ * the cheapest setting gives is said to be exceeded; bad targets and
  * combinations are usage errors.
  */
 class QualityRenderTest {
@@ -49,6 +50,7 @@ class QualityRenderTest {
         assertTrue(q.lower() <= measured && measured <= q.upper(), q + " against " + measured);
         assertEquals(40, q.target());
         assertFalse(q.waves().isEmpty(), "the buckets render in waves");
+        assertFalse(q.cheapest(), "40 dB costs more than the cheapest setting here: " + q);
         // Fewer samples than refining everything: the target is met, not exceeded at full depth's price.
         assertTrue(run.result().lass().gridSamplesPerPixel() < 15, run.out());
     }
@@ -60,6 +62,16 @@ class QualityRenderTest {
         assertFalse(q.met(), q.toString());
         assertTrue(q.estimate() < 100 && run.error().psnr() < 100, q + " / " + run.error().psnr());
         assertTrue(run.out().contains("quality met:           no"), run.out());
+    }
+
+    @Test
+    void aTargetUnderTheCheapestSettingsQualityIsSaidToBeExceeded() {
+        CliRun run = quality("15");
+        RenderResult.Quality q = run.session().learning().quality();
+        assertTrue(q.cheapest() && q.met(), q.toString());
+        // The cheapest setting still traces every pixel's coarse samples: far above 15 dB.
+        assertTrue(run.error().psnr() > 25 && q.lower() > 25, q + " / " + run.error().psnr());
+        assertTrue(run.out().contains("quality note:          every wave took the cheapest setting"), run.out());
     }
 
     @ParameterizedTest
