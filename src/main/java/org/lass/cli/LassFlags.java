@@ -2,7 +2,12 @@ package org.lass.cli;
 
 import java.nio.file.Path;
 import org.lass.features.FeatureSet;
-import org.lass.features.LabelKind;
+import org.lass.flags.Converters;
+import org.lass.flags.CutoffFlag;
+import org.lass.flags.LabelFlags;
+import org.lass.flags.PolicyFlags;
+import org.lass.flags.ReferenceFlag;
+import org.lass.flags.TrainingFlags;
 import org.lass.model.ModelTarget;
 import org.lass.render.Backend;
 import org.lass.render.LabelSettings;
@@ -11,62 +16,35 @@ import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
 import org.lass.render.TrainingSettings;
 import org.lass.render.UsageException;
-import org.lass.sampling.Policies;
-import org.lass.training.Balance;
 import org.lass.training.RenderDefaults;
 import picocli.CommandLine.ArgGroup;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
  * lass's own flags of {@code lass render}: which refine policy, training, adaptive rendering with a
- * model, heatmaps and error against a reference. Sunflow's flags live in {@link RenderFlags}.
+ * model, heatmaps and error against a reference. Sunflow's flags live in {@link RenderFlags}. The
+ * flags other commands take too are the shared mixins of {@code org.lass.flags} ({@link PolicyFlags},
+ * {@link LabelFlags}, {@link TrainingFlags}, {@link CutoffFlag}, {@link ReferenceFlag}), each
+ * declared there once; this class holds render's own and the translation into a {@link RenderJob}.
  */
 public final class LassFlags {
     /** How the render decides: a built-in policy, training, a model, or learning in the render; at most one. */
     @ArgGroup(exclusive = true, multiplicity = "0..1")
-    Mode mode = new Mode();
+    PolicyFlags mode = new PolicyFlags();
 
-    static final class Mode {
-        @Option(names = "--policy", paramLabel = "NAME", converter = Converters.Policy.class,
-            description = "Render with lass's sampler and this refine policy: full, contrast or oracle. "
-                + "Default: Sunflow's own sampler (or -sampler).")
-        Policies policy;
-
-        @Option(names = "--train", paramLabel = "MODEL",
-            description = "Render at full depth, stream one instance per node into ARFF, train a classifier and write "
-                + "MODEL (with its report MODEL.json).")
-        Path train;
-
-        @Option(names = "--adaptive", paramLabel = "MODEL",
-            description = "Render with the learned policy of a lass model file (or a Weka .model with --arff's header).")
-        Path adaptive;
-
-        @Option(names = "--learn",
-            description = "Learn inside the render: a share of the buckets (a lattice over the image) at full depth, "
-                + "a fixed-parameter model trained on their nodes in memory, then the other buckets with it.")
-        boolean learn;
-    }
-
-    @Option(names = "--threshold", paramLabel = "T",
-        description = "Label threshold: the oracle's, and the training label's (summed RGB change). Default: "
-            + RenderDefaults.THRESHOLD + " (" + RenderDefaults.LEARN_THRESHOLD + " with --learn).")
-    Double threshold;
+    /** --threshold and --label, shared with the preview. */
+    @Mixin
+    LabelFlags labels = new LabelFlags();
 
     @Option(names = "--level-scale", paramLabel = "F",
         description = "Label threshold's factor per level: a node at level k needs refinement when its score exceeds "
             + "T*F^k (1: the paper's one threshold; 2: Sunflow's doubling per level). Default: 2.")
     Double levelScale;
 
-    @Option(names = "--label", paramLabel = "KIND", converter = Converters.Label.class,
-        description = "Label: mean (the paper's: change of the node's mean colour) or mse (mean squared change "
-            + "of its fill). Default: mean.")
-    LabelKind label;
-
-    @Option(names = "--classifier", paramLabel = "SPEC",
-        description = "With --train or --learn: j48, nb, reptree, rf, boost (class or score), m5p (score), or "
-            + "'weka.classifiers.CLASS OPTIONS'. Default: " + RenderDefaults.TRAIN_CLASSIFIER + " with --train (fixed"
-            + " -C 0.25 -M 25 unless --select), " + RenderDefaults.LEARN_CLASSIFIER + " (-M 20) with --learn.")
-    String classifier;
+    /** --classifier, --arff, --folds, --seed, --balance, --max-instances, --select, shared with lass train. */
+    @Mixin
+    TrainingFlags training = new TrainingFlags();
 
     @Option(names = "--target", paramLabel = "WHAT", converter = Converters.Target.class,
         description = "With --train or --learn: what the model predicts, class (refine yes/no) or score (the label score, a "
@@ -77,37 +55,6 @@ public final class LassFlags {
         description = "With --train or --learn: paper (level and corner colours), extended (plus instance, shader, "
             + "normals, contrast, alpha) or context (plus the neighbourhood). Default: context.")
     FeatureSet features;
-
-    @Option(names = "--arff", paramLabel = "FILE",
-        description = "With --train: keep the training instances in FILE (.arff or .arff.gz). Default: a temporary file.")
-    Path arff;
-
-    @Option(names = "--folds", paramLabel = "K", defaultValue = "" + RenderDefaults.FOLDS,
-        description = "With --train: cross-validation folds. Default: ${DEFAULT-VALUE}.")
-    int folds;
-
-    @Option(names = "--seed", paramLabel = "S", defaultValue = "1",
-        description = "With --train or --learn: seed of cross-validation and subsampling. Default: ${DEFAULT-VALUE}.")
-    long seed;
-
-    @Option(names = "--balance", paramLabel = "HOW", defaultValue = "weight", converter = Converters.BalanceName.class,
-        description = "With --train or --learn: class balance, none, weight (instance weights), cost (Weka's cost-sensitive "
-            + "wrapper; class target) or error (weights by the squared error a skipped node leaves; score target). "
-            + "Default: ${DEFAULT-VALUE}.")
-    Balance balance;
-
-    @Option(names = "--max-instances", paramLabel = "N",
-        description = "With --train or --learn: most instances Weka loads (all positives, a weighted sample of "
-            + "negatives). Default: " + RenderDefaults.TRAIN_MAX_INSTANCES + " (--train), "
-            + RenderDefaults.LEARN_MAX_INSTANCES + " (--learn).")
-    Integer maxInstances;
-
-    @Option(names = "--select", description = "With --train and a plain j48: choose pruning confidence and leaf size by "
-        + "cross-validation (the smallest tree within 0.2 F1 points of the best) instead of the fixed -C 0.25 -M 25.")
-    boolean select;
-
-    @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")
-    boolean noSelect;
 
     @Option(names = "--learn-share", paramLabel = "F",
         description = "With --learn (or --adaptive --match): share of the image's pixels traced at full depth first, in "
@@ -133,13 +80,9 @@ public final class LassFlags {
         description = "With --learn: write the trained model (a lass model file, for --adaptive).")
     Path saveModel;
 
-    @Option(names = "--cutoff", paramLabel = "P",
-        description = "With --adaptive or --learn: refine when the model's probability of refine is at least P "
-            + "(default: the model's own, else " + RenderDefaults.CUTOFF + "; with --learn the one whose error on the held-out patches"
-            + " matches Sunflow's contrast rule at the render's -contrast, with fewest samples); "
-            + "for a model of the label score, when the predicted score is at least P*F^level (default: the model's "
-            + "label threshold T and level scale F).")
-    Double cutoff;
+    /** --cutoff, shared with the preview and lass train. */
+    @Mixin
+    CutoffFlag cutoffFlag = new CutoffFlag();
 
     @Option(names = "--backend", paramLabel = "NAME", defaultValue = "auto", converter = Converters.BackendName.class,
         description = "With --adaptive or --learn: auto (Janino-compiled for J48, REPTree, random forests and boosted REPTrees, Weka "
@@ -150,10 +93,9 @@ public final class LassFlags {
         description = "Write primary samples per pixel as a colour-mapped PNG with a legend (uses lass's sampler).")
     Path heatmap;
 
-    @Option(names = "--reference", paramLabel = "FILE",
-        description = "Compare the render with this image (PNG): RMSE, PSNR, largest pixel error, visible errors. With "
-            + "-anim, a # in its name is the frame number, as in -o's.")
-    Path reference;
+    /** --reference, shared with the preview. */
+    @Mixin
+    ReferenceFlag referenceFlag = new ReferenceFlag();
 
     @Option(names = "--preview", description = "Show the render in a live preview window.")
     boolean preview;
@@ -165,7 +107,8 @@ public final class LassFlags {
      * as before; values are checked when the job runs.
      */
     RenderJob toJob(RenderFlags sunflow) {
-        Mode m = mode;
+        PolicyFlags m = mode;
+        Double cutoff = cutoffFlag.cutoff;
         if (quality != null && (m.policy != null || m.train != null)) {
             throw new UsageException("--quality learns or matches a model: use it alone, with --learn or with --adaptive"
                 + " MODEL, not with --" + (m.policy != null ? "policy" : "train"));
@@ -197,16 +140,17 @@ public final class LassFlags {
             policy = matching ? new PolicyChoice.Match(m.adaptive, learnShare, backend, quality)
                 : new PolicyChoice.Learned(m.adaptive, cutoff, backend);
         } else if (m.policy != null) {
-            policy = new PolicyChoice.BuiltIn(m.policy);
+            policy = new PolicyChoice.BuiltIn(m.policy.requireBuiltIn());
         } else {
             policy = new PolicyChoice.Stock();
         }
         int[] a = sunflow.anim;
         RenderJob.Frames frames = a == null ? null : new RenderJob.Frames(a[a.length - 2], a[a.length - 1]);
         return new RenderJob(sunflow.scene, frames, sunflow.toImageSettings(), policy,
-            new LabelSettings(label, threshold, levelScale),
-            new TrainingSettings(classifier, folds, seed, balance, maxInstances, select && !noSelect, target, features),
-            new Outputs(sunflow.output, heatmap, reference, saveModel, arff));
+            new LabelSettings(labels.label, labels.threshold, levelScale),
+            new TrainingSettings(training.classifier, training.folds, training.seed, training.balance,
+                training.maxInstances, training.selecting(), target, features),
+            new Outputs(sunflow.output, heatmap, referenceFlag.reference, saveModel, training.arff));
     }
 
     /** Whether any flag needs lass's own sampler. */

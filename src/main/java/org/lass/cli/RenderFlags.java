@@ -2,23 +2,24 @@ package org.lass.cli;
 
 import java.nio.file.Path;
 
+import org.lass.flags.ImageFlags;
 import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
  * The flags of {@code lass render}: Sunflow's own command-line flags with the same names and
- * meanings, plus a few of lass's. This is the render command's one option block; new flags (for
- * lass's sampler policies) go here, and {@link #samplerName()} is the one place that decides
- * which image sampler renders.
+ * meanings, plus a few of lass's. The image flags the preview takes too are {@link ImageFlags},
+ * mixed in here; {@link #samplerName()} is the one place that decides which image sampler renders.
  */
 public final class RenderFlags {
     /** Scene-default marker used in help texts. */
-    static final String SCENE_DEFAULT = "Default: the scene's value";
+    static final String SCENE_DEFAULT = ImageFlags.SCENE_DEFAULT;
 
     @Parameters(index = "0", paramLabel = "SCENE", description = "Scene file: .sc, .sca, .scb or .java.")
     Path scene;
@@ -27,18 +28,9 @@ public final class RenderFlags {
             description = "Write the image to FILE (.png, .hdr, .exr, .tga, .igi), atomically. Default: no file.")
     Path output;
 
-    @Option(names = "-aa", arity = "2", paramLabel = "MIN MAX", hideParamSyntax = true,
-            description = "Anti-aliasing depths: MIN coarsest, MAX finest (-4..5; 2^D subpixels per pixel side). "
-                    + SCENE_DEFAULT + " (Sunflow: 0 0).")
-    int[] antiAliasing;
-
-    @Option(names = "-resolution", arity = "2", paramLabel = "W H", hideParamSyntax = true,
-            description = "Image width and height in pixels (1..16384). " + SCENE_DEFAULT + " (Sunflow: 640 480).")
-    int[] resolution;
-
-    @Option(names = "-threads", paramLabel = "N",
-            description = "Render threads, 0 for one per core. " + SCENE_DEFAULT + " (Sunflow: 0).")
-    Integer threads;
+    /** -aa, -resolution, -threads and -v, shared with the preview. */
+    @Mixin
+    ImageFlags image = new ImageFlags();
 
     @Option(names = "-sampler", paramLabel = "NAME",
             description = "Image sampler (bucket, ipr, fast, multipass...). " + SCENE_DEFAULT + " (Sunflow: bucket).")
@@ -120,11 +112,6 @@ public final class RenderFlags {
     @Option(names = "-buildonly", description = "Load and build the scene, do not render. Default: ${DEFAULT-VALUE}.")
     boolean buildOnly;
 
-    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "2",
-            description = "Sunflow log verbosity: 0 none, 1 errors, 2 warnings, 3 info, 4 details (and stack traces)."
-                    + " Default: ${DEFAULT-VALUE}.")
-    int verbosity;
-
     @Option(names = "-progress", description = "Show a progress bar on standard error even when it is not a terminal."
             + " Default: ${DEFAULT-VALUE} (shown on terminals only).")
     boolean progress;
@@ -147,10 +134,12 @@ public final class RenderFlags {
 
     /** The image settings these flags ask for; a repeated flag's last value wins, as in Sunflow. */
     ImageSettings toImageSettings() {
-        Integer width = resolution == null ? null : resolution[resolution.length - 2];
-        Integer height = resolution == null ? null : resolution[resolution.length - 1];
-        Integer aaMin = antiAliasing == null ? null : antiAliasing[antiAliasing.length - 2];
-        Integer aaMax = antiAliasing == null ? null : antiAliasing[antiAliasing.length - 1];
+        int[] size = image.size();
+        int[] depths = image.depths();
+        Integer width = size == null ? null : size[0];
+        Integer height = size == null ? null : size[1];
+        Integer aaMin = depths == null ? null : depths[0];
+        Integer aaMax = depths == null ? null : depths[1];
         String samplerName = samplerName();
         Integer bucketSize = bucket == null ? null : parseBucketSize(bucket[bucket.length - 2]);
         String bucketOrder = bucket == null ? null : bucket[bucket.length - 1];
@@ -159,9 +148,9 @@ public final class RenderFlags {
         }
         Boolean low = highPriority || lowPriority ? !highPriority : null;
         QuickShader quick = quickShader();
-        return new ImageSettings(width, height, aaMin, aaMax, threads, samplerName, filter, contrast, samples, bucketSize,
+        return new ImageSettings(width, height, aaMin, aaMax, image.threads, samplerName, filter, contrast, samples, bucketSize,
             bucketOrder, low, showAntiAliasing, noGlobalIllumination, noCaustics, pathGiSamples, quick,
-            quickAmbientOcclusion == null ? 0 : quickAmbientOcclusion, verbosity, progress, buildOnly);
+            quickAmbientOcclusion == null ? 0 : quickAmbientOcclusion, image.verbosity, progress, buildOnly);
     }
 
     private QuickShader quickShader() {

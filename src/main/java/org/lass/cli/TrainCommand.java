@@ -5,18 +5,20 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
+import org.lass.flags.CutoffFlag;
+import org.lass.flags.TrainingFlags;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
 import org.lass.render.Checks;
 import org.lass.render.Io;
 import org.lass.render.UsageException;
 import org.lass.training.ArffSet;
-import org.lass.training.Balance;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -25,7 +27,8 @@ import picocli.CommandLine.Parameters;
  * Explorer) or from several, one model of several scenes (each scene an even share of the instances
  * and an equal share of the weight, see {@link ArffSet}); a plain fit unless {@code --report} asks
  * for cross-validated figures. {@code lass train --import FILE.model --arff ARFF -o MODEL} wraps a model the Weka GUI
- * saved from a lass ARFF into a lass model file.
+ * saved from a lass ARFF into a lass model file. The training flags are render {@code --train}'s
+ * ({@link TrainingFlags}, {@link CutoffFlag}): same names, texts, defaults and rules.
  */
 @Command(name = "train", mixinStandardHelpOptions = true, separator = " ", sortOptions = false,
     description = "Train a refine classifier from lass ARFFs (several: one model of all their scenes), or import a model"
@@ -38,49 +41,20 @@ public final class TrainCommand implements Callable<Integer> {
     @Option(names = {"-o", "--output"}, paramLabel = "MODEL", required = true, description = "Model file to write (its report goes to MODEL.json).")
     Path output;
 
-    @Option(names = "--classifier", paramLabel = "SPEC", defaultValue = RenderDefaults.TRAIN_CLASSIFIER,
-        description = "j48, nb, reptree, rf, boost (class or score ARFF), m5p (score ARFF), or "
-            + "'weka.classifiers.CLASS OPTIONS'. Default: ${DEFAULT-VALUE}.")
-    String classifier;
+    /** --classifier, --arff, --folds, --seed, --balance, --max-instances, --select: render --train's own flags. */
+    @Mixin
+    TrainingFlags training = new TrainingFlags();
 
     @Option(names = "--report", description = "Cross-validate the model and put the figures in the report (and MODEL.json);"
         + " without it training is a plain fit.")
     boolean report;
 
-    @Option(names = "--folds", paramLabel = "K", defaultValue = "10", description = "With --report: cross-validation folds. "
-        + "Default: ${DEFAULT-VALUE}.")
-    int folds;
-
-    @Option(names = "--seed", paramLabel = "S", defaultValue = "1", description = "Seed. Default: ${DEFAULT-VALUE}.")
-    long seed;
-
-    @Option(names = "--balance", paramLabel = "HOW", defaultValue = "weight", converter = Converters.BalanceName.class,
-        description = "none, weight, cost (class ARFF) or error (score ARFF: weights by the squared error a skipped "
-            + "node leaves). Default: ${DEFAULT-VALUE}.")
-    Balance balance;
-
-    @Option(names = "--max-instances", paramLabel = "N", defaultValue = "" + RenderDefaults.TRAIN_MAX_INSTANCES,
-        description = "Most instances loaded (all positives, weighted negatives), split evenly over the ARFFs. "
-            + "Default: ${DEFAULT-VALUE}.")
-    int maxInstances;
-
-    @Option(names = "--select", description = "For a plain j48: choose pruning confidence and leaf size by cross-validation "
-        + "(the smallest tree within 0.2 F1 points of the best) instead of the fixed -C 0.25 -M 25; its report has "
-        + "the cross-validated figures.")
-    boolean select;
-
-    @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")
-    boolean noSelect;
-
-    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "" + RenderDefaults.CUTOFF,
-        description = "With --report: cutoff of the headline cross-validation figures. Default: ${DEFAULT-VALUE}.")
-    double cutoff;
+    /** --cutoff, as render's: with --report, the headline figures' cutoff. */
+    @Mixin
+    CutoffFlag cutoffFlag = new CutoffFlag();
 
     @Option(names = "--import", paramLabel = "FILE.model", description = "A model saved by the Weka Explorer; needs --arff.")
     Path importModel;
-
-    @Option(names = "--arff", paramLabel = "ARFF", description = "With --import: the lass ARFF the Weka model was trained on.")
-    Path importArff;
 
     private final Io io;
 
@@ -90,7 +64,12 @@ public final class TrainCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
+        // The flags' values first, by render's rules, so a bad value reads the same from both commands.
+        double cutoff = cutoffFlag.orElse(RenderDefaults.CUTOFF);
+        Checks.requireTrainingCutoff(cutoff);
+        int maxInstances = training.maxInstancesOr(RenderDefaults.TRAIN_MAX_INSTANCES);
         Checks.requireWritableTarget(output, "-o");
+        Path importArff = training.arff;
         if (importModel != null) {
             if (arffs != null && !arffs.isEmpty()) {
                 throw new UsageException("--import takes its ARFF through --arff, not as a parameter");
@@ -105,6 +84,10 @@ public final class TrainCommand implements Callable<Integer> {
         }
         if (arffs == null || arffs.isEmpty()) {
             throw new UsageException("train needs an ARFF file (or --import FILE.model --arff ARFF)");
+        }
+        if (importArff != null) {
+            throw new UsageException("--arff names the ARFF of a Weka model (--import FILE.model); give training ARFFs as"
+                + " parameters");
         }
         for (Path arff : arffs) {
             if (!Files.isRegularFile(arff)) {
@@ -124,9 +107,8 @@ public final class TrainCommand implements Callable<Integer> {
         }
         // The ARFF's header says what the model predicts (class or score); options are checked against it.
         ModelTarget target = ArffSample.targetOf(arffs.get(0));
-        boolean selecting = select && !noSelect;
-        TrainerOptions opts = Checks.trainerOptions(classifier, folds, seed, maxInstances, balance, selecting, cutoff,
-            target);
+        TrainerOptions opts = Checks.trainerOptions(training.classifierOr(RenderDefaults.TRAIN_CLASSIFIER), training.folds,
+            training.seed, maxInstances, training.balance, training.selecting(), cutoff, target);
         opts.crossValidate = report;
         TrainingResult result = Trainer.trainFromArffs(arffs, output, opts, null);
         io.out().print(result.report().toText());

@@ -7,21 +7,34 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.lass.features.LabelKind;
+import org.lass.flags.CutoffFlag;
+import org.lass.flags.ImageFlags;
+import org.lass.flags.LabelFlags;
+import org.lass.flags.PolicyFlags;
+import org.lass.flags.PolicyName;
+import org.lass.flags.ReferenceFlag;
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
 import org.lass.model.ModelFile;
+import org.lass.render.Checks;
+import org.lass.render.ImageSettings;
+import org.lass.render.UsageException;
 import org.lass.scene.SunflowLog;
+import org.lass.training.RenderDefaults;
 
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Option;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 
 /**
  * {@code lass preview [SCENE] [flags]}: opens the preview window and renders the scene in it.
  * Every flag is checked, and the model and reference are read, before the window opens, so bad
- * input is a one-line error. The command returns when the window is closed.
+ * input is a one-line error. The command returns when the window is closed. Its flags are
+ * render's (the mixins of {@code org.lass.flags}), checked by render's rules with render's
+ * messages; it takes a subset of them, and {@code --policy} also takes the preview's two names
+ * ({@link PolicyName#IPR}, {@link PolicyName#LEARN}).
  *
  * <p>This class touches no AWT or Swing class until {@link #call()} runs, so registering it in
  * the command line costs nothing when the preview is not used.
@@ -35,62 +48,25 @@ public final class PreviewCommand implements Callable<Integer> {
             description = "Scene file (.sc, .sca, .scb or .java) to render at once. Default: none, open one in the window.")
     Path scene;
 
+    /** At most one of --policy, --train, --adaptive, --learn: render's group, with the preview's extra names. */
     @ArgGroup(exclusive = true, multiplicity = "0..1")
     PolicyFlags policy = new PolicyFlags();
 
-    /** The three ways to pick the refine policy; at most one. */
-    static final class PolicyFlags {
-        @Option(names = "--adaptive", paramLabel = "MODEL",
-                description = "Render with the learned policy of this model file.")
-        Path adaptive;
+    /** -aa, -resolution, -threads and -v, as render takes them. */
+    @Mixin
+    ImageFlags image = new ImageFlags();
 
-        @Option(names = "--train", paramLabel = "MODEL",
-                description = "Show the training pass (the full policy); training itself runs from the command line:"
-                        + " ./lass render SCENE --train MODEL.")
-        Path train;
+    /** --reference, as render's. */
+    @Mixin
+    ReferenceFlag referenceFlag = new ReferenceFlag();
 
-        @Option(names = "--policy", paramLabel = "NAME",
-                description = "Built-in policy: full, contrast or oracle; or ipr (Sunflow's progressive sampler)."
-                        + " Default: contrast.")
-        String name;
+    /** --threshold and --label, as render's. */
+    @Mixin
+    LabelFlags labels = new LabelFlags();
 
-        @Option(names = "--learn", description = "Show render --learn's two phases: a share of the buckets at full"
-                + " depth, training, then the other buckets with the learned model (render --learn's defaults and"
-                + " bytes).")
-        boolean learn;
-    }
-
-    @Option(names = "-aa", arity = "2", paramLabel = "MIN MAX", hideParamSyntax = true,
-            description = "Anti-aliasing depths: MIN coarsest, MAX finest (-4..5). Default: the scene's value.")
-    int[] antiAliasing;
-
-    @Option(names = "-resolution", arity = "2", paramLabel = "W H", hideParamSyntax = true,
-            description = "Image width and height in pixels. Default: the scene's value.")
-    int[] resolution;
-
-    @Option(names = "-threads", paramLabel = "N",
-            description = "Render threads, 0 for one per core. Default: the scene's value.")
-    Integer threads;
-
-    @Option(names = "--reference", paramLabel = "FILE",
-            description = "Reference image (PNG) of the same size: enables the error view and PSNR. Default: none.")
-    Path reference;
-
-    @Option(names = "--label", paramLabel = "KIND", defaultValue = "mean",
-            description = "Label of the oracle policy: mean or mse. Default: ${DEFAULT-VALUE}.")
-    String label;
-
-    @Option(names = "--threshold", paramLabel = "T", defaultValue = "" + org.lass.training.RenderDefaults.THRESHOLD,
-            description = "Label threshold of the oracle policy (summed |RGB| difference). Default: ${DEFAULT-VALUE}.")
-    double threshold;
-
-    @Option(names = "--cutoff", paramLabel = "P", defaultValue = "" + org.lass.training.RenderDefaults.CUTOFF,
-            description = "Probability of refine at or above which the learned policy refines. Default: ${DEFAULT-VALUE}.")
-    double cutoff;
-
-    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "2",
-            description = "Sunflow log verbosity: 0 none, 1 errors, 2 warnings, 3 info, 4 details. Default: ${DEFAULT-VALUE}.")
-    int verbosity;
+    /** --cutoff, as render's. */
+    @Mixin
+    CutoffFlag cutoffFlag = new CutoffFlag();
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
@@ -110,9 +86,9 @@ public final class PreviewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         PreparedPreview prepared = prepare();
-        SunflowLog.install().verbosity(verbosity).stream(err);
+        SunflowLog.install().verbosity(image.verbosity).stream(err);
         PreviewWindow window = PreviewWindow.open(prepared.request(), prepared.template(), prepared.reference(),
-                reference == null ? null : reference.toString());
+                reference() == null ? null : reference().toString());
         window.awaitClosed();
         return 0;
     }
@@ -128,57 +104,52 @@ public final class PreviewCommand implements Callable<Integer> {
      * @throws IOException when the model or the reference cannot be read
      */
     PreparedPreview prepare() throws IOException {
-        if (verbosity < 0 || verbosity > 4) {
-            throw usage("-v must be 0..4, got " + verbosity);
-        }
-        labelKind();
-        if (PolicyChoice.thresholdProblem(threshold) != null) {
-            throw usage(PolicyChoice.thresholdProblem(threshold));
-        }
-        if (PolicyChoice.cutoffProblem(cutoff) != null) {
-            throw usage(PolicyChoice.cutoffProblem(cutoff));
-        }
-        if (resolution != null && (resolution[0] < 1 || resolution[1] < 1)) {
-            throw usage("-resolution must be positive, got " + resolution[0] + " " + resolution[1]);
-        }
-        if (antiAliasing != null && antiAliasing[0] > antiAliasing[1]) {
-            throw usage("-aa: MIN " + antiAliasing[0] + " is above MAX " + antiAliasing[1]);
-        }
-        if (threads != null && threads < 0) {
-            throw usage("-threads must be >= 0, got " + threads);
-        }
-        if (scene != null && !Files.isRegularFile(scene)) {
-            throw usage("scene file not found: " + scene);
-        }
-        PolicyChoice choice;
+        PreviewRequest template;
         try {
-            if (policy != null && policy.adaptive != null) {
-                ModelFile model = ModelFile.load(policy.adaptive);
-                choice = PolicyChoice.learned(model, cutoff);
-            } else if (policy != null && (policy.learn || PolicyChoice.LEARN.equals(policy.name))) {
-                choice = PolicyChoice.learn();
-            } else if (policy != null && policy.train != null) {
-                choice = PolicyChoice.training(policy.train, threshold);
-            } else {
-                choice = PolicyChoice.named(policy != null && policy.name != null ? policy.name : "contrast", threshold,
-                        labelKind());
-            }
-        } catch (IllegalArgumentException e) {
+            template = checkedRequest();
+        } catch (UsageException | IllegalArgumentException e) {
+            // Render's exceptions (a RenderOptionException is an IllegalArgumentException) with render's messages.
             throw usage(e.getMessage());
         }
-        ImageBuffer referenceImage = reference == null ? null : ImageIo.readBuffer(reference);
-        PreviewRequest template = new PreviewRequest(scene, choice, resolution,
-                antiAliasing, threads);
+        ImageBuffer referenceImage = reference() == null ? null : ImageIo.readBuffer(reference());
         PreviewRequest first = scene == null ? null : template;
         return new PreparedPreview(first, template, referenceImage);
     }
 
-    private LabelKind labelKind() {
-        try {
-            return LabelKind.parse(label);
-        } catch (IllegalArgumentException e) {
-            throw usage(e.getMessage());
+    /** The request the flags ask for, every value checked by render's rule for it; loads the model. */
+    private PreviewRequest checkedRequest() throws IOException {
+        ImageSettings settings = image.checked();
+        Double threshold = labels.threshold;
+        Checks.requireThreshold(threshold);
+        Double cutoff = cutoffFlag.cutoff;
+        if (cutoff != null) {
+            // The preview's learned policy reads the model's P(refine); a score model's cutoff is render's only.
+            Checks.requireProbabilityCutoff(cutoff);
         }
+        if (scene != null && !Files.isRegularFile(scene)) {
+            throw usage("scene file not found: " + scene);
+        }
+        double t = threshold == null ? RenderDefaults.THRESHOLD : threshold;
+        LabelKind label = labels.labelOrDefault();
+        PolicyName name = policy == null ? null : policy.policy;
+        PolicyChoice choice;
+        if (policy != null && policy.adaptive != null) {
+            ModelFile model = ModelFile.load(policy.adaptive);
+            choice = PolicyChoice.learned(model, cutoffFlag.orElse(RenderDefaults.CUTOFF));
+        } else if (policy != null && (policy.learn || name == PolicyName.LEARN)) {
+            choice = PolicyChoice.learn();
+        } else if (policy != null && policy.train != null) {
+            choice = PolicyChoice.training(policy.train, t);
+        } else if (name == PolicyName.IPR) {
+            choice = PolicyChoice.ipr();
+        } else {
+            choice = PolicyChoice.named(name == null ? "contrast" : name.builtIn().id(), t, label);
+        }
+        return new PreviewRequest(scene, choice, image.size(), image.depths(), settings.threads());
+    }
+
+    private Path reference() {
+        return referenceFlag.reference;
     }
 
     private CommandLine.ParameterException usage(String message) {

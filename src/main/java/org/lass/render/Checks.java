@@ -49,6 +49,37 @@ public final class Checks {
         return opts;
     }
 
+    /** {@code --threshold}'s rule in every command: a finite number at least 0. */
+    public static void requireThreshold(Double threshold) {
+        if (threshold != null && (!(threshold >= 0) || Double.isInfinite(threshold))) {
+            throw new UsageException("--threshold must be a finite number >= 0, got " + threshold);
+        }
+    }
+
+    /** {@code --cutoff}'s rule in every command: a finite number at least 0 (a score model's may exceed 1). */
+    public static void requireCutoff(Double cutoff) {
+        if (cutoff != null && !(cutoff >= 0 && cutoff < Double.POSITIVE_INFINITY)) {
+            throw new UsageException("--cutoff must be a finite number >= 0, got " + cutoff);
+        }
+    }
+
+    /** {@code --cutoff} of a model of P(refine): also at most 1. */
+    public static void requireProbabilityCutoff(double cutoff) {
+        requireCutoff(cutoff);
+        if (cutoff > 1) {
+            throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+        }
+    }
+
+    /** {@code --cutoff} of a training report's headline figures ({@code render --train}, {@code lass train}): in (0, 1). */
+    public static void requireTrainingCutoff(double cutoff) {
+        requireCutoff(cutoff);
+        if (!(cutoff > 0 && cutoff < 1)) {
+            throw new UsageException("--cutoff must be in (0, 1) for a training report (--train, lass train), got "
+                + cutoff);
+        }
+    }
+
     interface Check<T> {
         T get();
     }

@@ -28,9 +28,14 @@ public record ImageSettings(Integer width, Integer height, Integer aaMin, Intege
     implements Serializable {
     private static final long serialVersionUID = 1L;
 
+    /** Sunflow's log verbosity when none is given: warnings. */
+    public static final int DEFAULT_VERBOSITY = 2;
+    /** Sunflow's most detailed log level. */
+    public static final int MAX_VERBOSITY = 4;
+
     /** The scene's own settings, Sunflow's log at warnings. */
     public static final ImageSettings SCENE = new ImageSettings(null, null, null, null, null, null, null, null, null,
-        null, null, null, false, false, false, null, null, 0, 2, false, false);
+        null, null, null, false, false, false, null, null, 0, DEFAULT_VERBOSITY, false, false);
 
     public ImageSettings {
         if ((width == null) != (height == null) || (aaMin == null) != (aaMax == null)
@@ -39,6 +44,9 @@ public record ImageSettings(Integer width, Integer height, Integer aaMin, Intege
         }
         if (noGlobalIllumination && pathGiSamples != null) {
             throw new UsageException("-nogi and -pathgi contradict each other");
+        }
+        if (verbosity < 0 || verbosity > MAX_VERBOSITY) {
+            throw new UsageException("-v must be 0.." + MAX_VERBOSITY + ", got " + verbosity);
         }
         if (pathGiSamples != null && pathGiSamples < 1) {
             throw new UsageException("-pathgi needs at least 1 sample, got " + pathGiSamples);

@@ -98,23 +98,19 @@ final class JobValues {
         LabelKind label = labels.label() == null ? LabelKind.MEAN : labels.label();
         double threshold = labels.threshold() != null ? labels.threshold() : learnMode ? RenderDefaults.LEARN_THRESHOLD
             : RenderDefaults.THRESHOLD;
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw new UsageException("--threshold must be a finite number >= 0, got " + labels.threshold());
-        }
+        Checks.requireThreshold(threshold);
         double scale = labels.levelScale() == null ? LabelRule.DEFAULT_LEVEL_SCALE : labels.levelScale();
         LabelRule rule = Checks.parse(() -> new LabelRule(label, threshold, scale));
         FeatureSet featureSet = training.features();
         ModelTarget target = ModelTarget.CLASS;
         TrainerOptions trainerOptions = null;
-        if (givenCutoff != null && !(givenCutoff >= 0 && givenCutoff < Double.POSITIVE_INFINITY)) {
-            throw new UsageException("--cutoff must be a finite number >= 0, got " + givenCutoff);
-        }
+        Checks.requireCutoff(givenCutoff);
         if (givenCutoff != null && givenModel == null && trainModel == null && !learnMode) {
             throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
                 + " figures)");
         }
-        if (givenCutoff != null && trainModel != null && givenCutoff > 1) {
-            throw new UsageException("--cutoff must be in [0, 1] with --train, got " + givenCutoff);
+        if (givenCutoff != null && trainModel != null) {
+            Checks.requireTrainingCutoff(givenCutoff);
         }
         double cutoff = givenCutoff != null ? givenCutoff : learnMode ? RenderDefaults.LEARN_CUTOFF : RenderDefaults.CUTOFF;
         if (out.heatmap() != null) {
@@ -135,8 +131,8 @@ final class JobValues {
                 t.balance(), t.selectJ48(), cutoff, target);
         } else if (learnMode) {
             target = t.target() == null ? ModelTarget.CLASS : t.target();
-            if (target == ModelTarget.CLASS && cutoff > 1) {
-                throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+            if (target == ModelTarget.CLASS) {
+                Checks.requireProbabilityCutoff(cutoff);
             }
             if (target == ModelTarget.SCORE && givenCutoff == null) {
                 cutoff = threshold;

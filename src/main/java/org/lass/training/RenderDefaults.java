@@ -35,7 +35,9 @@ public final class RenderDefaults {
     public static final int LEARN_MAX_INSTANCES = 20_000;
     /** REPTree trained twice as fast as J48 and gave the better render. */
     public static final String LEARN_CLASSIFIER = "reptree";
-    public static final Balance BALANCE = Balance.WEIGHT;
+    /** The class balance of every training, by name (a flag's default must be a constant). */
+    public static final String BALANCE_NAME = "weight";
+    public static final Balance BALANCE = Balance.parse(BALANCE_NAME);
     public static final FeatureSet FEATURES = FeatureSet.CONTEXT;
     public static final long SEED = 1;
     /** Cross-validation folds of {@code --train}'s report. */

@@ -44,9 +44,9 @@ class MainTest {
         RenderFlags flags = parse("scene.sc");
         assertEquals(Path.of("scene.sc"), flags.scene);
         assertNull(flags.output);
-        assertNull(flags.antiAliasing);
-        assertNull(flags.resolution);
-        assertNull(flags.threads);
+        assertNull(flags.image.antiAliasing);
+        assertNull(flags.image.resolution);
+        assertNull(flags.image.threads);
         assertNull(flags.sampler);
         assertNull(flags.filter);
         assertNull(flags.contrast);
@@ -58,7 +58,7 @@ class MainTest {
         assertFalse(flags.noGlobalIllumination || flags.noCaustics || flags.buildOnly || flags.progress);
         assertFalse(flags.quickGray || flags.quickNormals || flags.quickUvs || flags.quickId
                 || flags.quickPrims || flags.quickWire);
-        assertEquals(2, flags.verbosity);
+        assertEquals(2, flags.image.verbosity);
         RenderOptions options = flags.toRenderOptions();
         assertNull(options.resolutionX());
         assertNull(options.aaMin());
@@ -93,7 +93,7 @@ class MainTest {
         assertEquals(QuickShader.AMBIENT_OCCLUSION, options.quickShader());
         assertEquals(Boolean.FALSE, options.extraParameters().get("threads.lowPriority"));
         assertEquals(Boolean.TRUE, options.extraParameters().get("aa.display"));
-        assertEquals(3, flags.verbosity);
+        assertEquals(3, flags.image.verbosity);
         assertTrue(flags.progress);
     }
 

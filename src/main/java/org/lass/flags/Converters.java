@@ -1,11 +1,10 @@
-package org.lass.cli;
+package org.lass.flags;
 
 import java.util.function.Function;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.model.ModelTarget;
 import org.lass.render.Backend;
-import org.lass.sampling.Policies;
 import org.lass.training.Balance;
 import picocli.CommandLine.ITypeConverter;
 import picocli.CommandLine.TypeConversionException;
@@ -13,9 +12,10 @@ import picocli.CommandLine.TypeConversionException;
 /**
  * picocli converters for lass's named values: each reads a name with the type's own
  * {@code parse}, so a bad name is a usage error carrying the type's message (which lists the
- * valid names), and help texts keep the lowercase names.
+ * valid names), and help texts keep the lowercase names. Every front end's flag of these types
+ * reads through these, so a bad value gets the same message from each.
  */
-final class Converters {
+public final class Converters {
     private Converters() {
     }
 
@@ -36,38 +36,39 @@ final class Converters {
         }
     }
 
-    static final class Policy extends Named<Policies> {
-        Policy() {
-            super(Policies::parse);
+    /** {@code --policy}: a built-in policy, or a name only the preview takes ({@link PolicyName}). */
+    public static final class Policy extends Named<PolicyName> {
+        public Policy() {
+            super(PolicyName::parse);
         }
     }
 
-    static final class Features extends Named<FeatureSet> {
-        Features() {
+    public static final class Features extends Named<FeatureSet> {
+        public Features() {
             super(FeatureSet::parse);
         }
     }
 
-    static final class Label extends Named<LabelKind> {
-        Label() {
+    public static final class Label extends Named<LabelKind> {
+        public Label() {
             super(LabelKind::parse);
         }
     }
 
-    static final class Target extends Named<ModelTarget> {
-        Target() {
+    public static final class Target extends Named<ModelTarget> {
+        public Target() {
             super(ModelTarget::parse);
         }
     }
 
-    static final class BalanceName extends Named<Balance> {
-        BalanceName() {
+    public static final class BalanceName extends Named<Balance> {
+        public BalanceName() {
             super(Balance::parse);
         }
     }
 
-    static final class BackendName extends Named<Backend> {
-        BackendName() {
+    public static final class BackendName extends Named<Backend> {
+        public BackendName() {
             super(Backend::parse);
         }
     }
