@@ -147,6 +147,68 @@ class MainTest {
         assertOneLineError(run("render", EDGES, "-aa", "3", "1"), 2, "anti-aliasing");
     }
 
+    /**
+     * A flag exists once, with one rule: a bad value of a flag render shares with the preview or with
+     * lass train is refused by each with render's one line, exit code 2, before any window or file.
+     */
+    @Test
+    void aBadValueReadsTheSameFromEveryCommand() throws IOException {
+        String model = folder.resolve("m.model").toString();
+        String[][] withPreview = {
+            {"--policy", "sharpest"},
+            {"-resolution", "0", "24"},
+            {"-resolution", "20000", "24"},
+            {"-aa", "6", "6"},
+            {"-aa", "2", "1"},
+            {"-threads", "-1"},
+            {"-v", "7"},
+            {"--label", "median"},
+            {"--threshold", "-0.1"},
+            {"--threshold", "NaN"},
+            {"--adaptive", model, "--cutoff", "-1"},
+            {"--adaptive", model, "--cutoff", "Infinity"},
+        };
+        for (String[] flags : withPreview) {
+            String render = withoutHelpPointer(run(concat(new String[] {"render", EDGES}, flags)).errorLine());
+            CliRun preview = run(concat(new String[] {"preview", EDGES}, flags));
+            assertEquals(2, preview.code(), String.join(" ", flags) + ": " + preview.err());
+            assertEquals(render, withoutHelpPointer(preview.errorLine()), String.join(" ", flags));
+        }
+        String[][] withTrain = {
+            {"--balance", "sideways"},
+            {"--cutoff", "1.5"},
+            {"--cutoff", "0"},
+            {"--cutoff", "-1"},
+            {"--seed", "many"},
+        };
+        for (String[] flags : withTrain) {
+            String render = withoutHelpPointer(run(concat(new String[] {"render", EDGES, "--train", model}, flags))
+                .errorLine());
+            CliRun train = run(concat(new String[] {"train", folder.resolve("none.arff").toString(), "-o", model}, flags));
+            assertEquals(2, train.code(), String.join(" ", flags) + ": " + train.err());
+            assertEquals(render, withoutHelpPointer(train.errorLine()), String.join(" ", flags));
+        }
+        assertNoFilesIn(folder);
+    }
+
+    /** The preview's own names of --policy stand for render flags, and render says which. */
+    @Test
+    void thePreviewsPolicyNamesPointRenderToItsFlags() {
+        assertOneLineError(run("render", EDGES, "--policy", "ipr"), 2, "--policy ipr", "-ipr");
+        assertOneLineError(run("render", EDGES, "--policy", "learn"), 2, "--policy learn", "--learn");
+    }
+
+    /** A parse error's line without its "(see: lass COMMAND --help)", the one part that names the command. */
+    private static String withoutHelpPointer(String line) {
+        return line.replaceFirst(" \\(see: lass \\w+ --help\\)$", "");
+    }
+
+    private static String[] concat(String[] first, String[] second) {
+        String[] all = java.util.Arrays.copyOf(first, first.length + second.length);
+        System.arraycopy(second, 0, all, first.length, second.length);
+        return all;
+    }
+
     @Test
     void badOutputsFailWithoutWritingAnything() throws IOException {
         assertOneLineError(run("render", EDGES, "-o", folder.resolve("no/such/dir/x.png").toString()), 1,

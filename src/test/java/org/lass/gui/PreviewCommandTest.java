@@ -59,6 +59,14 @@ class PreviewCommandTest {
         assertTrue(learn.isLearn());
         assertEquals(LearnPreview.THRESHOLD, learn.threshold(), "render --learn's label threshold");
         assertTrue(parsed(scene.toString(), "--policy", "ipr").prepare().request().policy().isIpr());
+        assertTrue(parsed(scene.toString(), "--policy", "learn").prepare().request().policy().isLearn(),
+                "the preview's spelling of --learn");
+        PreviewRequest repeated = parsed(scene.toString(), "-resolution", "20", "10", "-resolution", "40", "30", "-aa",
+                "0", "0", "-aa", "1", "2").prepare().request();
+        assertArrayEquals(new int[] {40, 30}, repeated.resolution(), "the last -resolution wins, as in render");
+        assertArrayEquals(new int[] {1, 2}, repeated.antiAliasing());
+        assertEquals(org.lass.training.RenderDefaults.THRESHOLD, parsed(scene.toString(), "--policy", "oracle").prepare()
+                .request().policy().threshold(), "render's default threshold");
     }
 
     @Test
@@ -74,6 +82,11 @@ class PreviewCommandTest {
             {"--label", "median"},
             {"-aa", "2", "0"},
             {"-resolution", "0", "10"},
+            {"-resolution", "20000", "10"},
+            {"-aa", "6", "6"},
+            {"-threads", "-1"},
+            {"-v", "9"},
+            {"--cutoff", "-1"},
             {folder.resolve("missing.sc").toString()},
         };
         for (String[] flags : cases) {
@@ -87,6 +100,10 @@ class PreviewCommandTest {
             assertEquals(1, run.err().strip().lines().count(), run.err());
         }
         assertTrue(lass("preview", "--policy", "sharpest").err().contains("unknown policy 'sharpest'"));
+        assertTrue(lass("preview", scene.toString(), "-resolution", "20000", "10").err()
+                .contains("image width must be 1..16384 pixels, got 20000"), "render's resolution limit");
+        assertThrows(CommandLine.ParameterException.class, () -> parsed("--policy", "sharpest"),
+                "--policy is converted as render converts it, while parsing");
     }
 
     @Test
