@@ -4,6 +4,8 @@ import java.nio.file.Path;
 
 import org.lass.features.LabelKind;
 import org.lass.model.ModelFile;
+import org.lass.render.Checks;
+import org.lass.render.UsageException;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
@@ -38,29 +40,18 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         if (label == null) {
             label = LabelKind.MEAN;
         }
-        String problem = thresholdProblem(threshold);
-        if (problem == null) {
-            problem = cutoffProblem(cutoff);
-        }
-        if (problem != null) {
-            throw new IllegalArgumentException(problem);
+        try {
+            // render's rules and messages, as the preview's command line checks them
+            Checks.requireThreshold(threshold);
+            Checks.requireProbabilityCutoff(cutoff);
+        } catch (UsageException e) {
+            throw new IllegalArgumentException(e.getMessage(), e);
         }
         if (model == null && trainTarget == null && !policyName.equals(LEARN) && !policyName.equals(IPR)) {
             // Fails now, with the list of names, for an unknown policy.
             Policies.factory(policyName, new org.lass.features.LabelRule(label, threshold,
                 org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE));
         }
-    }
-
-    /** What is wrong with a {@code --threshold} value, or null: the one wording of the check. */
-    static String thresholdProblem(double threshold) {
-        return !(threshold >= 0) || Double.isInfinite(threshold)
-            ? "--threshold must be a finite number >= 0, got " + threshold : null;
-    }
-
-    /** What is wrong with a {@code --cutoff} value, or null. */
-    static String cutoffProblem(double cutoff) {
-        return !(cutoff >= 0 && cutoff <= 1) ? "--cutoff must be in [0, 1], got " + cutoff : null;
     }
 
     /** A built-in policy with the oracle's label kind: full, contrast or oracle. */
