@@ -71,8 +71,8 @@ public final class LassFlags {
     @Option(names = "--quality", paramLabel = "DB",
         description = "Render to this PSNR against the full-depth render (peak 1, dB, in (0, 100]) instead of to a "
             + "threshold: learn as --learn does (with --adaptive MODEL, match that model instead), then render the "
-            + "buckets in four waves with whichever of the model and Sunflow's rule the held-out patches find cheaper "
-            + "at DB, each wave's setting corrected by what the waves before it measured of their own error. The "
+            + "buckets in waves spread over the image with whichever of the model and Sunflow's rule the held-out "
+            + "patches find cheaper at DB, each wave's setting corrected by what the waves before it measured of their own error. The "
             + "summary states the image's estimated PSNR with its 90%% interval and whether the target holds.")
     Double quality;
 
