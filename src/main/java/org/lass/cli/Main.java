@@ -60,14 +60,25 @@ public final class Main {
      * code), with the results it printed: one per frame, in order (none when it failed first).
      */
     public static Rendered render(String[] renderArgs, PrintStream out, PrintStream err) {
+        return keepingResults("render", renderArgs, out, err);
+    }
+
+    /** {@code lass spark ARGS} in-process, as {@link #render} runs {@code lass render}: the results it printed. */
+    public static Rendered spark(String[] sparkArgs, PrintStream out, PrintStream err) {
+        return keepingResults("spark", sparkArgs, out, err);
+    }
+
+    private static Rendered keepingResults(String command, String[] commandArgs, PrintStream out, PrintStream err) {
         List<RenderResult> results = new ArrayList<>();
         Io io = new Io(out, err);
         int code;
         try {
-            String[] args = new String[renderArgs.length + 1];
-            args[0] = "render";
-            System.arraycopy(renderArgs, 0, args, 1, renderArgs.length);
-            code = commandLine(io, new RenderCommand(io).onPrinted(results::add)).execute(args);
+            String[] args = new String[commandArgs.length + 1];
+            args[0] = command;
+            System.arraycopy(commandArgs, 0, args, 1, commandArgs.length);
+            // Only the command named runs, so both may hand their results to the same list.
+            code = commandLine(io, new RenderCommand(io).onPrinted(results::add),
+                new org.lass.spark.SparkCommand(io, RenderCommand::sparkJob).onPrinted(results::add)).execute(args);
         } catch (VirtualMachineError e) {
             code = fatal(e, err);
         }
@@ -76,7 +87,7 @@ public final class Main {
         return new Rendered(code, List.copyOf(results));
     }
 
-    /** What {@link #render} returns: the exit code and the results printed. */
+    /** What {@link #render} and {@link #spark} return: the exit code and the results printed. */
     public record Rendered(int code, List<RenderResult> results) {
     }
 
@@ -111,13 +122,17 @@ public final class Main {
     }
 
     private static CommandLine commandLine(Io io, RenderCommand render) {
+        return commandLine(io, render, new org.lass.spark.SparkCommand(io, RenderCommand::sparkJob));
+    }
+
+    private static CommandLine commandLine(Io io, RenderCommand render, org.lass.spark.SparkCommand spark) {
         CommandLine root = new CommandLine(new LassCommand());
         root.addSubcommand("render", render);
         root.addSubcommand("demo", new DemoCommand(io));
         root.addSubcommand("bench", new BenchCommand(io));
         root.addSubcommand("preview", new org.lass.gui.PreviewCommand(io.err()));
         root.addSubcommand("train", new TrainCommand(io));
-        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(io, RenderCommand::sparkJob));
+        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(spark));
         root.setPosixClusteredShortOptionsAllowed(false);
         root.setOut(new PrintWriter(io.out(), true));
         root.setErr(new PrintWriter(io.err(), true));

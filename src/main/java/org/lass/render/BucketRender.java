@@ -266,15 +266,21 @@ public final class BucketRender {
     /**
      * What the driver's learning produced.
      *
-     * @param cutoff the cutoff the buckets refine at (ignored when {@code rule})
-     * @param description the classifier and its options, or why the rule renders
+     * @param cutoff the cutoff the buckets refine at (ignored when the rule renders)
+     * @param outcome what the buckets render with: the model, or Sunflow's rule because the probe or the
+     *     match found the model would not pay
+     * @param classifier the learned model's classifier and its options, or null when the probe stopped the
+     *     learning before training
      * @param requestedPatches the patches the learning asked for
      * @param tracedPatches the patches it traced (their first ones), which the tasks trace again
-     * @param rule whether the buckets render with Sunflow's rule (learning fell back)
      * @param seconds the driver's learning time, patches included
      */
-    public record Learned(double cutoff, String description, int requestedPatches, int tracedPatches, boolean rule,
-                          double seconds) {
+    public record Learned(double cutoff, RenderResult.Outcome outcome, String classifier, int requestedPatches,
+                          int tracedPatches, double seconds) {
+        /** Whether the buckets render with Sunflow's rule (the learning fell back). */
+        public boolean rule() {
+            return outcome != RenderResult.Outcome.LEARNED;
+        }
     }
 
     /**
@@ -294,17 +300,18 @@ public final class BucketRender {
         if (!rule && model == null) {
             throw new IllegalStateException("the driver's learning ended without a model");
         }
-        String description = "Sunflow's contrast rule (learning would not pay for itself)";
+        String classifier = null;
         if (model != null) {
             try {
                 model.save(modelFile);
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
             }
-            description = model.info().provenance().classifierText()
-                + (rule ? ", not cheaper than Sunflow's rule at its quality: the rule renders" : "");
+            classifier = model.info().provenance().classifierText();
         }
-        return new Learned(driverRun.cutoff(), description, driverRun.learnPatches(), traced, rule, seconds);
+        RenderResult.Outcome outcome = model == null ? RenderResult.Outcome.RULE_BY_PROBE
+            : rule ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
+        return new Learned(driverRun.cutoff(), outcome, classifier, driverRun.learnPatches(), traced, seconds);
     }
 
     /** {@code --save-model}'s file, or null. */

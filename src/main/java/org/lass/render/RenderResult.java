@@ -10,7 +10,8 @@ import org.lass.metrics.ErrorReport;
  * ({@link SummaryText}) and as {@code --json} ({@link ResultJson}), for callers that read them
  * in-process instead of parsing text. Immutable; only what the render measured, nothing derived
  * beyond what the summary prints. Sections that do not apply are null (no lass sampler, no
- * learning, no reference).
+ * learning, no reference, not on Spark). {@code lass spark} gives one per frame too, with its
+ * {@link Spark} part.
  *
  * @param frame the frame of an animation ({@code -anim}), or null
  * @param scene the scene file as given
@@ -23,16 +24,26 @@ import org.lass.metrics.ErrorReport;
  * @param samples primary samples and rays
  * @param wallTimeNanos wall-clock time of the render call
  * @param lass lass's sampler session (policy, grid samples, learning), or null for Sunflow's own sampler
+ *     and for a render on Spark (whose tasks keep their sessions; the policy is in {@code spark})
  * @param reference the error against {@code --reference}, or null without one
  * @param files what the render wrote
+ * @param spark how {@code lass spark} rendered the frame, or null for a local render
  */
 public record RenderResult(Frame frame, String scene, int width, int height, String sampler, int aaMin, int aaMax,
                            String filter, Samples samples, long wallTimeNanos, Session lass, Reference reference,
-                           Files files) {
+                           Files files, Spark spark) {
     public RenderResult {
         Objects.requireNonNull(scene, "scene");
         Objects.requireNonNull(samples, "samples");
         Objects.requireNonNull(files, "files");
+    }
+
+    /** A local render's result (no Spark part). */
+    public RenderResult(Frame frame, String scene, int width, int height, String sampler, int aaMin, int aaMax,
+                        String filter, Samples samples, long wallTimeNanos, Session lass, Reference reference,
+                        Files files) {
+        this(frame, scene, width, height, sampler, aaMin, aaMax, filter, samples, wallTimeNanos, lass, reference, files,
+            null);
     }
 
     /** Wall time in seconds. */
@@ -43,13 +54,13 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
     /** The same result as a frame of an animation. */
     public RenderResult withFrame(Frame f) {
         return new RenderResult(f, scene, width, height, sampler, aaMin, aaMax, filter, samples, wallTimeNanos, lass,
-            reference, files);
+            reference, files, spark);
     }
 
     /** The same result with the image file written ({@code -o}). */
     public RenderResult withImage(String image) {
         return new RenderResult(frame, scene, width, height, sampler, aaMin, aaMax, filter, samples, wallTimeNanos, lass,
-            reference, files.withImage(image));
+            reference, files.withImage(image), spark);
     }
 
     /** A frame of {@code -anim FIRST LAST}. */
@@ -256,6 +267,123 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
 
         public Files withImage(String file) {
             return new Files(file, heatmap, model, trainingReport, arff);
+        }
+    }
+
+    /**
+     * How {@code lass spark} rendered one frame: where, in how many tasks, on which executors, what
+     * Spark retried, and the time of each stage.
+     *
+     * @param master the Spark master URL
+     * @param policy lass's policy name of the tasks' sampler, as the summary shows it
+     * @param executors the executors whose tasks' results were used, sorted by {@link Executor#name()}
+     * @param tasks the frame's tasks and buckets
+     * @param shipped what was shipped with the job, or null with {@code --shared-fs}
+     * @param stages the time of each stage of the frame
+     * @param learning the driver's learning and the buckets' stage of a {@code --learn} render, or null
+     * @param failedAttempts task attempts of the frame that failed and that Spark retried
+     * @param firstFailedAttempt the first of those, or null when none failed
+     */
+    public record Spark(String master, String policy, List<Executor> executors, Tasks tasks, Shipped shipped,
+                        Stages stages, DriverLearning learning, int failedAttempts, FailedAttempt firstFailedAttempt) {
+        public Spark {
+            Objects.requireNonNull(master, "master");
+            Objects.requireNonNull(policy, "policy");
+            executors = List.copyOf(executors);
+            Objects.requireNonNull(tasks, "tasks");
+            Objects.requireNonNull(stages, "stages");
+            if (failedAttempts < 0 || (failedAttempts == 0) != (firstFailedAttempt == null)) {
+                throw new IllegalArgumentException(failedAttempts + " failed attempts, first " + firstFailedAttempt);
+            }
+        }
+    }
+
+    /** A Spark executor: its id ({@code driver} in local mode) and host. */
+    public record Executor(String id, String host) {
+        public Executor {
+            Objects.requireNonNull(id, "id");
+            Objects.requireNonNull(host, "host");
+        }
+
+        /** {@code id@host}, as the summary names it. */
+        public String name() {
+            return id + "@" + host;
+        }
+    }
+
+    /**
+     * A frame's tasks.
+     *
+     * @param count tasks
+     * @param buckets the frame's buckets, over all tasks
+     * @param bucketsX buckets per row
+     * @param bucketsY buckets per column
+     * @param bucketSize a bucket's side in pixels
+     */
+    public record Tasks(int count, int buckets, int bucketsX, int bucketsY, int bucketSize) {
+    }
+
+    /**
+     * What was shipped to the executors with the job.
+     *
+     * @param sceneFiles files of the scene's folder
+     * @param sceneBytes their size in bytes
+     * @param modelBytes the model file's size, or null without a model
+     */
+    public record Shipped(int sceneFiles, long sceneBytes, Long modelBytes) {
+    }
+
+    /**
+     * The time of each stage of a frame on Spark, in seconds. The first frame pays for the checks
+     * and Spark's start-up; later frames of {@code -anim} only for their own plan (start-up 0).
+     *
+     * @param checks checking the flags and the scene on the driver (later frames: planning the frame)
+     * @param sparkStartup starting Spark's context
+     * @param executors waiting for a first executor on a cluster master (0 in local mode)
+     * @param render the frame's Spark jobs, from the driver's side
+     * @param taskLoading time the tasks spent loading the scene, summed over tasks
+     * @param taskRendering time the tasks spent rendering, summed over tasks
+     * @param assemble assembling the image on the driver and writing it
+     */
+    public record Stages(double checks, double sparkStartup, double executors, double render, double taskLoading,
+                         double taskRendering, double assemble) {
+    }
+
+    /**
+     * A {@code --learn} render on Spark: the driver's learning, then one stage of every bucket.
+     *
+     * @param seconds the driver's learning time, its patches included
+     * @param patches the full-depth patches the driver traced (each task traces those in its buckets again)
+     * @param outcome what the buckets rendered with
+     * @param classifier the learned model's classifier and options, or null when no model was trained
+     * @param cutoff the cutoff the buckets refine at (meaningful when the outcome is {@code LEARNED})
+     * @param buckets buckets rendered in the buckets' stage
+     * @param tasks tasks of that stage
+     * @param bucketSeconds that stage's time
+     */
+    public record DriverLearning(double seconds, int patches, Outcome outcome, String classifier, double cutoff,
+                                 int buckets, int tasks, double bucketSeconds) {
+        public DriverLearning {
+            Objects.requireNonNull(outcome, "outcome");
+            if ((classifier == null) != (outcome == Outcome.RULE_BY_PROBE)) {
+                throw new IllegalArgumentException("a classifier exactly when a model was trained: " + outcome + ", "
+                    + classifier);
+            }
+        }
+    }
+
+    /**
+     * A task attempt that failed.
+     *
+     * @param task the task's index in its stage
+     * @param attempt the attempt's number (0 for the first)
+     * @param executor the id of the executor it ran on
+     * @param reason Spark's reason, on one line
+     */
+    public record FailedAttempt(int task, int attempt, String executor, String reason) {
+        /** {@code task T attempt A on executor E: reason}, as the summary names it. */
+        public String text() {
+            return "task " + task + " attempt " + attempt + " on executor " + executor + ": " + reason;
         }
     }
 }

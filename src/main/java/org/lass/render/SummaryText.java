@@ -15,8 +15,14 @@ public final class SummaryText {
     private SummaryText() {
     }
 
-    /** The summary lines of {@code result}, in the order {@code lass render} prints them. */
+    /**
+     * The summary lines of {@code result}, in the order {@code lass render} prints them (with a
+     * Spark part, as {@code lass spark} prints them).
+     */
     public static RenderSummary of(RenderResult result) {
+        if (result.spark() != null) {
+            return spark(result, result.spark());
+        }
         RenderSummary summary = new RenderSummary();
         RenderResult.Frame frame = result.frame();
         if (frame != null) {
@@ -169,6 +175,68 @@ public final class SummaryText {
             summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", buckets.count(),
                 buckets.seconds(), buckets.samplesPerPixel()));
         }
+    }
+
+    /**
+     * {@code lass spark}'s summary: the image and its rays, where and how the frame was rendered,
+     * the time of each stage, and the task attempts Spark retried.
+     */
+    private static RenderSummary spark(RenderResult result, RenderResult.Spark spark) {
+        RenderSummary summary = new RenderSummary();
+        RenderResult.Frame frame = result.frame();
+        if (frame != null) {
+            summary.add("frame", frame.frame() + " of " + frame.first() + ".." + frame.last());
+        }
+        RenderResult.Samples samples = result.samples();
+        RenderResult.Tasks tasks = spark.tasks();
+        RenderResult.Shipped shipped = spark.shipped();
+        RenderResult.Stages stages = spark.stages();
+        summary.add("scene", result.scene())
+            .add("resolution", result.width() + "x" + result.height())
+            .add("sampler", result.sampler() + " (" + spark.policy() + ")")
+            .add("aa min/max", result.aaMin() + " " + result.aaMax())
+            .add("filter", result.filter())
+            .add("primary samples/pixel", String.format(Locale.ROOT, "%.3f", samples.primarySamplesPerPixel()))
+            .add("eye rays", Long.toString(samples.eyeRays()))
+            .add("total rays", Long.toString(samples.totalRays()))
+            .add("master", spark.master())
+            .add("executors used", spark.executors().size() + " (" + String.join(", ", spark.executors().stream()
+                .map(RenderResult.Executor::name).toList()) + ")")
+            .add("tasks", String.format(Locale.ROOT, "%d of %d buckets (%dx%d of %d px)", tasks.count(), tasks.buckets(),
+                tasks.bucketsX(), tasks.bucketsY(), tasks.bucketSize()))
+            .add("shipped", shipped == null ? "none (--shared-fs)" : String.format(Locale.ROOT,
+                "scene folder %d files, %.1f kB%s", shipped.sceneFiles(), shipped.sceneBytes() / 1e3,
+                shipped.modelBytes() == null ? "" : String.format(Locale.ROOT, "; model %.1f kB", shipped.modelBytes() / 1e3)))
+            .add("stage: checks on the driver", seconds(stages.checks()))
+            .add("stage: spark start-up", seconds(stages.sparkStartup()) + (stages.executors() > 0 ? ", executors "
+                + seconds(stages.executors()) : ""))
+            .add("stage: render", seconds(stages.render()) + String.format(Locale.ROOT,
+                " (in tasks: %.3f s loading scenes, %.3f s rendering)", stages.taskLoading(), stages.taskRendering()));
+        RenderResult.DriverLearning learning = spark.learning();
+        if (learning != null) {
+            String description = learning.outcome() == RenderResult.Outcome.RULE_BY_PROBE ? "Sunflow's contrast rule (learning would not pay for itself)" : learning.classifier()
+                + (learning.outcome() == RenderResult.Outcome.LEARNED ? ""
+                : ", not cheaper than Sunflow's rule at its quality: the rule renders");
+            summary.add("  learning on the driver", String.format(Locale.ROOT, "%.3f s: %d full-depth patches, %s%s",
+                learning.seconds(), learning.patches(), description, learning.outcome() == RenderResult.Outcome.LEARNED
+                    ? ", cutoff " + learning.cutoff() : ""));
+            summary.add("  buckets", String.format(Locale.ROOT, "%d, %d tasks, %.3f s (each task traces the driver's"
+                + " patches in its buckets again)", learning.buckets(), learning.tasks(), learning.bucketSeconds()));
+        }
+        summary.add("stage: assemble and write", seconds(stages.assemble()))
+            .add("wall time", seconds(result.wallTimeSeconds()));
+        if (result.files().image() != null) {
+            summary.add("output", result.files().image());
+        }
+        if (spark.failedAttempts() > 0) {
+            summary.add("failed task attempts", spark.failedAttempts() + ", retried by Spark (first: "
+                + spark.firstFailedAttempt().text() + ")");
+        }
+        return summary;
+    }
+
+    private static String seconds(double seconds) {
+        return String.format(Locale.ROOT, "%.3f s", seconds);
     }
 
     private static String db(double v) {

@@ -68,7 +68,9 @@ final class RenderTiles implements Function<TileTask, TileResult> {
             throw new IllegalStateException("injected failure of task " + task.index() + "'s first attempt ("
                 + FAIL_FIRST_ATTEMPT + ")");
         }
-        String executor = executorName();
+        String executorId = SparkEnv.get() == null ? "?" : SparkEnv.get().executorId();
+        String host = hostName();
+        String executor = executorId + "@" + host;
         Path folder = null;
         try {
             SunflowLog.install().verbosity(Math.min(verbosity, 1));
@@ -89,8 +91,8 @@ final class RenderTiles implements Function<TileTask, TileResult> {
             TileDisplay display = new TileDisplay();
             BucketRender.Rendered out = render.render(bucketsX, bucketsY, task.mask(bucketsX * bucketsY), display);
             long renderNanos = out.stats().wallTimeNanos();
-            return new TileResult(task.index(), display.tiles(), null, executor, out.counters().samplesTaken,
-                out.stats().eyeRays(), out.stats().totalRays(), renderNanos, System.nanoTime() - t0 - renderNanos);
+            return new TileResult(task.index(), display.tiles(), null, executorId, host, out.counters().samplesTaken,
+                TileResult.Rays.of(out.stats()), renderNanos, System.nanoTime() - t0 - renderNanos);
         } catch (RuntimeException | LinkageError e) {
             String message = e.getMessage() == null || e.getMessage().isBlank() ? e.toString() : e.getMessage();
             if (folder != null) {
@@ -98,18 +100,15 @@ final class RenderTiles implements Function<TileTask, TileResult> {
                     driverFolder);
             }
             return new TileResult(task.index(), List.of(), "task " + task.index() + " on executor " + executor + ": "
-                + message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim(), executor, 0, 0, 0, 0, 0);
+                + message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim(), executorId, host, 0, TileResult.Rays.NONE, 0, 0);
         }
     }
 
-    private static String executorName() {
-        String id = SparkEnv.get() == null ? "?" : SparkEnv.get().executorId();
-        String host;
+    private static String hostName() {
         try {
-            host = InetAddress.getLocalHost().getHostName();
+            return InetAddress.getLocalHost().getHostName();
         } catch (java.io.IOException e) {
-            host = "?";
+            return "?";
         }
-        return id + "@" + host;
     }
 }

@@ -1,13 +1,14 @@
 package org.lass.spark;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
@@ -15,6 +16,7 @@ import org.lass.render.ImageSettings;
 import org.lass.render.Io;
 import org.lass.render.Outputs;
 import org.lass.render.RenderJob;
+import org.lass.render.RenderResult;
 import org.lass.io.AtomicFile;
 
 /**
@@ -45,13 +47,17 @@ public final class SparkBench {
             for (Map.Entry<String, String> e : runs.entrySet()) {
                 Path image = out.resolve("image-" + e.getKey().replaceAll("[^a-z0-9]+", "_") + ".png");
                 RenderJob job = common.withOutputs(Outputs.NONE.withImage(image));
-                ByteArrayOutputStream text = new ByteArrayOutputStream();
-                Io io = new Io(new PrintStream(text, true, StandardCharsets.UTF_8), log);
+                Io io = new Io(new PrintStream(OutputStream.nullOutputStream(), true, StandardCharsets.UTF_8), log);
                 long t0 = System.nanoTime();
+                RenderResult spark = null;
                 if (e.getValue() == null) {
                     job.withImage(job.image().withThreads(0)).run(io.out(), log);
-                } else if (SparkCommand.run(job, e.getValue(), io) != 0) {
-                    throw new IllegalStateException("bench run failed (" + e.getKey() + ")");
+                } else {
+                    List<RenderResult> results = SparkCommand.run(job, e.getValue(), io);
+                    if (results.size() != 1 || results.get(0).spark() == null) {
+                        throw new IllegalStateException("bench run failed (" + e.getKey() + ")");
+                    }
+                    spark = results.get(0);
                 }
                 double s = (System.nanoTime() - t0) / 1e9;
                 byte[] bytes = Files.readAllBytes(image);
@@ -64,9 +70,7 @@ public final class SparkBench {
                     e.getKey(), s);
                 if (round >= 0) {
                     seconds.get(e.getKey())[round] = s;
-                    String summary = text.toString(StandardCharsets.UTF_8);
-                    stages.put(e.getKey(), summary.lines().filter(l -> l.startsWith("stage:") || l.startsWith("tasks:"))
-                        .map(l -> l.replaceAll("\\s+", " ")).reduce((a, b) -> a + "; " + b).orElse(""));
+                    stages.put(e.getKey(), spark == null ? "" : stages(spark.spark()));
                 }
             }
         }
@@ -80,7 +84,7 @@ public final class SparkBench {
             md.append(String.format(Locale.ROOT, "| %s | %.2f | %s | %.2fx |%n", e.getKey(), m, join(e.getValue()),
                 m / plain));
         }
-        md.append("\nStages of the last round (from each spark summary):\n\n");
+        md.append("\nStages of the last round (from each spark result):\n\n");
         stages.forEach((k, v) -> {
             if (!v.isEmpty()) {
                 md.append("- ").append(k).append(": ").append(v).append('\n');
@@ -89,6 +93,16 @@ public final class SparkBench {
         md.append("\nEvery image equals the plain render's bytes.\n");
         AtomicFile.writeString(out.resolve("README.md"), md.toString(), "spark bench report");
         return md.toString();
+    }
+
+    /** A spark run's tasks and stage times, from its result. */
+    private static String stages(RenderResult.Spark spark) {
+        RenderResult.Tasks tasks = spark.tasks();
+        RenderResult.Stages s = spark.stages();
+        return String.format(Locale.ROOT, "tasks: %d of %d buckets; checks on the driver %.3f s; spark start-up %.3f s;"
+                + " render %.3f s (in tasks: %.3f s loading scenes, %.3f s rendering); assemble and write %.3f s",
+            tasks.count(), tasks.buckets(), s.checks(), s.sparkStartup() + s.executors(), s.render(), s.taskLoading(),
+            s.taskRendering(), s.assemble());
     }
 
     private static double median(double[] values) {

@@ -3,11 +3,14 @@ package org.lass.spark;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
-
+import java.util.function.Consumer;
 import java.util.function.Function;
 
 import org.lass.render.Io;
 import org.lass.render.RenderJob;
+import org.lass.render.RenderResult;
+import org.lass.render.ResultJson;
+import org.lass.render.SummaryText;
 import org.lass.render.UsageException;
 
 import picocli.CommandLine.Command;
@@ -56,6 +59,14 @@ public final class SparkCommand implements Callable<Integer> {
             description = "A Spark setting (repeatable), as spark-submit's --conf.")
     List<String> conf = new ArrayList<>();
 
+    @Option(names = "--json", description = "Print the result as JSON instead of the text summary: one object on one"
+            + " line per frame, on standard output, as lass render --json prints it, with a 'spark' object (master,"
+            + " executors, tasks, what was shipped, each stage's seconds, the driver's learning, failed task attempts).")
+    boolean json;
+
+    /** Sees every result {@link #call} prints (null: none), for in-process callers of the command line. */
+    private Consumer<RenderResult> printed;
+
     private final Io io;
     /** The front end's translation of {@link #renderArgs} into a job (lass render's flags). */
     private final Function<List<String>, RenderJob> parser;
@@ -67,13 +78,24 @@ public final class SparkCommand implements Callable<Integer> {
         this.parser = parser;
     }
 
-    /** {@code lass spark} of a typed job on {@code master} (null: the default), as the command would run it. */
-    public static int run(RenderJob job, String master, Io io) {
+    /**
+     * {@code lass spark} of a typed job on {@code master} (null: the default), as the command would run
+     * it (its summary printed to {@code io}); returns the results, one per frame.
+     */
+    public static List<RenderResult> run(RenderJob job, String master, Io io) {
         SparkCommand command = new SparkCommand(io, null);
         command.job = job;
         command.master = master;
         command.renderArgs = List.of(job.scene().toString());
-        return command.call();
+        List<RenderResult> results = new ArrayList<>();
+        command.onPrinted(results::add).call();
+        return List.copyOf(results);
+    }
+
+    /** Hands every result {@link #call} prints to {@code consumer} too; returns this command. */
+    public SparkCommand onPrinted(Consumer<RenderResult> consumer) {
+        this.printed = consumer;
+        return this;
     }
 
     /** The job to render: the given one, or the render flags translated. */
@@ -86,7 +108,12 @@ public final class SparkCommand implements Callable<Integer> {
      * scene's list, and {@code parser} turns that list into the job.
      */
     public static picocli.CommandLine commandLine(Io io, Function<List<String>, RenderJob> parser) {
-        picocli.CommandLine commandLine = new picocli.CommandLine(new SparkCommand(io, parser));
+        return commandLine(new SparkCommand(io, parser));
+    }
+
+    /** As {@link #commandLine(Io, Function)}, of a command made by the caller (one that keeps its results). */
+    public static picocli.CommandLine commandLine(SparkCommand command) {
+        picocli.CommandLine commandLine = new picocli.CommandLine(command);
         commandLine.setUnmatchedOptionsArePositionalParams(true);
         return commandLine;
     }
@@ -113,6 +140,15 @@ public final class SparkCommand implements Callable<Integer> {
             throw new UsageException("Spark is not on the class path: run lass spark through ./lass (which adds it),"
                 + " or spark-submit the lass jar (see README, Spark)");
         }
-        return SparkRender.run(this, io);
+        SparkRender.run(this, io, this::print);
+        return 0;
+    }
+
+    /** The text summary, or with {@code --json} the same result as one line of JSON. */
+    private void print(RenderResult result) {
+        io.out().print(json ? ResultJson.write(result) + System.lineSeparator() : SummaryText.of(result).format());
+        if (printed != null) {
+            printed.accept(result);
+        }
     }
 }

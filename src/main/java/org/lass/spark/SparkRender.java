@@ -3,8 +3,8 @@ package org.lass.spark;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.ArrayList;
-import java.util.Locale;
-import java.util.TreeSet;
+import java.util.TreeMap;
+import java.util.function.Consumer;
 
 import org.apache.spark.SparkConf;
 import org.apache.spark.api.java.JavaSparkContext;
@@ -13,10 +13,11 @@ import org.apache.spark.scheduler.SparkListener;
 import org.apache.spark.scheduler.SparkListenerTaskEnd;
 import org.lass.render.BucketRender;
 import org.lass.render.Io;
+import org.lass.render.RenderResult;
 import org.lass.render.UsageException;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.ImageFile;
-import org.lass.scene.RenderSummary;
+import org.lass.sampling.LassSampler;
 import org.lass.scene.SceneSettings;
 import org.lass.scene.SunflowLog;
 import org.sunflow.image.Color;
@@ -24,8 +25,8 @@ import org.sunflow.image.Color;
 /**
  * The driver of {@code lass spark}: checks the flags and the scene here, starts Spark, ships the
  * scene folder and the model (broadcasts), runs one task per group of buckets, assembles the
- * returned pixels in a display that writes the image atomically, and prints a summary with the
- * time of each stage and the executors used.
+ * returned pixels in a display that writes the image atomically, and gives each frame's typed
+ * result (the time of each stage, the executors used, the attempts Spark retried) to be printed.
  */
 final class SparkRender {
     private static final String LOG_CONFIG = "org/lass/spark/log4j2-lass.properties";
@@ -42,7 +43,12 @@ final class SparkRender {
         }
     }
 
-    static int run(SparkCommand command, Io io) {
+    /**
+     * Renders the command's job on Spark and hands each frame's result to {@code printed} as the
+     * frame is written (one per frame of {@code -anim}, in order); returns them.
+     */
+    static List<RenderResult> run(SparkCommand command, Io io, Consumer<RenderResult> printed) {
+        List<RenderResult> frameResults = new ArrayList<>();
         quietSparkLogs();
         long start = System.nanoTime();
         BucketRender render = BucketRender.of(command.job());
@@ -85,7 +91,7 @@ final class SparkRender {
                     try {
                         List<TileTask> tasks;
                         List<TileResult> results = new ArrayList<>();
-                        List<String> stageLines = new ArrayList<>();
+                        RenderResult.DriverLearning[] learning = new RenderResult.DriverLearning[1];
                         Path learnedModel = null;
                         long planned = System.nanoTime();
                         SunflowLog.install().taskStart("Rendering", 0, plan.buckets());
@@ -100,7 +106,7 @@ final class SparkRender {
                             } else {
                                 tasks = new ArrayList<>();
                                 learnedModel = learn(sc, command, render, plan, sceneBroadcast, sceneAbsolute, tileCount,
-                                    tasks, results, stageLines);
+                                    tasks, results, learning);
                             }
                         } finally {
                             SunflowLog.install().taskStop();
@@ -114,17 +120,15 @@ final class SparkRender {
                         long written = System.nanoTime();
                         long[] t = i == 0 ? new long[] {start, checked, started, executorsUp, rendered, written}
                             : new long[] {frameStart, planned, planned, planned, rendered, written};
-                        RenderSummary summary = summary(render, plan, master, tasks, results, bundle, model, t,
-                            stageLines, render.output(frame));
-                        List<String> failed = watch.failedAttempts();
-                        if (failed.size() > failedBefore) {
-                            summary.add("failed task attempts", (failed.size() - failedBefore) + ", retried by Spark (first: "
-                                + failed.get(failedBefore) + ")");
-                        }
+                        List<RenderResult.FailedAttempt> failed = watch.failedAttempts();
+                        List<RenderResult.FailedAttempt> retried = failed.subList(failedBefore, failed.size());
+                        RenderResult result = result(render, plan, master, tasks, results, bundle, model, t, learning[0],
+                            retried, render.output(frame));
                         if (render.animation()) {
-                            summary.addFirst("frame", frame + " of " + frames[0] + ".." + frames[frames.length - 1]);
+                            result = result.withFrame(new RenderResult.Frame(frame, frames[0], frames[frames.length - 1]));
                         }
-                        io.out().print(summary.format());
+                        frameResults.add(result);
+                        printed.accept(result);
                     } finally {
                         output.close();
                     }
@@ -135,7 +139,7 @@ final class SparkRender {
         } finally {
             firstOutput.close();
         }
-        return 0;
+        return List.copyOf(frameResults);
     }
 
     /** {@code --save-model}: the learned model's file, copied atomically into place. */
@@ -182,7 +186,8 @@ final class SparkRender {
      */
     private static Path learn(JavaSparkContext sc, SparkCommand command, BucketRender render, BucketRender.Plan plan,
                               Broadcast<SceneBundle> sceneBroadcast, Path sceneAbsolute, int tileCount,
-                              List<TileTask> tasks, List<TileResult> results, List<String> stageLines) {
+                              List<TileTask> tasks, List<TileResult> results,
+                              RenderResult.DriverLearning[] learning) {
         Path modelFile;
         BucketRender.Learned learned;
         try {
@@ -207,11 +212,8 @@ final class SparkRender {
         results.addAll(runStage(sc, split, buckets, 0));
         long t1 = System.nanoTime();
         tasks.addAll(split);
-        stageLines.add("learning on the driver|" + String.format(Locale.ROOT, "%.3f s: %d full-depth patches, %s%s",
-            learned.seconds(), learned.tracedPatches(), learned.description(), learned.rule() ? ""
-                : ", cutoff " + learned.cutoff()));
-        stageLines.add("buckets|" + String.format(Locale.ROOT, "%d, %d tasks, %.3f s (each task traces the driver's"
-            + " patches in its buckets again)", plan.buckets(), split.size(), (t1 - t0) / 1e9));
+        learning[0] = new RenderResult.DriverLearning(learned.seconds(), learned.tracedPatches(), learned.outcome(),
+            learned.classifier(), learned.cutoff(), plan.buckets(), split.size(), (t1 - t0) / 1e9);
         // A model that lost its match is still written (with its cutoff), as the local render saves it.
         return java.nio.file.Files.isRegularFile(modelFile) ? modelFile : null;
     }
@@ -359,55 +361,43 @@ final class SparkRender {
         display.imageEnd();
     }
 
-    private static RenderSummary summary(BucketRender render, BucketRender.Plan plan, String master,
-                                         List<TileTask> tasks, List<TileResult> results, SceneBundle bundle,
-                                         ShippedFile model, long[] t, List<String> stageLines, Path output) {
+    /**
+     * The frame's typed result: the image, its rays and what Spark did. {@code t} holds the frame's
+     * instants: start, checked, Spark started, executors up, rendered, written.
+     */
+    private static RenderResult result(BucketRender render, BucketRender.Plan plan, String master,
+                                       List<TileTask> tasks, List<TileResult> results, SceneBundle bundle,
+                                       ShippedFile model, long[] t, RenderResult.DriverLearning learning,
+                                       List<RenderResult.FailedAttempt> failed, Path output) {
         SceneSettings s = plan.settings();
         double pixels = (double) s.width() * s.height();
-        long eyeRays = 0;
-        long totalRays = 0;
+        TileResult.Rays rays = TileResult.Rays.NONE;
         long renderNanos = 0;
         long loadNanos = 0;
-        TreeSet<String> executors = new TreeSet<>();
+        TreeMap<String, RenderResult.Executor> executors = new TreeMap<>();
         for (TileResult r : results) {
-            eyeRays += r.eyeRays();
-            totalRays += r.totalRays();
+            rays = rays.plus(r.rays());
             renderNanos += r.renderNanos();
             loadNanos += r.loadNanos();
-            executors.add(r.executor());
+            RenderResult.Executor executor = new RenderResult.Executor(r.executorId(), r.host());
+            executors.put(executor.name(), executor);
         }
-        String shipped = bundle == null ? "none (--shared-fs)"
-            : String.format(Locale.ROOT, "scene folder %d files, %.1f kB%s", bundle.files(), bundle.size() / 1e3,
-                model == null ? "" : String.format(Locale.ROOT, "; model %.1f kB", model.size() / 1e3));
-        RenderSummary summary = new RenderSummary()
-            .add("scene", render.scene().toString())
-            .add("resolution", s.width() + "x" + s.height())
-            .add("sampler", "lass (" + plan.policy() + ")")
-            .add("aa min/max", s.aaMin() + " " + s.aaMax())
-            .add("filter", s.filter())
-            .add("primary samples/pixel", String.format(Locale.ROOT, "%.3f", eyeRays / pixels))
-            .add("eye rays", Long.toString(eyeRays))
-            .add("total rays", Long.toString(totalRays))
-            .add("master", master)
-            .add("executors used", executors.size() + " (" + String.join(", ", executors) + ")")
-            .add("tasks", String.format(Locale.ROOT, "%d of %d buckets (%dx%d of %d px)", tasks.size(), plan.buckets(),
-                plan.bucketsX(), plan.bucketsY(), s.bucketSize()))
-            .add("shipped", shipped)
-            .add("stage: checks on the driver", seconds(t[1] - t[0]))
-            .add("stage: spark start-up", seconds(t[2] - t[1]) + (t[3] > t[2] ? ", executors " + seconds(t[3] - t[2]) : ""))
-            .add("stage: render", seconds(t[4] - t[3]) + String.format(Locale.ROOT,
-                " (in tasks: %.3f s loading scenes, %.3f s rendering)", loadNanos / 1e9, renderNanos / 1e9));
-        for (String line : stageLines) {
-            String[] parts = line.split("\\|", 2);
-            summary.add("  " + parts[0], parts[1]);
-        }
-        return summary.add("stage: assemble and write", seconds(t[5] - t[4]))
-            .add("wall time", seconds(t[5] - t[0]))
-            .add("output", output.toString());
+        RenderResult.Shipped shipped = bundle == null ? null : new RenderResult.Shipped(bundle.files(), bundle.size(),
+            model == null ? null : model.size());
+        RenderResult.Stages stages = new RenderResult.Stages(seconds(t[1] - t[0]), seconds(t[2] - t[1]),
+            seconds(t[3] - t[2]), seconds(t[4] - t[3]), loadNanos / 1e9, renderNanos / 1e9, seconds(t[5] - t[4]));
+        RenderResult.Spark spark = new RenderResult.Spark(master, plan.policy(), List.copyOf(executors.values()),
+            new RenderResult.Tasks(tasks.size(), plan.buckets(), plan.bucketsX(), plan.bucketsY(), s.bucketSize()),
+            shipped, stages, learning, failed.size(), failed.isEmpty() ? null : failed.get(0));
+        RenderResult.Samples samples = new RenderResult.Samples(rays.eye() / pixels, rays.eye(), rays.shadow(),
+            rays.reflection(), rays.glossy(), rays.refraction(), rays.total());
+        return new RenderResult(null, render.scene().toString(), s.width(), s.height(), LassSampler.NAME, s.aaMin(),
+            s.aaMax(), s.filter(), samples, t[5] - t[0], null, null, RenderResult.Files.NONE.withImage(output.toString()),
+            spark);
     }
 
-    private static String seconds(long nanos) {
-        return String.format(Locale.ROOT, "%.3f s", nanos / 1e9);
+    private static double seconds(long nanos) {
+        return nanos / 1e9;
     }
 
     /** Buckets done on the driver's progress bar, as tasks finish. */

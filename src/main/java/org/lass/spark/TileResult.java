@@ -3,6 +3,8 @@ package org.lass.spark;
 import java.io.Serializable;
 import java.util.List;
 
+import org.lass.scene.RenderStats;
+
 /**
  * What a task sends back: its buckets' pixels and counters, or the one-line reason it failed
  * (a scene or model error on the executor, reported by the driver instead of a Spark stack trace).
@@ -10,14 +12,30 @@ import java.util.List;
  * @param task the task's index
  * @param tiles the buckets' pixels (empty on failure)
  * @param error null, or why the task failed
- * @param executor the executor's id and host
+ * @param executorId the executor's id ({@code driver} in local mode)
+ * @param host the executor's host name
  * @param samplesTaken lass's grid samples traced
- * @param eyeRays Sunflow's eye rays
- * @param totalRays Sunflow's rays of all kinds
+ * @param rays Sunflow's ray counters of the task's render
  * @param renderNanos wall time of the task's render call (scene load excluded)
  * @param loadNanos wall time of loading the scene on the executor
  */
-record TileResult(int task, List<Tile> tiles, String error, String executor, long samplesTaken, long eyeRays,
-                  long totalRays, long renderNanos, long loadNanos)
+record TileResult(int task, List<Tile> tiles, String error, String executorId, String host, long samplesTaken,
+                  Rays rays, long renderNanos, long loadNanos)
     implements Serializable {
+
+    /** Sunflow's ray counters of one render call, by kind. */
+    record Rays(long eye, long shadow, long reflection, long glossy, long refraction, long total)
+        implements Serializable {
+        static final Rays NONE = new Rays(0, 0, 0, 0, 0, 0);
+
+        static Rays of(RenderStats stats) {
+            return new Rays(stats.eyeRays(), stats.shadowRays(), stats.reflectionRays(), stats.glossyRays(),
+                stats.refractionRays(), stats.totalRays());
+        }
+
+        Rays plus(Rays other) {
+            return new Rays(eye + other.eye, shadow + other.shadow, reflection + other.reflection,
+                glossy + other.glossy, refraction + other.refraction, total + other.total);
+        }
+    }
 }

@@ -31,7 +31,8 @@ public record CliRun(int code, String out, String err, List<RenderResult> result
 
     /**
      * Runs {@code lass ARGS} in this JVM with both streams captured: {@link Main#run}, or for
-     * {@code render} {@link Main#render}, which also keeps the results.
+     * {@code render} {@link Main#render} and for {@code spark} {@link Main#spark}, which also keep the
+     * results.
      */
     public static CliRun of(String... args) {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
@@ -40,8 +41,10 @@ public record CliRun(int code, String out, String err, List<RenderResult> result
         PrintStream errStream = new PrintStream(err, true, StandardCharsets.UTF_8);
         int code;
         List<RenderResult> results = List.of();
-        if (args.length > 0 && args[0].equals("render")) {
-            Main.Rendered rendered = Main.render(Arrays.copyOfRange(args, 1, args.length), outStream, errStream);
+        if (args.length > 0 && (args[0].equals("render") || args[0].equals("spark"))) {
+            String[] commandArgs = Arrays.copyOfRange(args, 1, args.length);
+            Main.Rendered rendered = args[0].equals("render") ? Main.render(commandArgs, outStream, errStream)
+                : Main.spark(commandArgs, outStream, errStream);
             code = rendered.code();
             results = rendered.results();
         } else {
@@ -54,6 +57,13 @@ public record CliRun(int code, String out, String err, List<RenderResult> result
     public RenderResult result() {
         assertFalse(results.isEmpty(), "no render result (exit " + code + "):\n" + err);
         return results.get(results.size() - 1);
+    }
+
+    /** The Spark part of {@link #result} (fails for a local render). */
+    public RenderResult.Spark spark() {
+        RenderResult.Spark spark = result().spark();
+        assertNotNull(spark, "not a lass spark render:\n" + out);
+        return spark;
     }
 
     /** lass's session of {@link #result} (fails for Sunflow's own sampler). */
