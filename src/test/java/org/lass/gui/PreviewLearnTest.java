@@ -6,22 +6,18 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import java.util.Locale;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.cli.Main;
 import org.lass.metrics.ImageIo;
+import org.lass.render.RenderResult;
 import org.lass.sampling.LearnBuckets;
+import org.lass.testkit.CliRun;
 
 /**
  * {@code preview --learn} against {@code render --learn}: the same scene and thread count give
@@ -40,13 +36,9 @@ class PreviewLearnTest {
     void theWindowShowsBothPhasesWithRenderLearnsBytes() throws Exception {
         Path scene = GuiTestScenes.spheres(folder, W, H, 0, 2);
         Path cli = folder.resolve("cli.png");
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(new String[] {"render", scene.toString(), "--learn", "-threads", "2", "-v", "0", "-o",
-            cli.toString()}, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
-        String summary = out.toString(StandardCharsets.UTF_8);
-        assertEquals(0, code, err.toString(StandardCharsets.UTF_8));
+        CliRun run = CliRun.of("render", scene.toString(), "--learn", "-threads", "2", "-v", "0", "-o", cli.toString())
+            .ok();
+        RenderResult.Session session = run.session();
 
         PreviewModel model = new PreviewModel();
         List<String> phases = Collections.synchronizedList(new ArrayList<>());
@@ -68,17 +60,17 @@ class PreviewLearnTest {
                 assertEquals(expected.getRGB(x, y), shown.getRGB(x, y), "pixel " + x + "," + y);
             }
         }
-        Matcher spp = Pattern.compile("grid samples/pixel:\\s+([0-9.]+)").matcher(summary);
-        assertTrue(spp.find(), summary);
-        assertEquals(spp.group(1), String.format(Locale.ROOT, "%.3f", model.samplesPerPixel()));
+        assertEquals(String.format(Locale.ROOT, "%.3f", session.gridSamplesPerPixel()),
+            String.format(Locale.ROOT, "%.3f", model.samplesPerPixel()), run.out());
 
         // On an image this small the probe finds that learning would not pay: both fall back to the rule.
-        Matcher probed = Pattern.compile("full-depth patches:\\s+([0-9]+) of 8x8").matcher(summary);
-        assertTrue(probed.find(), summary);
-        int probe = Integer.parseInt(probed.group(1));
+        RenderResult.Learning learning = session.learning();
+        assertNotNull(learning, run.out());
+        assertEquals(8, learning.patches().side(), run.out());
+        int probe = learning.patches().count();
         assertTrue(probe == org.lass.sampling.LearnBudget.EARLY_PROBE || probe == org.lass.sampling.LearnBudget.PROBE,
-                summary);
-        assertTrue(summary.contains("learning would not pay for itself"), summary);
+                run.out());
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, learning.outcome(), run.out());
         int requested = org.lass.sampling.LearnPatches.defaultCount(W, H);
         // Phase 1 counts its patches, then the summary says the rule renders.
         assertEquals("phase 1: full-depth patches 0/" + requested, phases.get(0), phases.toString());

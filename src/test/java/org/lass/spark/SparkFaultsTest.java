@@ -3,6 +3,7 @@ package org.lass.spark;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -10,9 +11,8 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 
+import org.lass.render.RenderResult;
 import org.lass.testkit.CliRun;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -49,10 +49,17 @@ class SparkFaultsTest {
             "--tiles", TILES, "--master", "local[2,2]", "--conf", RenderTiles.FAIL_FIRST_ATTEMPT + "=true"));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(retried), "the retried render differs");
-        Matcher m = Pattern.compile("failed task attempts:\\s+(\\d+), retried by Spark \\(first: task \\d+ attempt 0 on"
-            + " executor driver: [^\\n]*injected failure").matcher(s.out());
-        assertTrue(m.find(), s.out());
-        assertEquals(8, Integer.parseInt(m.group(1)), "every task's first attempt failed once: " + s.out());
+        RenderResult.Spark spark = s.spark();
+        assertEquals(Integer.parseInt(TILES), spark.tasks().count(), s.out());
+        assertEquals(spark.tasks().count(), spark.failedAttempts(), "every task's first attempt failed once: " + s.out());
+        RenderResult.FailedAttempt first = spark.firstFailedAttempt();
+        assertEquals(0, first.attempt(), s.out());
+        assertEquals("driver", first.executor(), s.out());
+        assertTrue(first.task() >= 0 && first.task() < spark.tasks().count(), s.out());
+        assertTrue(first.reason().contains("injected failure of task " + first.task() + "'s first attempt"), first.reason());
+        // What the user reads is the same count and first attempt.
+        assertTrue(s.out().lines().anyMatch(l -> l.matches("failed task attempts: +" + TILES + ", retried by Spark \\(first: "
+            + java.util.regex.Pattern.quote(first.text()) + "\\)")), s.out());
 
         // Without retries the same fault ends the job in one line, and no image is written.
         Path never = folder.resolve("never.png");
@@ -69,6 +76,8 @@ class SparkFaultsTest {
             "--tiles", TILES, "--master", "local[2]"));
         assertEquals(0, t.code(), t.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(third), "the third job's image differs");
+        assertEquals(0, t.spark().failedAttempts(), t.out());
+        assertNull(t.spark().firstFailedAttempt(), t.out());
         assertFalse(t.out().contains("failed task attempts"), t.out());
     }
 

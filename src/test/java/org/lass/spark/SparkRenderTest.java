@@ -3,6 +3,7 @@ package org.lass.spark;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -14,6 +15,8 @@ import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.RenderResult;
+import org.lass.render.SummaryText;
 import org.lass.testkit.CliRun;
 import org.lass.testkit.ProjectDir;
 
@@ -55,8 +58,41 @@ class SparkRenderTest {
         CliRun s = lass(args("spark", SCENE, spark, sparkFlags, "--master", "local[2]"));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark image differs");
-        assertTrue(s.out().contains("executors used:"), s.out());
-        assertTrue(s.out().contains("stage: render:"), s.out());
+        assertSparkResult(s, r.result(), spark);
+    }
+
+    /**
+     * The typed result of a one-frame spark run {@code s} that wrote {@code image}: the image's figures
+     * those of the local render {@code local} (same rays), what Spark did, and its summary the lines a
+     * user reads.
+     */
+    static void assertSparkResult(CliRun s, RenderResult local, Path image) {
+        RenderResult result = s.result();
+        RenderResult.Spark spark = s.spark();
+        assertEquals(1, s.results().size(), s.out());
+        assertEquals("local[2]", spark.master(), s.out());
+        assertEquals(List.of("driver"), spark.executors().stream().map(RenderResult.Executor::id).toList(), s.out());
+        assertTrue(spark.tasks().count() >= 1 && spark.tasks().count() <= spark.tasks().buckets(), s.out());
+        assertEquals(spark.tasks().bucketsX() * spark.tasks().bucketsY(), spark.tasks().buckets(), s.out());
+        assertTrue(spark.stages().render() > 0 && spark.stages().taskRendering() > 0, s.out());
+        assertEquals(0, spark.failedAttempts(), s.out());
+        assertEquals(List.of(local.width(), local.height(), local.aaMin(), local.aaMax()),
+            List.of(result.width(), result.height(), result.aaMin(), result.aaMax()), s.out());
+        assertEquals(local.filter(), result.filter(), s.out());
+        assertEquals(local.samples().eyeRays(), result.samples().eyeRays(), s.out());
+        assertEquals(local.samples().totalRays(), result.samples().totalRays(), s.out());
+        assertEquals(image.toString(), result.files().image(), s.out());
+        // The summary printed is the one formatter's text of the result, with the lines users read, in order.
+        assertEquals(SummaryText.of(result).format(), s.out());
+        List<String> labels = s.out().lines().map(l -> l.substring(0, l.indexOf(':'))).toList();
+        List<String> expected = new ArrayList<>(List.of("scene", "resolution", "sampler", "aa min/max", "filter",
+            "primary samples/pixel", "eye rays", "total rays", "master", "executors used", "tasks", "shipped",
+            "stage: checks on the driver", "stage: spark start-up", "stage: render"));
+        if (spark.learning() != null) {
+            expected.addAll(List.of("  learning on the driver", "  buckets"));
+        }
+        expected.addAll(List.of("stage: assemble and write", "wall time", "output"));
+        assertEquals(expected, labels, s.out());
     }
 
     @Test
@@ -97,8 +133,19 @@ class SparkRenderTest {
             CliRun s = lass(args("spark", SCENE, spark, flags, "--master", "local[2]", "--save-model", saved.toString()));
             assertEquals(0, s.code(), s.err());
             assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark --learn image differs");
-            assertTrue(s.out().contains("learning on the driver:") && s.out().contains("full-depth patches"), s.out());
-            assertEquals(flags == matched, r.out().contains("quality match:"), r.out());
+            assertSparkResult(s, r.result(), spark);
+            RenderResult.DriverLearning learning = s.spark().learning();
+            assertNotNull(learning, s.out());
+            // The driver learned as the local render did: the same outcome, patches and cutoff.
+            RenderResult.Learning localLearning = r.session().learning();
+            assertEquals(localLearning.outcome(), learning.outcome(), s.out());
+            assertEquals(localLearning.patches().count(), learning.patches(), s.out());
+            if (learning.outcome() == RenderResult.Outcome.LEARNED) {
+                assertEquals(r.session().cutoff(), learning.cutoff(), s.out());
+            }
+            assertEquals(learning.buckets(), s.spark().tasks().buckets(), s.out());
+            assertEquals(flags == matched, localLearning.match() != null, r.out());
+            assertEquals(flags == probed, learning.outcome() == RenderResult.Outcome.RULE_BY_PROBE, s.out());
             assertEquals(flags == probed, s.out().contains("learning would not pay for itself"), s.out());
             // A model is saved unless the probe sent the render to the rule before training.
             assertEquals(flags != probed, Files.isRegularFile(saved), name + "\n" + s.out());
@@ -148,6 +195,14 @@ class SparkRenderTest {
         }
         assertFalse(Arrays.equals(Files.readAllBytes(folder.resolve("spark.0001.png")),
             Files.readAllBytes(folder.resolve("spark.0003.png"))), "the frames should differ");
+        assertEquals(List.of(1, 2, 3), s.results().stream().map(f -> f.frame().frame()).toList(), s.out());
+        for (RenderResult f : s.results()) {
+            assertEquals(List.of(1, 3), List.of(f.frame().first(), f.frame().last()), s.out());
+            assertEquals(folder.resolve(String.format("spark.%04d.png", f.frame().frame())).toString(), f.files().image());
+        }
+        // Only the first frame pays for Spark's start-up.
+        assertTrue(s.results().get(0).spark().stages().sparkStartup() > 0, s.out());
+        assertEquals(0, s.results().get(2).spark().stages().sparkStartup(), s.out());
         assertEquals(3, s.out().lines().filter(l -> l.startsWith("frame:")).count(), s.out());
     }
 

@@ -3,6 +3,7 @@ package org.lass.spark;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -20,6 +21,7 @@ import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.RenderResult;
 import org.lass.testkit.CliRun;
 
 /**
@@ -68,7 +70,10 @@ class StandaloneClusterTest {
         assertEquals(0, s.code(), s.err() + cluster.log("master") + cluster.log("worker"));
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(clusterImage), "cluster image differs");
         // The executor is the worker's JVM, not the driver.
-        assertTrue(s.out().matches("(?s).*executors used:\\s+1 \\((?!driver)[^)]*\\).*"), s.out());
+        List<RenderResult.Executor> executors = s.spark().executors();
+        assertEquals(1, executors.size(), s.out());
+        assertNotEquals("driver", executors.get(0).id(), s.out());
+        assertEquals(cluster.url(), s.spark().master(), s.out());
     }
 
     private Path faultReference() {
@@ -99,13 +104,19 @@ class StandaloneClusterTest {
         assertTrue(executors.get(0).destroyForcibly(), "kill -9 the executor");
         CliRun s = job.get(180, TimeUnit.SECONDS);
         assertEquals(0, s.code(), s.err() + cluster.log("worker"));
-        s.out().lines().filter(l -> l.startsWith("failed task") || l.startsWith("executors used") || l.startsWith("stage: render"))
-            .forEach(l -> System.out.println("after kill -9 of the executor: " + l));
+        RenderResult.Spark spark = s.spark();
+        System.out.printf("after kill -9 of the executor: %d failed attempts (first: %s), executors %s, render %.3f s%n",
+            spark.failedAttempts(), spark.firstFailedAttempt() == null ? "none" : spark.firstFailedAttempt().text(),
+            spark.executors(), spark.stages().render());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(image), "the image after the kill differs");
-        assertTrue(s.out().matches("(?s).*failed task attempts:\\s+[1-8], retried by Spark \\(first: task \\d+ attempt 0"
-            + " on executor 0: [^\\n]*(ExecutorLostFailure|exited)[^\\n]*\\n.*"), s.out());
-        assertTrue(s.out().matches("(?s).*executors used:\\s+[12] \\([^)]*\\b1@[^)]*\\).*"),
-            "the replacement executor (id 1) rendered: " + s.out());
+        // The tasks running on the killed executor failed (at most all 8) and were retried elsewhere.
+        assertTrue(spark.failedAttempts() >= 1 && spark.failedAttempts() <= spark.tasks().count(), s.out());
+        RenderResult.FailedAttempt first = spark.firstFailedAttempt();
+        assertEquals(0, first.attempt(), s.out());
+        assertEquals("0", first.executor(), s.out());
+        assertTrue(first.reason().contains("ExecutorLostFailure") || first.reason().contains("exited"), first.reason());
+        List<String> ids = spark.executors().stream().map(RenderResult.Executor::id).toList();
+        assertTrue(ids.size() <= 2 && ids.contains("1"), "the replacement executor (id 1) rendered: " + ids);
     }
 
     @Test
