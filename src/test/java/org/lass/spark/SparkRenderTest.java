@@ -84,7 +84,10 @@ class SparkRenderTest {
         assertEquals(image.toString(), result.files().image(), s.out());
         // The summary printed is the one formatter's text of the result, with the lines users read, in order.
         assertEquals(SummaryText.of(result).format(), s.out());
-        List<String> labels = s.out().lines().map(l -> l.substring(0, l.indexOf(':'))).toList();
+        // Labels are padded to one width: every value starts in the column of the first line's (the scene).
+        int column = s.out().indexOf(result.scene());
+        List<String> labels = s.out().lines().map(l -> l.substring(0, column).stripTrailing())
+            .map(l -> l.substring(0, l.length() - 1)).toList();
         List<String> expected = new ArrayList<>(List.of("scene", "resolution", "sampler", "aa min/max", "filter",
             "primary samples/pixel", "eye rays", "total rays", "master", "executors used", "tasks", "shipped",
             "stage: checks on the driver", "stage: spark start-up", "stage: render"));
