@@ -92,7 +92,7 @@ class LassRenderTest {
             "--reference", reference.toString(), "--heatmap", folder.resolve("h.png").toString(), "-o",
             folder.resolve("compiled.png").toString()}, SMALL));
         assertEquals(0, compiled.code(), compiled.err());
-        assertTrue(compiled.out().contains("compiled J48"), compiled.out());
+        assertTrue(compiled.session().model().contains("compiled J48"), compiled.session().model());
         double samples = compiled.session().gridSamplesPerPixel();
         double psnr = compiled.error().psnr();
         double fullSamples = training.session().gridSamplesPerPixel();
@@ -123,7 +123,7 @@ class LassRenderTest {
             "0.02", "--reference", reference.toString()}, SMALL));
         assertEquals(0, oracle.code(), oracle.err());
         assertTrue(oracle.session().gridSamplesPerPixel() < training.session().gridSamplesPerPixel());
-        assertTrue(oracle.out().contains("oracle look-ahead"), oracle.out());
+        assertTrue(oracle.session().oracleLookAheadSamples() > 0, oracle.out());
     }
 
     @Test

@@ -160,7 +160,7 @@ class LimitsTest {
                 "-o", png("weka" + cutoff).toString()).ok();
             CliRun compiled = Hard.render(HAIR, "--adaptive", model.toString(), "--cutoff", cutoff, "--backend",
                 "compiled", "-o", png("compiled" + cutoff).toString()).ok();
-            assertTrue(compiled.out().contains("compiled"), compiled.out());
+            assertTrue(compiled.session().model().startsWith("compiled"), compiled.session().model());
             assertSameImage(png("weka" + cutoff), png("compiled" + cutoff), "weka against compiled at cutoff " + cutoff);
             double wekaSamples = weka.session().gridSamplesPerPixel();
             assertEquals(wekaSamples, compiled.session().gridSamplesPerPixel());
@@ -209,8 +209,7 @@ class LimitsTest {
         CliRun oracle = Hard.render(scene, "-threads", "1", "--policy", "oracle", "-o", png("d").toString()).ok();
         assertTrue(oracle.err().contains("warning: ") && oracle.err().contains("irr_cache.sc uses an order-dependent"
             + " shading cache (irradiance cache)"), oracle.err());
-        assertTrue(oracle.out().contains("inexact: the scene's irradiance cache depends on the tracing order"),
-            oracle.out());
+        assertTrue(oracle.session().inexactOracle() && oracle.session().oracleLookAheadSamples() > 0, oracle.out());
         Hard.render(scene, "-threads", "1", "--policy", "oracle", "-o", png("e").toString()).ok();
         assertSameImage(png("d"), png("e"), "oracle on one thread");
     }

@@ -2,7 +2,6 @@ package org.lass.hard;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -62,7 +61,7 @@ class NonFiniteTest {
             assertTrue(r.session().nonFiniteSamples() > 0, policy + ":\n" + r.out());
         }
         CliRun clean = Hard.render(Hard.scene("hdr.sc"), "--policy", "full").ok();
-        assertFalse(clean.out().contains("non-finite samples"), clean.out());
+        assertEquals(0, clean.session().nonFiniteSamples(), clean.out());
     }
 
     /** Sunflow warns once per non-finite sample; at the default verbosity lass shows a few copies only. */
