@@ -12,7 +12,9 @@ import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
 
+import org.lass.io.JsonText;
 import org.lass.render.RenderResult;
+import org.lass.render.ResultJson;
 import org.lass.testkit.CliRun;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
@@ -70,15 +72,20 @@ class SparkFaultsTest {
             && f.err().strip().lines().count() == 1, f.err());
         assertFalse(Files.exists(never));
 
-        // Load: a third job from the same driver JVM, after a failed one, is as good as the first.
+        // Load: a third job from the same driver JVM, after a failed one, is as good as the first; its result
+        // as --json prints it: one line that reads back into the same result.
         Path third = folder.resolve("third.png");
         CliRun t = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, third, FLAGS,
-            "--tiles", TILES, "--master", "local[2]"));
+            "--tiles", TILES, "--master", "local[2]", "--json"));
         assertEquals(0, t.code(), t.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(third), "the third job's image differs");
         assertEquals(0, t.spark().failedAttempts(), t.out());
         assertNull(t.spark().firstFailedAttempt(), t.out());
-        assertFalse(t.out().contains("failed task attempts"), t.out());
+        List<String> lines = t.out().lines().toList();
+        assertEquals(1, lines.size(), t.out());
+        assertEquals(ResultJson.write(t.result()), lines.get(0));
+        assertEquals(t.result(), JsonText.read(lines.get(0), RenderResult.class), t.out());
+        assertEquals(Integer.parseInt(TILES), t.spark().tasks().count(), t.out());
     }
 
     static String[] cat(String[] a, String... b) {
