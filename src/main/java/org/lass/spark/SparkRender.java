@@ -91,8 +91,7 @@ final class SparkRender {
                     try {
                         List<TileTask> tasks;
                         List<TileResult> results = new ArrayList<>();
-                        RenderResult.DriverLearning[] learning = new RenderResult.DriverLearning[1];
-                        Path learnedModel = null;
+                        LearnStage learning = null;
                         long planned = System.nanoTime();
                         SunflowLog.install().taskStart("Rendering", 0, plan.buckets());
                         try {
@@ -105,8 +104,8 @@ final class SparkRender {
                                 results.addAll(runStage(sc, tasks, function, 0));
                             } else {
                                 tasks = new ArrayList<>();
-                                learnedModel = learn(sc, command, render, plan, sceneBroadcast, sceneAbsolute, tileCount,
-                                    tasks, results, learning);
+                                learning = learn(sc, render, plan, sceneBroadcast, sceneAbsolute, tileCount, tasks,
+                                    results);
                             }
                         } finally {
                             SunflowLog.install().taskStop();
@@ -114,15 +113,16 @@ final class SparkRender {
                         long rendered = System.nanoTime();
                         assemble(results, plan.settings(), output);
                         output.commit();
-                        if (render.learning() && render.saveModelTarget() != null && learnedModel != null) {
-                            saveModel(learnedModel, render.saveModelTarget());
+                        if (learning != null && render.saveModelTarget() != null && learning.model() != null) {
+                            saveModel(learning.model(), render.saveModelTarget());
                         }
                         long written = System.nanoTime();
                         long[] t = i == 0 ? new long[] {start, checked, started, executorsUp, rendered, written}
                             : new long[] {frameStart, planned, planned, planned, rendered, written};
                         List<RenderResult.FailedAttempt> failed = watch.failedAttempts();
                         List<RenderResult.FailedAttempt> retried = failed.subList(failedBefore, failed.size());
-                        RenderResult result = result(render, plan, master, tasks, results, bundle, model, t, learning[0],
+                        RenderResult result = result(render, plan, master, tasks, results, bundle, model, t,
+                            learning == null ? null : learning.report(),
                             retried, render.output(frame));
                         if (render.animation()) {
                             result = result.withFrame(new RenderResult.Frame(frame, frames[0], frames[frames.length - 1]));
@@ -184,10 +184,9 @@ final class SparkRender {
      * every bucket with it (or with Sunflow's rule when the learning fell back); each task traces the
      * driver's patches that lie in its buckets again, so the image equals the local render's.
      */
-    private static Path learn(JavaSparkContext sc, SparkCommand command, BucketRender render, BucketRender.Plan plan,
-                              Broadcast<SceneBundle> sceneBroadcast, Path sceneAbsolute, int tileCount,
-                              List<TileTask> tasks, List<TileResult> results,
-                              RenderResult.DriverLearning[] learning) {
+    private static LearnStage learn(JavaSparkContext sc, BucketRender render, BucketRender.Plan plan,
+                                    Broadcast<SceneBundle> sceneBroadcast, Path sceneAbsolute, int tileCount,
+                                    List<TileTask> tasks, List<TileResult> results) {
         Path modelFile;
         BucketRender.Learned learned;
         try {
@@ -212,10 +211,14 @@ final class SparkRender {
         results.addAll(runStage(sc, split, buckets, 0));
         long t1 = System.nanoTime();
         tasks.addAll(split);
-        learning[0] = new RenderResult.DriverLearning(learned.seconds(), learned.tracedPatches(), learned.outcome(),
-            learned.classifier(), learned.cutoff(), plan.buckets(), split.size(), (t1 - t0) / 1e9);
+        RenderResult.DriverLearning report = new RenderResult.DriverLearning(learned.seconds(), learned.tracedPatches(),
+            learned.outcome(), learned.classifier(), learned.cutoff(), plan.buckets(), split.size(), (t1 - t0) / 1e9);
         // A model that lost its match is still written (with its cutoff), as the local render saves it.
-        return java.nio.file.Files.isRegularFile(modelFile) ? modelFile : null;
+        return new LearnStage(java.nio.file.Files.isRegularFile(modelFile) ? modelFile : null, report);
+    }
+
+    /** What {@link #learn} did: the learned model's file (null when none was written) and its figures. */
+    private record LearnStage(Path model, RenderResult.DriverLearning report) {
     }
 
     private static void quietSparkLogs() {
