@@ -9,18 +9,13 @@ import org.lass.grid.SampleGrid;
  * puts every point back as the policy left it.
  */
 final class PixelProbe {
-    /** Traces grid point i of g as the bucket sampler would. */
-    interface PointTracer {
-        void trace(SampleGrid g, int i);
-    }
-
     private final SamplerSettings settings;
     private final QualityProbes probes;
-    private final PointTracer tracer;
+    private final GridTracer tracer;
     private final SampleGrid probeScratch = new SampleGrid(1, 1, 0, 0);
     private SampleGrid grid;
 
-    PixelProbe(SamplerSettings settings, QualityProbes probes, PointTracer tracer) {
+    PixelProbe(SamplerSettings settings, QualityProbes probes, GridTracer tracer) {
         this.settings = settings;
         this.probes = probes;
         this.tracer = tracer;

@@ -1,5 +1,7 @@
 package org.lass.sampling;
 
+import org.lass.grid.SampleGrid;
+
 /**
  * What a render cost, per thread and then merged: nodes visited and refined per level, grid
  * samples traced, time spent deciding. Level index 0 is the coarsest level of the render.
@@ -22,6 +24,14 @@ public final class RenderCounters {
         this.topLevel = topLevel;
         nodesVisited = new long[levels];
         nodesRefined = new long[levels];
+    }
+
+    /** Counts point i of {@code g} as a sample taken (and a non-finite one, when its colour is). */
+    void sampleTaken(SampleGrid g, int i) {
+        samplesTaken++;
+        if (!Float.isFinite(g.red[i]) || !Float.isFinite(g.green[i]) || !Float.isFinite(g.blue[i])) {
+            nonFiniteSamples++;
+        }
     }
 
     public int levels() {

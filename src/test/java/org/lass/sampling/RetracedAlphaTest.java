@@ -17,7 +17,7 @@ import org.sunflow.SunflowAPI;
 /**
  * With several rays per point ({@code aa.samples > 1}) Sunflow adds a retraced point's hits to
  * the coverage it had by interpolation. The oracle and replay copy such a point instead of
- * tracing it ({@code BucketRefiner.retracedAlpha}); their pixels, coverage included, must equal
+ * tracing it ({@code GridTracer.copyTraced}); their pixels, coverage included, must equal
  * a render that traces with the same decisions.
  */
 class RetracedAlphaTest {
