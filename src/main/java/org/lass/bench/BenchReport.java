@@ -1,14 +1,30 @@
 package org.lass.bench;
 
+import java.io.IOException;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.lass.io.AtomicFile;
 
-/** The bench's README.md: settings, the table of all points, and the comparisons that matter. */
+/**
+ * What the bench writes: results.csv (every row), speed-vs-error.png, and README.md (settings,
+ * notes, the comparisons that matter and the table of all points).
+ */
 final class BenchReport {
     private BenchReport() {
+    }
+
+    /** Writes the three files into the out folder. */
+    static void write(BenchRunner.Config config, List<BenchRow> rows, Map<String, String> notes) throws IOException {
+        StringBuilder csv = new StringBuilder(BenchRow.CSV_HEADER).append('\n');
+        for (BenchRow r : rows) {
+            csv.append(r.toCsv()).append('\n');
+        }
+        AtomicFile.writeString(config.out.resolve("results.csv"), csv.toString(), "results");
+        SpeedErrorChart.write(rows, config.scene.getFileName().toString(), config.out.resolve("speed-vs-error.png"));
+        AtomicFile.writeString(config.out.resolve("README.md"), markdown(config, rows, notes), "bench report");
     }
 
     static String markdown(BenchRunner.Config c, List<BenchRow> rows, Map<String, String> notes) {

@@ -40,6 +40,12 @@ public record BenchRow(String method, String settings, boolean rendered, double 
         return "sunflow-contrast".equals(method) && settings.endsWith("contrast 0.1");
     }
 
+    /** The number after the settings' first word: a learned row's cutoff or threshold ("cutoff 0.5 (timed)": 0.5). */
+    double cut() {
+        String number = settings.substring(settings.indexOf(' ') + 1).split(" ")[0];
+        return Double.parseDouble(number);
+    }
+
     public String source() {
         return rendered ? "rendered" : inexact ? "replayed-inexact" : "replayed";
     }

@@ -81,7 +81,7 @@ public final class PaperTable {
                     entries.add(new Entry(depth, name, thresholds[i], classifier, r.report().countsNo()
                         + r.report().countsYes(), r.report().countsYes(), r.report().keptNo() + r.report().keptYes(),
                         r.report().cv(), r.report().trainMillis() / 1000.0,
-                        BenchRunner.modelSize(r.report().modelSize())));
+                        BenchText.modelSize(r.report().modelSize())));
                 }
             }
         }
@@ -96,7 +96,7 @@ public final class PaperTable {
         for (Entry e : entries) {
             CvFigures cv = e.cv();
             md.append(String.format(Locale.ROOT, "| %d | %s | %s | %d | %.1f%% | %.2f%% | %.2f%% | %.3f | %.3f | %.3f | %.3f | %s |%n",
-                e.depth(), e.name(), BenchRunner.trim(e.threshold()), e.instances(),
+                e.depth(), e.name(), BenchText.trim(e.threshold()), e.instances(),
                 100.0 * e.yes() / Math.max(1, e.instances()), 100 * cv.accuracy(), 100 * cv.neverRefineAccuracy(),
                 cv.kappa(), cv.recall(), cv.precision(), cv.f1(), e.size()));
         }

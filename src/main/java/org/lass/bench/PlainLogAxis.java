@@ -63,11 +63,6 @@ public final class PlainLogAxis extends LogAxis {
         return plainTicks(g2, dataArea, edge, anchor, false);
     }
 
-    /** The label of a tick value: the shortest plain decimal, no exponent, no grouping ("0.05", "20"). */
-    public static String label(BigDecimal value) {
-        return value.stripTrailingZeros().toPlainString();
-    }
-
     private List<NumberTick> plainTicks(Graphics2D g2, Rectangle2D dataArea, RectangleEdge edge, TextAnchor anchor,
                                         boolean horizontal) {
         Range range = getRange();
@@ -107,7 +102,8 @@ public final class PlainLogAxis extends LogAxis {
             }
         }
         for (BigDecimal v : chosen) {
-            ticks.add(new NumberTick(TickType.MAJOR, v.doubleValue(), label(v), anchor, TextAnchor.CENTER, 0.0));
+            ticks.add(new NumberTick(TickType.MAJOR, v.doubleValue(), BenchText.plain(v), anchor, TextAnchor.CENTER,
+                    0.0));
         }
         return ticks;
     }
@@ -136,7 +132,8 @@ public final class PlainLogAxis extends LogAxis {
             double a = valueToJava2D(values.get(i - 1).doubleValue(), dataArea, edge);
             double b = valueToJava2D(values.get(i).doubleValue(), dataArea, edge);
             double need = horizontal
-                ? (metrics.stringWidth(label(values.get(i - 1))) + metrics.stringWidth(label(values.get(i)))) / 2.0
+                ? (metrics.stringWidth(BenchText.plain(values.get(i - 1)))
+                    + metrics.stringWidth(BenchText.plain(values.get(i)))) / 2.0
                 : metrics.getHeight();
             if (Math.abs(b - a) < need + GAP) {
                 return false;

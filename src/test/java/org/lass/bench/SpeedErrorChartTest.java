@@ -121,10 +121,10 @@ class SpeedErrorChartTest {
 
     @Test
     void labelsAreShortestPlainDecimals() {
-        assertEquals("2", PlainLogAxis.label(new BigDecimal("2").scaleByPowerOfTen(0)));
-        assertEquals("20", PlainLogAxis.label(new BigDecimal("2").scaleByPowerOfTen(1)));
-        assertEquals("0.05", PlainLogAxis.label(new BigDecimal("5").scaleByPowerOfTen(-2)));
-        assertEquals("100000", PlainLogAxis.label(new BigDecimal("1").scaleByPowerOfTen(5)));
+        assertEquals("2", BenchText.plain(new BigDecimal("2").scaleByPowerOfTen(0)));
+        assertEquals("20", BenchText.plain(new BigDecimal("2").scaleByPowerOfTen(1)));
+        assertEquals("0.05", BenchText.plain(new BigDecimal("5").scaleByPowerOfTen(-2)));
+        assertEquals("100000", BenchText.plain(new BigDecimal("1").scaleByPowerOfTen(5)));
     }
 
     @Test
