@@ -35,6 +35,12 @@ public final class DisplayColour {
         TABLE[TABLE_SIZE + 1] = 1f;
     }
 
+    /** The 8-bit value of a display-referred value in [0, 1]: rounded half up, clamped to 0..255. */
+    public static int to8Bit(float unit) {
+        int v = (int) (unit * 255f + 0.5);
+        return v < 0 ? 0 : Math.min(v, 255);
+    }
+
     /**
      * {@link #encode} through a 4096-step table with linear interpolation, for the per-node
      * features where twelve {@code Math.pow} calls per decision would cost more than the model;

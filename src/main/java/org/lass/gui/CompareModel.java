@@ -87,13 +87,13 @@ public final class CompareModel {
     }
 
     /** Sets the view of both sides; a view one side lacks (error without reference) is refused. */
-    public void setView(PreviewModel.View view) {
-        if (!a.availableViews().contains(view) || !b.availableViews().contains(view)) {
+    public void setView(PreviewViews.View view) {
+        if (!a.views().available().contains(view) || !b.views().available().contains(view)) {
             throw new IllegalArgumentException("both renders need the " + view + " view (the error view needs a"
                     + " reference of their size)");
         }
-        a.setView(view);
-        b.setView(view);
+        a.views().show(view);
+        b.views().show(view);
     }
 
     /** Sets one reference for both sides. */
@@ -116,8 +116,8 @@ public final class CompareModel {
             share = wipe;
         }
         shareRange();
-        BufferedImage left = a.viewImage();
-        BufferedImage right = b.viewImage();
+        BufferedImage left = a.views().image();
+        BufferedImage right = b.views().image();
         switch (m) {
             case A:
                 return left;
@@ -138,16 +138,16 @@ public final class CompareModel {
 
     /** Puts the samples and error views of both sides on one legend range (the union of their data). */
     private void shareRange() {
-        PreviewModel.View view = a.view();
-        if (view != PreviewModel.View.SAMPLES && view != PreviewModel.View.ERROR || view != b.view()) {
-            a.setSharedRange(Double.NaN, Double.NaN);
-            b.setSharedRange(Double.NaN, Double.NaN);
+        PreviewViews.View view = a.views().current();
+        if (view != PreviewViews.View.SAMPLES && view != PreviewViews.View.ERROR || view != b.views().current()) {
+            a.views().shareRange(Double.NaN, Double.NaN);
+            b.views().shareRange(Double.NaN, Double.NaN);
             return;
         }
         double low = Double.POSITIVE_INFINITY;
         double high = Double.NEGATIVE_INFINITY;
         for (PreviewModel side : List.of(a, b)) {
-            float[] values = side.valuesOf(view);
+            float[] values = side.views().valuesOf(view);
             if (values != null) {
                 for (float v : values) {
                     if (Float.isFinite(v)) {
@@ -158,8 +158,8 @@ public final class CompareModel {
             }
         }
         if (low < high) {
-            a.setSharedRange(low, high);
-            b.setSharedRange(low, high);
+            a.views().shareRange(low, high);
+            b.views().shareRange(low, high);
         }
     }
 
@@ -238,13 +238,14 @@ public final class CompareModel {
         List<String> parts = new ArrayList<>();
         parts.add("A " + side(a));
         parts.add("B " + side(b));
-        double sa = a.samplesPerPixel();
-        double sb = b.samplesPerPixel();
+        double sa = a.progress().samplesPerPixel();
+        double sb = b.progress().samplesPerPixel();
         if (a.state() == PreviewModel.RenderState.DONE && b.state() == PreviewModel.RenderState.DONE) {
             String ratio = String.format(Locale.ROOT, "B/A samples %.3fx, time %.2fx", sb / sa,
-                    b.elapsedSeconds() / Math.max(1e-9, a.elapsedSeconds()));
-            if (a.errorReport() != null && b.errorReport() != null) {
-                ratio += String.format(Locale.ROOT, ", PSNR %+.2f dB", b.errorReport().psnr() - a.errorReport().psnr());
+                    b.progress().elapsedSeconds() / Math.max(1e-9, a.progress().elapsedSeconds()));
+            if (a.progress().errorReport() != null && b.progress().errorReport() != null) {
+                ratio += String.format(Locale.ROOT, ", PSNR %+.2f dB",
+                        b.progress().errorReport().psnr() - a.progress().errorReport().psnr());
             }
             parts.add(ratio);
         }
@@ -255,15 +256,15 @@ public final class CompareModel {
         String policy = m.title().contains(" - ") ? m.title().substring(m.title().indexOf(" - ") + 3) : m.title();
         StringBuilder text = new StringBuilder(policy.isEmpty() ? "(not rendered)" : policy);
         text.append(": ").append(m.state().toString().toLowerCase(Locale.ROOT));
-        double spp = m.samplesPerPixel();
+        double spp = m.progress().samplesPerPixel();
         if (!Double.isNaN(spp)) {
             text.append(String.format(Locale.ROOT, ", %.3f spp", spp));
         }
         if (m.hasImage()) {
-            text.append(String.format(Locale.ROOT, ", %.2f s", m.elapsedSeconds()));
+            text.append(String.format(Locale.ROOT, ", %.2f s", m.progress().elapsedSeconds()));
         }
-        if (m.errorReport() != null) {
-            text.append(", PSNR ").append(m.errorReport().psnrText()).append(" dB");
+        if (m.progress().errorReport() != null) {
+            text.append(", PSNR ").append(m.progress().errorReport().psnrText()).append(" dB");
         }
         return text.toString();
     }

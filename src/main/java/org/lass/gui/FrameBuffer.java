@@ -13,7 +13,8 @@ import org.sunflow.image.Color;
 /**
  * The pixels of one render as they arrive: the linear image, its 8-bit display copy, which
  * pixels have a colour, the buckets in progress, bucket progress and the per-pixel sample counts
- * with the grid they were taken on. Not thread-safe: {@link PreviewModel} calls it under its lock.
+ * with how they read as levels. Not thread-safe: {@link PreviewModel} and its readers call it
+ * under the model's lock.
  */
 final class FrameBuffer {
     private int width;
@@ -27,7 +28,7 @@ final class FrameBuffer {
     private int renderedCount;
     private final Map<Integer, int[]> bucketsInProgress = new LinkedHashMap<>();
     private int[] samplesPerPixel;
-    private PreviewModel.SampleGrid grid;
+    private SampleLevels levels;
 
     void begin(int w, int h, int size) {
         if (w <= 0 || h <= 0) {
@@ -83,9 +84,9 @@ final class FrameBuffer {
         bucketsInProgress.clear();
     }
 
-    void setSamples(int[] samples, PreviewModel.SampleGrid sampleGrid) {
+    void setSamples(int[] samples, SampleLevels sampleLevels) {
         samplesPerPixel = samples;
-        grid = sampleGrid;
+        levels = sampleLevels;
     }
 
     private void setPixel(int x, int y, float r, float g, float b, float a) {
@@ -110,13 +111,9 @@ final class FrameBuffer {
 
     /** Packed 8-bit RGB of a linear colour, encoded and rounded as {@link ImageBuffer#toDisplayImage}. */
     static int displayRgb(float r, float g, float b) {
-        return (to8Bit(DisplayColour.encode(r)) << 16) | (to8Bit(DisplayColour.encode(g)) << 8)
-                | to8Bit(DisplayColour.encode(b));
-    }
-
-    private static int to8Bit(float unit) {
-        int v = (int) (unit * 255f + 0.5);
-        return v < 0 ? 0 : Math.min(v, 255);
+        return (DisplayColour.to8Bit(DisplayColour.encode(r)) << 16)
+                | (DisplayColour.to8Bit(DisplayColour.encode(g)) << 8)
+                | DisplayColour.to8Bit(DisplayColour.encode(b));
     }
 
     boolean hasImage() {
@@ -170,8 +167,8 @@ final class FrameBuffer {
         return samplesPerPixel;
     }
 
-    PreviewModel.SampleGrid grid() {
-        return grid;
+    SampleLevels levels() {
+        return levels;
     }
 
     /** Mean of the per-pixel counts over the rendered pixels; NaN when unknown. */

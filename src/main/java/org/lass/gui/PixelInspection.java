@@ -58,7 +58,7 @@ final class PixelInspection {
             return done;
         }
         show.accept("Inspecting pixel (" + x + ", " + y + ") ...");
-        int renderSamples = target.samplesAt(x, y);
+        int renderSamples = target.progress().samplesAt(x, y);
         renderer.submit(() -> {
             try {
                 PixelInspector.PixelReport report = PixelInspector.inspect(source, x, y);

@@ -192,7 +192,8 @@ final class RenderController {
     }
 
     String legendText() {
-        return comparing ? "Comparing (" + compare.mode() + "). " + model.legendText() : model.legendText();
+        String legend = model.views().legendText();
+        return comparing ? "Comparing (" + compare.mode() + "). " + legend : legend;
     }
 
     /** Enables the controls for the state of the renders. Swing thread. */
@@ -244,7 +245,7 @@ final class RenderController {
         requireOwn();
         request = Objects.requireNonNull(next, "request");
         comparing = false;
-        model.setSharedRange(Double.NaN, Double.NaN);
+        model.views().shareRange(Double.NaN, Double.NaN);
         renderer.start(next);
     }
 
@@ -337,9 +338,7 @@ final class RenderController {
     }
 
     private void requireOwn() {
-        if (renderer == null) {
-            throw new IllegalStateException("this window shows a render driven elsewhere");
-        }
+        PreviewRenderer.requireOwn(renderer);
     }
 
     /** Waits until the current own jobs ended (at most {@code millis}, 0 forever); true when they did. */

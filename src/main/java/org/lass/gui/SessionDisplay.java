@@ -66,7 +66,7 @@ final class SessionDisplay implements Display {
             int[] samples = session.samplesPerPixel();
             SamplerSettings s = session.settings();
             if (samples != null && s != null && samples.length == model.width() * model.height()) {
-                model.setSamples(samples, new PreviewModel.SampleGrid(s.minDepth, s.maxDepth, s.samplesPerPoint));
+                model.setSamples(samples, new SampleLevels(s.minDepth, s.maxDepth, s.samplesPerPoint));
                 bound = true;
             }
         }

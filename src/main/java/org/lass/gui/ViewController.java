@@ -38,7 +38,7 @@ final class ViewController {
     private final Runnable refresh;
     private final PixelInspection inspection;
     private final ImagePanel imagePanel;
-    private final JComboBox<PreviewModel.View> viewBox = new JComboBox<>();
+    private final JComboBox<PreviewViews.View> viewBox = new JComboBox<>();
     private final JTextArea inspectorArea = new JTextArea(6, 60);
     private boolean updatingViews;
 
@@ -76,7 +76,7 @@ final class ViewController {
         return imagePanel;
     }
 
-    JComboBox<PreviewModel.View> viewBox() {
+    JComboBox<PreviewViews.View> viewBox() {
         return viewBox;
     }
 
@@ -90,15 +90,15 @@ final class ViewController {
         return new ImagePanel.Picture() {
             @Override
             public BufferedImage image() {
-                return comparing.getAsBoolean() ? compare.image() : model.viewImage();
+                return comparing.getAsBoolean() ? compare.image() : model.views().image();
             }
 
             @Override
             public List<int[]> marks() {
-                if (comparing.getAsBoolean() || model.view() != PreviewModel.View.IMAGE) {
+                if (comparing.getAsBoolean() || model.views().current() != PreviewViews.View.IMAGE) {
                     return List.of();
                 }
-                return model.bucketsInProgress();
+                return model.progress().bucketsInProgress();
             }
         };
     }
@@ -210,12 +210,12 @@ final class ViewController {
     // ---- views ----------------------------------------------------------------------------
 
     /** Switches the view (as the view selector does). */
-    void setView(PreviewModel.View view) {
+    void setView(PreviewViews.View view) {
         onEdt(() -> {
             if (comparing.getAsBoolean()) {
                 compare.setView(view);
             } else {
-                model.setView(view);
+                model.views().show(view);
             }
             refresh.run();
         });
@@ -223,11 +223,11 @@ final class ViewController {
 
     /** Offers the views that have data (of both renders when comparing) and repaints. Swing thread. */
     void refreshView() {
-        List<PreviewModel.View> views = new ArrayList<>(model.availableViews());
+        List<PreviewViews.View> views = new ArrayList<>(model.views().available());
         if (comparing.getAsBoolean()) {
-            views.retainAll(modelB.availableViews());
+            views.retainAll(modelB.views().available());
         }
-        DefaultComboBoxModel<PreviewModel.View> choices = (DefaultComboBoxModel<PreviewModel.View>) viewBox.getModel();
+        DefaultComboBoxModel<PreviewViews.View> choices = (DefaultComboBoxModel<PreviewViews.View>) viewBox.getModel();
         boolean same = choices.getSize() == views.size();
         for (int i = 0; same && i < views.size(); i++) {
             same = choices.getElementAt(i) == views.get(i);
@@ -236,11 +236,11 @@ final class ViewController {
         try {
             if (!same) {
                 choices.removeAllElements();
-                for (PreviewModel.View v : views) {
+                for (PreviewViews.View v : views) {
                     choices.addElement(v);
                 }
             }
-            choices.setSelectedItem(model.view());
+            choices.setSelectedItem(model.views().current());
         } finally {
             updatingViews = false;
         }
@@ -251,13 +251,13 @@ final class ViewController {
         if (updatingViews) {
             return;
         }
-        PreviewModel.View chosen = (PreviewModel.View) viewBox.getSelectedItem();
-        if (chosen != null && chosen != model.view()) {
+        PreviewViews.View chosen = (PreviewViews.View) viewBox.getSelectedItem();
+        if (chosen != null && chosen != model.views().current()) {
             try {
                 if (comparing.getAsBoolean()) {
                     compare.setView(chosen);
                 } else {
-                    model.setView(chosen);
+                    model.views().show(chosen);
                 }
             } catch (IllegalArgumentException e) {
                 model.setMessage(e.getMessage());

@@ -14,10 +14,11 @@ import org.lass.sampling.RenderCounters;
 /**
  * What the image area shows of a {@link FrameBuffer}: the chosen view, the reference image it
  * is compared with, the per-pixel values and heatmap of each view with its legend, cached until
- * the frame changes. Not thread-safe: {@link PreviewModel} calls it under its lock.
+ * the frame changes. Not thread-safe: {@link PreviewModel} and {@link PreviewViews} call it under
+ * the model's lock.
  */
 final class Views {
-    private PreviewModel.View view = PreviewModel.View.IMAGE;
+    private PreviewViews.View view = PreviewViews.View.IMAGE;
     private ImageBuffer reference;
     private String referenceName;
     private String referenceProblem = "no reference image";
@@ -26,16 +27,16 @@ final class Views {
     private double sharedMax = Double.NaN;
 
     private long cachedVersion = -1;
-    private PreviewModel.View cachedView;
+    private PreviewViews.View cachedView;
     private BufferedImage cachedImage;
     private Heatmap cachedHeatmap;
 
-    PreviewModel.View view() {
+    PreviewViews.View view() {
         return view;
     }
 
-    void view(PreviewModel.View next) {
-        if (next == PreviewModel.View.ERROR && referenceProblem != null) {
+    void view(PreviewViews.View next) {
+        if (next == PreviewViews.View.ERROR && referenceProblem != null) {
             throw new IllegalArgumentException("the error view needs a reference image: " + referenceProblem);
         }
         view = next;
@@ -64,8 +65,8 @@ final class Views {
             referenceProblem = "reference " + referenceName + " is " + reference.width() + "x" + reference.height()
                     + ", the render is " + frame.width() + "x" + frame.height();
         }
-        if (view == PreviewModel.View.ERROR && referenceProblem != null) {
-            view = PreviewModel.View.IMAGE;
+        if (view == PreviewViews.View.ERROR && referenceProblem != null) {
+            view = PreviewViews.View.IMAGE;
         }
     }
 
@@ -87,24 +88,24 @@ final class Views {
         return reference != null && referenceProblem == null;
     }
 
-    List<PreviewModel.View> available() {
-        List<PreviewModel.View> views = new ArrayList<>(
-                List.of(PreviewModel.View.IMAGE, PreviewModel.View.SAMPLES, PreviewModel.View.LEVELS));
+    List<PreviewViews.View> available() {
+        List<PreviewViews.View> views = new ArrayList<>(
+                List.of(PreviewViews.View.IMAGE, PreviewViews.View.SAMPLES, PreviewViews.View.LEVELS));
         if (referenceFits()) {
-            views.add(PreviewModel.View.ERROR);
+            views.add(PreviewViews.View.ERROR);
         }
         return views;
     }
 
     /** The per-pixel numbers of a view (NaN where not rendered or unknown); null for the image view. */
-    float[] valuesOf(PreviewModel.View which, FrameBuffer frame) {
-        if (!frame.hasImage() || which == PreviewModel.View.IMAGE) {
+    float[] valuesOf(PreviewViews.View which, FrameBuffer frame) {
+        if (!frame.hasImage() || which == PreviewViews.View.IMAGE) {
             return null;
         }
         float[] values = new float[frame.width() * frame.height()];
         Arrays.fill(values, Float.NaN);
         int[] samples = frame.samples();
-        PreviewModel.SampleGrid grid = frame.grid();
+        SampleLevels levels = frame.levels();
         switch (which) {
             case SAMPLES:
                 if (samples != null) {
@@ -116,10 +117,10 @@ final class Views {
                 }
                 break;
             case LEVELS:
-                if (samples != null && grid != null) {
+                if (samples != null && levels != null) {
                     for (int p = 0; p < values.length; p++) {
                         if (frame.isRendered(p)) {
-                            values[p] = PreviewModel.deepestLevel(samples[p], grid);
+                            values[p] = levels.deepestLevel(samples[p]);
                         }
                     }
                 }
@@ -162,19 +163,19 @@ final class Views {
             cachedImage = null;
             return;
         }
-        if (view == PreviewModel.View.IMAGE) {
+        if (view == PreviewViews.View.IMAGE) {
             cachedImage = copy(frame.display());
             return;
         }
         cachedHeatmap = buildHeatmap(view, valuesOf(view, frame), frame);
-        if (view != PreviewModel.View.LEVELS && Double.isFinite(sharedMin) && Double.isFinite(sharedMax)
+        if (view != PreviewViews.View.LEVELS && Double.isFinite(sharedMin) && Double.isFinite(sharedMax)
                 && sharedMin < sharedMax) {
             cachedHeatmap = cachedHeatmap.withRange(sharedMin, sharedMax);
         }
         cachedImage = cachedHeatmap.render();
     }
 
-    private static Heatmap buildHeatmap(PreviewModel.View which, float[] values, FrameBuffer frame) {
+    private static Heatmap buildHeatmap(PreviewViews.View which, float[] values, FrameBuffer frame) {
         int width = frame.width();
         int height = frame.height();
         switch (which) {
@@ -183,10 +184,10 @@ final class Views {
             case LEVELS: {
                 Heatmap h = Heatmap.of(values, width, height, "deepest refine level (smallest L: 4^L >= samples)")
                         .withDiscrete(true);
-                PreviewModel.SampleGrid grid = frame.grid();
-                if (grid != null) {
-                    int low = Math.min(0, grid.minDepth());
-                    int high = Math.max(0, grid.maxDepth());
+                SampleLevels levels = frame.levels();
+                if (levels != null) {
+                    int low = Math.min(0, levels.minDepth());
+                    int high = Math.max(0, levels.maxDepth());
                     if (low < high) {
                         h = h.withRange(low, high);
                     }

@@ -173,11 +173,11 @@ public final class ImageBuffer {
             for (int x = 0; x < width; x++) {
                 int p = y * width + x;
                 int i = 3 * p;
-                int a = alpha != null ? to8Bit(clampUnit(alpha[p])) : 255;
+                int a = alpha != null ? DisplayColour.to8Bit(clampUnit(alpha[p])) : 255;
                 row[x] = (a << 24)
-                        | (to8Bit(toDisplay(rgb[i])) << 16)
-                        | (to8Bit(toDisplay(rgb[i + 1])) << 8)
-                        | to8Bit(toDisplay(rgb[i + 2]));
+                        | (DisplayColour.to8Bit(toDisplay(rgb[i])) << 16)
+                        | (DisplayColour.to8Bit(toDisplay(rgb[i + 1])) << 8)
+                        | DisplayColour.to8Bit(toDisplay(rgb[i + 2]));
             }
             image.setRGB(0, y, width, 1, row, 0, width);
         }
@@ -200,11 +200,6 @@ public final class ImageBuffer {
             return 0f;
         }
         return v >= 1f ? 1f : v;
-    }
-
-    private static int to8Bit(float unit) {
-        int v = (int) (unit * 255f + 0.5);
-        return v < 0 ? 0 : Math.min(v, 255);
     }
 
     private int index(int x, int y) {

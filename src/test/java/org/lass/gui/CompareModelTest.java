@@ -57,7 +57,7 @@ class CompareModelTest {
     @Test
     void sideBySidePutsAThenBWithAGap() {
         compare.setMode(CompareModel.Mode.SIDE_BY_SIDE);
-        compare.setView(PreviewModel.View.IMAGE);
+        compare.setView(PreviewViews.View.IMAGE);
         BufferedImage picture = compare.image();
         assertEquals(2 * W + CompareModel.GAP, picture.getWidth());
         assertEquals(H, picture.getHeight());
@@ -67,18 +67,18 @@ class CompareModelTest {
         assertRegion(b, picture, W + CompareModel.GAP, 0, W);
         assertEquals(ImagePanel.BACKGROUND, picture.getRGB(W, 0) & 0xffffff);
         // (On this small diffuse scene contrast and full give the same bytes; their samples differ.)
-        assertNotEquals(compare.a().samplesPerPixel(), compare.b().samplesPerPixel());
+        assertNotEquals(compare.a().progress().samplesPerPixel(), compare.b().progress().samplesPerPixel());
     }
 
     @Test
     void wipeShowsALeftOfTheDividerAndBRightOfItInEveryView() {
         compare.setMode(CompareModel.Mode.WIPE);
-        for (PreviewModel.View view : List.of(PreviewModel.View.IMAGE, PreviewModel.View.SAMPLES)) {
+        for (PreviewViews.View view : List.of(PreviewViews.View.IMAGE, PreviewViews.View.SAMPLES)) {
             compare.setView(view);
             compare.setWipe(0.25);
             BufferedImage picture = compare.image();
-            BufferedImage a = compare.a().viewImage();
-            BufferedImage b = compare.b().viewImage();
+            BufferedImage a = compare.a().views().image();
+            BufferedImage b = compare.b().views().image();
             assertEquals(a.getWidth(), picture.getWidth());
             int divider = CompareModel.wipeColumn(0.25, W);
             assertEquals(W / 4, divider, "a share of the render's width, whatever the legend's");
@@ -90,8 +90,8 @@ class CompareModelTest {
             }
         }
         // In the samples view the full side holds 16 samples in every pixel, the contrast side fewer somewhere.
-        float[] full = compare.b().valuesOf(PreviewModel.View.SAMPLES);
-        float[] contrast = compare.a().valuesOf(PreviewModel.View.SAMPLES);
+        float[] full = compare.b().views().valuesOf(PreviewViews.View.SAMPLES);
+        float[] contrast = compare.a().views().valuesOf(PreviewViews.View.SAMPLES);
         for (float v : full) {
             assertEquals(16f, v);
         }
@@ -101,14 +101,14 @@ class CompareModelTest {
         }
         assertEquals(1f, least);
         // Both sides' legends span the union of their data, so a colour means one count on both.
-        compare.setView(PreviewModel.View.SAMPLES);
+        compare.setView(PreviewViews.View.SAMPLES);
         compare.image();
-        assertEquals(1.0, compare.a().legendMin());
-        assertEquals(1.0, compare.b().legendMin());
-        assertEquals(16.0, compare.a().legendMax());
-        assertEquals(16.0, compare.b().legendMax());
+        assertEquals(1.0, compare.a().views().legendMin());
+        assertEquals(1.0, compare.b().views().legendMin());
+        assertEquals(16.0, compare.a().views().legendMax());
+        assertEquals(16.0, compare.b().views().legendMax());
         assertThrows(IllegalArgumentException.class, () -> compare.setWipe(1.5));
-        compare.setView(PreviewModel.View.IMAGE);
+        compare.setView(PreviewViews.View.IMAGE);
     }
 
     @Test
@@ -125,19 +125,19 @@ class CompareModelTest {
         ImageBuffer reference = compare.b().linearImage();
         compare.setReference(reference, "full render");
         String text = compare.statusText();
-        assertTrue(text.contains(String.format(java.util.Locale.ROOT, "%.3f spp", compare.a().samplesPerPixel())), text);
-        assertTrue(text.contains(String.format(java.util.Locale.ROOT, "%.3f spp", compare.b().samplesPerPixel())), text);
+        assertTrue(text.contains(String.format(java.util.Locale.ROOT, "%.3f spp", compare.a().progress().samplesPerPixel())), text);
+        assertTrue(text.contains(String.format(java.util.Locale.ROOT, "%.3f spp", compare.b().progress().samplesPerPixel())), text);
         assertTrue(text.contains("A contrast"), text);
         assertTrue(text.contains("B full"), text);
         double psnr = ErrorMetrics.compare(compare.a().linearImage(), reference).psnr();
-        assertEquals(psnr, compare.a().errorReport().psnr(), 1e-9);
-        assertTrue(text.contains("PSNR " + compare.a().errorReport().psnrText()), text);
-        assertTrue(Double.isInfinite(compare.b().errorReport().psnr()), "the reference itself");
-        double ratio = compare.b().samplesPerPixel() / compare.a().samplesPerPixel();
+        assertEquals(psnr, compare.a().progress().errorReport().psnr(), 1e-9);
+        assertTrue(text.contains("PSNR " + compare.a().progress().errorReport().psnrText()), text);
+        assertTrue(Double.isInfinite(compare.b().progress().errorReport().psnr()), "the reference itself");
+        double ratio = compare.b().progress().samplesPerPixel() / compare.a().progress().samplesPerPixel();
         assertTrue(text.contains(String.format(java.util.Locale.ROOT, "B/A samples %.3fx", ratio)), text);
         assertTrue(ratio > 1, "full takes more samples than contrast: " + ratio);
         // The error view is now available on both sides.
-        compare.setView(PreviewModel.View.ERROR);
-        compare.setView(PreviewModel.View.IMAGE);
+        compare.setView(PreviewViews.View.ERROR);
+        compare.setView(PreviewViews.View.IMAGE);
     }
 }

@@ -121,7 +121,7 @@ class PixelInspectorTest {
         for (int[] p : pixels) {
             PixelInspector.PixelReport report = inspect(p[0], p[1]);
             assertEquals(p[0] / 32, report.bucketX());
-            assertEquals(model.samplesAt(p[0], p[1]), report.replayedSamples(), "the replay is the render's bucket");
+            assertEquals(model.progress().samplesAt(p[0], p[1]), report.replayedSamples(), "the replay is the render's bucket");
             assertEquals(contrast.samples()[p[0] + p[1] * W], report.replayedSamples());
             assertFalse(report.nodes().isEmpty(), "aa 0 2 decides levels 0 and 1");
             SampleGrid grid = contrast.at(p[0], p[1]);
@@ -158,7 +158,7 @@ class PixelInspectorTest {
                     keptSeen++;
                 }
             }
-            assertTrue(report.text(model.samplesAt(p[0], p[1])).contains("level 0 node"));
+            assertTrue(report.text(model.progress().samplesAt(p[0], p[1])).contains("level 0 node"));
         }
         assertTrue(refinedSeen > 0 && keptSeen > 0, "refined " + refinedSeen + ", kept " + keptSeen);
     }

@@ -70,7 +70,7 @@ class PreviewLearnTest {
         }
         Matcher spp = Pattern.compile("grid samples/pixel:\\s+([0-9.]+)").matcher(summary);
         assertTrue(spp.find(), summary);
-        assertEquals(spp.group(1), String.format(Locale.ROOT, "%.3f", model.samplesPerPixel()));
+        assertEquals(spp.group(1), String.format(Locale.ROOT, "%.3f", model.progress().samplesPerPixel()));
 
         // On an image this small the probe finds that learning would not pay: both fall back to the rule.
         Matcher probed = Pattern.compile("full-depth patches:\\s+([0-9]+) of 8x8").matcher(summary);
@@ -89,8 +89,8 @@ class PreviewLearnTest {
         assertTrue(last.contains("learning would not pay for itself") && last.contains("buckets "
                 + LearnBuckets.bucketsAlong(W, 32) * LearnBuckets.bucketsAlong(H, 32)), last);
         // The samples view has a count for every pixel.
-        model.setView(PreviewModel.View.SAMPLES);
-        for (float v : model.viewValues()) {
+        model.views().show(PreviewViews.View.SAMPLES);
+        for (float v : model.views().values()) {
             assertFalse(Float.isNaN(v));
         }
 
@@ -105,7 +105,7 @@ class PreviewLearnTest {
                 continue;
             }
             PixelInspector.PixelReport report = PixelInspector.inspect(source, x, y);
-            assertEquals(model.samplesAt(x, y), report.replayedSamples(), "pixel " + x + "," + y);
+            assertEquals(model.progress().samplesAt(x, y), report.replayedSamples(), "pixel " + x + "," + y);
             assertTrue(report.policy().startsWith("Sunflow's contrast rule"), report.policy());
             inspected++;
         }

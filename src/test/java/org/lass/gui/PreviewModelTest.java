@@ -73,32 +73,32 @@ class PreviewModelTest {
     void progressCountsBucketsAndTracksBucketsInProgress() {
         model.renderStarted();
         model.imageBegin(W, H, BUCKET);
-        assertEquals(3 * 2, model.totalBuckets());
-        assertEquals(0, model.bucketsDone());
+        assertEquals(3 * 2, model.progress().totalBuckets());
+        assertEquals(0, model.progress().bucketsDone());
         model.imagePrepare(2, 0, 2, 2, 7);
-        assertEquals(1, model.bucketsInProgress().size());
-        assertArrayEquals(new int[] {2, 0, 2, 2}, model.bucketsInProgress().get(0));
+        assertEquals(1, model.progress().bucketsInProgress().size());
+        assertArrayEquals(new int[] {2, 0, 2, 2}, model.progress().bucketsInProgress().get(0));
         sendBucket(2, 0);
-        assertEquals(0, model.bucketsInProgress().size());
-        assertEquals(1, model.bucketsDone());
-        assertEquals(4, model.renderedPixels());
+        assertEquals(0, model.progress().bucketsInProgress().size());
+        assertEquals(1, model.progress().bucketsDone());
+        assertEquals(4, model.progress().renderedPixels());
         assertTrue(model.statusText().contains("buckets 1/6"), model.statusText());
         sendAll();
         // The bucket at (2, 0) came twice; progress never passes the total.
-        assertEquals(6, model.bucketsDone());
-        assertEquals(W * H, model.renderedPixels());
+        assertEquals(6, model.progress().bucketsDone());
+        assertEquals(W * H, model.progress().renderedPixels());
     }
 
     @Test
     void imageViewShowsTheDisplayReferredColoursOfEachBucket() {
         model.imageBegin(W, H, BUCKET);
         sendBucket(0, 0);
-        BufferedImage partial = model.viewImage();
+        BufferedImage partial = model.views().image();
         BufferedImage expected = expectedLinear().toDisplayImage();
         assertEquals(expected.getRGB(1, 1) & 0xffffff, partial.getRGB(1, 1) & 0xffffff);
         assertEquals(0, partial.getRGB(3, 2) & 0xffffff, "not yet rendered pixels stay black");
         sendAll();
-        BufferedImage image = model.viewImage();
+        BufferedImage image = model.views().image();
         assertEquals(W, image.getWidth());
         assertEquals(H, image.getHeight());
         for (int y = 0; y < H; y++) {
@@ -106,8 +106,8 @@ class PreviewModelTest {
                 assertEquals(expected.getRGB(x, y) & 0xffffff, image.getRGB(x, y) & 0xffffff, "pixel " + x + "," + y);
             }
         }
-        assertNull(model.heatmap());
-        assertTrue(Double.isNaN(model.legendMin()));
+        assertNull(model.views().heatmap());
+        assertTrue(Double.isNaN(model.views().legendMin()));
     }
 
     @Test
@@ -117,22 +117,22 @@ class PreviewModelTest {
         for (int p = 0; p < samples.length; p++) {
             samples[p] = 1 + (p % 4) * 3;
         }
-        model.setSamples(samples, new PreviewModel.SampleGrid(0, 2, 1));
+        model.setSamples(samples, new SampleLevels(0, 2, 1));
         sendBucket(0, 0);
-        model.setView(PreviewModel.View.SAMPLES);
-        float[] values = model.viewValues();
+        model.views().show(PreviewViews.View.SAMPLES);
+        float[] values = model.views().values();
         // Pixels 0, 1 (row 0) and 5, 6 (row 1) are rendered.
         assertEquals(1f, values[0]);
         assertEquals(4f, values[1]);
         assertEquals(1f + 5 % 4 * 3, values[5]);
         assertTrue(Float.isNaN(values[2]), "unrendered pixels are NaN (grey)");
-        assertEquals(1, model.legendMin());
-        assertEquals(7, model.legendMax());
+        assertEquals(1, model.views().legendMin());
+        assertEquals(7, model.views().legendMax());
         sendAll();
-        assertEquals(1, model.legendMin());
-        assertEquals(10, model.legendMax());
-        Heatmap heatmap = model.heatmap();
-        BufferedImage image = model.viewImage();
+        assertEquals(1, model.views().legendMin());
+        assertEquals(10, model.views().legendMax());
+        Heatmap heatmap = model.views().heatmap();
+        BufferedImage image = model.views().image();
         assertEquals(heatmap.imageWidth(), image.getWidth());
         assertEquals(H + Heatmap.LEGEND_HEIGHT, image.getHeight());
         for (int p = 0; p < samples.length; p++) {
@@ -140,27 +140,27 @@ class PreviewModelTest {
         }
         // The mean over rendered pixels is the samples-per-pixel figure until the sampler's own arrives.
         double mean = java.util.Arrays.stream(samples).average().orElseThrow();
-        assertEquals(mean, model.samplesPerPixel(), 1e-12);
+        assertEquals(mean, model.progress().samplesPerPixel(), 1e-12);
         model.renderFinished(new PreviewModel.Cost(3.25, 1234L, null));
-        assertEquals(3.25, model.samplesPerPixel());
+        assertEquals(3.25, model.progress().samplesPerPixel());
         assertTrue(model.statusText().contains("3.250 samples/px"), model.statusText());
         assertTrue(model.statusText().contains("1,234 rays"), model.statusText());
     }
 
     @Test
     void deepestLevelIsTheSmallestLevelWhoseCapacityHoldsTheSamples() {
-        PreviewModel.SampleGrid aa02 = new PreviewModel.SampleGrid(0, 2, 1);
-        assertEquals(0, PreviewModel.deepestLevel(1, aa02));
-        assertEquals(1, PreviewModel.deepestLevel(2, aa02));
-        assertEquals(1, PreviewModel.deepestLevel(4, aa02));
-        assertEquals(2, PreviewModel.deepestLevel(5, aa02));
-        assertEquals(2, PreviewModel.deepestLevel(16, aa02));
-        assertEquals(2, PreviewModel.deepestLevel(17, aa02), "capped at the aa max depth");
-        PreviewModel.SampleGrid twoRays = new PreviewModel.SampleGrid(0, 3, 2);
-        assertEquals(1, PreviewModel.deepestLevel(8, twoRays), "counts are divided by the rays per grid point");
-        assertEquals(3, PreviewModel.deepestLevel(34, twoRays));
-        PreviewModel.SampleGrid coarse = new PreviewModel.SampleGrid(-1, 1, 1);
-        assertEquals(-1, PreviewModel.deepestLevel(0, coarse), "no own sample: nodes larger than a pixel");
+        SampleLevels aa02 = new SampleLevels(0, 2, 1);
+        assertEquals(0, aa02.deepestLevel(1));
+        assertEquals(1, aa02.deepestLevel(2));
+        assertEquals(1, aa02.deepestLevel(4));
+        assertEquals(2, aa02.deepestLevel(5));
+        assertEquals(2, aa02.deepestLevel(16));
+        assertEquals(2, aa02.deepestLevel(17), "capped at the aa max depth");
+        SampleLevels twoRays = new SampleLevels(0, 3, 2);
+        assertEquals(1, twoRays.deepestLevel(8), "counts are divided by the rays per grid point");
+        assertEquals(3, twoRays.deepestLevel(34));
+        SampleLevels coarse = new SampleLevels(-1, 1, 1);
+        assertEquals(-1, coarse.deepestLevel(0), "no own sample: nodes larger than a pixel");
     }
 
     @Test
@@ -171,37 +171,37 @@ class PreviewModelTest {
         for (int p = 0; p < samples.length; p++) {
             samples[p] = counts[p % counts.length];
         }
-        model.setSamples(samples, new PreviewModel.SampleGrid(0, 2, 1));
+        model.setSamples(samples, new SampleLevels(0, 2, 1));
         sendAll();
-        model.setView(PreviewModel.View.LEVELS);
-        float[] values = model.viewValues();
+        model.views().show(PreviewViews.View.LEVELS);
+        float[] values = model.views().values();
         for (int p = 0; p < samples.length; p++) {
-            assertEquals(PreviewModel.deepestLevel(samples[p], new PreviewModel.SampleGrid(0, 2, 1)), values[p], 0);
+            assertEquals(new SampleLevels(0, 2, 1).deepestLevel(samples[p]), values[p], 0);
         }
-        assertEquals(0, model.legendMin());
-        assertEquals(2, model.legendMax());
-        assertTrue(model.heatmap().isFixedRange());
-        assertTrue(model.legendText().contains("4^L"), model.legendText());
+        assertEquals(0, model.views().legendMin());
+        assertEquals(2, model.views().legendMax());
+        assertTrue(model.views().heatmap().isFixedRange());
+        assertTrue(model.views().legendText().contains("4^L"), model.views().legendText());
         RenderCounters counters = new RenderCounters(0, 2);
         counters.nodesVisited[0] = 15;
         counters.nodesRefined[0] = 3;
         counters.nodesVisited[1] = 12;
         counters.nodesRefined[1] = 6;
         model.renderFinished(new PreviewModel.Cost(null, null, counters));
-        assertTrue(model.legendText().contains("L0 3/15 (20.0%)"), model.legendText());
-        assertTrue(model.legendText().contains("L1 6/12 (50.0%)"), model.legendText());
+        assertTrue(model.views().legendText().contains("L0 3/15 (20.0%)"), model.views().legendText());
+        assertTrue(model.views().legendText().contains("L1 6/12 (50.0%)"), model.views().legendText());
     }
 
     @Test
     void errorViewNeedsAReferenceOfTheSameSizeAndGivesPsnr() {
         model.imageBegin(W, H, BUCKET);
-        assertFalse(model.availableViews().contains(PreviewModel.View.ERROR));
-        assertThrows(IllegalArgumentException.class, () -> model.setView(PreviewModel.View.ERROR));
+        assertFalse(model.views().available().contains(PreviewViews.View.ERROR));
+        assertThrows(IllegalArgumentException.class, () -> model.views().show(PreviewViews.View.ERROR));
 
         model.setReference(ImageBuffer.displayReferred(W + 1, H), "wrong.png");
-        assertNotNull(model.referenceProblem());
-        assertTrue(model.referenceProblem().contains("6x3"), model.referenceProblem());
-        assertFalse(model.availableViews().contains(PreviewModel.View.ERROR));
+        assertNotNull(model.views().referenceProblem());
+        assertTrue(model.views().referenceProblem().contains("6x3"), model.views().referenceProblem());
+        assertFalse(model.views().available().contains(PreviewViews.View.ERROR));
 
         ImageBuffer reference = ImageBuffer.displayReferred(W, H);
         for (int y = 0; y < H; y++) {
@@ -210,33 +210,33 @@ class PreviewModelTest {
             }
         }
         model.setReference(reference, "ref.png");
-        assertNull(model.referenceProblem());
-        model.setView(PreviewModel.View.ERROR);
+        assertNull(model.views().referenceProblem());
+        model.views().show(PreviewViews.View.ERROR);
         sendBucket(0, 0);
-        float[] partial = model.viewValues();
+        float[] partial = model.views().values();
         assertTrue(Float.isNaN(partial[W * H - 1]));
         sendAll();
         float[] errors = ErrorMetrics.perPixelError(expectedLinear(), reference);
-        assertArrayEquals(errors, model.viewValues(), 1e-6f);
+        assertArrayEquals(errors, model.views().values(), 1e-6f);
         double low = Double.MAX_VALUE;
         double high = -Double.MAX_VALUE;
         for (float e : errors) {
             low = Math.min(low, e);
             high = Math.max(high, e);
         }
-        assertEquals(low, model.legendMin(), 1e-6);
-        assertEquals(high, model.legendMax(), 1e-6);
+        assertEquals(low, model.views().legendMin(), 1e-6);
+        assertEquals(high, model.views().legendMax(), 1e-6);
 
         model.renderFinished(new PreviewModel.Cost(1.0, 10L, null));
         assertEquals(PreviewModel.RenderState.DONE, model.state());
         double psnr = ErrorMetrics.compare(expectedLinear(), reference).psnr();
-        assertEquals(psnr, model.errorReport().psnr(), 1e-9);
+        assertEquals(psnr, model.progress().errorReport().psnr(), 1e-9);
         assertTrue(model.statusText().contains("PSNR"), model.statusText());
 
         // A render of another size leaves the error view.
         model.imageBegin(W, H + 1, BUCKET);
-        assertEquals(PreviewModel.View.IMAGE, model.view());
-        assertNotNull(model.referenceProblem());
+        assertEquals(PreviewViews.View.IMAGE, model.views().current());
+        assertNotNull(model.views().referenceProblem());
     }
 
     @Test
@@ -275,12 +275,12 @@ class PreviewModelTest {
         assertTrue(model.statusText().startsWith("loading scene"), model.statusText());
         model.imageBegin(W, H, BUCKET);
         now.addAndGet(1_500_000_000L);
-        assertEquals(1.5, model.elapsedSeconds(), 1e-9);
+        assertEquals(1.5, model.progress().elapsedSeconds(), 1e-9);
         sendAll();
         now.addAndGet(500_000_000L);
         model.imageEnd();
         now.addAndGet(7_000_000_000L);
-        assertEquals(2.0, model.elapsedSeconds(), 1e-9, "the clock stops at imageEnd");
+        assertEquals(2.0, model.progress().elapsedSeconds(), 1e-9, "the clock stops at imageEnd");
         model.renderFinished(null);
         assertEquals(PreviewModel.RenderState.DONE, model.state());
         assertTrue(model.statusText().contains("2.00 s"), model.statusText());

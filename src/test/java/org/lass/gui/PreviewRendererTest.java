@@ -37,19 +37,19 @@ class PreviewRendererTest {
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
         assertEquals(40, model.width());
         assertEquals(24, model.height());
-        assertEquals(model.totalBuckets(), model.bucketsDone());
-        assertEquals(2, model.totalBuckets(), "40x24 in Sunflow's default 32-pixel buckets");
-        model.setView(PreviewModel.View.SAMPLES);
-        for (float v : model.viewValues()) {
+        assertEquals(model.progress().totalBuckets(), model.progress().bucketsDone());
+        assertEquals(2, model.progress().totalBuckets(), "40x24 in Sunflow's default 32-pixel buckets");
+        model.views().show(PreviewViews.View.SAMPLES);
+        for (float v : model.views().values()) {
             assertEquals(4f, v, "full refinement at depth 1 puts 4 grid samples in every pixel");
         }
-        model.setView(PreviewModel.View.LEVELS);
-        for (float v : model.viewValues()) {
+        model.views().show(PreviewViews.View.LEVELS);
+        for (float v : model.views().values()) {
             assertEquals(1f, v);
         }
-        assertTrue(model.samplesPerPixel() >= 4, "the sampler's figure counts the filter border too");
+        assertTrue(model.progress().samplesPerPixel() >= 4, "the sampler's figure counts the filter border too");
         assertTrue(model.statusText().contains("rays"), model.statusText());
-        assertTrue(model.legendText().contains("L0 "), model.legendText());
+        assertTrue(model.views().legendText().contains("L0 "), model.views().legendText());
     }
 
     @Test
@@ -60,16 +60,16 @@ class PreviewRendererTest {
         renderer.start(request(scene, "contrast", 48, 32, 0, 2, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
-        model.setView(PreviewModel.View.LEVELS);
-        float[] levels = model.viewValues();
+        model.views().show(PreviewViews.View.LEVELS);
+        float[] levels = model.views().values();
         int[] perLevel = new int[3];
         for (float v : levels) {
             perLevel[(int) v]++;
         }
         assertTrue(perLevel[0] > 0, "flat areas stay at level 0");
         assertTrue(perLevel[2] > 0, "edges reach the max depth");
-        assertEquals(0, model.legendMin());
-        assertEquals(2, model.legendMax());
+        assertEquals(0, model.views().legendMin());
+        assertEquals(2, model.views().legendMax());
     }
 
     @Test
@@ -79,15 +79,15 @@ class PreviewRendererTest {
         PreviewRenderer renderer = new PreviewRenderer(model);
         AtomicBoolean asked = new AtomicBoolean();
         model.addListener(() -> {
-            if (model.bucketsDone() >= 1 && asked.compareAndSet(false, true)) {
+            if (model.progress().bucketsDone() >= 1 && asked.compareAndSet(false, true)) {
                 new Thread(model::requestCancel).start();
             }
         });
         renderer.start(request(scene, "full", 256, 192, 0, 2, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.CANCELLED, model.state(), model.statusText());
-        assertTrue(model.bucketsDone() < model.totalBuckets(),
-                model.bucketsDone() + " of " + model.totalBuckets() + " buckets");
+        assertTrue(model.progress().bucketsDone() < model.progress().totalBuckets(),
+                model.progress().bucketsDone() + " of " + model.progress().totalBuckets() + " buckets");
         assertFalse(renderThreadsAlive());
     }
 
@@ -97,14 +97,14 @@ class PreviewRendererTest {
         PreviewModel model = new PreviewModel();
         PreviewRenderer renderer = new PreviewRenderer(model);
         renderer.start(request(big, "full", 256, 192, 0, 2, 1));
-        while (model.bucketsDone() == 0 && renderer.busy()) {
+        while (model.progress().bucketsDone() == 0 && renderer.busy()) {
             Thread.sleep(5);
         }
         renderer.start(request(big, "contrast", 32, 24, 0, 1, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
         assertEquals(32, model.width(), "the model shows the second render");
-        assertEquals(model.totalBuckets(), model.bucketsDone());
+        assertEquals(model.progress().totalBuckets(), model.progress().bucketsDone());
         renderer.shutdown();
         assertFalse(renderThreadsAlive());
     }
@@ -149,8 +149,8 @@ class PreviewRendererTest {
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
         assertTrue(model.statusText().contains("./lass render SCENE --train models/spheres.model"), model.statusText());
-        model.setView(PreviewModel.View.SAMPLES);
-        for (float v : model.viewValues()) {
+        model.views().show(PreviewViews.View.SAMPLES);
+        for (float v : model.views().values()) {
             assertEquals(4f, v);
         }
     }
@@ -163,7 +163,7 @@ class PreviewRendererTest {
         renderer.start(new PreviewRequest(scene, PolicyChoice.ipr(), null, null, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
-        assertEquals(40 * 30, model.renderedPixels());
+        assertEquals(40 * 30, model.progress().renderedPixels());
         assertFalse(model.statusText().contains("buckets"), "a progressive render has no buckets: " + model.statusText());
         assertTrue(renderer.inspectable(model) == null, "Sunflow's sampler leaves no nodes to inspect");
         Path cli = folder.resolve("ipr.png");

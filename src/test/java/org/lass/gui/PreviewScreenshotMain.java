@@ -78,7 +78,7 @@ public final class PreviewScreenshotMain {
         String comparePolicy = "full";
         String[] edit = null;
         int[] inspect = {0, 0};
-        PreviewModel.View view = PreviewModel.View.SAMPLES;
+        PreviewViews.View view = PreviewViews.View.SAMPLES;
         Path referencePath = null;
         boolean attached = false;
         boolean tour = false;
@@ -97,7 +97,7 @@ public final class PreviewScreenshotMain {
                 case "--attached" -> attached = true;
                 case "--tour" -> tour = true;
                 case "--inspect-b" -> inspectB = true;
-                case "--view" -> view = PreviewModel.View.valueOf(value(args, ++i).toUpperCase(Locale.ROOT));
+                case "--view" -> view = PreviewViews.View.valueOf(value(args, ++i).toUpperCase(Locale.ROOT));
                 default -> positional.add(args[i]);
             }
         }
@@ -156,7 +156,7 @@ public final class PreviewScreenshotMain {
     }
 
     /** The image view at 1:1, then a heatmap view. */
-    private static void views(PreviewDriver window, Robot robot, Path out, PreviewModel.View view) throws Exception {
+    private static void views(PreviewDriver window, Robot robot, Path out, PreviewViews.View view) throws Exception {
         awaitDone(window, window.model());
         PreviewModel model = window.model();
         window.zoomActual();
@@ -168,7 +168,7 @@ public final class PreviewScreenshotMain {
         window.setView(view);
         window.zoomActual();
         settle(robot);
-        ImageIo.writePng(model.viewImage(), out.resolve("view-heatmap.png"));
+        ImageIo.writePng(model.views().image(), out.resolve("view-heatmap.png"));
         ImageIo.writePng(capture(robot, window.viewAreaOnScreen()), out.resolve("screen-heatmap.png"));
         ImageIo.writePng(capture(robot, window.windowOnScreen()), out.resolve("window-heatmap.png"));
         System.out.println("status: " + model.statusText());
@@ -225,15 +225,15 @@ public final class PreviewScreenshotMain {
         settle(robot);
         shoot(window, robot, out, "tour-compare");
         System.out.println("compare: " + window.compare().statusText());
-        window.setView(PreviewModel.View.SAMPLES);
+        window.setView(PreviewViews.View.SAMPLES);
         window.setCompareMode(CompareModel.Mode.WIPE);
         window.zoomFit();
         settle(robot);
         shoot(window, robot, out, "tour-wipe");
-        ImageIo.writePng(window.model().viewImage(), out.resolve("tour-wipe-a.png"));
-        ImageIo.writePng(window.modelB().viewImage(), out.resolve("tour-wipe-b.png"));
+        ImageIo.writePng(window.model().views().image(), out.resolve("tour-wipe-a.png"));
+        ImageIo.writePng(window.modelB().views().image(), out.resolve("tour-wipe-b.png"));
         ImageIo.writePng(capture(robot, window.windowOnScreen()), out.resolve("doc-compare.png"));
-        window.setView(PreviewModel.View.IMAGE);
+        window.setView(PreviewViews.View.IMAGE);
 
         PreviewModel inspected = inspectB ? window.modelB() : model;
         if (inspectB) {
@@ -244,7 +244,7 @@ public final class PreviewScreenshotMain {
             throw new IllegalStateException("the inspector had nothing for pixel " + inspect[0] + "," + inspect[1]);
         }
         settle(robot);
-        Files.writeString(out.resolve("tour-inspect.txt"), report.text(inspected.samplesAt(inspect[0], inspect[1])));
+        Files.writeString(out.resolve("tour-inspect.txt"), report.text(inspected.progress().samplesAt(inspect[0], inspect[1])));
         ImageIo.writePng(capture(robot, window.windowOnScreen()), out.resolve("doc-inspector.png"));
         window.saveSceneAs(out.resolve("edited" + (scene.toString().endsWith(".java") ? ".java" : ".sc")));
     }
