@@ -238,9 +238,7 @@ final class EditorController {
 
     /** Build: starts the build and returns; the console and the editor show how it ended. */
     CompletableFuture<String> startBuild() {
-        if (renderer == null) {
-            throw new IllegalStateException("this window shows a render driven elsewhere");
-        }
+        PreviewRenderer.requireOwn(renderer);
         CompletableFuture<String> result = new CompletableFuture<>();
         AtomicReference<SceneText> text = new AtomicReference<>();
         onEdt(() -> text.set(sceneEditor.document().snapshot()));

@@ -4,6 +4,7 @@ import java.nio.file.Path;
 
 import org.lass.features.LabelKind;
 import org.lass.model.ModelFile;
+import org.lass.render.Checks;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
@@ -52,10 +53,9 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
     }
 
-    /** What is wrong with a {@code --threshold} value, or null: the one wording of the check. */
+    /** What is wrong with a {@code --threshold} value, or null ({@link Checks#thresholdProblem}). */
     static String thresholdProblem(double threshold) {
-        return !(threshold >= 0) || Double.isInfinite(threshold)
-            ? "--threshold must be a finite number >= 0, got " + threshold : null;
+        return Checks.thresholdProblem(threshold);
     }
 
     /** What is wrong with a {@code --cutoff} value, or null. */

@@ -44,6 +44,17 @@ public final class PreviewRenderer {
         }
     }
 
+    /**
+     * Returns {@code renderer}, a window's own renderer; throws when it is null, for a window
+     * attached to a render driven elsewhere (it starts no render or build of its own).
+     */
+    static PreviewRenderer requireOwn(PreviewRenderer renderer) {
+        if (renderer == null) {
+            throw new IllegalStateException("this window shows a render driven elsewhere");
+        }
+        return renderer;
+    }
+
     /** A renderer for {@code model}; the model's cancel request stops the running render. */
     public PreviewRenderer(PreviewModel model) {
         this.model = Objects.requireNonNull(model, "model");

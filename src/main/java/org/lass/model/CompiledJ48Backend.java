@@ -1,5 +1,7 @@
 package org.lass.model;
 
+import static org.lass.model.GeneratedJava.literal;
+
 import java.lang.reflect.Field;
 import java.util.ArrayDeque;
 import java.util.Deque;
@@ -227,10 +229,6 @@ public final class CompiledJ48Backend implements RefineClassifier {
             } catch (Exception e) {
                 throw new IllegalStateException("cannot read J48 leaf distribution: " + e, e);
             }
-        }
-
-        private static String literal(double v) {
-            return GeneratedJava.literal(v);
         }
     }
 }

@@ -1,5 +1,7 @@
 package org.lass.model;
 
+import static org.lass.model.GeneratedJava.literal;
+
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
@@ -303,10 +305,6 @@ public final class CompiledTreesBackend implements RefineClassifier {
                 }
                 methods.append("    return ").append(variable).append(";\n  }\n");
             }
-        }
-
-        static String literal(double v) {
-            return GeneratedJava.literal(v);
         }
     }
 }

@@ -10,8 +10,9 @@ import org.lass.training.ClassifierSpec;
 import org.lass.training.TrainerOptions;
 
 /**
- * The checks a job's values share with {@code lass train}: trainer settings and the files a command
- * writes, each a {@link UsageException} with the command line's message.
+ * The checks a job's values share with {@code lass train} and the preview: trainer settings, the
+ * threshold and cutoff, and the files a command writes, each a {@link UsageException} with the
+ * command line's message.
  */
 public final class Checks {
     private Checks() {
@@ -47,6 +48,19 @@ public final class Checks {
             throw new UsageException("--balance cost needs the class target; for score models use none, weight or error");
         }
         return opts;
+    }
+
+    /** What is wrong with a {@code --threshold} value, or null: the one wording of the check. */
+    public static String thresholdProblem(double threshold) {
+        return !(threshold >= 0) || Double.isInfinite(threshold)
+            ? "--threshold must be a finite number >= 0, got " + threshold : null;
+    }
+
+    /** Refuses a cutoff above 1 for a model of P(refine). */
+    static void requireProbabilityCutoff(double cutoff) {
+        if (cutoff > 1) {
+            throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+        }
     }
 
     interface Check<T> {

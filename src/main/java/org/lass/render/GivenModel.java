@@ -49,8 +49,8 @@ record GivenModel(ModelFile model, RefineClassifier backend, double cutoff) {
                 : model.labels().threshold() != null ? model.labels().threshold() : RenderDefaults.THRESHOLD;
         } else if (v.givenCutoff == null && model.labels().cutoff() != null) {
             cutoff = model.labels().cutoff();
-        } else if (cutoff > 1) {
-            throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+        } else {
+            Checks.requireProbabilityCutoff(cutoff);
         }
         return new GivenModel(model, backend, cutoff);
     }

@@ -98,8 +98,8 @@ final class JobValues {
         LabelKind label = labels.label() == null ? LabelKind.MEAN : labels.label();
         double threshold = labels.threshold() != null ? labels.threshold() : learnMode ? RenderDefaults.LEARN_THRESHOLD
             : RenderDefaults.THRESHOLD;
-        if (!(threshold >= 0) || Double.isInfinite(threshold)) {
-            throw new UsageException("--threshold must be a finite number >= 0, got " + labels.threshold());
+        if (Checks.thresholdProblem(threshold) != null) {
+            throw new UsageException(Checks.thresholdProblem(threshold));
         }
         double scale = labels.levelScale() == null ? LabelRule.DEFAULT_LEVEL_SCALE : labels.levelScale();
         LabelRule rule = Checks.parse(() -> new LabelRule(label, threshold, scale));
@@ -135,8 +135,8 @@ final class JobValues {
                 t.balance(), t.selectJ48(), cutoff, target);
         } else if (learnMode) {
             target = t.target() == null ? ModelTarget.CLASS : t.target();
-            if (target == ModelTarget.CLASS && cutoff > 1) {
-                throw new UsageException("--cutoff must be in [0, 1] for a model of P(refine), got " + cutoff);
+            if (target == ModelTarget.CLASS) {
+                Checks.requireProbabilityCutoff(cutoff);
             }
             if (target == ModelTarget.SCORE && givenCutoff == null) {
                 cutoff = threshold;

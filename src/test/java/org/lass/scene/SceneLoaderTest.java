@@ -7,11 +7,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.util.HexFormat;
 
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.lass.io.Sha256;
 import org.lass.testkit.ProjectDir;
 
 class SceneLoaderTest {
@@ -28,7 +27,7 @@ class SceneLoaderTest {
     void loadsAnScFileWithItsSettingsAndHash() throws Exception {
         Path file = SCENES.resolve("edges.sc");
         LoadedScene scene = SceneLoader.load(file);
-        String expected = HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(file)));
+        String expected = Sha256.hex(Files.readAllBytes(file));
         assertEquals(expected, scene.contentHash());
         assertEquals(file, scene.file());
         SceneSettings settings = scene.settings();
