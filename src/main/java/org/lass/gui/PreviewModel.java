@@ -14,13 +14,13 @@ import org.sunflow.image.Color;
 
 /**
  * One render as the preview window shows it, without Swing: the Sunflow {@link Display} its render
- * threads write to, the render's course (started, cancelled, finished, failed) and its figures and
- * status line. Its parts keep the data: the {@link FrameBuffer} (pixels, buckets in progress,
- * per-pixel samples) and the {@link RenderStatus} (state, clock, cost, PSNR, status line, cancel);
- * what the image area draws of it is read through {@link #views()}, how far it is through
- * {@link #progress()}. This class is their one lock
- * and tells its listeners of every change; render threads call it, so every method locks. It only
- * uses {@link BufferedImage} (no window), so it works headless.
+ * threads write to, the render's course (started, cancelled, finished, failed) and its status
+ * line. Its parts keep the data: the {@link FrameBuffer} (pixels, buckets in progress, per-pixel
+ * samples) and the {@link RenderStatus} (state, clock, cost, PSNR, status line, cancel). What the
+ * image area draws is read through {@link #views()}, how far the render is through
+ * {@link #progress()}. This class is their one lock and tells its listeners of every change;
+ * render threads call it, so every method locks. It only uses {@link BufferedImage} (no window),
+ * so it works headless.
  */
 public final class PreviewModel implements Display {
     /** Where the render is. */
