@@ -61,7 +61,7 @@ class PreviewLearnTest {
             }
         }
         assertEquals(String.format(Locale.ROOT, "%.3f", session.gridSamplesPerPixel()),
-            String.format(Locale.ROOT, "%.3f", model.samplesPerPixel()), run.out());
+            String.format(Locale.ROOT, "%.3f", model.progress().samplesPerPixel()), run.out());
 
         // On an image this small the probe finds that learning would not pay: both fall back to the rule.
         RenderResult.Learning learning = session.learning();
@@ -81,8 +81,8 @@ class PreviewLearnTest {
         assertTrue(last.contains("learning would not pay for itself") && last.contains("buckets "
                 + LearnBuckets.bucketsAlong(W, 32) * LearnBuckets.bucketsAlong(H, 32)), last);
         // The samples view has a count for every pixel.
-        model.setView(PreviewModel.View.SAMPLES);
-        for (float v : model.viewValues()) {
+        model.views().show(PreviewViews.View.SAMPLES);
+        for (float v : model.views().values()) {
             assertFalse(Float.isNaN(v));
         }
 
@@ -97,7 +97,7 @@ class PreviewLearnTest {
                 continue;
             }
             PixelInspector.PixelReport report = PixelInspector.inspect(source, x, y);
-            assertEquals(model.samplesAt(x, y), report.replayedSamples(), "pixel " + x + "," + y);
+            assertEquals(model.progress().samplesAt(x, y), report.replayedSamples(), "pixel " + x + "," + y);
             assertTrue(report.policy().startsWith("Sunflow's contrast rule"), report.policy());
             inspected++;
         }
