@@ -7,6 +7,11 @@ import java.nio.file.Path;
 
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnBuckets;
+import org.lass.sampling.QualityProbes;
+import org.lass.sampling.QualityTarget;
+import org.lass.sampling.SamplerSettings;
+import org.lass.sampling.WaveControl;
+import org.lass.sampling.WavePolicy;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.LoadedScene;
@@ -37,7 +42,33 @@ public final class BucketRender {
          * {@code --learn}'s buckets: the model the driver learned (shipped as a file) at its cutoff,
          * or Sunflow's rule when the learning fell back, taking the driver's patches' samples.
          */
-        LEARNED
+        LEARNED,
+        /**
+         * A wave of {@code --quality}'s buckets after the driver learned: the wave's policy ({@link Wave}),
+         * taking the driver's patches' samples, with the probes on (each bucket's come back to the driver).
+         */
+        WAVE
+    }
+
+    /**
+     * A wave's policy as it travels to the tasks: which family and its setting ({@link WavePolicy}),
+     * the model being the task's copy of the one the driver learned or matched.
+     *
+     * @param kind the model, Sunflow's rule or full depth
+     * @param setting the model's cutoff, the rule's contrast scale, or NaN for full depth
+     */
+    public record Wave(QualityTarget.Kind kind, double setting) implements java.io.Serializable {
+        private static final long serialVersionUID = 1L;
+
+        /** The wave's policy, as the summary names it (the local render's wave log writes the same settings). */
+        public String describe(float contrast) {
+            return switch (kind) {
+                case LEARNED -> String.format(java.util.Locale.ROOT, "cutoff %.4g", setting);
+                case RULE -> String.format(java.util.Locale.ROOT, "contrast %s x %.4g", SummaryText.trimmed(contrast),
+                    setting);
+                case FULL -> "full depth";
+            };
+        }
     }
 
     /**
@@ -53,6 +84,7 @@ public final class BucketRender {
 
     private final RenderJob job;
     private Stage stage = Stage.RENDER;
+    private Wave wave;
     private int frame = SceneLoader.DEFAULT_FRAME;
     private int requestedPatches;
     private int tracedPatches;
@@ -81,28 +113,39 @@ public final class BucketRender {
      * own copies and the given number of render threads; no image file.
      */
     public static BucketRender forTask(TaskJob task, Path sceneFile, Path modelFile, int threads) {
-        return forTask(task, sceneFile, modelFile, threads, Stage.RENDER, 0, SceneLoader.DEFAULT_FRAME, 0, 0);
+        return forTask(task, sceneFile, modelFile, threads, Stage.RENDER, 0, null, SceneLoader.DEFAULT_FRAME, 0, 0);
     }
 
     /**
      * A task of one {@link Stage}; for {@link Stage#LEARNED}, {@code modelFile} is the model the
-     * driver learned and {@code cutoff} its cutoff (a null model: Sunflow's rule), and the first
-     * {@code tracedPatches} of {@code requestedPatches} patches are the driver's.
+     * driver learned and {@code cutoff} its cutoff (a null model: Sunflow's rule); for {@link
+     * Stage#WAVE}, {@code wave} is the wave's policy (and {@code modelFile} the driver's model when it
+     * is the model's); for both, the first {@code tracedPatches} of {@code requestedPatches} patches
+     * are the driver's.
      */
     public static BucketRender forTask(TaskJob task, Path sceneFile, Path modelFile, int threads, Stage stage,
-                                       double cutoff, int frame, int requestedPatches, int tracedPatches) {
+                                       double cutoff, Wave wave, int frame, int requestedPatches, int tracedPatches) {
+        if ((stage == Stage.WAVE) != (wave != null)) {
+            throw new IllegalArgumentException("a wave's policy exactly for a wave's task: " + stage + ", " + wave);
+        }
         PolicyChoice policy = task.policy();
         LabelSettings labels = task.labels();
         TrainingSettings training = task.training();
-        if (stage == Stage.LEARNED) {
-            Backend backend = policy instanceof PolicyChoice.Learn l ? l.backend() : null;
+        if (stage == Stage.LEARNED || stage == Stage.WAVE) {
+            Backend backend = policy instanceof PolicyChoice.Learn l ? l.backend()
+                : policy instanceof PolicyChoice.Match m ? m.backend() : null;
             training = new TrainingSettings(training.classifier(), training.folds(), training.seed(), training.balance(),
                 training.maxInstances(), training.selectJ48(), null, training.features());
-            if (modelFile == null) {
+            boolean model = stage == Stage.LEARNED ? modelFile != null : wave.kind() == QualityTarget.Kind.LEARNED;
+            if (model && modelFile == null) {
+                throw new IllegalArgumentException("a wave of the model needs the driver's model file");
+            }
+            if (!model) {
+                // The rule's session; a wave's task swaps in its own policy before it renders.
                 policy = new PolicyChoice.BuiltIn(org.lass.sampling.Policies.CONTRAST);
                 labels = labels.withThreshold(null);
             } else {
-                policy = new PolicyChoice.Learned(modelFile, cutoff, backend);
+                policy = new PolicyChoice.Learned(modelFile, stage == Stage.WAVE ? wave.setting() : cutoff, backend);
             }
         } else if (policy instanceof PolicyChoice.Learned l) {
             policy = l.withModel(modelFile);
@@ -113,6 +156,7 @@ public final class BucketRender {
             Outputs.NONE);
         BucketRender render = new BucketRender(check(job, stage));
         render.stage = stage;
+        render.wave = wave;
         render.frame = frame;
         render.requestedPatches = requestedPatches;
         render.tracedPatches = tracedPatches;
@@ -127,11 +171,6 @@ public final class BucketRender {
             || "ipr".equals(r.sampler()) || r.showAntiAliasing()) {
             throw new UsageException("lass spark does not take " + UNSUPPORTED + " (render locally for those)");
         }
-        if (job.policy() instanceof PolicyChoice.Learn l && l.quality() != null
-            || job.policy() instanceof PolicyChoice.Match m && m.quality() != null) {
-            throw new UsageException("lass spark does not take --quality yet: its waves set each part of the image from"
-                + " the probes of all parts rendered before, which tasks rendering apart do not see; render locally");
-        }
         RenderJob.Frames frames = job.frames();
         if (frames != null && stage == Stage.RENDER) {
             int start = frames.start();
@@ -140,9 +179,10 @@ public final class BucketRender {
                 throw new UsageException("-anim " + start + " " + end + ": give 0 <= START <= END, at most "
                     + RenderJob.Frames.MAX + " frames");
             }
-            if (job.policy() instanceof PolicyChoice.Learn) {
-                throw new UsageException("lass spark does not take --learn with -anim yet: learn on one frame with"
-                    + " --save-model, then lass spark -anim ... --adaptive MODEL");
+            if (job.policy() instanceof PolicyChoice.Learn l) {
+                throw new UsageException("lass spark does not take " + (l.quality() != null ? "--quality without"
+                    + " --adaptive MODEL" : "--learn") + " with -anim yet: learn on one frame with --save-model, then"
+                    + " lass spark -anim ... --adaptive MODEL" + (l.quality() != null ? " --quality DB" : ""));
             }
             if (o.image() != null && start < end && !o.image().getFileName().toString().contains("#")) {
                 throw new UsageException("-anim writes one image per frame: put a # for the frame number in -o's file"
@@ -258,9 +298,18 @@ public final class BucketRender {
         }
     }
 
-    /** Whether this is a {@code --learn} render (two stages). */
+    /**
+     * Whether the driver learns before the buckets' stages: {@code --learn}, or a render to a quality
+     * ({@code --quality}, which learns, or with {@code --adaptive MODEL} matches that model).
+     */
     public boolean learning() {
-        return job.policy() instanceof PolicyChoice.Learn;
+        return job.policy() instanceof PolicyChoice.Learn || quality();
+    }
+
+    /** Whether this is a render to a quality ({@code --quality}): its buckets render in waves, a stage each. */
+    public boolean quality() {
+        return job.policy() instanceof PolicyChoice.Learn l && l.quality() != null
+            || job.policy() instanceof PolicyChoice.Match m && m.quality() != null;
     }
 
     /**
@@ -314,6 +363,61 @@ public final class BucketRender {
         return new Learned(driverRun.cutoff(), outcome, classifier, driverRun.learnPatches(), traced, seconds);
     }
 
+    /**
+     * On the driver of a render to a quality, after {@link #learnOnDriver}: each wave's buckets by
+     * position ({@code bx + by * bucketsX}), cut as the local render cuts them; one wave of every
+     * bucket when the held-out patches sent the image to full depth (the local render has no waves then).
+     */
+    public int[][] waves() {
+        SamplerSettings s = driverRun.session().settings();
+        if (driverRun.waves() != null) {
+            return LassSampler.waveBuckets(s);
+        }
+        int bucketsX = LearnBuckets.bucketsAlong(s.imageWidth, s.bucketSize);
+        int[] all = new int[bucketsX * LearnBuckets.bucketsAlong(s.imageHeight, s.bucketSize)];
+        for (int b = 0; b < all.length; b++) {
+            all[b] = b;
+        }
+        return new int[][] {all};
+    }
+
+    /**
+     * The policy of wave {@code wave} of {@link #waves}: the learning's own wave control, told the
+     * probes' totals over the buckets whose probes {@link #addProbes} took so far, as the local
+     * render tells it before each wave (call it once a wave, in order, skipping empty waves as the
+     * local render does).
+     */
+    public Wave wavePolicy(int wave) {
+        WaveControl control = driverRun.waves();
+        if (control == null) {
+            return new Wave(QualityTarget.Kind.FULL, Double.NaN);
+        }
+        RenderSession session = driverRun.session();
+        WavePolicy policy = control.policy(wave, session.probes().totals(), session.settings());
+        return new Wave(policy.kind(), policy.setting());
+    }
+
+    /** Takes the probes of a wave's task ({@link Rendered#probes}), in any order: the totals sum in bucket order. */
+    public void addProbes(java.util.List<QualityProbes.Bucket> buckets) {
+        QualityProbes probes = driverRun.session().probes();
+        for (QualityProbes.Bucket b : buckets) {
+            probes.add(b);
+        }
+    }
+
+    /** The render's contrast threshold, as the waves' rule scales it. */
+    public float contrast() {
+        return driverRun.session().settings().contrast;
+    }
+
+    /**
+     * What a render to a quality chose and what the probes its tasks sent back measured of the whole
+     * image, as a local render reports it; after the last wave.
+     */
+    public RenderResult.Quality qualityResult() {
+        return driverRun.describeQuality();
+    }
+
     /** {@code --save-model}'s file, or null. */
     public Path saveModelTarget() {
         return job.outputs().savedModel();
@@ -332,8 +436,9 @@ public final class BucketRender {
      *
      * @param stats Sunflow's ray counters and the wall time of the render call
      * @param counters lass's sampler counters (samples taken, nodes refined per level)
+     * @param probes each bucket's probes for a wave's task ({@link Stage#WAVE}), else null
      */
-    public record Rendered(RenderStats stats, RenderCounters counters) {
+    public record Rendered(RenderStats stats, RenderCounters counters, java.util.List<QualityProbes.Bucket> probes) {
     }
 
     /**
@@ -351,11 +456,18 @@ public final class BucketRender {
             scene.apply(lass.prepare(scene, System.err));
             RenderSession session = lass.session();
             session.onlyBuckets(bucketsX, bucketsY, mask);
-            if (stage == Stage.LEARNED && tracedPatches > 0) {
+            if (stage != Stage.RENDER && tracedPatches > 0) {
                 session.reusePatches(requestedPatches, tracedPatches);
             }
+            if (stage == Stage.WAVE) {
+                if (wave.kind() != QualityTarget.Kind.LEARNED) {
+                    session.renderWith(wave.kind() == QualityTarget.Kind.RULE ? WavePolicy.rule(wave.setting())
+                        : WavePolicy.full());
+                }
+                session.probing(QualityProbes.forImage(lass.grid()));
+            }
             RenderStats stats = Renderer.render(scene, display);
-            return new Rendered(stats, session.counters());
+            return new Rendered(stats, session.counters(), stage == Stage.WAVE ? session.probes().buckets() : null);
         } catch (IOException e) {
             throw new UncheckedIOException(e.getMessage(), e);
         } finally {
@@ -366,7 +478,7 @@ public final class BucketRender {
     /** The policy as the summary shows it: the policy name, or the model file. */
     public String describe() {
         PolicyChoice p = job.policy();
-        return learning() ? "learned in the render" : model() != null ? "learned (" + model() + ")"
+        return p instanceof PolicyChoice.Learn ? "learned in the render" : model() != null ? "learned (" + model() + ")"
             : p instanceof PolicyChoice.BuiltIn b ? String.valueOf(b.policy()) : "null";
     }
 }

@@ -418,8 +418,11 @@ final class LassRun {
             learning.matchBuckets(), cost, buckets, describeQuality());
     }
 
-    /** A render to a PSNR: what it chose, and what its probes measured of the whole image. */
-    private RenderResult.Quality describeQuality() {
+    /**
+     * A render to a PSNR: what it chose, and what its probes measured of the whole image (on the driver
+     * of {@code lass spark --quality}, the probes its tasks sent back); null otherwise.
+     */
+    RenderResult.Quality describeQuality() {
         QualityTarget.Choice c = learning.target();
         QualityProbes probes = session.probes();
         QualityProbes.Totals t = probes == null ? null : probes.totals();
@@ -446,6 +449,21 @@ final class LassRun {
     /** Whether a learning render's buckets render with Sunflow's rule: the probe or the match fell back. */
     boolean rendersWithRule() {
         return ruleFallback || (session.budget() != null && session.budget().fallsBack());
+    }
+
+    /** The sample grid the sampler lays out (after {@link #prepare}). */
+    SamplerSettings grid() {
+        return grid;
+    }
+
+    /** The wave control of a render to a quality after its learning, or null (one policy for every bucket). */
+    WaveControl waves() {
+        return learning == null ? null : learning.waves();
+    }
+
+    /** What a render to a quality chose after its learning, or null. */
+    QualityTarget.Choice qualityTarget() {
+        return learning == null ? null : learning.target();
     }
 
     /** The patches a learning render asks for. */

@@ -359,18 +359,43 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param outcome what the buckets rendered with
      * @param classifier the learned model's classifier and options, or null when no model was trained
      * @param cutoff the cutoff the buckets refine at (meaningful when the outcome is {@code LEARNED})
-     * @param buckets buckets rendered in the buckets' stage
-     * @param tasks tasks of that stage
-     * @param bucketSeconds that stage's time
+     * @param buckets buckets rendered in the buckets' stage (over all waves of a render to a quality)
+     * @param tasks tasks of that stage (of all waves)
+     * @param bucketSeconds that stage's time (of all waves)
+     * @param waves a render to a quality's waves, a stage each, in order (empty without {@code --quality})
+     * @param quality a render to a quality's target and its probes' estimate, as a local render gives it, or null
      */
     public record DriverLearning(double seconds, int patches, Outcome outcome, String classifier, double cutoff,
-                                 int buckets, int tasks, double bucketSeconds) {
+                                 int buckets, int tasks, double bucketSeconds, List<Wave> waves, Quality quality) {
+        /** A {@code --learn} render's (no waves, no quality target). */
+        public DriverLearning(double seconds, int patches, Outcome outcome, String classifier, double cutoff,
+                              int buckets, int tasks, double bucketSeconds) {
+            this(seconds, patches, outcome, classifier, cutoff, buckets, tasks, bucketSeconds, List.of(), null);
+        }
+
         public DriverLearning {
             Objects.requireNonNull(outcome, "outcome");
+            waves = List.copyOf(waves);
             if ((classifier == null) != (outcome == Outcome.RULE_BY_PROBE)) {
                 throw new IllegalArgumentException("a classifier exactly when a model was trained: " + outcome + ", "
                     + classifier);
             }
+        }
+    }
+
+    /**
+     * One wave of a render to a quality on Spark: a stage of its own, whose policy the driver set from
+     * the probes of the waves before it.
+     *
+     * @param wave the wave's number, from 1
+     * @param policy what rendered it ({@code cutoff 0.4219}, {@code contrast 0.05 x 0.25}, {@code full depth})
+     * @param buckets its buckets
+     * @param tasks its tasks
+     * @param seconds the stage's time
+     */
+    public record Wave(int wave, String policy, int buckets, int tasks, double seconds) {
+        public Wave {
+            Objects.requireNonNull(policy, "policy");
         }
     }
 

@@ -153,20 +153,8 @@ public final class SummaryText {
         if (training != null && training.constantNote() != null) {
             summary.add("note", training.constantNote() + " (the training patches hold a single class)");
         }
-        RenderResult.Quality q = l.quality();
-        if (q != null) {
-            summary.add("quality target", String.format(Locale.ROOT, "%s dB: %s%s", trimmed(q.target()), q.policy(),
-                q.waves().isEmpty() ? "" : " (" + q.waves() + ")"));
-            summary.add("estimated PSNR", String.format(Locale.ROOT, "%s (%s to %s at %.0f%% confidence): %d pixels drawn"
-                    + " over the image, %d samples traced to measure them", db(q.estimate()), db(q.lower()), db(q.upper()),
-                100 * q.confidence(), q.drawn(), q.traced()));
-            summary.add("quality met", q.met() ? String.format(Locale.ROOT, "yes, with %.0f%% confidence", 100 * q.confidence())
-                : q.estimate() >= q.target() ? String.format(Locale.ROOT, "by the estimate, but not with %.0f%% confidence",
-                100 * q.confidence()) : "no: the estimate is under the target");
-            if (q.cheapest()) {
-                summary.add("quality note", "every wave took the cheapest setting of its family, so the image lies"
-                    + " above the target at the least this render traces: a lower target would cost no less");
-            }
+        if (l.quality() != null) {
+            quality(l.quality(), summary);
         }
         RenderResult.Cost cost = l.cost();
         if (cost != null) {
@@ -178,6 +166,22 @@ public final class SummaryText {
         if (buckets != null) {
             summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", buckets.count(),
                 buckets.seconds(), buckets.samplesPerPixel()));
+        }
+    }
+
+    /** A render to a PSNR: its target and waves, and what its probes estimate of the image (local or on Spark). */
+    private static void quality(RenderResult.Quality q, RenderSummary summary) {
+        summary.add("quality target", String.format(Locale.ROOT, "%s dB: %s%s", trimmed(q.target()), q.policy(),
+            q.waves().isEmpty() ? "" : " (" + q.waves() + ")"));
+        summary.add("estimated PSNR", String.format(Locale.ROOT, "%s (%s to %s at %.0f%% confidence): %d pixels drawn"
+                + " over the image, %d samples traced to measure them", db(q.estimate()), db(q.lower()), db(q.upper()),
+            100 * q.confidence(), q.drawn(), q.traced()));
+        summary.add("quality met", q.met() ? String.format(Locale.ROOT, "yes, with %.0f%% confidence", 100 * q.confidence())
+            : q.estimate() >= q.target() ? String.format(Locale.ROOT, "by the estimate, but not with %.0f%% confidence",
+            100 * q.confidence()) : "no: the estimate is under the target");
+        if (q.cheapest()) {
+            summary.add("quality note", "every wave took the cheapest setting of its family, so the image lies"
+                + " above the target at the least this render traces: a lower target would cost no less");
         }
     }
 
@@ -226,9 +230,16 @@ public final class SummaryText {
                     ? ", cutoff " + learning.cutoff() : ""));
             summary.add("  buckets", String.format(Locale.ROOT, "%d, %d tasks, %.3f s (each task traces the driver's"
                 + " patches in its buckets again)", learning.buckets(), learning.tasks(), learning.bucketSeconds()));
+            for (RenderResult.Wave wave : learning.waves()) {
+                summary.add("    wave " + wave.wave(), String.format(Locale.ROOT, "%d buckets, %d tasks, %.3f s: %s",
+                    wave.buckets(), wave.tasks(), wave.seconds(), wave.policy()));
+            }
         }
         summary.add("stage: assemble and write", seconds(stages.assemble()))
             .add("wall time", seconds(result.wallTimeSeconds()));
+        if (learning != null && learning.quality() != null) {
+            quality(learning.quality(), summary);
+        }
         if (result.files().image() != null) {
             summary.add("output", result.files().image());
         }

@@ -201,13 +201,11 @@ public final class LassSampler implements ImageSampler {
     private Throwable renderWaves(WaveControl control, PhaseStats patches, long learnNanos, Display display,
                                   int[] samplesPerPixel, RenderCounters total, int threadCount, Progress progress,
                                   PatchSamples traced) {
-        int buckets = bucketCoords.length / 2;
-        int[] order = WaveControl.spreadOrder(buckets);
-        int[] starts = WaveControl.waveStarts(buckets);
+        int[][] waves = WaveControl.waves(bucketCoords.length / 2);
         PhaseStats done = null;
         long controlNanos = 0;
-        for (int w = 0; w < WaveControl.WAVES.length; w++) {
-            int[] wave = java.util.Arrays.copyOfRange(order, starts[w], starts[w + 1]);
+        for (int w = 0; w < waves.length; w++) {
+            int[] wave = waves[w];
             if (wave.length == 0) {
                 continue;
             }
@@ -230,6 +228,27 @@ public final class LassSampler implements ImageSampler {
         }
         session.learned(patches, learnNanos + controlNanos, done);
         return null;
+    }
+
+    /**
+     * The waves of a render to a quality as {@link #renderWaves} cuts them, each wave's buckets by
+     * position ({@code bx + by * bucketsX}, in the wave's order): what a distributed render's driver
+     * hands its tasks, wave by wave.
+     */
+    public static int[][] waveBuckets(SamplerSettings s) {
+        int bucketsX = (s.imageWidth + s.bucketSize - 1) / s.bucketSize;
+        int bucketsY = (s.imageHeight + s.bucketSize - 1) / s.bucketSize;
+        int[] coords = BucketOrderFactory.create(s.bucketOrder).getBucketSequence(bucketsX, bucketsY);
+        int[][] waves = WaveControl.waves(coords.length / 2);
+        int[][] positions = new int[waves.length][];
+        for (int w = 0; w < waves.length; w++) {
+            positions[w] = new int[waves[w].length];
+            for (int i = 0; i < waves[w].length; i++) {
+                int b = waves[w][i];
+                positions[w][i] = coords[2 * b] + coords[2 * b + 1] * bucketsX;
+            }
+        }
+        return positions;
     }
 
     private long bucketPixels(int b) {

@@ -99,6 +99,40 @@ public final class QualityProbes {
     }
 
     /**
+     * One bucket's probes as {@link #record} took them: what a distributed render's task sends back,
+     * for the driver to {@link #add} in its own probes.
+     *
+     * @param bucketX the bucket's column
+     * @param bucketY the bucket's row
+     */
+    public record Bucket(int bucketX, int bucketY, long points, long drawn, long traced, double squaredError,
+                         double squaredErrorSquared) implements java.io.Serializable {
+        private static final long serialVersionUID = 1L;
+    }
+
+    /** Every bucket's probes so far, in bucket order (row by row). */
+    public java.util.List<Bucket> buckets() {
+        java.util.List<Bucket> out = new java.util.ArrayList<>();
+        synchronized (counts) {
+            for (long key : counts.keySet()) {
+                long[] c = counts.get(key);
+                double[] e = errors.get(key);
+                out.add(new Bucket((int) key, (int) (key >>> 32), c[0], c[1], c[2], e[0], e[1]));
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Takes a bucket's probes measured elsewhere (a task of a distributed render) as if this render
+     * had measured them: {@link #totals} sums them in bucket order with the rest, whatever order they
+     * arrive in, so the totals equal those of a render that measured every bucket itself.
+     */
+    public void add(Bucket b) {
+        record(b.bucketX(), b.bucketY(), b.points(), b.drawn(), b.traced(), b.squaredError(), b.squaredErrorSquared());
+    }
+
+    /**
      * What the probes measured over the buckets rendered so far.
      *
      * @param points the pixels of those buckets

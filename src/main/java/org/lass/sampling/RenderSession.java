@@ -18,7 +18,7 @@ public final class RenderSession {
     private static final AtomicLong NEXT_ID = new AtomicLong(1);
 
     private final String id;
-    private final PolicyFactory policyFactory;
+    private volatile PolicyFactory policyFactory;
     private final String policyName;
     private final List<BucketObserver> observers = new CopyOnWriteArrayList<>();
     private volatile boolean cancelled;
@@ -73,6 +73,15 @@ public final class RenderSession {
 
     PolicyFactory policyFactory() {
         return policyFactory;
+    }
+
+    /**
+     * Renders with {@code policy} instead of the session's own, before the render starts: a wave of
+     * a render to a quality on Spark, whose task is sent the wave's policy (the name stays).
+     */
+    public RenderSession renderWith(PolicyFactory policy) {
+        this.policyFactory = java.util.Objects.requireNonNull(policy, "policy");
+        return this;
     }
 
     public RenderSession addObserver(BucketObserver observer) {

@@ -21,8 +21,9 @@ public interface WaveControl {
      *
      * @param soFar the probes' totals over the buckets rendered so far (empty before the first wave;
      *     its pixels are those of the buckets rendered, so the image's others are still to come)
+     * @return the wave's policy, with its kind and setting (what a distributed render's tasks are sent)
      */
-    PolicyFactory policy(int wave, QualityProbes.Totals soFar, SamplerSettings settings);
+    WavePolicy policy(int wave, QualityProbes.Totals soFar, SamplerSettings settings);
 
     /**
      * The buckets 0 .. n-1 in a spread order (bit-reversed indices): every prefix covers the image,
@@ -42,6 +43,20 @@ public interface WaveControl {
             }
         }
         return order;
+    }
+
+    /**
+     * The waves of {@code n} buckets: for each of {@link #WAVES}, its buckets' indices into the bucket
+     * order ({@link #spreadOrder}, cut at {@link #waveStarts}; a wave may be empty).
+     */
+    static int[][] waves(int n) {
+        int[] order = spreadOrder(n);
+        int[] starts = waveStarts(n);
+        int[][] waves = new int[WAVES.length][];
+        for (int w = 0; w < WAVES.length; w++) {
+            waves[w] = java.util.Arrays.copyOfRange(order, starts[w], starts[w + 1]);
+        }
+        return waves;
     }
 
     /** Where each wave starts in the spread order of {@code n} buckets, and n at the end. */

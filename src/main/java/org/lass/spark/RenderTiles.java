@@ -33,10 +33,21 @@ final class RenderTiles implements Function<TileTask, TileResult> {
     private final int frame;
     private final int requestedPatches;
     private final int tracedPatches;
+    private final BucketRender.Wave wave;
 
     RenderTiles(BucketRender.TaskJob job, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
                 String sharedModel, String driverFolder, int bucketsX, int bucketsY, int verbosity,
                 BucketRender.Stage stage, double cutoff, int frame, int requestedPatches, int tracedPatches) {
+        this(job, scene, model, sharedScene, sharedModel, driverFolder, bucketsX, bucketsY, verbosity, stage, cutoff, null,
+            frame, requestedPatches, tracedPatches);
+    }
+
+    /** A stage's tasks; {@code wave} is the policy of a wave's ({@link BucketRender.Stage#WAVE}), else null. */
+    RenderTiles(BucketRender.TaskJob job, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
+                String sharedModel, String driverFolder, int bucketsX, int bucketsY, int verbosity,
+                BucketRender.Stage stage, double cutoff, BucketRender.Wave wave, int frame, int requestedPatches,
+                int tracedPatches) {
+        this.wave = wave;
         this.frame = frame;
         this.requestedPatches = requestedPatches;
         this.tracedPatches = tracedPatches;
@@ -86,13 +97,13 @@ final class RenderTiles implements Function<TileTask, TileResult> {
             Path modelFile = model != null ? model.value().file() : sharedModel == null ? null : Path.of(sharedModel);
             TaskContext context = TaskContext.get();
             int threads = context == null ? 1 : Math.max(1, context.cpus());
-            BucketRender render = BucketRender.forTask(job, sceneFile, modelFile, threads, stage, cutoff, frame,
+            BucketRender render = BucketRender.forTask(job, sceneFile, modelFile, threads, stage, cutoff, wave, frame,
                 requestedPatches, tracedPatches);
             TileDisplay display = new TileDisplay();
             BucketRender.Rendered out = render.render(bucketsX, bucketsY, task.mask(bucketsX * bucketsY), display);
             long renderNanos = out.stats().wallTimeNanos();
             return new TileResult(task.index(), display.tiles(), null, executorId, host, out.counters().samplesTaken,
-                TileResult.Rays.of(out.stats()), renderNanos, System.nanoTime() - t0 - renderNanos);
+                TileResult.Rays.of(out.stats()), renderNanos, System.nanoTime() - t0 - renderNanos, out.probes());
         } catch (RuntimeException | LinkageError e) {
             String message = e.getMessage() == null || e.getMessage().isBlank() ? e.toString() : e.getMessage();
             if (folder != null) {
@@ -100,7 +111,8 @@ final class RenderTiles implements Function<TileTask, TileResult> {
                     driverFolder);
             }
             return new TileResult(task.index(), List.of(), "task " + task.index() + " on executor " + executor + ": "
-                + message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim(), executorId, host, 0, TileResult.Rays.NONE, 0, 0);
+                + message.replaceAll("\\s*[\\r\\n]+\\s*", " ").trim(), executorId, host, 0, TileResult.Rays.NONE, 0, 0,
+                null);
         }
     }
 

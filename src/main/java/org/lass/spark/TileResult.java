@@ -3,6 +3,7 @@ package org.lass.spark;
 import java.io.Serializable;
 import java.util.List;
 
+import org.lass.sampling.QualityProbes;
 import org.lass.scene.RenderStats;
 
 /**
@@ -18,9 +19,10 @@ import org.lass.scene.RenderStats;
  * @param rays Sunflow's ray counters of the task's render
  * @param renderNanos wall time of the task's render call (scene load excluded)
  * @param loadNanos wall time of loading the scene on the executor
+ * @param probes each bucket's probes, for a wave of a render to a quality; else null
  */
 record TileResult(int task, List<Tile> tiles, String error, String executorId, String host, long samplesTaken,
-                  Rays rays, long renderNanos, long loadNanos)
+                  Rays rays, long renderNanos, long loadNanos, List<QualityProbes.Bucket> probes)
     implements Serializable {
 
     /** Sunflow's ray counters of one render call, by kind. */

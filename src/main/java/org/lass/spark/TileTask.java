@@ -27,6 +27,22 @@ record TileTask(int index, int[] buckets) implements Serializable {
         return out;
     }
 
+    /**
+     * Splits the given buckets (a wave's, by position) into at most {@code tasks} tasks, none empty,
+     * dealt round-robin in the order given.
+     */
+    static List<TileTask> split(int[] buckets, int tasks) {
+        List<TileTask> out = new ArrayList<>();
+        for (TileTask t : split(buckets.length, tasks)) {
+            int[] mine = new int[t.buckets().length];
+            for (int i = 0; i < mine.length; i++) {
+                mine[i] = buckets[t.buckets()[i]];
+            }
+            out.add(new TileTask(t.index(), mine));
+        }
+        return out;
+    }
+
     /** This task's buckets as a mask over all {@code total} buckets. */
     boolean[] mask(int total) {
         boolean[] mask = new boolean[total];

@@ -16,6 +16,7 @@ import org.lass.sampling.QualityTarget;
 import org.lass.sampling.SamplerSettings;
 import org.lass.sampling.TrainingObserver;
 import org.lass.sampling.WaveControl;
+import org.lass.sampling.WavePolicy;
 import org.lass.model.ModelInfo;
 
 /**
@@ -394,7 +395,7 @@ public final class InRenderLearning implements Learner {
         }
 
         @Override
-        public PolicyFactory policy(int wave, org.lass.sampling.QualityProbes.Totals soFar, SamplerSettings s) {
+        public WavePolicy policy(int wave, org.lass.sampling.QualityProbes.Totals soFar, SamplerSettings s) {
             long rendered = soFar.points();
             double pixelsLeft = imagePixels - rendered;
             predictedDone += lastPerPixel * (rendered - pixelsDone);
@@ -417,19 +418,19 @@ public final class InRenderLearning implements Learner {
             // image's mean allowance: the waves' measurements are noisy, and full depth is dear.
             double floor = budget / (4 * imagePixels);
             double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
-            PolicyFactory chosen;
+            WavePolicy chosen;
             QualityMatch.Search found = match.search(replayed, c -> r * perPixel(c) <= allowed, s);
             cheapest &= found.reached() && found.at() == 1;
             if (!found.reached()) {
                 lastPerPixel = 0;
-                chosen = s2 -> new org.lass.sampling.FullPolicy();
+                chosen = WavePolicy.full();
                 log.append(String.format(java.util.Locale.ROOT, "%swave %d: full depth (ratio %.3g)",
                     log.length() == 0 ? "" : "; ", wave + 1, ratio));
             } else {
                 lastPerPixel = perPixel(found.cost());
                 double setting = learned != null ? learned.cutoffAt(found.at()) : QualityTarget.ruleScaleAt(found.at());
-                chosen = learned != null ? LearnedPolicy.factory(model.schema(), backend, setting,
-                    model.labels().levelScale(), spread) : QualityTarget.rule(setting);
+                chosen = learned != null ? WavePolicy.learned(setting, LearnedPolicy.factory(model.schema(), backend,
+                    setting, model.labels().levelScale(), spread)) : WavePolicy.rule(setting);
                 log.append(String.format(java.util.Locale.ROOT, "%swave %d: %s %.4g (ratio %.3g)",
                     log.length() == 0 ? "" : "; ", wave + 1, learned != null ? "cutoff" : "contrast x", setting, ratio));
             }

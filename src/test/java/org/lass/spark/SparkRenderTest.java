@@ -93,9 +93,70 @@ class SparkRenderTest {
             "stage: checks on the driver", "stage: spark start-up", "stage: render"));
         if (spark.learning() != null) {
             expected.addAll(List.of("  learning on the driver", "  buckets"));
+            spark.learning().waves().forEach(w -> expected.add("    wave " + w.wave()));
         }
-        expected.addAll(List.of("stage: assemble and write", "wall time", "output"));
+        expected.addAll(List.of("stage: assemble and write", "wall time"));
+        RenderResult.Quality quality = spark.learning() == null ? null : spark.learning().quality();
+        if (quality != null) {
+            expected.addAll(List.of("quality target", "estimated PSNR", "quality met"));
+            if (quality.cheapest()) {
+                expected.add("quality note");
+            }
+        }
+        expected.add("output");
         assertEquals(expected, labels, s.out());
+    }
+
+    @Test
+    void aQualityTargetRendersAStagePerWaveAndEqualsLocal() throws Exception {
+        // The driver learns (or matches the given model), then each wave is a stage whose policy the driver's wave
+        // control sets from the probes the tasks of the waves before it sent back: the bytes, the estimate and the
+        // waves' settings are the local render's.
+        String scene = PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
+        String model = PROJECT.resolve("models/gumbo_teapot-j48-t0.1.model").toString();
+        List<String> size = List.of("-resolution", "160", "90", "-aa", "0", "2", "-v", "0");
+        List<String> learned = List.of("--quality", "40");
+        List<String> matched = List.of("--adaptive", model, "--quality", "40");
+        for (List<String> flags : List.of(learned, matched)) {
+            String name = flags == learned ? "learned" : "matched";
+            Path local = folder.resolve("quality-local-" + name + ".png");
+            Path spark = folder.resolve("quality-spark-" + name + ".png");
+            List<String> render = new ArrayList<>(List.of("render", scene));
+            render.addAll(size);
+            render.addAll(flags);
+            render.addAll(List.of("-threads", "2", "-o", local.toString()));
+            CliRun r = lass(render.toArray(String[]::new));
+            assertEquals(0, r.code(), r.err());
+            List<String> sparkArgs = new ArrayList<>(List.of("spark", scene));
+            sparkArgs.addAll(size);
+            sparkArgs.addAll(flags);
+            sparkArgs.addAll(List.of("--master", "local[2]", "--tiles", "3", "-o", spark.toString()));
+            CliRun s = lass(sparkArgs.toArray(String[]::new));
+            assertEquals(0, s.code(), s.err());
+            assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark --quality image differs");
+            assertSparkResult(s, r.result(), spark);
+            RenderResult.Quality localQuality = r.session().learning().quality();
+            RenderResult.DriverLearning learning = s.spark().learning();
+            assertNotNull(localQuality, r.out());
+            assertNotNull(learning, s.out());
+            // The same choice, waves and estimate, to the last bit.
+            assertEquals(localQuality, learning.quality(), s.out());
+            assertEquals(r.session().learning().outcome(), learning.outcome(), s.out());
+            // One stage per wave, each wave's setting as the local wave log names it, every bucket once.
+            String[] logged = localQuality.waves().split("; ");
+            assertEquals(logged.length, learning.waves().size(), s.out());
+            for (int w = 0; w < logged.length; w++) {
+                RenderResult.Wave wave = learning.waves().get(w);
+                assertTrue(logged[w].startsWith("wave " + wave.wave() + ": " + wave.policy() + " ("), logged[w] + " / "
+                    + wave);
+                assertTrue(wave.tasks() >= 1 && wave.tasks() <= Math.min(3, wave.buckets()), wave.toString());
+            }
+            assertEquals(s.spark().tasks().buckets(), learning.waves().stream().mapToInt(RenderResult.Wave::buckets)
+                .sum(), s.out());
+            assertEquals(s.spark().tasks().count(), learning.tasks(), s.out());
+            assertEquals(learning.waves().stream().mapToInt(RenderResult.Wave::tasks).sum(), learning.tasks(), s.out());
+            assertTrue(s.out().contains("estimated PSNR:"), s.out());
+        }
     }
 
     @Test
