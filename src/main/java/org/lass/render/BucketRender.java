@@ -382,6 +382,14 @@ public final class BucketRender {
     }
 
     /**
+     * Whether the buckets render in waves, after {@link #learnOnDriver}: false when the held-out
+     * patches sent the image to full depth (one stage of every bucket, as the local render has one phase).
+     */
+    public boolean inWaves() {
+        return driverRun.waves() != null;
+    }
+
+    /**
      * The policy of wave {@code wave} of {@link #waves}: the learning's own wave control, told the
      * probes' totals over the buckets whose probes {@link #addProbes} took so far, as the local
      * render tells it before each wave (call it once a wave, in order, skipping empty waves as the

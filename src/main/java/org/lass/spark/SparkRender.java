@@ -18,6 +18,7 @@ import org.lass.render.UsageException;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.ImageFile;
 import org.lass.sampling.LassSampler;
+import org.lass.sampling.QualityTarget;
 import org.lass.scene.SceneSettings;
 import org.lass.scene.SunflowLog;
 import org.sunflow.image.Color;
@@ -244,6 +245,7 @@ final class SparkRender {
                                                  List<TileTask> tasks, List<TileResult> results) {
         List<RenderResult.Wave> waves = new ArrayList<>();
         int[][] buckets = render.waves();
+        // The waves' buckets are dealt to tasks by position: a task's result depends on them and the wave's policy alone.
         int done = 0;
         for (int w = 0; w < buckets.length; w++) {
             if (buckets[w].length == 0) {
@@ -251,12 +253,12 @@ final class SparkRender {
             }
             long w0 = System.nanoTime();
             BucketRender.Wave policy = render.wavePolicy(w);
-            if (policy.kind() == org.lass.sampling.QualityTarget.Kind.LEARNED && learnedModel == null) {
+            if (policy.kind() == QualityTarget.Kind.LEARNED && learnedModel == null) {
                 throw new IllegalStateException("wave " + (w + 1) + " renders with a model the driver did not ship");
             }
             List<TileTask> split = TileTask.split(buckets[w], tileCount);
             RenderTiles function = new RenderTiles(render.taskJob(), sceneBroadcast,
-                policy.kind() == org.lass.sampling.QualityTarget.Kind.LEARNED ? learnedModel : null,
+                policy.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null,
                 sceneAbsolute.toString(), null, sceneAbsolute.getParent().toString(), plan.bucketsX(), plan.bucketsY(),
                 render.verbosity(), BucketRender.Stage.WAVE, Double.NaN, policy, frame, learned.requestedPatches(),
                 learned.tracedPatches());
@@ -267,6 +269,9 @@ final class SparkRender {
             results.addAll(wave);
             tasks.addAll(split);
             done += buckets[w].length;
+            if (!render.inWaves()) {
+                break; // one stage of every bucket at full depth: no wave to report
+            }
             waves.add(new RenderResult.Wave(w + 1, policy.describe(render.contrast()), buckets[w].length, split.size(),
                 (System.nanoTime() - w0) / 1e9));
         }

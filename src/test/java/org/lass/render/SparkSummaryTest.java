@@ -88,6 +88,39 @@ class SparkSummaryTest {
             rule.substring(rule.indexOf("master:")), "no frame line, no failed attempts");
     }
 
+    /** A render to a quality: two waves, each a stage, and the quality lines of a local render after the stages. */
+    static RenderResult qualityFrame() {
+        RenderResult.Quality quality = new RenderResult.Quality(40, "the model", "wave 1: cutoff 0.6221 (ratio 1.00);"
+            + " wave 2: full depth (ratio 3.10)", 40.21, 39.92, 40.51, 0.9, 14400, 41049, false, false);
+        RenderResult.DriverLearning learning = new RenderResult.DriverLearning(4.484, 31, RenderResult.Outcome.LEARNED,
+            "REPTree -M 20", 0.6289, 15, 5, 3.071, List.of(new RenderResult.Wave(1, "cutoff 0.6221", 5, 3, 2.279),
+            new RenderResult.Wave(2, "full depth", 10, 2, 0.792)), quality);
+        RenderResult.Spark spark = new RenderResult.Spark("local[2]", "learned in the render",
+            List.of(new RenderResult.Executor("driver", "vm")), new RenderResult.Tasks(5, 15, 5, 3, 32), null,
+            new RenderResult.Stages(0.0121, 0, 0, 7.5, 0.1, 1.25, 0.01), learning, 0, null);
+        return new RenderResult(null, "scenes/gumbo_teapot.sc", 160, 90, "lass", 0, 2, "gaussian", SAMPLES,
+            7_522_100_000L, null, null, RenderResult.Files.NONE.withImage("q.png"), spark);
+    }
+
+    @Test
+    void aQualityTargetsWavesAreStagesAndItsEstimateIsALocalRendersLines() {
+        String text = SummaryText.of(qualityFrame()).format();
+        assertEquals(String.join(System.lineSeparator(),
+            "  buckets:                   15, 5 tasks, 3.071 s (each task traces the driver's patches in its buckets"
+                + " again)",
+            "    wave 1:                  5 buckets, 3 tasks, 2.279 s: cutoff 0.6221",
+            "    wave 2:                  10 buckets, 2 tasks, 0.792 s: full depth",
+            "stage: assemble and write:   0.010 s",
+            "wall time:                   7.522 s",
+            "quality target:              40 dB: the model (wave 1: cutoff 0.6221 (ratio 1.00); wave 2: full depth"
+                + " (ratio 3.10))",
+            "estimated PSNR:              40.21 dB (39.92 dB to 40.51 dB at 90% confidence): 14400 pixels drawn over the"
+                + " image, 41049 samples traced to measure them",
+            "quality met:                 by the estimate, but not with 90% confidence",
+            "output:                      q.png", ""), text.substring(text.indexOf("  buckets:")));
+        assertEquals(qualityFrame(), JsonText.read(ResultJson.write(qualityFrame()), RenderResult.class));
+    }
+
     @Test
     void aModelTheMatchTurnedDownIsNamedWithTheRule() {
         RenderResult.DriverLearning matched = new RenderResult.DriverLearning(1.0, 15, RenderResult.Outcome.RULE_BY_MATCH,

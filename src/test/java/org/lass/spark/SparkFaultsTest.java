@@ -88,6 +88,31 @@ class SparkFaultsTest {
         assertEquals(Integer.parseInt(TILES), t.spark().tasks().count(), t.out());
     }
 
+    @Test
+    @Timeout(value = 300, unit = TimeUnit.SECONDS)
+    void retriedTasksOfAQualityTargetsWavesGiveTheSameBytesAndProbes() throws Exception {
+        // Every wave's tasks fail their first attempt: the retries render the same buckets with the same policy and
+        // send back the same probes, so every later wave is set as the local render sets it. The result prints as one
+        // line of JSON that reads back, its waves and quality included.
+        String scene = SparkRenderTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
+        String[] flags = {"-resolution", "160", "90", "-aa", "0", "2", "--quality", "40", "-v", "0"};
+        Path local = folder.resolve("quality-local.png");
+        CliRun r = SparkRenderTest.lass(cat(cat(new String[] {"render", scene}, flags), "-o", local.toString()));
+        assertEquals(0, r.code(), r.err());
+        Path retried = folder.resolve("quality-retried.png");
+        CliRun s = SparkRenderTest.lass(cat(cat(new String[] {"spark", scene}, flags), "--master", "local[2,2]",
+            "--conf", RenderTiles.FAIL_FIRST_ATTEMPT + "=true", "--json", "-o", retried.toString()));
+        assertEquals(0, s.code(), s.err());
+        assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(retried), "the retried waves' image differs");
+        assertEquals(s.spark().tasks().count(), s.spark().failedAttempts(), s.out());
+        RenderResult.DriverLearning learning = s.spark().learning();
+        assertEquals(r.session().learning().quality(), learning.quality(), s.out());
+        assertFalse(learning.waves().isEmpty(), s.out());
+        List<String> lines = s.out().lines().toList();
+        assertEquals(1, lines.size(), s.out());
+        assertEquals(s.result(), JsonText.read(lines.get(0), RenderResult.class), s.out());
+    }
+
     static String[] cat(String[] a, String... b) {
         String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
         System.arraycopy(b, 0, all, a.length, b.length);

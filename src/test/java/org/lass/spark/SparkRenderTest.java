@@ -220,6 +220,43 @@ class SparkRenderTest {
     }
 
     @Test
+    void eachFrameOfAnAnimationToAQualityReAimsAsLocally() throws Exception {
+        // -anim with --adaptive MODEL --quality: every frame matches the model on its own patches and renders in
+        // waves, on the driver and in stages, as each local frame does.
+        String scene = PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
+        String model = PROJECT.resolve("models/gumbo_teapot-j48-t0.1.model").toString();
+        String[] flags = {"-anim", "1", "2", "-resolution", "128", "72", "-aa", "0", "2", "--adaptive", model,
+            "--quality", "38", "-v", "0"};
+        List<String> render = new ArrayList<>(List.of("render", scene));
+        render.addAll(List.of(flags));
+        render.addAll(List.of("-threads", "2", "-o", folder.resolve("qlocal.#.png").toString()));
+        CliRun r = lass(render.toArray(String[]::new));
+        assertEquals(0, r.code(), r.err());
+        List<String> spark = new ArrayList<>(List.of("spark", scene));
+        spark.addAll(List.of(flags));
+        spark.addAll(List.of("--master", "local[2]", "-o", folder.resolve("qspark.#.png").toString()));
+        CliRun s = lass(spark.toArray(String[]::new));
+        assertEquals(0, s.code(), s.err());
+        assertEquals(2, s.results().size(), s.out());
+        for (int frame = 1; frame <= 2; frame++) {
+            String n = String.format("%04d", frame);
+            assertArrayEquals(Files.readAllBytes(folder.resolve("qlocal." + n + ".png")),
+                Files.readAllBytes(folder.resolve("qspark." + n + ".png")), "frame " + frame + " differs");
+            RenderResult.Quality local = r.results().get(frame - 1).lass().learning().quality();
+            RenderResult.DriverLearning learning = s.results().get(frame - 1).spark().learning();
+            assertNotNull(local, r.out());
+            assertEquals(local, learning.quality(), s.out());
+            assertFalse(learning.waves().isEmpty(), s.out());
+        }
+        // A --learn render to a quality learns on its first frame only, locally: not on Spark yet, in one line.
+        CliRun learned = lass("spark", scene, "-anim", "1", "2", "--quality", "38", "-v", "0", "-o",
+            folder.resolve("never.#.png").toString());
+        assertEquals(2, learned.code(), learned.err());
+        assertTrue(learned.errorLine().contains("does not take --quality without --adaptive MODEL with -anim yet"),
+            learned.err());
+    }
+
+    @Test
     void framesOfAnAnimationEqualLocalFrames() throws Exception {
         Path script = folder.resolve("moving.java");
         Files.writeString(script, String.join("\n",
