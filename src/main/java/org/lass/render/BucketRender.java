@@ -44,8 +44,9 @@ public final class BucketRender {
          */
         LEARNED,
         /**
-         * A wave of {@code --quality}'s buckets after the driver learned: the wave's policy ({@link Wave}),
-         * taking the driver's patches' samples, with the probes on (each bucket's come back to the driver).
+         * A wave of {@code --quality}'s buckets after the driver learned: the wave's policy
+         * ({@link WaveSetting}), taking the driver's patches' samples, with the probes on (each
+         * bucket's come back to the driver).
          */
         WAVE
     }
@@ -57,7 +58,7 @@ public final class BucketRender {
      * @param kind the model, Sunflow's rule or full depth
      * @param setting the model's cutoff, the rule's contrast scale, or NaN for full depth
      */
-    public record Wave(QualityTarget.Kind kind, double setting) implements java.io.Serializable {
+    public record WaveSetting(QualityTarget.Kind kind, double setting) implements java.io.Serializable {
         private static final long serialVersionUID = 1L;
 
         /** The wave's policy, as the summary names it (the local render's wave log writes the same settings). */
@@ -84,7 +85,7 @@ public final class BucketRender {
 
     private final RenderJob job;
     private Stage stage = Stage.RENDER;
-    private Wave wave;
+    private WaveSetting wave;
     private int frame = SceneLoader.DEFAULT_FRAME;
     private int requestedPatches;
     private int tracedPatches;
@@ -124,7 +125,8 @@ public final class BucketRender {
      * are the driver's.
      */
     public static BucketRender forTask(TaskJob task, Path sceneFile, Path modelFile, int threads, Stage stage,
-                                       double cutoff, Wave wave, int frame, int requestedPatches, int tracedPatches) {
+                                       double cutoff, WaveSetting wave, int frame, int requestedPatches,
+                                       int tracedPatches) {
         if ((stage == Stage.WAVE) != (wave != null)) {
             throw new IllegalArgumentException("a wave's policy exactly for a wave's task: " + stage + ", " + wave);
         }
@@ -395,14 +397,14 @@ public final class BucketRender {
      * render tells it before each wave (call it once a wave, in order, skipping empty waves as the
      * local render does).
      */
-    public Wave wavePolicy(int wave) {
+    public WaveSetting wavePolicy(int wave) {
         WaveControl control = driverRun.waves();
         if (control == null) {
-            return new Wave(QualityTarget.Kind.FULL, Double.NaN);
+            return new WaveSetting(QualityTarget.Kind.FULL, Double.NaN);
         }
         RenderSession session = driverRun.session();
         WavePolicy policy = control.policy(wave, session.probes().totals(), session.settings());
-        return new Wave(policy.kind(), policy.setting());
+        return new WaveSetting(policy.kind(), policy.setting());
     }
 
     /** Takes the probes of a wave's task ({@link Rendered#probes}), in any order: the totals sum in bucket order. */

@@ -33,7 +33,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
     private final int frame;
     private final int requestedPatches;
     private final int tracedPatches;
-    private final BucketRender.Wave wave;
+    private final BucketRender.WaveSetting wave;
 
     RenderTiles(BucketRender.TaskJob job, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
                 String sharedModel, String driverFolder, int bucketsX, int bucketsY, int verbosity,
@@ -45,7 +45,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
     /** A stage's tasks; {@code wave} is the policy of a wave's ({@link BucketRender.Stage#WAVE}), else null. */
     RenderTiles(BucketRender.TaskJob job, Broadcast<SceneBundle> scene, Broadcast<ShippedFile> model, String sharedScene,
                 String sharedModel, String driverFolder, int bucketsX, int bucketsY, int verbosity,
-                BucketRender.Stage stage, double cutoff, BucketRender.Wave wave, int frame, int requestedPatches,
+                BucketRender.Stage stage, double cutoff, BucketRender.WaveSetting wave, int frame, int requestedPatches,
                 int tracedPatches) {
         this.wave = wave;
         this.frame = frame;

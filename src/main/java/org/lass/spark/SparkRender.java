@@ -252,7 +252,7 @@ final class SparkRender {
                 continue; // as the local render, which asks its control only for waves with buckets
             }
             long w0 = System.nanoTime();
-            BucketRender.Wave policy = render.wavePolicy(w);
+            BucketRender.WaveSetting policy = render.wavePolicy(w);
             if (policy.kind() == QualityTarget.Kind.LEARNED && learnedModel == null) {
                 throw new IllegalStateException("wave " + (w + 1) + " renders with a model the driver did not ship");
             }
