@@ -6,6 +6,7 @@ import org.lass.flags.Converters;
 import org.lass.flags.CutoffFlag;
 import org.lass.flags.LabelFlags;
 import org.lass.flags.PolicyFlags;
+import org.lass.flags.QualityFlag;
 import org.lass.flags.ReferenceFlag;
 import org.lass.flags.TrainingFlags;
 import org.lass.model.ModelTarget;
@@ -25,7 +26,7 @@ import picocli.CommandLine.Option;
  * lass's own flags of {@code lass render}: which refine policy, training, adaptive rendering with a
  * model, heatmaps and error against a reference. Sunflow's flags live in {@link RenderFlags}. The
  * flags other commands take too are the shared mixins of {@code org.lass.flags} ({@link PolicyFlags},
- * {@link LabelFlags}, {@link TrainingFlags}, {@link CutoffFlag}, {@link ReferenceFlag}), each
+ * {@link LabelFlags}, {@link TrainingFlags}, {@link CutoffFlag}, {@link ReferenceFlag}, {@link QualityFlag}), each
  * declared there once; this class holds render's own and the translation into a {@link RenderJob}.
  */
 public final class LassFlags {
@@ -68,13 +69,9 @@ public final class LassFlags {
         + "stays within Sunflow's contrast rule's, then every bucket. For a model made on another scene, view or size.")
     boolean match;
 
-    @Option(names = "--quality", paramLabel = "DB",
-        description = "Render to this PSNR against the full-depth render (peak 1, dB, in (0, 100]) instead of to a "
-            + "threshold: learn as --learn does (with --adaptive MODEL, match that model instead), then render the "
-            + "buckets in waves spread over the image with whichever of the model and Sunflow's rule the held-out "
-            + "patches find cheaper at DB, each wave's setting corrected by what the waves before it measured of their own error. The "
-            + "summary states the image's estimated PSNR with its 90%% interval and whether the target holds.")
-    Double quality;
+    /** --quality, shared with the preview. */
+    @Mixin
+    QualityFlag qualityFlag = new QualityFlag();
 
     @Option(names = "--save-model", paramLabel = "MODEL",
         description = "With --learn: write the trained model (a lass model file, for --adaptive).")
@@ -109,13 +106,8 @@ public final class LassFlags {
     RenderJob toJob(RenderFlags sunflow) {
         PolicyFlags m = mode;
         Double cutoff = cutoffFlag.cutoff;
-        if (quality != null && (m.policy != null || m.train != null)) {
-            throw new UsageException("--quality learns or matches a model: use it alone, with --learn or with --adaptive"
-                + " MODEL, not with --" + (m.policy != null ? "policy" : "train"));
-        }
-        if (quality != null && cutoff != null) {
-            throw new UsageException("--quality sets the cutoff: give --quality or --cutoff, not both");
-        }
+        Double quality = qualityFlag.quality;
+        qualityFlag.requireBeside(m, cutoff);
         if (match && m.adaptive == null) {
             throw new UsageException("--match needs --adaptive MODEL (--learn matches its own model)");
         }
@@ -125,10 +117,7 @@ public final class LassFlags {
         if (!m.learn && !match && quality == null && learnShare != null) {
             throw new UsageException("--learn-share needs --learn or --adaptive MODEL --match");
         }
-        if (cutoff != null && m.adaptive == null && m.train == null && !m.learn) {
-            throw new UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the report's headline"
-                + " figures)");
-        }
+        cutoffFlag.requireBeside(m);
         boolean learn = m.learn || quality != null && m.adaptive == null;
         boolean matching = match || quality != null && m.adaptive != null;
         PolicyChoice policy;
@@ -155,7 +144,7 @@ public final class LassFlags {
 
     /** Whether any flag needs lass's own sampler. */
     boolean usesLassSampler() {
-        return mode.policy != null || mode.train != null || mode.adaptive != null || mode.learn || quality != null
+        return mode.policy != null || mode.train != null || mode.adaptive != null || mode.learn || qualityFlag.quality != null
             || heatmap != null;
     }
 }

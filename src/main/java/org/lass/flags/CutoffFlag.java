@@ -20,6 +20,18 @@ public final class CutoffFlag {
             + "report's headline figures (default: " + RenderDefaults.CUTOFF + ").")
     public Double cutoff;
 
+    /**
+     * Refuses {@code --cutoff} beside a policy that has no cutoff (a built-in policy, Sunflow's own
+     * sampler), with render's message; the preview's {@code --policy learn} is {@code --learn}.
+     */
+    public void requireBeside(PolicyFlags mode) {
+        boolean learns = mode != null && (mode.learn || mode.policy == PolicyName.LEARN);
+        if (cutoff != null && (mode == null || mode.adaptive == null && mode.train == null && !learns)) {
+            throw new org.lass.render.UsageException("--cutoff needs --adaptive MODEL or --learn (or --train, for the"
+                + " report's headline figures)");
+        }
+    }
+
     /** The cutoff asked for, else {@code otherwise}. */
     public double orElse(double otherwise) {
         return cutoff == null ? otherwise : cutoff;

@@ -1,142 +1,141 @@
 package org.lass.gui;
 
 import java.nio.file.Path;
+import java.util.Objects;
 
-import org.lass.features.LabelKind;
-import org.lass.model.ModelFile;
-import org.lass.render.Checks;
+import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
-import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.LearnPatches;
 import org.lass.sampling.Policies;
-import org.lass.sampling.PolicyFactory;
 
 /**
- * Which refine policy a preview renders with: a built-in one by name, a learned model, or the
- * full policy standing in for a training pass (training itself runs from the command line).
+ * A policy as the window offers it in its policy boxes: a {@link org.lass.render.PolicyChoice}, the
+ * one the render job renders with, plus what only the window needs, a display name and two
+ * preview-only ways to show a render: Sunflow's progressive {@code ipr} sampler (render's
+ * {@code -sampler ipr}) and a training pass shown with the full policy ({@code --train}, which
+ * the preview does not train). No rules here: values are checked when the job is
+ * ({@link org.lass.render.RenderJob#checked()}), with render's messages.
  *
- * @param policyName full, contrast or oracle for a named policy; "learned" or "full" otherwise
- * @param model the loaded model for the learned policy, else null
- * @param trainTarget the model file a training run would write ({@code --train}), else null
- * @param threshold the oracle's label threshold T
- * @param cutoff the learned policy's probability cutoff
+ * @param policy what the render job renders with
+ * @param sampler Sunflow's sampler for {@link org.lass.render.PolicyChoice.Stock} ({@code ipr}), else null
+ * @param trainTarget the model file a training render would write ({@code --train}), else null
  */
-public record PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff,
-        LabelKind label) {
-    /** Label threshold when none is given (DESIGN.md). */
-    public static final double DEFAULT_THRESHOLD = org.lass.training.RenderDefaults.THRESHOLD;
-    /** Probability cutoff of the learned policy when none is given. */
-    public static final double DEFAULT_CUTOFF = org.lass.training.RenderDefaults.CUTOFF;
-    /** {@code --learn}: full-depth patches, the probe, training, then the buckets ({@link LearnPreview}). */
-    public static final String LEARN = "learn";
+public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, Path trainTarget) {
     /** Sunflow's progressive sampler, for a quick look (no lass sampler, no sample counts). */
     public static final String IPR = "ipr";
 
-    /** A choice with the paper's {@code mean} label. */
-    public PolicyChoice(String policyName, ModelFile model, Path trainTarget, double threshold, double cutoff) {
-        this(policyName, model, trainTarget, threshold, cutoff, LabelKind.MEAN);
-    }
-
     public PolicyChoice {
-        if (label == null) {
-            label = LabelKind.MEAN;
+        Objects.requireNonNull(policy, "policy");
+        if (sampler != null && !(policy instanceof org.lass.render.PolicyChoice.Stock)) {
+            throw new IllegalArgumentException("a sampler goes with Sunflow's own sampling only, not " + policy);
         }
+        if (trainTarget != null && !policy.equals(new org.lass.render.PolicyChoice.BuiltIn(Policies.FULL))) {
+            throw new IllegalArgumentException("a training pass is shown with the full policy, not " + policy);
+        }
+    }
+
+    /** The window's name for {@code policy} (Sunflow's own sampling with {@code sampler}, or the scene's when null). */
+    public static PolicyChoice of(org.lass.render.PolicyChoice policy, String sampler) {
+        return new PolicyChoice(policy, policy instanceof org.lass.render.PolicyChoice.Stock ? sampler : null, null);
+    }
+
+    /** A built-in policy. */
+    public static PolicyChoice builtIn(Policies policy) {
+        return of(new org.lass.render.PolicyChoice.BuiltIn(policy), null);
+    }
+
+    /**
+     * A built-in policy by name: full, contrast or oracle.
+     *
+     * @throws UsageException for another name, with render's message (the list of names)
+     */
+    public static PolicyChoice named(String name) {
         try {
-            // render's rules and messages, as the preview's command line checks them
-            Checks.requireThreshold(threshold);
-            Checks.requireProbabilityCutoff(cutoff);
-        } catch (UsageException e) {
-            throw new IllegalArgumentException(e.getMessage(), e);
-        }
-        if (model == null && trainTarget == null && !policyName.equals(LEARN) && !policyName.equals(IPR)) {
-            // Fails now, with the list of names, for an unknown policy.
-            Policies.factory(policyName, new org.lass.features.LabelRule(label, threshold,
-                org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE));
+            return builtIn(Policies.parse(name));
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
         }
     }
 
-    /** A built-in policy with the oracle's label kind: full, contrast or oracle. */
-    public static PolicyChoice named(String name, double threshold, LabelKind label) {
-        return new PolicyChoice(name, null, null, threshold, DEFAULT_CUTOFF, label);
-    }
-
-    /** A built-in policy: full, contrast or oracle. */
-    public static PolicyChoice named(String name, double threshold) {
-        return new PolicyChoice(name, null, null, threshold, DEFAULT_CUTOFF);
-    }
-
-    /** The learned policy of a loaded model. */
-    public static PolicyChoice learned(ModelFile model, double cutoff) {
-        return new PolicyChoice("learned", model, null, DEFAULT_THRESHOLD, cutoff);
-    }
-
-    /** The full policy, as the training pass renders, with a note on how to train. */
-    public static PolicyChoice training(Path target, double threshold) {
-        return new PolicyChoice("full", null, target, threshold, DEFAULT_CUTOFF);
+    /** The learned policy of a model file ({@code --adaptive}); {@code cutoff} null for the model's own. */
+    public static PolicyChoice learned(Path model, Double cutoff) {
+        return of(new org.lass.render.PolicyChoice.Learned(model, cutoff, null), null);
     }
 
     /** {@code render --learn}'s two phases, with its defaults. */
     public static PolicyChoice learn() {
-        return new PolicyChoice(LEARN, null, null, LearnPreview.THRESHOLD, LearnPreview.CUTOFF);
+        return of(new org.lass.render.PolicyChoice.Learn(null, null, null), null);
     }
 
     /** Sunflow's progressive {@code ipr} sampler. */
     public static PolicyChoice ipr() {
-        return new PolicyChoice(IPR, null, null, DEFAULT_THRESHOLD, DEFAULT_CUTOFF);
+        return of(new org.lass.render.PolicyChoice.Stock(), IPR);
     }
 
-    /** Whether this is {@code --learn}. */
-    public boolean isLearn() {
-        return model == null && trainTarget == null && policyName.equals(LEARN);
-    }
-
-    /** Whether this is Sunflow's progressive sampler. */
-    public boolean isIpr() {
-        return model == null && trainTarget == null && policyName.equals(IPR);
+    /** The full policy, as the training pass renders, with a note on how to train. */
+    public static PolicyChoice training(Path target) {
+        return new PolicyChoice(new org.lass.render.PolicyChoice.BuiltIn(Policies.FULL), null,
+            Objects.requireNonNull(target, "target"));
     }
 
     /** The default: Sunflow's contrast rule. */
     public static PolicyChoice defaults() {
-        return named("contrast", DEFAULT_THRESHOLD);
+        return builtIn(Policies.CONTRAST);
     }
 
-    /**
-     * The policy factory for a render at {@code aa minDepth maxDepth}.
-     *
-     * @throws org.lass.model.ModelMismatchException when the model does not fit these depths
-     */
-    public PolicyFactory factory(int minDepth, int maxDepth) {
-        if (isLearn() || isIpr()) {
-            throw new IllegalStateException(policyName + " has no single refine policy");
-        }
-        if (model != null) {
-            model.checkFits(minDepth, maxDepth, null, null, null);
-            return LearnedPolicy.factory(model.schema(), model.backend(true), cutoff, model.labels().levelScale(),
-                model.labels().cutoffSpread());
-        }
-        return Policies.factory(policyName, rule());
+    /** Whether this is {@code --learn}. */
+    public boolean isLearn() {
+        return policy instanceof org.lass.render.PolicyChoice.Learn;
     }
 
-    /** The oracle's label rule: Sunflow's doubling of the threshold per level, as the CLI's default. */
-    private org.lass.features.LabelRule rule() {
-        return new org.lass.features.LabelRule(label, threshold, org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE);
+    /** Whether this is Sunflow's progressive sampler. */
+    public boolean isIpr() {
+        return IPR.equals(sampler);
     }
 
-    /** A short description for the title bar. */
+    /** Whether this is the built-in {@code p} (not a training pass). */
+    public boolean is(Policies p) {
+        return trainTarget == null && policy.equals(new org.lass.render.PolicyChoice.BuiltIn(p));
+    }
+
+    /** Whether a quality target applies: {@code --learn} or a model (which then matches its cutoff). */
+    public boolean takesQuality() {
+        return policy instanceof org.lass.render.PolicyChoice.Learn
+            || policy instanceof org.lass.render.PolicyChoice.Learned
+            || policy instanceof org.lass.render.PolicyChoice.Match;
+    }
+
+    /** The same choice rendering to {@code quality} dB, null for none (render's rule: {@link org.lass.render.PolicyChoice#withQuality}). */
+    public PolicyChoice withQuality(Double quality) {
+        return new PolicyChoice(policy.withQuality(quality), sampler, trainTarget);
+    }
+
+    /** The image settings of a render with this choice: Sunflow's sampler for its own sampling, lass's otherwise. */
+    ImageSettings image(ImageSettings base) {
+        return base.withSampler(policy instanceof org.lass.render.PolicyChoice.Stock ? sampler : null);
+    }
+
+    /** A short description for the policy boxes and the title bar. */
     public String describe() {
-        if (model != null) {
-            return "learned " + (model.path() == null ? "model" : model.path().getFileName())
-                    + " (cutoff " + cutoff + ")";
+        String quality = policy.quality() == null ? "" : " to " + policy.quality() + " dB";
+        org.lass.render.PolicyChoice p = policy;
+        if (p instanceof org.lass.render.PolicyChoice.BuiltIn b) {
+            return trainTarget != null ? "full (the training pass of " + trainTarget.getFileName() + ")" : b.policy().id();
         }
-        if (isLearn()) {
-            return "learn (full-depth 8x8 patches on " + LearnPreview.SHARE + " of the pixels, 32 to 96 of them, REPTree, cutoff matched to contrast)";
+        if (p instanceof org.lass.render.PolicyChoice.Learned l) {
+            return "learned " + fileName(l.model()) + (l.cutoff() == null ? "" : " (cutoff " + l.cutoff() + ")");
         }
-        if (isIpr()) {
-            return "ipr (Sunflow's progressive sampler)";
+        if (p instanceof org.lass.render.PolicyChoice.Match m) {
+            return "learned " + fileName(m.model()) + ", cutoff matched in the render" + quality;
         }
-        if (policyName.equals("oracle")) {
-            return "oracle (" + label.id() + " label, T " + threshold + ")";
+        if (p instanceof org.lass.render.PolicyChoice.Learn) {
+            return "learn (full-depth 8x8 patches on up to " + LearnPatches.DEFAULT_SHARE + " of the pixels, REPTree, "
+                + (quality.isEmpty() ? "cutoff matched to contrast)" : "rendered" + quality + ")");
         }
-        return policyName;
+        if (p instanceof org.lass.render.PolicyChoice.Train t) {
+            return "train " + fileName(t.model());
+        }
+        return isIpr() ? "ipr (Sunflow's progressive sampler)" : "Sunflow's " + (sampler == null ? "scene sampler" : sampler);
     }
 
     /** The standing note for the status line, or null. */
@@ -146,5 +145,14 @@ public record PolicyChoice(String policyName, ModelFile model, Path trainTarget,
         }
         return "training pass shown with the full policy; train from the command line: ./lass render SCENE --train "
                 + trainTarget;
+    }
+
+    @Override
+    public String toString() {
+        return describe();
+    }
+
+    private static String fileName(Path file) {
+        return file == null || file.getFileName() == null ? "model" : file.getFileName().toString();
     }
 }

@@ -6,21 +6,24 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
-import org.lass.features.LabelKind;
 import org.lass.flags.CutoffFlag;
 import org.lass.flags.ImageFlags;
 import org.lass.flags.LabelFlags;
 import org.lass.flags.PolicyFlags;
 import org.lass.flags.PolicyName;
+import org.lass.flags.QualityFlag;
 import org.lass.flags.ReferenceFlag;
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
 import org.lass.model.ModelFile;
+import org.lass.model.ModelTarget;
 import org.lass.render.Checks;
 import org.lass.render.ImageSettings;
+import org.lass.render.LabelSettings;
+import org.lass.render.TrainingSettings;
 import org.lass.render.UsageException;
 import org.lass.scene.SunflowLog;
-import org.lass.training.RenderDefaults;
+import org.lass.sampling.Policies;
 
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
@@ -67,6 +70,10 @@ public final class PreviewCommand implements Callable<Integer> {
     /** --cutoff, as render's. */
     @Mixin
     CutoffFlag cutoffFlag = new CutoffFlag();
+
+    /** --quality, as render's: with --learn (or alone) the learning renders to it, with --adaptive the model's match. */
+    @Mixin
+    QualityFlag qualityFlag = new QualityFlag();
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
@@ -116,36 +123,47 @@ public final class PreviewCommand implements Callable<Integer> {
         return new PreparedPreview(first, template, referenceImage);
     }
 
-    /** The request the flags ask for, every value checked by render's rule for it; loads the model. */
+    /**
+     * The request the flags ask for: the render job {@code lass render} builds from the same flags
+     * (render's policy rules, {@link org.lass.render.PolicyChoice#withQuality} among them), every
+     * value checked by render's rule for it; loads the model.
+     */
     private PreviewRequest checkedRequest() throws IOException {
         ImageSettings settings = image.checked();
-        Double threshold = labels.threshold;
-        Checks.requireThreshold(threshold);
-        Double cutoff = cutoffFlag.cutoff;
-        if (cutoff != null) {
-            // The preview's learned policy reads the model's P(refine); a score model's cutoff is render's only.
-            Checks.requireProbabilityCutoff(cutoff);
-        }
         if (scene != null && !Files.isRegularFile(scene)) {
             throw usage("scene file not found: " + scene);
         }
-        double t = threshold == null ? RenderDefaults.THRESHOLD : threshold;
-        LabelKind label = labels.labelOrDefault();
-        PolicyName name = policy == null ? null : policy.policy;
+        PolicyFlags mode = policy == null ? new PolicyFlags() : policy;
+        Double cutoff = cutoffFlag.cutoff;
+        Double quality = qualityFlag.quality;
+        qualityFlag.requireBeside(mode, cutoff);
+        cutoffFlag.requireBeside(mode);
+        PolicyName name = mode.policy;
         PolicyChoice choice;
-        if (policy != null && policy.adaptive != null) {
-            ModelFile model = ModelFile.load(policy.adaptive);
-            choice = PolicyChoice.learned(model, cutoffFlag.orElse(RenderDefaults.CUTOFF));
-        } else if (policy != null && (policy.learn || name == PolicyName.LEARN)) {
-            choice = PolicyChoice.learn();
-        } else if (policy != null && policy.train != null) {
-            choice = PolicyChoice.training(policy.train, t);
+        if (mode.adaptive != null) {
+            ModelFile model = ModelFile.load(mode.adaptive);
+            if (cutoff != null && model.target() == ModelTarget.CLASS) {
+                // A model of P(refine): its cutoff's range, checked before the window opens (render checks it on loading).
+                Checks.requireProbabilityCutoff(cutoff);
+            }
+            choice = PolicyChoice.learned(mode.adaptive, cutoff);
+        } else if (mode.learn || name == PolicyName.LEARN || (quality != null && mode.train == null && name == null)) {
+            choice = PolicyChoice.of(new org.lass.render.PolicyChoice.Learn(cutoff, null, null), null);
+        } else if (mode.train != null) {
+            choice = PolicyChoice.training(mode.train);
         } else if (name == PolicyName.IPR) {
             choice = PolicyChoice.ipr();
         } else {
-            choice = PolicyChoice.named(name == null ? "contrast" : name.builtIn().id(), t, label);
+            choice = PolicyChoice.builtIn(name == null ? Policies.CONTRAST : name.builtIn());
         }
-        return new PreviewRequest(scene, choice, image.size(), image.depths(), settings.threads());
+        if (quality != null) {
+            choice = choice.withQuality(quality);
+        }
+        PreviewRequest request = new PreviewRequest(scene, choice, settings,
+                new LabelSettings(labels.label, labels.threshold, null), TrainingSettings.DEFAULT, null);
+        // render's checks of the job's values (the scene is checked above; the preview's renders read it later)
+        request.job(scene == null ? Path.of("untitled.sc") : scene).checked();
+        return request;
     }
 
     private Path reference() {

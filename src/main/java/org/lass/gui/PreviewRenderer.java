@@ -1,5 +1,10 @@
 package org.lass.gui;
 
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
@@ -8,16 +13,23 @@ import java.util.function.Consumer;
 
 import org.lass.features.FeatureSchema;
 import org.lass.features.LabelRule;
+import org.lass.metrics.ImageBuffer;
+import org.lass.model.ModelFile;
 import org.lass.model.RefineClassifier;
-import org.lass.sampling.LassSampler;
+import org.lass.render.ImageSettings;
+import org.lass.render.Io;
+import org.lass.render.Outputs;
+import org.lass.render.RenderJob;
+import org.lass.render.RenderResult;
+import org.lass.render.Rendered;
+import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.scene.LoadedScene;
-import org.lass.scene.RenderOptions;
 import org.lass.scene.RenderStats;
-import org.lass.scene.Renderer;
-import org.lass.scene.SceneSettings;
+import org.lass.scene.SunflowLog;
 import org.sunflow.system.UI;
 
 /**
@@ -30,6 +42,7 @@ import org.sunflow.system.UI;
 public final class PreviewRenderer {
     private final PreviewModel model;
     private final Map<PreviewModel, Context> contexts = new ConcurrentHashMap<>();
+    private final Map<PreviewModel, RenderResult> results = new ConcurrentHashMap<>();
     private volatile Consumer<String> log = message -> { };
     private Job current;
 
@@ -142,6 +155,14 @@ public final class PreviewRenderer {
         return contexts.get(target);
     }
 
+    /**
+     * The typed result of the last render into {@code target} that ran to its end (done or
+     * cancelled), as {@code lass render} of the same job gives it; null before one, or after a failure.
+     */
+    public RenderResult result(PreviewModel target) {
+        return results.get(target);
+    }
+
     private final class Job extends Thread {
         private final List<Step> steps;
         private final Runnable task;
@@ -202,72 +223,183 @@ public final class PreviewRenderer {
             PolicyChoice choice = request.policy();
             target.setProgressive(choice.isIpr());
             contexts.remove(target);
-            RenderSession s = null;
+            results.remove(target);
+            LearnPreview[] learn = new LearnPreview[1];
+            SessionDisplay[] display = new SessionDisplay[1];
+            // The window's console owns Sunflow's log: the job renders at the verbosity chosen there.
+            SunflowLog sunflowLog = SunflowLog.install();
+            ImageSettings image = request.image().withVerbosity(sunflowLog.verbosity());
+            Path savedModel = null;
             try {
-                LassSampler.register();
-                LoadedScene scene = request.load();
-                scene.apply(request.renderOptions());
-                SceneSettings settings = scene.settings();
-                LearnPreview learn = null;
-                if (choice.isIpr()) {
-                    scene.apply(new RenderOptions().sampler(PolicyChoice.IPR));
-                    progressive = true;
-                } else if (choice.isLearn()) {
-                    learn = new LearnPreview(scene, target);
-                    s = learn.session().register();
+                if (choice.isLearn()) {
+                    // The model the render learns, for the inspector (render's --save-model; the pixels are the same).
+                    savedModel = Files.createTempFile("lass-preview-", ".model");
+                }
+                Path modelFile = savedModel;
+                Io io = new Io(new PrintStream(OutputStream.nullOutputStream()), sunflowLog.stream());
+                RenderJob.Viewer viewer = new RenderJob.Viewer() {
+                    @Override
+                    public RenderJob.View open(LoadedScene scene, RenderSession s, ImageBuffer reference, String name) {
+                        session = s;
+                        progressive = s == null;
+                        learn[0] = LearnPreview.watch(s, target);
+                        display[0] = new SessionDisplay(target, s);
+                        if (cancelled) {
+                            cancel();
+                        }
+                        log.accept("rendering " + request.sceneName() + " with " + choice.describe());
+                        return new PreviewView(display[0]);
+                    }
+
+                    @Override
+                    public boolean ownsTheLog() {
+                        return true;
+                    }
+                };
+                Ran ran;
+                if (request.source() != null) {
+                    ran = request.source().withFile(file -> renderJob(request, file, image, modelFile, io, viewer));
                 } else {
-                    s = new RenderSession(choice.policyName(), choice.factory(settings.aaMin(), settings.aaMax()))
-                            .register();
+                    ran = renderJob(request, request.scene(), image, modelFile, io, viewer);
                 }
-                session = s;
-                if (s != null) {
-                    scene.apply(new RenderOptions().parameter(RenderSession.OPTION, s.id()));
-                }
-                if (cancelled) {
+                progressive = false;
+                Rendered rendered = ran.rendered();
+                if (rendered == null) {
                     target.renderFinished(null);
                     return;
                 }
-                log.accept("rendering " + request.sceneName() + " with " + choice.describe());
-                SessionDisplay display = new SessionDisplay(target, s);
-                RenderStats stats = Renderer.render(scene, display);
-                progressive = false;
-                display.bindFinal();
-                target.renderFinished(new PreviewModel.Cost(s == null ? stats.primarySamplesPerPixel()
-                        : s.primarySamplesPerPixel(), stats.totalRays(), s == null ? null : s.counters()));
-                if (learn != null) {
-                    target.setPhase(learn.summary());
+                display[0].bindFinal();
+                RenderResult result = rendered.render();
+                RenderSession s = rendered.session();
+                target.renderFinished(new PreviewModel.Cost(result.lass() != null ? result.lass().gridSamplesPerPixel()
+                        : result.samples().primarySamplesPerPixel(), result.samples().totalRays(),
+                        s == null ? null : s.counters()));
+                RenderResult.Learning learning = result.lass() == null ? null : result.lass().learning();
+                if (learning != null) {
+                    target.setPhase(LearnPreview.summary(learning));
                 }
-                if (s != null && target.state() == PreviewModel.RenderState.DONE) {
-                    contexts.put(target, new Context(scene, s.settings(), choice, learn));
+                results.put(target, result);
+                if (s != null && target.state() == PreviewModel.RenderState.DONE
+                        && (learn[0] == null || !learn[0].renderedInWaves())) {
+                    contexts.put(target, Context.of(rendered, ran.job(), choice, learn[0]));
                 }
                 log.accept(target.statusText());
-            } catch (RuntimeException | LinkageError e) {
+            } catch (IOException | RuntimeException | LinkageError e) {
                 String reason = oneLine(e);
                 target.renderFailed(reason);
                 log.accept("error: " + reason);
             } finally {
                 progressive = false;
-                if (s != null) {
-                    s.unregister();
+                session = null;
+                if (savedModel != null) {
+                    try {
+                        Files.deleteIfExists(savedModel);
+                    } catch (IOException ignored) {
+                        // a temporary file the system cleans
+                    }
                 }
             }
         }
+
+        private Ran renderJob(PreviewRequest request, Path file, ImageSettings image, Path savedModel, Io io,
+                RenderJob.Viewer viewer) {
+            RenderJob job = request.job(file).withImage(image);
+            if (savedModel != null) {
+                job = job.withOutputs(new Outputs(null, null, null, savedModel, null));
+            }
+            List<Rendered> frames = job.render(io, viewer, r -> { }, true);
+            return new Ran(job, frames.isEmpty() ? null : frames.get(0));
+        }
     }
 
-    /** A finished render, as the inspector needs it. */
+    /** A job and its frame (null when it rendered none: cancelled before it began). */
+    private record Ran(RenderJob job, Rendered rendered) {
+    }
+
+    /** Where the job's pixels go: the window's model; the job's end is read from its result. */
+    private record PreviewView(SessionDisplay display) implements RenderJob.View {
+        @Override
+        public void renderFailed(String message) {
+            // the job's exception says it, and the render thread shows it
+        }
+
+        @Override
+        public void renderFinished(RenderStats stats) {
+            // the result's figures are shown once the job returned
+        }
+
+        @Override
+        public void awaitClosed() {
+            // the window stays open whatever the render
+        }
+
+        @Override
+        public boolean waitsForClose() {
+            return false;
+        }
+    }
+
+    /** A finished render, as the inspector needs it: its scene, grid, and the policy each bucket rendered with. */
     private static final class Context implements PixelInspector.Source {
         private final LoadedScene scene;
         private final SamplerSettings settings;
-        private final PolicyChoice choice;
-        private final LearnPreview learn;
+        private final String name;
         private final PolicyFactory factory;
+        private final RefineClassifier classifier;
+        private final FeatureSchema schema;
+        private final LabelRule rule;
 
-        Context(LoadedScene scene, SamplerSettings settings, PolicyChoice choice, LearnPreview learn) {
+        private Context(LoadedScene scene, SamplerSettings settings, String name, PolicyFactory factory,
+                RefineClassifier classifier, FeatureSchema schema, LabelRule rule) {
             this.scene = scene;
             this.settings = settings;
-            this.choice = choice;
-            this.learn = learn;
-            this.factory = learn != null ? null : choice.factory(settings.minDepth, settings.maxDepth);
+            this.name = name;
+            this.factory = factory;
+            this.classifier = classifier;
+            this.schema = schema;
+            this.rule = rule;
+        }
+
+        /**
+         * The inspector's view of a render of {@code job}: a built-in policy with the job's label rule; a
+         * model with the cutoff the result reports; a learning render with the policy its learning handed
+         * the buckets (Sunflow's rule when it fell back) and the model it saved.
+         */
+        static Context of(Rendered rendered, RenderJob job, PolicyChoice choice, LearnPreview learn) throws IOException {
+            LabelRule rule = job.labelRule();
+            RenderResult.Session lass = rendered.render().lass();
+            SamplerSettings settings = rendered.session().settings();
+            org.lass.render.PolicyChoice p = job.policy();
+            if (learn != null) {
+                RenderResult.Learning learning = lass.learning();
+                if (learning == null || learning.outcome() != RenderResult.Outcome.LEARNED
+                        || learn.learnedFactory() == null) {
+                    String why = learning != null && learning.outcome() == RenderResult.Outcome.RULE_BY_MATCH
+                            ? "the model was not cheaper" : "learning would not pay for itself";
+                    return new Context(rendered.scene(), settings, "Sunflow's contrast rule (" + why + ")",
+                            learn.learnedFactory() != null ? learn.learnedFactory() : Policies.CONTRAST.factory(rule),
+                            null, null, rule);
+                }
+                String saved = rendered.render().files().model();
+                ModelFile model = saved != null ? ModelFile.load(Path.of(saved))
+                        : p instanceof org.lass.render.PolicyChoice.Match m ? ModelFile.load(m.model()) : null;
+                String name = choice.isLearn() ? "learned in the render (cutoff " + lass.cutoff()
+                        + "; its learning patches end at full depth)" : choice.describe() + " (cutoff " + lass.cutoff() + ")";
+                return new Context(rendered.scene(), settings, name, learn.learnedFactory(),
+                        model == null ? null : model.backend(true), model == null ? null : model.schema(), rule);
+            }
+            if (p instanceof org.lass.render.PolicyChoice.Learned l) {
+                ModelFile model = ModelFile.load(l.model());
+                RefineClassifier backend = model.backend(true);
+                PolicyFactory factory = LearnedPolicy.factory(model.schema(), backend, lass.cutoff(),
+                        model.labels().levelScale(), model.labels().cutoffSpread());
+                return new Context(rendered.scene(), settings, choice.describe() + " (cutoff " + lass.cutoff() + ")",
+                        factory, backend, model.schema(), rule);
+            }
+            Policies builtIn = p instanceof org.lass.render.PolicyChoice.BuiltIn b ? b.policy() : Policies.CONTRAST;
+            String name = builtIn == Policies.ORACLE ? "oracle (" + rule.kind().id() + " label, T " + rule.threshold()
+                    + ")" : choice.describe();
+            return new Context(rendered.scene(), settings, name, builtIn.factory(rule), null, null, rule);
         }
 
         @Override
@@ -282,40 +414,27 @@ public final class PreviewRenderer {
 
         @Override
         public PolicyFactory policy(int bx, int by) {
-            if (learn != null) {
-                return learn.learnedFactory();
-            }
             return factory;
         }
 
         @Override
         public String policyName(int bx, int by) {
-            if (learn != null) {
-                return learn.fellBack() ? "Sunflow's contrast rule (learning would not pay for itself)"
-                        : "learned in the render (cutoff " + learn.cutoff() + "; its learning patches end at full depth)";
-            }
-            return choice.describe();
+            return name;
         }
 
         @Override
         public RefineClassifier classifier(int bx, int by) {
-            if (learn != null) {
-                return learn.backend();
-            }
-            return choice.model() == null ? null : choice.model().backend(true);
+            return classifier;
         }
 
         @Override
         public FeatureSchema schema(int bx, int by) {
-            if (learn != null) {
-                return learn.trainedModel().schema();
-            }
-            return choice.model().schema();
+            return schema;
         }
 
         @Override
         public LabelRule rule() {
-            return new LabelRule(choice.label(), choice.threshold(), LabelRule.DEFAULT_LEVEL_SCALE);
+            return rule;
         }
     }
 

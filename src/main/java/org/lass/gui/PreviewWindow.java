@@ -185,7 +185,7 @@ public final class PreviewWindow {
         modelB.setReference(reference, referenceName);
         PreviewRenderer renderer = new PreviewRenderer(model);
         PreviewRequest base = request != null ? request : template != null ? template
-                : new PreviewRequest(null, PolicyChoice.defaults(), null, null, null);
+                : new PreviewRequest(null, PolicyChoice.defaults(), (int[]) null, null, null);
         PreviewWindow window = onEdtGet(() -> new PreviewWindow(model, modelB, renderer, model, null, base,
                 "lass preview"));
         if (request != null && request.scene() != null) {
@@ -318,6 +318,8 @@ public final class PreviewWindow {
         file.addSeparator();
         file.add(new JLabel(" Policy: "));
         file.add(own(render.policyBox()));
+        file.add(new JLabel(" Quality dB: "));
+        file.add(own(render.qualityField()));
         file.addSeparator();
         file.add(render.saveImageButton());
         file.add(button("Reference...", e -> render.chooseReference()));

@@ -21,10 +21,14 @@ import javax.swing.JComboBox;
 import javax.swing.JFileChooser;
 import javax.swing.JList;
 import javax.swing.JSlider;
+import javax.swing.JTextField;
 import javax.swing.filechooser.FileNameExtensionFilter;
 
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
+import org.lass.render.Checks;
+import org.lass.render.UsageException;
+import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.RenderStats;
 import org.sunflow.core.Display;
@@ -52,6 +56,7 @@ final class RenderController {
 
     private final JComboBox<PolicyChoice> policyBox = new JComboBox<>();
     private final JComboBox<PolicyChoice> policyBBox = new JComboBox<>();
+    private final JTextField qualityField = new JTextField(5);
     private final JComboBox<CompareModel.Mode> modeBox = new JComboBox<>(CompareModel.Mode.values());
     private final JSlider wipeSlider = new JSlider(0, 100, 50);
     private final JButton cancelButton;
@@ -101,18 +106,22 @@ final class RenderController {
             compare.setWipe(wipeSlider.getValue() / 100.0);
             refresh.run();
         });
-        offerPolicies(request == null ? List.of() : choicesAround(request.policy()));
+        qualityField.setMaximumSize(new Dimension(70, 30));
+        qualityField.setToolTipText("Render to this PSNR (dB, in (0, 100]) against full depth, as render --quality:"
+                + " --learn learns to it, a model matches its cutoff to it. Empty: off.");
+        Double asked = request == null ? null : request.policy().policy().quality();
+        qualityField.setText(asked == null ? "" : String.valueOf(asked));
+        offerPolicies(request == null ? List.of() : choicesAround(request.policy().withQuality(null)));
+        policyBox.addActionListener(e -> refreshControls());
     }
 
     /** The policies offered: the one asked for first, then the built-in ones. */
     private static List<PolicyChoice> choicesAround(PolicyChoice asked) {
         List<PolicyChoice> list = new ArrayList<>();
         list.add(asked);
-        for (PolicyChoice c : List.of(PolicyChoice.named("contrast", asked.threshold(), asked.label()),
-                PolicyChoice.named("full", asked.threshold(), asked.label()),
-                PolicyChoice.named("oracle", asked.threshold(), asked.label()), PolicyChoice.learn(),
-                PolicyChoice.ipr())) {
-            if (list.stream().noneMatch(p -> p.describe().equals(c.describe()))) {
+        for (PolicyChoice c : List.of(PolicyChoice.builtIn(Policies.CONTRAST), PolicyChoice.builtIn(Policies.FULL),
+                PolicyChoice.builtIn(Policies.ORACLE), PolicyChoice.learn(), PolicyChoice.ipr())) {
+            if (!list.contains(c)) {
                 list.add(c);
             }
         }
@@ -140,9 +149,10 @@ final class RenderController {
             }
         });
         policyBBox.setRenderer(policyBox.getRenderer());
-        String wanted = b.getSize() > 0 && b.getElementAt(0).isLearn() ? "contrast" : PolicyChoice.LEARN;
+        boolean learnFirst = b.getSize() > 0 && b.getElementAt(0).isLearn();
         for (int i = 0; i < b.getSize(); i++) {
-            if (b.getElementAt(i).policyName().equals(wanted) && b.getElementAt(i).model() == null) {
+            PolicyChoice c = b.getElementAt(i);
+            if (learnFirst ? c.is(Policies.CONTRAST) : c.equals(PolicyChoice.learn())) {
                 policyBBox.setSelectedIndex(i);
                 break;
             }
@@ -157,6 +167,11 @@ final class RenderController {
 
     JComboBox<PolicyChoice> policyBBox() {
         return policyBBox;
+    }
+
+    /** The quality target in dB for the policies that take one ({@code --learn}, a model); empty: off. */
+    JTextField qualityField() {
+        return qualityField;
     }
 
     JComboBox<CompareModel.Mode> modeBox() {
@@ -202,6 +217,10 @@ final class RenderController {
         cancelButton.setEnabled(busy);
         saveImageButton.setEnabled(model.hasImage());
         modeBox.setEnabled(comparing);
+        if (renderer != null) {
+            PolicyChoice chosen = (PolicyChoice) policyBox.getSelectedItem();
+            qualityField.setEnabled(chosen != null && chosen.takesQuality());
+        }
         wipeSlider.setVisible(comparing && compare.mode() == CompareModel.Mode.WIPE);
     }
 
@@ -252,7 +271,14 @@ final class RenderController {
     /** Renders the editor's text with the chosen policy (as Render does). */
     void renderCurrent() {
         requireOwn();
-        PreviewRequest next = currentRequest(policy());
+        PolicyChoice chosen;
+        try {
+            chosen = policy();
+        } catch (UsageException e) {
+            refuse(e);
+            return;
+        }
+        PreviewRequest next = currentRequest(chosen);
         if (next == null) {
             model.setMessage("nothing to render: write a scene or open one");
             return;
@@ -271,9 +297,13 @@ final class RenderController {
 
     /** Compare: the policy against the one chosen in Compare with. */
     void compareChosen() {
-        PolicyChoice b = (PolicyChoice) policyBBox.getSelectedItem();
+        PolicyChoice b = onEdtGet(() -> (PolicyChoice) policyBBox.getSelectedItem());
         if (b != null) {
-            compare(policy(), b);
+            try {
+                compare(policy(), targeted(b));
+            } catch (UsageException e) {
+                refuse(e);
+            }
         }
     }
 
@@ -300,8 +330,7 @@ final class RenderController {
      */
     void renderReference() {
         requireOwn();
-        PolicyChoice current = policy();
-        PreviewRequest full = currentRequest(PolicyChoice.named("full", current.threshold(), current.label()));
+        PreviewRequest full = currentRequest(PolicyChoice.builtIn(Policies.FULL));
         if (full == null) {
             model.setMessage("nothing to render: write a scene or open one");
             return;
@@ -326,10 +355,46 @@ final class RenderController {
         });
     }
 
-    /** The policy chosen in the policy box (Render's). */
+    /**
+     * The policy chosen in the policy box (Render's), with the quality field's target when it takes one.
+     *
+     * @throws UsageException for a bad target, with render's message
+     */
     PolicyChoice policy() {
         PolicyChoice chosen = onEdtGet(() -> (PolicyChoice) policyBox.getSelectedItem());
-        return chosen != null ? chosen : request.policy();
+        return targeted(chosen != null ? chosen : request.policy());
+    }
+
+    /** Sets the quality field (as typing does): a PSNR in dB, or empty for none. */
+    void setQuality(String text) {
+        onEdt(() -> {
+            qualityField.setText(text == null ? "" : text);
+            refresh.run();
+        });
+    }
+
+    /** {@code choice} with the quality field's target, when it takes one (render's rule and message for the value). */
+    private PolicyChoice targeted(PolicyChoice choice) {
+        if (!choice.takesQuality()) {
+            return choice;
+        }
+        String text = onEdtGet(qualityField::getText).strip();
+        if (text.isEmpty()) {
+            return choice;
+        }
+        double quality;
+        try {
+            quality = Double.parseDouble(text);
+        } catch (NumberFormatException e) {
+            throw new UsageException("--quality must be a PSNR in (0, 100] dB, got " + text);
+        }
+        Checks.requireQuality(quality);
+        return choice.withQuality(quality);
+    }
+
+    private void refuse(UsageException e) {
+        model.setMessage("error: " + e.getMessage());
+        console.lass("error: " + e.getMessage());
     }
 
     /** The request for the editor's text now (null when there is nothing to render). */

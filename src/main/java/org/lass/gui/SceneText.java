@@ -55,6 +55,16 @@ public record SceneText(Path file, String text, String extension) {
 
     /** Builds the scene. @throws SceneException with the problem (and line) in terms of this scene */
     public LoadedScene load() {
+        return withFile(SceneLoader::load);
+    }
+
+    /**
+     * Runs {@code body} on the text written to a hidden temporary file (includes and textures
+     * resolve as for the scene's own file), deleted when it returns: a render job reads its scene
+     * from a file. A problem that names the temporary file is a {@link SceneException} naming this
+     * scene instead.
+     */
+    public <T> T withFile(java.util.function.Function<Path, T> body) {
         Path temp;
         try {
             temp = writeTemp();
@@ -62,9 +72,15 @@ public record SceneText(Path file, String text, String extension) {
             throw new SceneException("cannot write the scene text to a temporary file: " + e.getMessage(), e);
         }
         try {
-            return SceneLoader.load(temp);
+            return body.apply(temp);
         } catch (SceneException e) {
             throw new SceneException(rename(e.getMessage(), temp), e);
+        } catch (RuntimeException e) {
+            String renamed = rename(e.getMessage(), temp);
+            if (renamed != null && !renamed.equals(e.getMessage())) {
+                throw new SceneException(renamed, e);
+            }
+            throw e;
         } finally {
             try {
                 Files.deleteIfExists(temp);

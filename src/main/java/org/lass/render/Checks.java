@@ -56,6 +56,13 @@ public final class Checks {
         }
     }
 
+    /** {@code --quality}'s rule in every command (render, the preview's flag and its field): a PSNR in (0, 100] dB. */
+    public static void requireQuality(Double quality) {
+        if (quality != null && !(quality > 0 && quality <= 100)) {
+            throw new UsageException("--quality must be a PSNR in (0, 100] dB, got " + quality);
+        }
+    }
+
     /** {@code --cutoff}'s rule in every command: a finite number at least 0 (a score model's may exceed 1). */
     public static void requireCutoff(Double cutoff) {
         if (cutoff != null && !(cutoff >= 0 && cutoff < Double.POSITIVE_INFINITY)) {

@@ -143,8 +143,10 @@ final class JobRunner {
     }
 
     private void setUp() {
-        SunflowLog.install().verbosity(job.image().verbosity()).stream(io.err())
+        if (viewer == null || !viewer.ownsTheLog()) {
+            SunflowLog.install().verbosity(job.image().verbosity()).stream(io.err())
                 .progress(job.image().progress() || System.console() != null);
+        }
         LassSampler.register();
     }
 
@@ -198,7 +200,7 @@ final class JobRunner {
                 result = result.withImage(output.target().toString());
             }
             done = true;
-            if (view != null) {
+            if (view != null && view.waitsForClose()) {
                 io.err().println("close the preview window to finish");
                 view.awaitClosed();
             }

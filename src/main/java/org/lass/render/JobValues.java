@@ -64,9 +64,7 @@ final class JobValues {
             : p instanceof PolicyChoice.Learn l ? l.cutoff() : null;
         givenShare = p instanceof PolicyChoice.Learn l ? l.share() : p instanceof PolicyChoice.Match m ? m.share() : null;
         quality = p instanceof PolicyChoice.Learn l ? l.quality() : p instanceof PolicyChoice.Match m ? m.quality() : null;
-        if (quality != null && !(quality > 0 && quality <= 100)) {
-            throw new UsageException("--quality must be a PSNR in (0, 100] dB, got " + quality);
-        }
+        Checks.requireQuality(quality);
         if (quality != null && givenCutoff != null) {
             throw new UsageException("--quality sets the cutoff: give --quality or --cutoff, not both");
         }

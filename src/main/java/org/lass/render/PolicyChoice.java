@@ -16,6 +16,43 @@ public sealed interface PolicyChoice extends Serializable {
         return !(this instanceof Stock);
     }
 
+    /**
+     * This policy rendering to {@code quality} dB ({@code --quality}; null: to Sunflow's rule, as
+     * without the flag), by render's rule: {@code --learn} and a model's match take the target, a
+     * model's learned policy becomes its match ({@code --adaptive MODEL --quality}), Sunflow's own
+     * sampler becomes {@code --learn} ({@code --quality} alone); a built-in policy and a training
+     * render take none. The value itself is checked when the job runs ({@link Checks#requireQuality}).
+     *
+     * @throws UsageException for a policy that takes no target, or a model's cutoff beside one
+     */
+    default PolicyChoice withQuality(Double quality) {
+        if (this instanceof Learn l) {
+            return new Learn(l.cutoff(), l.share(), l.backend(), quality);
+        }
+        if (this instanceof Match m) {
+            return new Match(m.model(), m.share(), m.backend(), quality);
+        }
+        if (quality == null) {
+            return this;
+        }
+        if (this instanceof Learned l) {
+            if (l.cutoff() != null) {
+                throw new UsageException("--quality sets the cutoff: give --quality or --cutoff, not both");
+            }
+            return new Match(l.model(), null, l.backend(), quality);
+        }
+        if (this instanceof Stock) {
+            return new Learn(null, null, null, quality);
+        }
+        throw new UsageException("--quality learns or matches a model: use it alone, with --learn or with --adaptive"
+            + " MODEL, not with --" + (this instanceof Train ? "train" : "policy"));
+    }
+
+    /** The PSNR this policy renders to ({@code --quality}), or null. */
+    default Double quality() {
+        return this instanceof Learn l ? l.quality() : this instanceof Match m ? m.quality() : null;
+    }
+
     /** Sunflow's own image sampler (the scene's, or {@link ImageSettings#sampler}). */
     record Stock() implements PolicyChoice {
         private static final long serialVersionUID = 1L;

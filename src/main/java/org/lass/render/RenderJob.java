@@ -107,10 +107,35 @@ public record RenderJob(Path scene, Frames frames, ImageSettings image, PolicyCh
         return frames.isEmpty() ? null : frames.get(0);
     }
 
+    /**
+     * Checks the job's values as a run checks them ({@link JobValues}: the command line's rules and
+     * messages, files that must exist), without loading the scene.
+     *
+     * @return this job
+     * @throws UsageException for a bad value
+     */
+    public RenderJob checked() {
+        new JobValues(this);
+        return this;
+    }
+
+    /** The oracle's (and the training labels') rule this job renders with: its labels with their defaults. */
+    public org.lass.features.LabelRule labelRule() {
+        return new JobValues(this).rule;
+    }
+
     /** A live view of a render (the preview window), opened after the scene is prepared. */
     public interface Viewer {
         /** Opens the view of one render; {@code reference} and its name may be null. */
         View open(LoadedScene scene, RenderSession session, ImageBuffer reference, String referenceName);
+
+        /**
+         * Whether the viewer's front end owns Sunflow's log (the preview window's console: its stream,
+         * verbosity and no progress bar), so the run leaves it as it is; else the run sets it from the job.
+         */
+        default boolean ownsTheLog() {
+            return false;
+        }
     }
 
     /** One open view: where the pixels go, and the render's end. */
@@ -123,5 +148,10 @@ public record RenderJob(Path scene, Frames frames, ImageSettings image, PolicyCh
 
         /** After the result is complete: waits until the user closes the view. */
         void awaitClosed() throws InterruptedException;
+
+        /** Whether {@link #awaitClosed} waits for the user (the run says so on standard error first). */
+        default boolean waitsForClose() {
+            return true;
+        }
     }
 }

@@ -10,6 +10,10 @@ import java.util.concurrent.atomic.AtomicBoolean;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.ImageSettings;
+import org.lass.render.LabelSettings;
+import org.lass.render.TrainingSettings;
+import org.lass.render.UsageException;
 
 /** Real renders of a small scene into the preview model, headless: progress, views, cancel, restart. */
 class PreviewRendererTest {
@@ -17,7 +21,7 @@ class PreviewRendererTest {
     Path folder;
 
     private static PreviewRequest request(Path scene, String policy, int w, int h, int aaMin, int aaMax, int threads) {
-        return new PreviewRequest(scene, PolicyChoice.named(policy, 0.1), new int[] {w, h}, new int[] {aaMin, aaMax},
+        return new PreviewRequest(scene, PolicyChoice.named(policy), new int[] {w, h}, new int[] {aaMin, aaMax},
                 threads);
     }
 
@@ -120,22 +124,31 @@ class PreviewRendererTest {
         assertFalse(model.message().contains("\n"));
 
         Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 0);
-        renderer.start(new PreviewRequest(scene, PolicyChoice.named("full", 0.1), new int[] {0, 24}, null, 1));
+        renderer.start(new PreviewRequest(scene, PolicyChoice.named("full"), new int[] {0, 24}, null, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.FAILED, model.state());
         assertTrue(model.message().contains("width"), model.message());
     }
 
     @Test
-    void badPolicyChoicesAreRefusedAtOnce() {
-        IllegalArgumentException unknown = assertThrows(IllegalArgumentException.class,
-                () -> PolicyChoice.named("sharpest", 0.1));
+    void badPolicyChoicesGetRendersMessages() throws Exception {
+        UsageException unknown = assertThrows(UsageException.class, () -> PolicyChoice.named("sharpest"));
         assertTrue(unknown.getMessage().contains("unknown policy"), unknown.getMessage());
-        assertThrows(IllegalArgumentException.class, () -> PolicyChoice.named("oracle", -1));
-        assertThrows(IllegalArgumentException.class, () -> new PolicyChoice("full", null, null, 0.1, 1.5));
-        PreviewRenderer renderer = new PreviewRenderer(new PreviewModel());
+        Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 1);
+        PreviewRequest negative = new PreviewRequest(scene, PolicyChoice.named("oracle"), ImageSettings.SCENE,
+                new LabelSettings(null, -1.0, null), TrainingSettings.DEFAULT, null);
+        UsageException threshold = assertThrows(UsageException.class, () -> negative.job().checked());
+        assertTrue(threshold.getMessage().startsWith("--threshold must be a finite number >= 0"), threshold.getMessage());
+        PreviewModel model = new PreviewModel();
+        PreviewRenderer renderer = new PreviewRenderer(model);
+        renderer.start(negative);
+        assertTrue(renderer.awaitIdle(60_000));
+        assertEquals(PreviewModel.RenderState.FAILED, model.state());
+        assertEquals(threshold.getMessage(), model.message(), "a render of the job fails as render does");
+        assertThrows(UsageException.class, () -> PolicyChoice.named("contrast").withQuality(40.0),
+                "a built-in policy takes no quality target");
         assertThrows(IllegalArgumentException.class,
-                () -> renderer.start(new PreviewRequest(null, PolicyChoice.defaults(), null, null, null)));
+                () -> renderer.start(new PreviewRequest(null, PolicyChoice.defaults(), (int[]) null, null, null)));
     }
 
     @Test
@@ -143,8 +156,9 @@ class PreviewRendererTest {
         Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 0);
         PreviewModel model = new PreviewModel();
         PreviewRenderer renderer = new PreviewRenderer(model);
-        PolicyChoice training = PolicyChoice.training(Path.of("models/spheres.model"), 0.1);
-        assertEquals("full", training.policyName());
+        PolicyChoice training = PolicyChoice.training(Path.of("models/spheres.model"));
+        assertEquals(new org.lass.render.PolicyChoice.BuiltIn(org.lass.sampling.Policies.FULL), training.policy(),
+                "the preview shows the pass with the full policy and trains nothing");
         renderer.start(new PreviewRequest(scene, training, null, new int[] {0, 1}, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());

@@ -13,15 +13,11 @@ import java.util.Locale;
 
 import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
-import org.lass.sampling.LassSampler;
-import org.lass.sampling.RenderSession;
+import org.lass.render.Io;
+import org.lass.render.RenderJob;
+import org.lass.render.Rendered;
 import org.lass.scene.CapturingDisplay;
-import org.lass.scene.LoadedScene;
-import org.lass.scene.RenderOptions;
 import org.lass.scene.RenderStats;
-import org.lass.scene.Renderer;
-import org.lass.scene.SceneLoader;
-import org.lass.scene.SceneSettings;
 
 /**
  * Drives the preview window on a real display and takes screenshots with {@link Robot}, for the
@@ -140,9 +136,9 @@ public final class PreviewScreenshotMain {
 
     private static PolicyChoice choice(String name) {
         return switch (name) {
-            case PolicyChoice.LEARN -> PolicyChoice.learn();
+            case "learn" -> PolicyChoice.learn();
             case PolicyChoice.IPR -> PolicyChoice.ipr();
-            default -> PolicyChoice.named(name, PolicyChoice.DEFAULT_THRESHOLD);
+            default -> PolicyChoice.named(name);
         };
     }
 
@@ -266,30 +262,45 @@ public final class PreviewScreenshotMain {
      */
     private static PreviewDriver renderAttached(PreviewRequest request, Path out, ImageBuffer reference,
             String referenceName) throws IOException {
-        LassSampler.register();
-        LoadedScene scene = SceneLoader.load(request.scene());
-        scene.apply(request.renderOptions());
-        SceneSettings settings = scene.settings();
-        RenderSession session = new RenderSession(request.policy().policyName(),
-                request.policy().factory(settings.aaMin(), settings.aaMax())).register();
-        scene.apply(new RenderOptions().parameter(RenderSession.OPTION, session.id()));
-        PreviewWindow window = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
-        CapturingDisplay display = new CapturingDisplay(window.display());
-        try {
-            RenderStats stats = Renderer.render(scene, display);
-            window.renderFinished(stats);
-        } catch (RuntimeException e) {
-            window.renderFailed(PreviewRenderer.oneLine(e));
-        } finally {
-            session.unregister();
-        }
+        PreviewWindow[] window = new PreviewWindow[1];
+        RenderJob.Viewer viewer = (scene, session, ignored, ignoredName) -> {
+            window[0] = PreviewWindow.attach(request.scene().toString(), session, reference, referenceName);
+            return new RenderJob.View() {
+                @Override
+                public org.sunflow.core.Display display() {
+                    return window[0].display();
+                }
+
+                @Override
+                public void renderFailed(String message) {
+                    window[0].renderFailed(message);
+                }
+
+                @Override
+                public void renderFinished(RenderStats stats) {
+                    window[0].renderFinished(stats);
+                }
+
+                @Override
+                public void awaitClosed() {
+                    // the tour closes the window itself
+                }
+
+                @Override
+                public boolean waitsForClose() {
+                    return false;
+                }
+            };
+        };
+        List<Rendered> frames = request.job().render(new Io(System.out, System.err), viewer, r -> { }, true);
+        CapturingDisplay display = frames.get(0).image();
         ImageBuffer captured = ImageBuffer.linear(display.width(), display.height());
         float[] rgb = display.rgbPixels();
         for (int p = 0; p < display.width() * display.height(); p++) {
             captured.setRgb(p % display.width(), p / display.width(), rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
         }
         ImageIo.writePng(captured.toDisplayImage(), out.resolve("captured.png"));
-        return window.driver();
+        return window[0].driver();
     }
 
     private static BufferedImage capture(Robot robot, Rectangle area) {

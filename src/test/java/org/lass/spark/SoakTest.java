@@ -98,8 +98,8 @@ class SoakTest {
         RenderTiles contrast = new RenderTiles(BucketRender.of(org.lass.cli.RenderCommand.sparkJob(contrastArgs)).taskJob(), null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
             0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         TileTask all = TileTask.split(plan.buckets(), 1).get(0);
-        List<PolicyChoice> previews = List.of(PolicyChoice.learned(model, 0.5), PolicyChoice.learn(),
-            PolicyChoice.named("contrast", 0.1), PolicyChoice.ipr());
+        List<PolicyChoice> previews = List.of(PolicyChoice.learned(modelPath, 0.5), PolicyChoice.learn(),
+            PolicyChoice.named("contrast"), PolicyChoice.ipr());
 
         PreviewModel previewModel = new PreviewModel();
         PreviewRenderer preview = new PreviewRenderer(previewModel);
