@@ -3,6 +3,7 @@ package org.lass.gui;
 import java.nio.file.Path;
 import java.util.Objects;
 
+import org.lass.render.Backend;
 import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
 import org.lass.sampling.LearnPatches;
@@ -57,14 +58,14 @@ public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, 
         }
     }
 
-    /** The learned policy of a model file ({@code --adaptive}); {@code cutoff} null for the model's own. */
+    /** The learned policy of a model file ({@code --adaptive}, render's default back end); {@code cutoff} null for the model's own. */
     public static PolicyChoice learned(Path model, Double cutoff) {
-        return of(new org.lass.render.PolicyChoice.Learned(model, cutoff, null), null);
+        return of(new org.lass.render.PolicyChoice.Learned(model, cutoff, Backend.AUTO), null);
     }
 
     /** {@code render --learn}'s two phases, with its defaults. */
     public static PolicyChoice learn() {
-        return of(new org.lass.render.PolicyChoice.Learn(null, null, null), null);
+        return of(new org.lass.render.PolicyChoice.Learn(null, null, Backend.AUTO), null);
     }
 
     /** Sunflow's progressive {@code ipr} sampler. */

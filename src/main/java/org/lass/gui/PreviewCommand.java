@@ -17,6 +17,7 @@ import org.lass.metrics.ImageBuffer;
 import org.lass.metrics.ImageIo;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
+import org.lass.render.Backend;
 import org.lass.render.Checks;
 import org.lass.render.ImageSettings;
 import org.lass.render.LabelSettings;
@@ -148,7 +149,7 @@ public final class PreviewCommand implements Callable<Integer> {
             }
             choice = PolicyChoice.learned(mode.adaptive, cutoff);
         } else if (mode.learn || name == PolicyName.LEARN || (quality != null && mode.train == null && name == null)) {
-            choice = PolicyChoice.of(new org.lass.render.PolicyChoice.Learn(cutoff, null, null), null);
+            choice = PolicyChoice.of(new org.lass.render.PolicyChoice.Learn(cutoff, null, Backend.AUTO), null);
         } else if (mode.train != null) {
             choice = PolicyChoice.training(mode.train);
         } else if (name == PolicyName.IPR) {

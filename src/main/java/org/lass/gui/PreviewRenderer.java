@@ -16,7 +16,6 @@ import org.lass.features.LabelRule;
 import org.lass.metrics.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.model.RefineClassifier;
-import org.lass.render.ImageSettings;
 import org.lass.render.Io;
 import org.lass.render.Outputs;
 import org.lass.render.RenderJob;
@@ -228,7 +227,7 @@ public final class PreviewRenderer {
             SessionDisplay[] display = new SessionDisplay[1];
             // The window's console owns Sunflow's log: the job renders at the verbosity chosen there.
             SunflowLog sunflowLog = SunflowLog.install();
-            ImageSettings image = request.image().withVerbosity(sunflowLog.verbosity());
+            int verbosity = sunflowLog.verbosity();
             Path savedModel = null;
             try {
                 if (choice.isLearn()) {
@@ -258,9 +257,9 @@ public final class PreviewRenderer {
                 };
                 Ran ran;
                 if (request.source() != null) {
-                    ran = request.source().withFile(file -> renderJob(request, file, image, modelFile, io, viewer));
+                    ran = request.source().withFile(file -> renderJob(request, file, verbosity, modelFile, io, viewer));
                 } else {
-                    ran = renderJob(request, request.scene(), image, modelFile, io, viewer);
+                    ran = renderJob(request, request.scene(), verbosity, modelFile, io, viewer);
                 }
                 progressive = false;
                 Rendered rendered = ran.rendered();
@@ -301,9 +300,10 @@ public final class PreviewRenderer {
             }
         }
 
-        private Ran renderJob(PreviewRequest request, Path file, ImageSettings image, Path savedModel, Io io,
+        private Ran renderJob(PreviewRequest request, Path file, int verbosity, Path savedModel, Io io,
                 RenderJob.Viewer viewer) {
-            RenderJob job = request.job(file).withImage(image);
+            RenderJob job = request.job(file);
+            job = job.withImage(job.image().withVerbosity(verbosity));
             if (savedModel != null) {
                 job = job.withOutputs(new Outputs(null, null, null, savedModel, null));
             }

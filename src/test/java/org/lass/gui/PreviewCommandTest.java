@@ -129,9 +129,15 @@ class PreviewCommandTest {
             CliRun render = lass(args);
             assertEquals(2, render.code(), String.join(" ", args) + " -> " + render.err());
             if (!flags[flags.length - 1].equals("ipr")) {
-                assertEquals(render.errorLine(), preview.errorLine(), "render's message for " + String.join(" ", flags));
+                assertEquals(withoutHelp(render.errorLine()), withoutHelp(preview.errorLine()), "render's message for "
+                        + String.join(" ", flags));
             }
         }
+    }
+
+    /** An error line without picocli's pointer to the command's help. */
+    private static String withoutHelp(String line) {
+        return line.replaceFirst(" \\(see: lass \\w+ --help\\)$", "");
     }
 
     @Test

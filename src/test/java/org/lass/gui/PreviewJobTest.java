@@ -16,6 +16,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.lass.metrics.ImageIo;
+import org.lass.render.Backend;
 import org.lass.render.ImageSettings;
 import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
@@ -43,8 +44,8 @@ class PreviewJobTest {
         return Stream.of(
             Arguments.of(new PolicyChoice.BuiltIn(Policies.CONTRAST), new String[] {"--policy", "contrast"}),
             Arguments.of(new PolicyChoice.BuiltIn(Policies.ORACLE), new String[] {"--policy", "oracle"}),
-            Arguments.of(new PolicyChoice.Learned(MODEL, null, null), new String[] {"--adaptive", MODEL.toString()}),
-            Arguments.of(new PolicyChoice.Learned(MODEL, 0.3, null), new String[] {"--adaptive", MODEL.toString(),
+            Arguments.of(new PolicyChoice.Learned(MODEL, null, Backend.AUTO), new String[] {"--adaptive", MODEL.toString()}),
+            Arguments.of(new PolicyChoice.Learned(MODEL, 0.3, Backend.AUTO), new String[] {"--adaptive", MODEL.toString(),
                 "--cutoff", "0.3"}));
     }
 

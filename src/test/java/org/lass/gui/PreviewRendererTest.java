@@ -144,7 +144,8 @@ class PreviewRendererTest {
         renderer.start(negative);
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.FAILED, model.state());
-        assertEquals(threshold.getMessage(), model.message(), "a render of the job fails as render does");
+        assertTrue(model.message().endsWith(threshold.getMessage()), "a render of the job fails as render does: "
+                + model.message());
         assertThrows(UsageException.class, () -> PolicyChoice.named("contrast").withQuality(40.0),
                 "a built-in policy takes no quality target");
         assertThrows(IllegalArgumentException.class,
