@@ -139,6 +139,10 @@ public final class PreviewCommand implements Callable<Integer> {
         Double quality = qualityFlag.quality;
         qualityFlag.requireBeside(mode, cutoff);
         cutoffFlag.requireBeside(mode);
+        // The values' own rules before any file is read, so a bad value is a usage error even beside a missing model.
+        Checks.requireThreshold(labels.threshold);
+        Checks.requireCutoff(cutoff);
+        Checks.requireQuality(quality);
         PolicyName name = mode.policy;
         PolicyChoice choice;
         if (mode.adaptive != null) {
