@@ -17,6 +17,7 @@ import org.lass.io.Sha256;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorReport;
+import org.lass.render.Checks;
 import org.lass.render.ImageSettings;
 import org.lass.render.Io;
 import org.lass.render.LabelSettings;
@@ -26,9 +27,11 @@ import org.lass.render.RenderJob;
 import org.lass.render.Rendered;
 import org.lass.render.TrainingSettings;
 import org.lass.sampling.Policies;
+import org.lass.training.ArffSample;
 import org.lass.training.Balance;
 import org.lass.training.RenderDefaults;
-import picocli.CommandLine;
+import org.lass.training.Trainer;
+import org.lass.training.TrainerOptions;
 
 /**
  * {@code lass bench --reuse}: does a model learned once carry over to the renders a user makes?
@@ -146,22 +149,21 @@ final class ReuseStudy {
             new Target("gumbo_teapot", "scenes/gumbo_teapot.sc", null, width, height),
         };
         for (Target t : targets) {
-            List<String> args = new ArrayList<>();
+            List<Path> others = new ArrayList<>();
             List<String> names = new ArrayList<>();
             for (int i = 0; i < GENERAL_SCENES.length; i++) {
                 if (!GENERAL_SCENES[i][0].equals(t.scene())) {
-                    args.add(arffs.get(i).toString());
+                    others.add(arffs.get(i));
                     names.add(Path.of(GENERAL_SCENES[i][0]).getFileName().toString());
                 }
             }
             Path model = work.resolve("general-without-" + t.label() + ".model");
             io.err().println("[reuse] general model without " + t.label() + " <- " + names.size() + " ARFFs");
-            args.addAll(List.of("-o", model.toString(), "--classifier", "reptree", "--balance", "weight"));
-            Io quiet = new Io(new PrintStream(PrintStream.nullOutputStream()), io.err());
-            int code = new CommandLine(new TrainCommand(quiet)).execute(args.toArray(new String[0]));
-            if (code != 0) {
-                throw new IOException("training the general model without " + t.label() + " failed (exit " + code + ")");
-            }
+            // lass train's defaults, with REPTree weighted by node count (scripts/general-model.sh's recipe).
+            TrainerOptions opts = Checks.trainerOptions("reptree", RenderDefaults.FOLDS, RenderDefaults.SEED,
+                RenderDefaults.TRAIN_MAX_INSTANCES, Balance.WEIGHT, false, RenderDefaults.CUTOFF,
+                ArffSample.targetOf(others.get(0)));
+            Trainer.trainFromArffs(others, model, opts, null);
             Path own = t.width() == width && t.height() == height && t.scene().equals("scenes/gumbo_teapot.sc") ? gumboOwn
                 : learnModel(t, t.width(), t.height(), t.label() + "-own");
             rows.addAll(compare("scene", t, own, SCENE_CUTOFFS, List.<String[]>of(new String[] {
