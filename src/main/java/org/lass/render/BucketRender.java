@@ -1,26 +1,15 @@
 package org.lass.render;
 
-import java.io.IOException;
 import java.io.PrintStream;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 
-import org.lass.sampling.LassSampler;
-import org.lass.sampling.LearnBuckets;
 import org.lass.sampling.QualityProbes;
 import org.lass.sampling.QualityTarget;
-import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
-import org.lass.sampling.WavePolicy;
 import org.lass.sampling.RenderCounters;
-import org.lass.sampling.RenderSession;
-import org.lass.scene.LoadedScene;
-import org.lass.scene.RenderOptions;
+import org.lass.sampling.WavePolicy;
 import org.lass.scene.RenderStats;
-import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.scene.SceneSettings;
-import org.lass.scene.SunflowLog;
 import org.sunflow.core.Display;
 
 /**
@@ -28,12 +17,12 @@ import org.sunflow.core.Display;
  * ({@code lass spark}): the driver checks the job and the scene once ({@link #plan}), each task
  * renders its buckets with the same settings ({@link #render}), built from {@link #taskJob} and the
  * task's own copies of the scene and model. Always lass's sampler: without a lass policy,
- * {@code contrast}, which equals Sunflow's bucket sampler bit for bit.
+ * {@code contrast}, which equals Sunflow's bucket sampler bit for bit. This is the public face
+ * (the job, what travels, the accessors); the work is {@link SparkJobCheck}'s (what a distributed
+ * render refuses), {@link SparkDriver}'s (the plan and the learning), {@link DriverWaves}' (the
+ * waves' settings) and {@link BucketTask}'s (a task's job and render).
  */
 public final class BucketRender {
-    /** Flags of {@code lass render} that make no sense for a distributed render. */
-    private static final String UNSUPPORTED = "--train, --heatmap, --reference, --preview, -buildonly, -ipr, -showaa";
-
     /** What a task renders: a plain render's buckets, or {@code --learn}'s buckets after the driver learned. */
     public enum Stage {
         /** The job's policy (or model). */
@@ -84,21 +73,22 @@ public final class BucketRender {
     }
 
     private final RenderJob job;
-    private Stage stage = Stage.RENDER;
-    private WaveSetting wave;
-    private int frame = SceneLoader.DEFAULT_FRAME;
-    private int requestedPatches;
-    private int tracedPatches;
-    private LassRun driverRun;
-    private LoadedScene driverScene;
+    /** The driver's plan and learning ({@link #plan}, {@link #learnOnDriver}). */
+    private final SparkDriver driver;
+    /** The task's render of its buckets ({@link #render}). */
+    private final BucketTask task;
 
-    private BucketRender(RenderJob job) {
+    private BucketRender(RenderJob job, Stage stage, WaveSetting wave, int frame, int requestedPatches,
+                         int tracedPatches) {
         this.job = job;
+        this.driver = new SparkDriver(job);
+        this.task = new BucketTask(job, stage, wave, frame, requestedPatches, tracedPatches);
     }
 
     /** The driver's render of {@code job}; settings a distributed render cannot take are a {@link UsageException}. */
     public static BucketRender of(RenderJob job) {
-        return new BucketRender(check(job, Stage.RENDER));
+        return new BucketRender(SparkJobCheck.check(job, Stage.RENDER), Stage.RENDER, null, SceneLoader.DEFAULT_FRAME,
+            0, 0);
     }
 
     /** The job's settings for the tasks. */
@@ -127,79 +117,8 @@ public final class BucketRender {
     public static BucketRender forTask(TaskJob task, Path sceneFile, Path modelFile, int threads, Stage stage,
                                        double cutoff, WaveSetting wave, int frame, int requestedPatches,
                                        int tracedPatches) {
-        if ((stage == Stage.WAVE) != (wave != null)) {
-            throw new IllegalArgumentException("a wave's policy exactly for a wave's task: " + stage + ", " + wave);
-        }
-        PolicyChoice policy = task.policy();
-        LabelSettings labels = task.labels();
-        TrainingSettings training = task.training();
-        if (stage == Stage.LEARNED || stage == Stage.WAVE) {
-            Backend backend = policy instanceof PolicyChoice.Learn l ? l.backend()
-                : policy instanceof PolicyChoice.Match m ? m.backend() : null;
-            training = new TrainingSettings(training.classifier(), training.folds(), training.seed(), training.balance(),
-                training.maxInstances(), training.selectJ48(), null, training.features());
-            boolean model = stage == Stage.LEARNED ? modelFile != null : wave.kind() == QualityTarget.Kind.LEARNED;
-            if (model && modelFile == null) {
-                throw new IllegalArgumentException("a wave of the model needs the driver's model file");
-            }
-            if (!model) {
-                // The rule's session; a wave's task swaps in its own policy before it renders.
-                policy = new PolicyChoice.BuiltIn(org.lass.sampling.Policies.CONTRAST);
-                labels = labels.withThreshold(null);
-            } else {
-                policy = new PolicyChoice.Learned(modelFile, stage == Stage.WAVE ? wave.setting() : cutoff, backend);
-            }
-        } else if (policy instanceof PolicyChoice.Learned l) {
-            policy = l.withModel(modelFile);
-        } else if (policy instanceof PolicyChoice.Match m) {
-            policy = m.withModel(modelFile);
-        }
-        RenderJob job = new RenderJob(sceneFile, null, task.image().withThreads(threads), policy, labels, training,
-            Outputs.NONE);
-        BucketRender render = new BucketRender(check(job, stage));
-        render.stage = stage;
-        render.wave = wave;
-        render.frame = frame;
-        render.requestedPatches = requestedPatches;
-        render.tracedPatches = tracedPatches;
-        return render;
-    }
-
-    /** Refuses what a distributed render cannot do; the job with lass's sampler (contrast without a lass policy). */
-    private static RenderJob check(RenderJob job, Stage stage) {
-        ImageSettings r = job.image();
-        Outputs o = job.outputs();
-        if (job.policy() instanceof PolicyChoice.Train || o.heatmap() != null || o.reference() != null || r.buildOnly()
-            || "ipr".equals(r.sampler()) || r.showAntiAliasing()) {
-            throw new UsageException("lass spark does not take " + UNSUPPORTED + " (render locally for those)");
-        }
-        RenderJob.Frames frames = job.frames();
-        if (frames != null && stage == Stage.RENDER) {
-            int start = frames.start();
-            int end = frames.end();
-            if (start > end || start < 0 || (long) end - start >= RenderJob.Frames.MAX) {
-                throw new UsageException("-anim " + start + " " + end + ": give 0 <= START <= END, at most "
-                    + RenderJob.Frames.MAX + " frames");
-            }
-            if (job.policy() instanceof PolicyChoice.Learn l) {
-                throw new UsageException("lass spark does not take " + (l.quality() != null ? "--quality without"
-                    + " --adaptive MODEL" : "--learn") + " with -anim yet: learn on one frame with --save-model, then"
-                    + " lass spark -anim ... --adaptive MODEL" + (l.quality() != null ? " --quality DB" : ""));
-            }
-            if (o.image() != null && start < end && !o.image().getFileName().toString().contains("#")) {
-                throw new UsageException("-anim writes one image per frame: put a # for the frame number in -o's file"
-                    + " name, e.g. -o frame.#.png");
-            }
-        }
-        if (r.sampler() != null && !r.sampler().equals(LassSampler.NAME) && !r.sampler().equals("bucket")) {
-            throw new UsageException("lass spark renders with lass's bucket sampler, not -sampler " + r.sampler());
-        }
-        RenderJob checked = job.withImage(r.withSampler(null));
-        if (!checked.usesLassSampler()) {
-            checked = checked.withPolicy(new PolicyChoice.BuiltIn(org.lass.sampling.Policies.CONTRAST));
-        }
-        new LassRun(checked).validate();
-        return checked;
+        RenderJob job = BucketTask.jobFor(task, sceneFile, modelFile, threads, stage, cutoff, wave);
+        return new BucketRender(SparkJobCheck.check(job, stage), stage, wave, frame, requestedPatches, tracedPatches);
     }
 
     /** The scene file given. */
@@ -269,35 +188,7 @@ public final class BucketRender {
 
     /** As {@link #plan(PrintStream)}, for one frame of {@code -anim}. */
     public Plan plan(PrintStream err, int frameNumber) {
-        LoadedScene scene = SceneLoader.load(job.scene(), frameNumber);
-        scene.apply(job.image().toRenderOptions().validate());
-        String sceneSampler = scene.settings().sampler();
-        if (!sceneSampler.equals("bucket") && !sceneSampler.equals(LassSampler.NAME)) {
-            throw new UsageException("scene " + job.scene() + " asks for Sunflow's '" + sceneSampler + "' sampler;"
-                + " lass spark renders with lass's bucket sampler (give -sampler bucket to render it that way)");
-        }
-        LassRun lass = new LassRun(job);
-        lass.validate();
-        boolean keep = false;
-        try {
-            RenderOptions options = lass.prepare(scene, err);
-            scene.apply(options);
-            SceneSettings s = scene.settings();
-            String policy = lass.session().policyName();
-            if (learning()) {
-                driverRun = lass; // learns before the buckets' stage
-                driverScene = scene;
-                keep = true;
-            }
-            return new Plan(s, LearnBuckets.bucketsAlong(s.width(), s.bucketSize()),
-                LearnBuckets.bucketsAlong(s.height(), s.bucketSize()), policy);
-        } catch (IOException e) {
-            throw new UncheckedIOException(e.getMessage(), e);
-        } finally {
-            if (!keep) {
-                lass.abort();
-            }
-        }
+        return driver.plan(err, frameNumber, learning());
     }
 
     /**
@@ -340,29 +231,7 @@ public final class BucketRender {
      * the model written to {@code modelFile} unless the buckets render with the rule.
      */
     public Learned learnOnDriver(Path modelFile, int bucketsX, int bucketsY) {
-        RenderSession session = driverRun.session();
-        session.onlyBuckets(bucketsX, bucketsY, new boolean[bucketsX * bucketsY]);
-        long start = System.nanoTime();
-        Renderer.render(driverScene, new org.lass.scene.CapturingDisplay());
-        double seconds = (System.nanoTime() - start) / 1e9;
-        int traced = session.fullDepthPhase() == null ? 0 : session.fullDepthPhase().buckets();
-        boolean rule = driverRun.rendersWithRule();
-        org.lass.model.ModelFile model = driverRun.learnedModel();
-        if (!rule && model == null) {
-            throw new IllegalStateException("the driver's learning ended without a model");
-        }
-        String classifier = null;
-        if (model != null) {
-            try {
-                model.save(modelFile);
-            } catch (IOException e) {
-                throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
-            }
-            classifier = model.info().provenance().classifierText();
-        }
-        RenderResult.Outcome outcome = model == null ? RenderResult.Outcome.RULE_BY_PROBE
-            : rule ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
-        return new Learned(driverRun.cutoff(), outcome, classifier, driverRun.learnPatches(), traced, seconds);
+        return driver.learn(modelFile, bucketsX, bucketsY);
     }
 
     /**
@@ -371,16 +240,7 @@ public final class BucketRender {
      * bucket when the held-out patches sent the image to full depth (the local render has no waves then).
      */
     public int[][] waves() {
-        SamplerSettings s = driverRun.session().settings();
-        if (driverRun.waves() != null) {
-            return LassSampler.waveBuckets(s);
-        }
-        int bucketsX = LearnBuckets.bucketsAlong(s.imageWidth, s.bucketSize);
-        int[] all = new int[bucketsX * LearnBuckets.bucketsAlong(s.imageHeight, s.bucketSize)];
-        for (int b = 0; b < all.length; b++) {
-            all[b] = b;
-        }
-        return new int[][] {all};
+        return driver.waves().buckets();
     }
 
     /**
@@ -388,7 +248,7 @@ public final class BucketRender {
      * patches sent the image to full depth (one stage of every bucket, as the local render has one phase).
      */
     public boolean inWaves() {
-        return driverRun.waves() != null;
+        return driver.waves().inWaves();
     }
 
     /**
@@ -398,26 +258,17 @@ public final class BucketRender {
      * local render does).
      */
     public WaveSetting wavePolicy(int wave) {
-        WaveControl control = driverRun.waves();
-        if (control == null) {
-            return new WaveSetting(QualityTarget.Kind.FULL, Double.NaN);
-        }
-        RenderSession session = driverRun.session();
-        WavePolicy policy = control.policy(wave, session.probes().totals(), session.settings());
-        return new WaveSetting(policy.kind(), policy.setting());
+        return driver.waves().policy(wave);
     }
 
     /** Takes the probes of a wave's task ({@link Rendered#probes}), in any order: the totals sum in bucket order. */
     public void addProbes(java.util.List<QualityProbes.Bucket> buckets) {
-        QualityProbes probes = driverRun.session().probes();
-        for (QualityProbes.Bucket b : buckets) {
-            probes.add(b);
-        }
+        driver.waves().addProbes(buckets);
     }
 
     /** The render's contrast threshold, as the waves' rule scales it. */
     public float contrast() {
-        return driverRun.session().settings().contrast;
+        return driver.waves().contrast();
     }
 
     /**
@@ -425,7 +276,7 @@ public final class BucketRender {
      * image, as a local render reports it; after the last wave.
      */
     public RenderResult.Quality qualityResult() {
-        return driverRun.describeQuality();
+        return driver.waves().quality();
     }
 
     /** {@code --save-model}'s file, or null. */
@@ -435,10 +286,7 @@ public final class BucketRender {
 
     /** Ends the driver's part of a {@code --learn} render (releases its session). */
     public void finishDriver() {
-        if (driverRun != null) {
-            driverRun.abort();
-            driverRun = null;
-        }
+        driver.finish();
     }
 
     /**
@@ -456,33 +304,7 @@ public final class BucketRender {
      * {@link #forTask}). Several calls may run at once in one JVM.
      */
     public Rendered render(int bucketsX, int bucketsY, boolean[] mask, Display display) {
-        SunflowLog.install();
-        LassSampler.register();
-        LassRun lass = new LassRun(job);
-        lass.validate();
-        try {
-            LoadedScene scene = SceneLoader.load(job.scene(), frame);
-            scene.apply(job.image().toRenderOptions().validate());
-            scene.apply(lass.prepare(scene, System.err));
-            RenderSession session = lass.session();
-            session.onlyBuckets(bucketsX, bucketsY, mask);
-            if (stage != Stage.RENDER && tracedPatches > 0) {
-                session.reusePatches(requestedPatches, tracedPatches);
-            }
-            if (stage == Stage.WAVE) {
-                if (wave.kind() != QualityTarget.Kind.LEARNED) {
-                    session.renderWith(wave.kind() == QualityTarget.Kind.RULE ? WavePolicy.rule(wave.setting())
-                        : WavePolicy.full());
-                }
-                session.probing(QualityProbes.forImage(lass.grid()));
-            }
-            RenderStats stats = Renderer.render(scene, display);
-            return new Rendered(stats, session.counters(), stage == Stage.WAVE ? session.probes().buckets() : null);
-        } catch (IOException e) {
-            throw new UncheckedIOException(e.getMessage(), e);
-        } finally {
-            lass.abort();
-        }
+        return task.render(bucketsX, bucketsY, mask, display);
     }
 
     /** The policy as the summary shows it: the policy name, or the model file. */
