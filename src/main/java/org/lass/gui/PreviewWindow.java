@@ -1,32 +1,21 @@
 package org.lass.gui;
 
-import static org.lass.gui.SwingSupport.button;
 import static org.lass.gui.SwingSupport.onEdt;
 import static org.lass.gui.SwingSupport.onEdtGet;
 
 import java.awt.BorderLayout;
-import java.awt.Dimension;
 import java.awt.GraphicsEnvironment;
 import java.awt.Rectangle;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 
-import javax.swing.BorderFactory;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
-import javax.swing.JLabel;
-import javax.swing.JPanel;
-import javax.swing.JScrollPane;
-import javax.swing.JSplitPane;
-import javax.swing.JTabbedPane;
-import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
@@ -44,8 +33,8 @@ import org.sunflow.system.UI;
  * levels and error), Render / IPR / Cancel, a comparison of two policies, a console with
  * Sunflow's and lass's log, a pixel inspector, and a status line.
  *
- * <p>This class is the frame: it lays the window out, binds the editor's keys, refreshes what
- * changed every 100 ms, and closes. The work is the controllers': {@link EditorController} (the
+ * <p>This class is the frame's life cycle: it opens the window (its widgets laid out by
+ * {@link WindowLayout}), binds the editor's keys, refreshes what changed every 100 ms, and closes. The work is the controllers': {@link EditorController} (the
  * editor, files, Build), {@link RenderController} (renders, the comparison, the reference, the
  * status) and {@link ViewController} (zoom, pan, views, the inspector), drawing the models
  * ({@link PreviewModel}, {@link CompareModel}, {@link ConsoleModel}, {@link SceneDocument},
@@ -71,10 +60,7 @@ public final class PreviewWindow {
     private final ViewController view;
     private final ConsolePane consolePane;
     private final WindowDriver driver;
-    private final JTabbedPane tabs = new JTabbedPane();
-    private final JLabel status = new JLabel(" ");
-    private final JLabel legend = new JLabel(" ");
-    private final List<JComponent> ownRenderOnly = new ArrayList<>();
+    private final WindowLayout layout = new WindowLayout();
     private final Timer refreshTimer;
     private long shownVersion = -1;
 
@@ -95,7 +81,7 @@ public final class PreviewWindow {
         editor = new EditorController(editable, renderer, model, console, frame, render::sceneFileChanged,
                 render::renderCurrent, this::refreshTitle, this::refreshNow);
         view = new ViewController(model, modelB, compare, render::comparing, renderer,
-                () -> tabs.setSelectedIndex(1), this::refreshNow);
+                layout::selectInspector, this::refreshNow);
         consolePane = new ConsolePane(console);
         driver = new WindowDriver(this, compare, console, editor, render, view);
 
@@ -108,25 +94,11 @@ public final class PreviewWindow {
                 }
             }
         });
-        frame.getContentPane().add(toolbars(), BorderLayout.NORTH);
+        frame.getContentPane().add(layout.toolbars(editor, render, view), BorderLayout.NORTH);
         bindKeys();
 
-        JScrollPane editorScroll = new JScrollPane(editor.area());
-        editorScroll.setPreferredSize(new Dimension(330, 400));
-        tabs.addTab("Console", consolePane.panel());
-        tabs.addTab("Inspector", new JScrollPane(view.inspectorArea()));
-        JSplitPane right = new JSplitPane(JSplitPane.VERTICAL_SPLIT, view.imagePanel(), tabs);
-        right.setResizeWeight(0.78);
-        JSplitPane centre = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, editorScroll, right);
-        centre.setResizeWeight(0.3);
-        frame.getContentPane().add(centre, BorderLayout.CENTER);
-
-        legend.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
-        status.setBorder(BorderFactory.createEmptyBorder(2, 6, 4, 6));
-        JPanel south = new JPanel(new BorderLayout());
-        south.add(legend, BorderLayout.NORTH);
-        south.add(status, BorderLayout.SOUTH);
-        frame.getContentPane().add(south, BorderLayout.SOUTH);
+        frame.getContentPane().add(layout.centre(editor, view, consolePane), BorderLayout.CENTER);
+        frame.getContentPane().add(layout.south(), BorderLayout.SOUTH);
 
         consolePane.install();
         refresh(true);
@@ -301,57 +273,7 @@ public final class PreviewWindow {
         });
     }
 
-    // ---- layout ---------------------------------------------------------------------------
-
-    private JComponent toolbars() {
-        JToolBar file = new JToolBar();
-        file.setFloatable(false);
-        file.add(own(button("New", e -> editor.newScene())));
-        file.add(own(button("Open...", e -> editor.chooseScene())));
-        file.add(own(button("Save", e -> editor.saveScene(false))));
-        file.add(own(button("Save As...", e -> editor.saveScene(true))));
-        file.addSeparator();
-        file.add(own(button("Build", e -> editor.startBuild())));
-        file.add(own(button("Render", e -> render.renderCurrent())));
-        file.add(own(button("IPR", e -> render.renderIpr())));
-        file.add(render.cancelButton());
-        file.addSeparator();
-        file.add(new JLabel(" Policy: "));
-        file.add(own(render.policyBox()));
-        file.add(new JLabel(" Quality dB: "));
-        file.add(own(render.qualityField()));
-        file.addSeparator();
-        file.add(render.saveImageButton());
-        file.add(button("Reference...", e -> render.chooseReference()));
-        file.add(own(button("Full reference", e -> render.renderReference())));
-
-        JToolBar views = new JToolBar();
-        views.setFloatable(false);
-        views.add(new JLabel(" View: "));
-        views.add(view.viewBox());
-        views.addSeparator();
-        views.add(button("Fit", e -> view.zoomFit()));
-        views.add(button("1:1", e -> view.zoomActual()));
-        views.add(button("Zoom +", e -> view.zoomStep(1)));
-        views.add(button("Zoom -", e -> view.zoomStep(-1)));
-        views.addSeparator();
-        views.add(new JLabel(" Compare with: "));
-        views.add(own(render.policyBBox()));
-        views.add(own(button("Compare", e -> render.compareChosen())));
-        views.add(render.modeBox());
-        views.add(render.wipeSlider());
-
-        JPanel bars = new JPanel(new BorderLayout());
-        bars.add(file, BorderLayout.NORTH);
-        bars.add(views, BorderLayout.SOUTH);
-        return bars;
-    }
-
-    /** A control for own renders only (disabled in an attached window). */
-    private JComponent own(JComponent c) {
-        ownRenderOnly.add(c);
-        return c;
-    }
+    // ---- keys ------------------------------------------------------------------------------
 
     /** The image area's keys and the window's Ctrl keys; Ctrl+S, Ctrl+B and Ctrl+R in an editable window. */
     private void bindKeys() {
@@ -387,11 +309,9 @@ public final class PreviewWindow {
         }
         shownVersion = version;
         refreshTitle();
-        status.setText(render.statusText());
-        legend.setText(html(render.legendText()));
-        for (JComponent c : ownRenderOnly) {
-            c.setEnabled(renderer != null);
-        }
+        layout.showStatus(render.statusText());
+        layout.showLegend(render.legendText());
+        layout.enableOwnRenders(renderer != null);
         render.refreshControls();
         editor.showRenderFailure(model.state() == PreviewModel.RenderState.FAILED ? model.message() : null);
         view.refreshView();
@@ -405,10 +325,5 @@ public final class PreviewWindow {
         } else if (!title.isEmpty()) {
             frame.setTitle("lass render - " + title);
         }
-    }
-
-    private static String html(String text) {
-        String escaped = text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
-        return "<html><body style='width: 900px'>" + escaped + "</body></html>";
     }
 }
