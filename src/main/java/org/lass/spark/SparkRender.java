@@ -24,7 +24,7 @@ import org.lass.scene.SunflowLog;
  * <p>This class is the frame loop; the parts are {@link SparkStart} (starting Spark, awaiting
  * executors), {@link SparkStage} (one stage of tasks and its failures), {@link LearnStages} (the
  * {@code --learn} and {@code --quality} stages), {@link TileAssembly} (the frame's image) and
- * {@link FrameResult} (its typed result).
+ * {@link SparkFrameResult} (its typed result).
  */
 final class SparkRender {
     private SparkRender() {
@@ -108,7 +108,7 @@ final class SparkRender {
                             : new long[] {frameStart, planned, planned, planned, rendered, written};
                         List<RenderResult.FailedAttempt> failed = watch.failedAttempts();
                         List<RenderResult.FailedAttempt> retried = failed.subList(failedBefore, failed.size());
-                        RenderResult result = FrameResult.of(render, plan, master, tasks, results, bundle, model, t,
+                        RenderResult result = SparkFrameResult.of(render, plan, master, tasks, results, bundle, model, t,
                             learning == null ? null : learning.report(),
                             retried, render.output(frame));
                         if (render.animation()) {

@@ -10,8 +10,8 @@ import org.lass.sampling.LassSampler;
 import org.lass.scene.SceneSettings;
 
 /** A Spark frame's typed result: the image, its rays and what Spark did, summed from the tasks' results. */
-final class FrameResult {
-    private FrameResult() {
+final class SparkFrameResult {
+    private SparkFrameResult() {
     }
 
     /**
