@@ -1,0 +1,89 @@
+package org.lass.sampling;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.lass.grid.SampleGrid;
+import org.sunflow.system.UI;
+import org.sunflow.system.UI.Module;
+
+/**
+ * The phases of a {@link LearnPlan}: the probe's patches at full depth on the render threads
+ * (sequence = position in {@link LearnPatches#spreadOrder}), the budget's decision, the rest of
+ * the patches it buys, the learner on this thread (unless the budget sends the render to the
+ * rule), then every bucket in bucket order, taking the patches' samples instead of tracing them
+ * again; or, for a render to a quality, the buckets in the {@link WavePhase}'s waves.
+ */
+final class LearningPhase {
+    private LearningPhase() {
+    }
+
+    /** Renders the plan's phases; returns the first failure, or null. */
+    static Throwable render(LearnPlan plan, BucketPhases phases) {
+        SamplerSettings s = phases.settings();
+        RenderSession session = phases.session();
+        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
+        PatchSamples traced = new PatchSamples();
+        // The probe in two steps: its first patches alone stop a learning that plainly cannot pay.
+        int early = Math.min(LearnBudget.EARLY_PROBE, patches.size());
+        int probe = Math.min(LearnBudget.PROBE, patches.size());
+        List<SampleGrid> probeGrids = new ArrayList<>();
+        BucketPhases.PhaseResult full = phases.tracePatches(patches, 0, early, plan.observer(), traced, probeGrids);
+        LearnBudget.Estimate budget = null;
+        if (full.failure() == null && !phases.stopped()) {
+            budget = LearnBudget.decide(geometries(patches, early), probeGrids, plan.rule(), plan.trains(),
+                plan.frames(), s, patches.size());
+            if (!plan.budgeted() || !budget.plainlyUnpaid()) {
+                BucketPhases.PhaseResult more = phases.tracePatches(patches, early, probe, plan.observer(), traced,
+                    probeGrids);
+                full = new BucketPhases.PhaseResult(full.stats().plus(more.stats()), more.failure());
+                if (more.failure() == null) {
+                    budget = LearnBudget.decide(geometries(patches, probe), probeGrids, plan.rule(), plan.trains(),
+                        plan.frames(), s, patches.size());
+                }
+            }
+            if (!plan.budgeted()) {
+                budget = budget.given(patches.size());
+            }
+            session.budget(budget);
+            if (full.failure() == null && !budget.fallsBack() && budget.patches() > probe) {
+                BucketPhases.PhaseResult rest = phases.tracePatches(patches, probe, budget.patches(), plan.observer(),
+                    traced, null);
+                full = new BucketPhases.PhaseResult(full.stats().plus(rest.stats()), rest.failure());
+            }
+        }
+        if (full.failure() != null || phases.stopped()) {
+            session.learned(full.stats(), 0, null);
+            return full.failure();
+        }
+        long t0 = System.nanoTime();
+        PolicyFactory learned;
+        if (budget.fallsBack()) {
+            UI.printInfo(Module.BCKT, "lass: learning would not pay for itself here: the buckets render with the rule");
+            learned = Policies.factory("contrast", plan.rule());
+        } else {
+            try {
+                UI.printInfo(Module.BCKT, "lass: learning from %d full-depth patches ...", full.stats().buckets());
+                learned = plan.learner().learn(s);
+            } catch (Exception | LinkageError e) {
+                session.learned(full.stats(), System.nanoTime() - t0, null);
+                return e;
+            }
+        }
+        long learnNanos = System.nanoTime() - t0;
+        WaveControl control = budget.fallsBack() ? null : plan.learner().waves();
+        if (control != null && session.probes() != null) {
+            return WavePhase.render(control, full.stats(), learnNanos, phases, traced);
+        }
+        BucketPhases.PhaseResult adaptive = phases.runPhase(phases.allBuckets(), learned, traced);
+        session.learned(full.stats(), learnNanos, adaptive.stats());
+        return adaptive.failure();
+    }
+
+    private static List<BucketGeometry> geometries(List<LearnPatches.Patch> patches, int n) {
+        List<BucketGeometry> geometries = new ArrayList<>();
+        for (int p = 0; p < n; p++) {
+            geometries.add(patches.get(p).geometry());
+        }
+        return geometries;
+    }
+}
