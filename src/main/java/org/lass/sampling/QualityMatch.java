@@ -1,18 +1,10 @@
 package org.lass.sampling;
 
 import java.util.ArrayList;
-import java.util.IdentityHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.TreeMap;
 import java.util.function.DoubleFunction;
-import java.util.function.IntConsumer;
-import org.lass.features.FeatureExtractor;
-import org.lass.features.FeatureSchema;
-import org.lass.features.LabelRule;
-import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
-import org.lass.model.RefineClassifier;
 
 /**
  * Sets a learned policy's quality from the buckets a render traced at full depth: it keeps (a
@@ -21,7 +13,8 @@ import org.lass.model.RefineClassifier;
  * cutoff that takes fewest samples while its error stays within a reference policy's (Sunflow's
  * contrast rule at the render's own threshold), with a stated confidence that this holds on the
  * whole image and not only on the kept buckets: a learned render at the quality the user's
- * settings would have given, not at a threshold tuned per scene.
+ * settings would have given, not at a threshold tuned per scene. A learned model is replayed
+ * from its outputs computed once ({@link ModelReplay}).
  */
 public final class QualityMatch implements BucketObserver {
     private final int expected;
@@ -118,7 +111,7 @@ public final class QualityMatch implements BucketObserver {
         long[] samples = new long[buckets.size()];
         ThreadLocal<BucketRefiner> refiners = ThreadLocal.withInitial(() ->
             new BucketRefiner(settings, null, policies.create(settings), new int[0], null));
-        parallel(buckets.size(), b -> {
+        ReplayThreads.run(threads, buckets.size(), b -> {
             BucketRefiner refiner = refiners.get();
             errors[b] = refiner.replayError(buckets.get(b).grid(), buckets.get(b).geometry(), buckets.get(b).fullPixels());
             samples[b] = refiner.replaySamples();
@@ -135,66 +128,6 @@ public final class QualityMatch implements BucketObserver {
     private List<Recorded> recordedBuckets() {
         synchronized (recorded) {
             return new ArrayList<>(recorded.values());
-        }
-    }
-
-    /**
-     * Runs {@code job} for 0 .. n-1 on up to {@code threads} threads (this one included), job b on
-     * worker b mod workers; the first failure is thrown.
-     */
-    private void parallel(int n, IntConsumer job) {
-        int workers = Math.max(1, Math.min(threads, n));
-        List<Thread> started = new ArrayList<>();
-        Throwable[] failure = new Throwable[1];
-        for (int w = 0; w < workers; w++) {
-            int first = w;
-            Runnable run = () -> {
-                try {
-                    for (int b = first; b < n; b += workers) {
-                        job.accept(b);
-                    }
-                } catch (RuntimeException | Error e) {
-                    synchronized (failure) {
-                        failure[0] = e;
-                    }
-                }
-            };
-            if (w == workers - 1) {
-                run.run();
-            } else {
-                Thread t = new Thread(run, "lass-quality-" + w);
-                t.start();
-                started.add(t);
-            }
-        }
-        for (Thread t : started) {
-            try {
-                t.join();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new IllegalStateException("interrupted while matching the quality", e);
-            }
-        }
-        if (failure[0] instanceof RuntimeException e) {
-            throw e;
-        } else if (failure[0] instanceof Error e) {
-            throw e;
-        }
-    }
-
-    /**
-     * A learned model as {@link #match(PolicyFactory, LearnedModel, double, SamplerSettings)}
-     * replays it.
-     *
-     * @param levelScale a score model's threshold factor per level
-     * @param spread a probability model's cutoff spread ({@link LearnedPolicy})
-     * @param threshold a score model's label threshold T: its cutoffs are searched in [T/8, 8T]
-     */
-    public record LearnedModel(FeatureSchema schema, RefineClassifier classifier, double levelScale, double spread,
-                               double threshold) {
-        /** Cutoff u of the search, in [0, 1], as the policy's cutoff (P(refine) or a score threshold). */
-        public double cutoffAt(double u) {
-            return classifier.predictsScore() ? threshold * Math.pow(2, 6 * u - 3) : u;
         }
     }
 
@@ -219,12 +152,12 @@ public final class QualityMatch implements BucketObserver {
         if (!(confidence >= 0.5 && confidence < 1)) {
             throw new IllegalArgumentException("the match confidence must be in [0.5, 1), got " + confidence);
         }
-        Map<SampleGrid, double[][]> outputs = modelOutputs(model, settings);
+        ModelReplay replay = replay(model, settings);
         Cost reached = cost(reference, settings);
         java.util.function.Predicate<Cost> within = c -> confidence == 0.5
             ? c.squaredError() <= reached.squaredError() * slack
             : ratioQuantile(c.bucketErrors(), reached.bucketErrors(), confidence) <= slack;
-        Search found = search(u -> modelAt(model, model.cutoffAt(u), outputs), within, settings);
+        Search found = search(replay.family(), within, settings);
         return new Match(model.cutoffAt(found.at()), found.cost(), reached, found.reached(), found.evaluated());
     }
 
@@ -272,16 +205,6 @@ public final class QualityMatch implements BucketObserver {
         return new Search(lo, loCost, true, evaluated);
     }
 
-    /** The replayed policy of {@code model} at {@code cutoff}, from outputs computed once. */
-    private static PolicyFactory modelAt(LearnedModel model, double cutoff, Map<SampleGrid, double[][]> outputs) {
-        return s -> new ReplayedModel(model, cutoff, outputs, s);
-    }
-
-    /** The family of {@code model}'s replayed policies over its cutoff search range ({@link LearnedModel#cutoffAt}). */
-    public static DoubleFunction<PolicyFactory> learnedFamily(LearnedModel model, Map<SampleGrid, double[][]> outputs) {
-        return u -> modelAt(model, model.cutoffAt(u), outputs);
-    }
-
     /** The pixels of each kept bucket, in sequence order (as {@link Cost#bucketErrors}). */
     public double[] bucketPixels() {
         List<Recorded> buckets = recordedBuckets();
@@ -324,111 +247,22 @@ public final class QualityMatch implements BucketObserver {
 
     /** What {@code model} at {@code cutoff} costs on the kept buckets, replayed from its precomputed outputs. */
     Cost replayedCost(LearnedModel model, double cutoff, SamplerSettings settings) {
-        return cost(modelAt(model, cutoff, modelOutputs(model, settings)), settings);
+        return cost(replay(model, settings).at(cutoff), settings);
     }
 
     /**
-     * The model's output for every decision node of every kept grid, by level slot and grid point:
-     * computed once, so that replays of {@link #learnedFamily} need no query.
+     * The model's output for every decision node of every kept grid, computed once on up to
+     * {@code threads} threads, so that the replays of its cutoffs need no query.
      */
-    public Map<SampleGrid, double[][]> modelOutputs(LearnedModel model, SamplerSettings s) {
+    public ModelReplay replay(LearnedModel model, SamplerSettings s) {
         List<Recorded> buckets = recordedBuckets();
-        double[][][] all = new double[buckets.size()][][];
-        ThreadLocal<FeatureExtractor> extractors = ThreadLocal.withInitial(() -> new FeatureExtractor(model.schema()));
-        ThreadLocal<RefineClassifier> classifiers = ThreadLocal.withInitial(() -> model.classifier().copyForThread());
-        parallel(buckets.size(), b -> {
-            SampleGrid g = buckets.get(b).grid();
-            BucketGeometry w = buckets.get(b).geometry();
-            double[][] out = new double[s.decisionLevels()][g.width * g.height];
-            Node node = new Node();
-            double[] features = new double[model.schema().size()];
-            for (int x = w.windowX0(); x < w.windowX1(); x += s.maxStep) {
-                for (int y = w.windowY0(); y < w.windowY1(); y += s.maxStep) {
-                    score(s, g, node, x, y, s.maxStep, s.topThreshold, extractors.get(), classifiers.get(), features, out);
-                }
-            }
-            all[b] = out;
-        });
-        Map<SampleGrid, double[][]> byGrid = new IdentityHashMap<>();
-        for (int b = 0; b < all.length; b++) {
-            byGrid.put(buckets.get(b).grid(), all[b]);
+        List<SampleGrid> grids = new ArrayList<>(buckets.size());
+        List<BucketGeometry> geometries = new ArrayList<>(buckets.size());
+        for (Recorded r : buckets) {
+            grids.add(r.grid());
+            geometries.add(r.geometry());
         }
-        return byGrid;
-    }
-
-    private static void score(SamplerSettings s, SampleGrid g, Node node, int x, int y, int step, float contrast,
-                              FeatureExtractor extractor, RefineClassifier classifier, double[] features, double[][] out) {
-        if (step <= s.minStep) {
-            return;
-        }
-        int level = s.levelOf(step);
-        node.set(g, x, y, step, level, contrast).topStep(s.maxStep);
-        extractor.extract(node, features);
-        out[level - s.levelOf(s.maxStep)][x + y * g.width] = classifier.probabilityOfRefine(features);
-        int half = step >> 1;
-        score(s, g, node, x, y, half, contrast * 2, extractor, classifier, features, out);
-        score(s, g, node, x + half, y, half, contrast * 2, extractor, classifier, features, out);
-        score(s, g, node, x, y + half, half, contrast * 2, extractor, classifier, features, out);
-        score(s, g, node, x + half, y + half, half, contrast * 2, extractor, classifier, features, out);
-    }
-
-    /**
-     * A learned policy replayed from its outputs computed on the full-depth grid: it decides as
-     * {@link LearnedPolicy} with the same model, cutoff and spread would, without a query.
-     */
-    private static final class ReplayedModel implements RefinePolicy {
-        private final Map<SampleGrid, double[][]> outputs;
-        private final boolean context;
-        private final boolean score;
-        private final double cutoff;
-        private final double spread;
-        private final double[] levelThresholds;
-        private final int topLevel;
-        private double[][] current;
-
-        ReplayedModel(LearnedModel model, double cutoff, Map<SampleGrid, double[][]> outputs, SamplerSettings s) {
-            this.outputs = outputs;
-            this.context = model.schema().featureSet().needsContext();
-            this.score = model.classifier().predictsScore();
-            this.cutoff = cutoff;
-            this.spread = model.spread();
-            this.topLevel = s.levelOf(s.maxStep);
-            this.levelThresholds = new double[s.decisionLevels()];
-            for (int slot = 0; slot < levelThresholds.length; slot++) {
-                levelThresholds[slot] = cutoff * LabelRule.levelFactor(model.levelScale(), topLevel + slot);
-            }
-        }
-
-        @Override
-        public String name() {
-            return "learned (replayed)";
-        }
-
-        /** Asks for the full-depth grid only to know which bucket's outputs to read; nothing is traced. */
-        @Override
-        public boolean needsFullDepth() {
-            return true;
-        }
-
-        @Override
-        public boolean wantsContext() {
-            return context;
-        }
-
-        @Override
-        public void beginBucket(SampleGrid fullDepth) {
-            current = outputs.get(fullDepth);
-            if (current == null) {
-                throw new IllegalStateException("no model outputs for this bucket");
-            }
-        }
-
-        @Override
-        public boolean refine(Node node) {
-            int slot = node.level - topLevel;
-            double v = current[slot][node.x + node.y * node.grid.width];
-            return score ? v >= levelThresholds[slot] : LearnedPolicy.refines(v, node, cutoff, spread);
-        }
+        return ModelReplay.of(model, grids, geometries, threads, s);
     }
 
     /** Drops the kept grids. */

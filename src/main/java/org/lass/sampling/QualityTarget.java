@@ -1,9 +1,7 @@
 package org.lass.sampling;
 
-import java.util.Map;
 import java.util.function.DoubleFunction;
 import java.util.function.Predicate;
-import org.lass.grid.SampleGrid;
 
 /**
  * Renders to a PSNR the user names ({@code --quality DB}) instead of to a threshold: on the
@@ -96,7 +94,7 @@ public final class QualityTarget {
      * @param target the PSNR to meet, dB
      * @param restShare the share of the image outside every full-depth patch
      */
-    public static Choice choose(QualityMatch match, QualityMatch.LearnedModel model, double target, double restShare,
+    public static Choice choose(QualityMatch match, LearnedModel model, double target, double restShare,
                                 double confidence, SamplerSettings settings) {
         if (!(target > 0) || Double.isInfinite(target)) {
             throw new IllegalArgumentException("a quality target must be a positive number of dB, got " + target);
@@ -106,8 +104,7 @@ public final class QualityTarget {
         DoubleFunction<PolicyFactory> ruleFamily = ruleFamily();
         QualityMatch.Search rule = match.search(ruleFamily, meets, settings);
         if (model != null) {
-            Map<SampleGrid, double[][]> outputs = match.modelOutputs(model, settings);
-            DoubleFunction<PolicyFactory> family = QualityMatch.learnedFamily(model, outputs);
+            DoubleFunction<PolicyFactory> family = match.replay(model, settings).family();
             QualityMatch.Search learned = match.search(family, meets, settings);
             if (learned.reached() && (!rule.reached() || learned.cost().samples() < rule.cost().samples())) {
                 return new Choice(target, Kind.LEARNED, model.cutoffAt(learned.at()), family);

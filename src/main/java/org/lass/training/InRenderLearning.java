@@ -7,6 +7,7 @@ import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.BucketObserver;
+import org.lass.sampling.LearnedModel;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Learner;
 import org.lass.sampling.Policies;
@@ -184,12 +185,12 @@ public final class InRenderLearning implements Learner {
         if (plan.quality() != null && match != null) {
             phases.accept("choosing the policy that meets " + plan.quality() + " dB on the held-out full-depth patches");
             long matchStart = System.nanoTime();
-            aimed(settings, trained.constant() ? null : new QualityMatch.LearnedModel(file.schema(), queried,
+            aimed(settings, trained.constant() ? null : new LearnedModel(file.schema(), queried,
                 file.labels().levelScale(), spread, info.labels().threshold()), matchStart);
         } else if (match != null && !trained.constant()) {
             phases.accept("matching the cutoff to Sunflow's contrast rule on the full-depth patches");
             long matchStart = System.nanoTime();
-            quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(file.schema(),
+            quality = match.match(Policies.factory("contrast", plan.rule()), new LearnedModel(file.schema(),
                 queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE,
                 settings);
             matched(matchStart, cutoff);
@@ -215,7 +216,7 @@ public final class InRenderLearning implements Learner {
     private PolicyFactory matchGiven(SamplerSettings settings) {
         if (plan.quality() != null) {
             phases.accept("choosing the policy that meets " + plan.quality() + " dB on the full-depth patches");
-            aimed(settings, new QualityMatch.LearnedModel(given.schema(), givenBackend, given.labels().levelScale(), spread,
+            aimed(settings, new LearnedModel(given.schema(), givenBackend, given.labels().levelScale(), spread,
                 given.labels().threshold() == null ? plan.info().labels().threshold() : given.labels().threshold()), System.nanoTime());
             backend = givenBackend;
             model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
@@ -225,7 +226,7 @@ public final class InRenderLearning implements Learner {
         }
         phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth patches");
         long matchStart = System.nanoTime();
-        quality = match.match(Policies.factory("contrast", plan.rule()), new QualityMatch.LearnedModel(given.schema(),
+        quality = match.match(Policies.factory("contrast", plan.rule()), new LearnedModel(given.schema(),
             givenBackend, given.labels().levelScale(), spread, given.labels().threshold() == null
             ? plan.info().labels().threshold() : given.labels().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE, settings);
         backend = givenBackend;
@@ -242,7 +243,7 @@ public final class InRenderLearning implements Learner {
      * Chooses, on the match patches, what renders the rest of the image at the plan's quality: the
      * model (null: none) at a cutoff, the rule at a contrast, or full depth.
      */
-    private void aimed(SamplerSettings settings, QualityMatch.LearnedModel learnedModel, long matchStart) {
+    private void aimed(SamplerSettings settings, LearnedModel learnedModel, long matchStart) {
         target = QualityTarget.choose(match, learnedModel, plan.quality(), 1 / slack, QualityTarget.CONFIDENCE, settings);
         if (target.kind() != QualityTarget.Kind.FULL) {
             aim = new Aim(target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null, target.family(), settings);
@@ -358,7 +359,7 @@ public final class InRenderLearning implements Learner {
          * image renders with the rule's family instead.
          */
         static final double SWITCH_RATIO = 4;
-        private QualityMatch.LearnedModel learned;
+        private LearnedModel learned;
         private java.util.function.DoubleFunction<PolicyFactory> replayed;
         private double measuredBase;
         private int familyWave;
@@ -376,7 +377,7 @@ public final class InRenderLearning implements Learner {
          * @param learned the model (null: the rule renders)
          * @param replayed the chosen family replayed on the match patches ({@link QualityTarget.Choice#family})
          */
-        Aim(QualityMatch.LearnedModel learned, java.util.function.DoubleFunction<PolicyFactory> replayed,
+        Aim(LearnedModel learned, java.util.function.DoubleFunction<PolicyFactory> replayed,
             SamplerSettings s) {
             this.learned = learned;
             this.replayed = replayed;

@@ -90,7 +90,7 @@ class QualityMatchTest {
     }
 
     /** A context REPTree trained on the recorded buckets, as render --learn trains one. */
-    static QualityMatch.LearnedModel trained(double spread) {
+    static LearnedModel trained(double spread) {
         FeatureSchema schema = FeatureSchema.of(FeatureSet.CONTEXT);
         LabelRule rule = new LabelRule(LabelKind.MEAN, RenderDefaults.LEARN_THRESHOLD, 2);
         InstanceSample sample = new InstanceSample(20_000, 1, false, RenderDefaults.LEARN_THRESHOLD, 2);
@@ -101,13 +101,13 @@ class QualityMatchTest {
             .threshold(RenderDefaults.LEARN_THRESHOLD).levelScale(2.0).target(ModelTarget.CLASS).build();
         Trainer.FixedTraining t = Trainer.trainFixed(sample, "reptree", Balance.WEIGHT, info);
         assertFalse(t.constant());
-        return new QualityMatch.LearnedModel(schema, t.model().backend(true), 2, spread, RenderDefaults.LEARN_THRESHOLD);
+        return new LearnedModel(schema, t.model().backend(true), 2, spread, RenderDefaults.LEARN_THRESHOLD);
     }
 
     @Test
     void aReplayFromPrecomputedOutputsDecidesAsTheLearnedPolicy() {
         for (double spread : new double[] {0, 0.1}) {
-            QualityMatch.LearnedModel model = trained(spread);
+            LearnedModel model = trained(spread);
             for (double cutoff : new double[] {0.1, 0.45, 0.8}) {
                 QualityMatch.Cost queried = match.cost(LearnedPolicy.factory(model.schema(), model.classifier(), cutoff,
                     2, spread), settings);
@@ -120,7 +120,7 @@ class QualityMatchTest {
 
     @Test
     void theMatchMeetsItsTargetWithFewestSamples() {
-        QualityMatch.LearnedModel model = trained(0.1);
+        LearnedModel model = trained(0.1);
         PolicyFactory contrast = s -> new ContrastPolicy();
         QualityMatch.Match plain = match.match(contrast, model, 1, 0.5, settings);
         assertTrue(plain.reached());
