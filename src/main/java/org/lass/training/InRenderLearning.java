@@ -17,7 +17,6 @@ import org.lass.sampling.QualityTarget;
 import org.lass.sampling.SamplerSettings;
 import org.lass.sampling.TrainingObserver;
 import org.lass.sampling.WaveControl;
-import org.lass.sampling.WavePolicy;
 import org.lass.model.ModelInfo;
 
 /**
@@ -27,7 +26,8 @@ import org.lass.model.ModelInfo;
  * trains with fixed parameters, compiles the model, matches its cutoff to Sunflow's contrast rule
  * (unless a cutoff is fixed) and returns the adaptive buckets' policy: the model's, or the rule's
  * when the model is not cheaper at the rule's quality. One place, so the window and the command
- * line cannot drift apart.
+ * line cannot drift apart. The patches are routed by {@link PatchRouting}; a render to a quality
+ * renders its waves with a {@link QualityAim}.
  */
 public final class InRenderLearning implements Learner {
     /**
@@ -51,7 +51,7 @@ public final class InRenderLearning implements Learner {
     private final InstanceSample sample;
     private final TrainingObserver nodes;
     private final QualityMatch match;
-    private final BucketObserver observer;
+    private final PatchRouting routing;
     private final boolean heldOut;
     /** The model of a match without training, or null. */
     private final ModelFile given;
@@ -59,14 +59,12 @@ public final class InRenderLearning implements Learner {
     private final Consumer<String> phases;
     private final double spread;
     private volatile double slack = 1;
-    /** Pixels of the patches seen so far: they have no error in the image. */
-    private final java.util.concurrent.atomic.AtomicLong patchPixels = new java.util.concurrent.atomic.AtomicLong();
     private volatile Trainer.FixedTraining training;
     private volatile ModelFile model;
     private volatile RefineClassifier backend;
     private volatile QualityMatch.Match quality;
     private volatile QualityTarget.Choice target;
-    private volatile Aim aim;
+    private volatile QualityAim aim;
     private volatile boolean ruleFallback;
     private volatile double cutoff;
     private long compileNanos;
@@ -95,22 +93,8 @@ public final class InRenderLearning implements Learner {
         heldOut = plan.fixedCutoff() == null && n >= 2;
         match = plan.fixedCutoff() == null ? new QualityMatch(heldOut ? n / 2 : n, Math.max(1, n), plan.threads())
             : null;
-        if (match == null) {
-            observer = counted(nodes);
-        } else if (!heldOut) {
-            observer = counted((sequence, bucket, grid) -> {
-                nodes.bucketDone(sequence, bucket, grid);
-                match.bucketDone(sequence, bucket, grid);
-            });
-        } else {
-            observer = counted((sequence, bucket, grid) -> {
-                if (sequence % 2 == 0) {
-                    nodes.bucketDone(sequence / 2, bucket, grid);
-                } else {
-                    match.bucketDone(sequence / 2, bucket, grid);
-                }
-            });
-        }
+        routing = match == null ? PatchRouting.toNodes(nodes)
+            : heldOut ? PatchRouting.alternating(nodes, match) : PatchRouting.toBoth(nodes, match);
         spread = score ? 0 : RenderDefaults.CUTOFF_SPREAD;
         cutoff = plan.fixedCutoff() != null ? plan.fixedCutoff() : plan.defaultCutoff();
     }
@@ -129,18 +113,10 @@ public final class InRenderLearning implements Learner {
         nodes = null;
         heldOut = true;
         match = new QualityMatch(plan.patches(), Math.max(1, plan.patches()), plan.threads());
-        observer = counted(match);
+        routing = PatchRouting.toMatch(match);
         spread = queried.predictsScore() ? 0 : given.labels().cutoffSpread() > 0 ? given.labels().cutoffSpread()
             : RenderDefaults.CUTOFF_SPREAD;
         cutoff = plan.defaultCutoff();
-    }
-
-    /** {@code inner}, counting the pixels of the patches it sees. */
-    private BucketObserver counted(BucketObserver inner) {
-        return (sequence, bucket, grid) -> {
-            patchPixels.addAndGet((long) bucket.width() * bucket.height());
-            inner.bucketDone(sequence, bucket, grid);
-        };
     }
 
     /**
@@ -149,12 +125,12 @@ public final class InRenderLearning implements Learner {
      */
     private void setSlack(SamplerSettings settings) {
         double image = (double) settings.imageWidth * settings.imageHeight;
-        slack = image / Math.max(1, image - patchPixels.get());
+        slack = image / Math.max(1, image - routing.pixels());
     }
 
     /** What the full-depth patches report to: the node sample and the quality match. */
     public BucketObserver observer() {
-        return observer;
+        return routing;
     }
 
     /**
@@ -246,7 +222,8 @@ public final class InRenderLearning implements Learner {
     private void aimed(SamplerSettings settings, LearnedModel learnedModel, long matchStart) {
         target = QualityTarget.choose(match, learnedModel, plan.quality(), 1 / slack, QualityTarget.CONFIDENCE, settings);
         if (target.kind() != QualityTarget.Kind.FULL) {
-            aim = new Aim(target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null, target.family(), settings);
+            aim = new QualityAim(match, plan.quality(), target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null,
+                target.family(), this::learnedPolicyAt, settings);
         }
         matchNanos = System.nanoTime() - matchStart;
         matchedBuckets = match.buckets();
@@ -254,6 +231,11 @@ public final class InRenderLearning implements Learner {
             cutoff = target.setting();
         }
         ruleFallback = target.kind() == QualityTarget.Kind.RULE;
+    }
+
+    /** The model's policy at {@code cutoff}, for a wave that takes the model (read when the wave starts). */
+    private PolicyFactory learnedPolicyAt(double cutoff) {
+        return LearnedPolicy.factory(model.schema(), backend, cutoff, model.labels().levelScale(), spread);
     }
 
     /** Takes the match's result, or keeps {@code otherwise} when the rule made no error on the match buckets. */
@@ -342,109 +324,9 @@ public final class InRenderLearning implements Learner {
         return matchNanos;
     }
 
-    /**
-     * Renders the buckets to the plan's quality wave by wave: the held-out patches predict the
-     * error per pixel of each setting of the chosen family (the model's cutoff, or the rule's
-     * contrast); the probes of the waves rendered so far say how far the image's own error is from
-     * that prediction (their ratio), and each wave takes the setting with fewest samples whose
-     * corrected prediction keeps the whole image within the target, or full depth when none does
-     * (a target the family cannot reach: full depth is the reference, so it reaches any).
-     */
-    private final class Aim implements WaveControl {
-        /** The image aims this far above the target (dB), for the error of the last waves' correction. */
-        static final double MARGIN_DB = 0.2;
-        /**
-         * A model whose waves measure more than this times the error the patches predicted is
-         * misjudged by them (a wave's own noise is within about a factor of two), and the rest of the
-         * image renders with the rule's family instead.
-         */
-        static final double SWITCH_RATIO = 4;
-        private LearnedModel learned;
-        private java.util.function.DoubleFunction<PolicyFactory> replayed;
-        private double measuredBase;
-        private int familyWave;
-        private final double[] pixels;
-        private final double budget;
-        private final double imagePixels;
-        private double predictedDone;
-        private long pixelsDone;
-        private double lastPerPixel;
-        /** Whether every wave so far took the family's cheapest setting. */
-        private boolean cheapest = true;
-        private final StringBuilder log = new StringBuilder();
-
-        /**
-         * @param learned the model (null: the rule renders)
-         * @param replayed the chosen family replayed on the match patches ({@link QualityTarget.Choice#family})
-         */
-        Aim(LearnedModel learned, java.util.function.DoubleFunction<PolicyFactory> replayed,
-            SamplerSettings s) {
-            this.learned = learned;
-            this.replayed = replayed;
-            this.pixels = match.bucketPixels();
-            this.imagePixels = (double) s.imageWidth * s.imageHeight;
-            this.budget = 3 * imagePixels * Math.pow(10, -(plan.quality() + MARGIN_DB) / 10);
-        }
-
-        /** Predicted summed squared error per pixel (RGB summed) of the family at u, from the held-out patches. */
-        private double perPixel(QualityMatch.Cost c) {
-            double p = 0;
-            for (double v : pixels) {
-                p += v;
-            }
-            return p > 0 ? c.squaredError() / p : 0;
-        }
-
-        @Override
-        public WavePolicy policy(int wave, org.lass.sampling.QualityProbes.Totals soFar, SamplerSettings s) {
-            long rendered = soFar.points();
-            double pixelsLeft = imagePixels - rendered;
-            predictedDone += lastPerPixel * (rendered - pixelsDone);
-            pixelsDone = rendered;
-            double measured = soFar.meanError() * rendered;
-            double ratio = wave == familyWave || predictedDone <= 0 ? 1 : (measured - measuredBase) / predictedDone;
-            if (learned != null && ratio > SWITCH_RATIO) {
-                // The patches misjudge the model here: the rule's family from now on, its ratio measured afresh.
-                log.append(String.format(java.util.Locale.ROOT, "%swave %d: the model measured %.3g times its"
-                    + " prediction, so the rule", wave == 0 ? "" : "; ", wave + 1, ratio));
-                learned = null;
-                replayed = QualityTarget.ruleFamily();
-                measuredBase = measured;
-                predictedDone = 0;
-                familyWave = wave;
-                ratio = 1;
-            }
-            final double r = ratio;
-            // A wave compensates for the error of those before it, but never aims below a quarter of the
-            // image's mean allowance: the waves' measurements are noisy, and full depth is dear.
-            double floor = budget / (4 * imagePixels);
-            double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
-            WavePolicy chosen;
-            QualityMatch.Search found = match.search(replayed, c -> r * perPixel(c) <= allowed, s);
-            cheapest &= found.reached() && found.at() == 1;
-            if (!found.reached()) {
-                lastPerPixel = 0;
-                chosen = WavePolicy.full();
-                log.append(String.format(java.util.Locale.ROOT, "%swave %d: full depth (ratio %.3g)",
-                    log.length() == 0 ? "" : "; ", wave + 1, ratio));
-            } else {
-                lastPerPixel = perPixel(found.cost());
-                double setting = learned != null ? learned.cutoffAt(found.at()) : QualityTarget.ruleScaleAt(found.at());
-                chosen = learned != null ? WavePolicy.learned(setting, LearnedPolicy.factory(model.schema(), backend,
-                    setting, model.labels().levelScale(), spread)) : WavePolicy.rule(setting);
-                log.append(String.format(java.util.Locale.ROOT, "%swave %d: %s %.4g (ratio %.3g)",
-                    log.length() == 0 ? "" : "; ", wave + 1, learned != null ? "cutoff" : "contrast x", setting, ratio));
-            }
-            if (wave == WaveControl.WAVES.length - 1) {
-                match.clear();
-            }
-            return chosen;
-        }
-    }
-
     /** What the waves of a render to a quality chose, in order, or null. */
     public String waveLog() {
-        return aim == null ? null : aim.log.toString();
+        return aim == null ? null : aim.log();
     }
 
     /**
@@ -452,6 +334,6 @@ public final class InRenderLearning implements Learner {
      * past the target at the least the family traces), or null when it rendered no waves.
      */
     public Boolean wavesAtCheapest() {
-        return aim == null ? null : aim.cheapest;
+        return aim == null ? null : aim.cheapest();
     }
 }
