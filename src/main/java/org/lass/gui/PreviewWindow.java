@@ -80,7 +80,7 @@ public final class PreviewWindow {
                 this::editorSource, frame, this::refreshNow);
         editor = new EditorController(editable, renderer, model, console, frame, render::sceneFileChanged,
                 render::renderCurrent, this::refreshTitle, this::refreshNow);
-        view = new ViewController(model, modelB, compare, render::comparing, renderer,
+        view = new ViewController(model, modelB, compare, render.shown()::comparing, renderer,
                 layout::selectInspector, this::refreshNow);
         consolePane = new ConsolePane(console);
         driver = new WindowDriver(this, compare, console, editor, render, view);
@@ -303,14 +303,14 @@ public final class PreviewWindow {
     /** Brings every part up to the models; unless {@code force}, only when what is shown changed. */
     private void refresh(boolean force) {
         consolePane.refresh();
-        long version = render.version();
+        long version = render.shown().version();
         if (!force && version == shownVersion) {
             return;
         }
         shownVersion = version;
         refreshTitle();
-        layout.showStatus(render.statusText());
-        layout.showLegend(render.legendText());
+        layout.showStatus(render.shown().statusText());
+        layout.showLegend(render.shown().legendText());
         layout.enableOwnRenders(renderer != null);
         render.refreshControls();
         editor.showRenderFailure(model.state() == PreviewModel.RenderState.FAILED ? model.message() : null);

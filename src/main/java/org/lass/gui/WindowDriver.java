@@ -86,7 +86,7 @@ final class WindowDriver implements PreviewDriver {
 
     @Override
     public void setCompareMode(CompareModel.Mode mode) {
-        render.setCompareMode(mode);
+        render.shown().setMode(mode);
     }
 
     @Override

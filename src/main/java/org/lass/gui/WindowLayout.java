@@ -43,12 +43,12 @@ final class WindowLayout {
         file.add(render.cancelButton());
         file.addSeparator();
         file.add(new JLabel(" Policy: "));
-        file.add(own(render.policyBox()));
+        file.add(own(render.policies().policyBox()));
         file.add(new JLabel(" Quality dB: "));
-        file.add(own(render.qualityField()));
+        file.add(own(render.policies().qualityField()));
         file.addSeparator();
-        file.add(render.saveImageButton());
-        file.add(button("Reference...", e -> render.chooseReference()));
+        file.add(render.images().saveImageButton());
+        file.add(button("Reference...", e -> render.images().chooseReference()));
         file.add(own(button("Full reference", e -> render.renderReference())));
 
         JToolBar views = new JToolBar();
@@ -62,10 +62,10 @@ final class WindowLayout {
         views.add(button("Zoom -", e -> view.zoomStep(-1)));
         views.addSeparator();
         views.add(new JLabel(" Compare with: "));
-        views.add(own(render.policyBBox()));
+        views.add(own(render.policies().policyBBox()));
         views.add(own(button("Compare", e -> render.compareChosen())));
-        views.add(render.modeBox());
-        views.add(render.wipeSlider());
+        views.add(render.shown().modeBox());
+        views.add(render.shown().wipeSlider());
 
         JPanel bars = new JPanel(new BorderLayout());
         bars.add(file, BorderLayout.NORTH);
