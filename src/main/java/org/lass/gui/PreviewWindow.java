@@ -36,7 +36,7 @@ import org.sunflow.system.UI;
  * <p>This class is the frame's life cycle: it opens the window (its widgets laid out by
  * {@link WindowLayout}), binds the editor's keys, refreshes what changed every 100 ms, and closes. The work is the controllers': {@link EditorController} (the
  * editor, files, Build), {@link RenderController} (renders, the comparison, the reference, the
- * status) and {@link ViewController} (zoom, pan, views, the inspector), drawing the models
+ * status, through its {@link PolicyControls}, {@link CompareControls} and {@link ImageFiles}) and {@link ViewController} (zoom, pan, views, the inspector), drawing the models
  * ({@link PreviewModel}, {@link CompareModel}, {@link ConsoleModel}, {@link SceneDocument},
  * {@link ZoomState}). Renders run in a {@link PreviewRenderer} (own renders) or in the caller
  * ({@link #attach}). Programs drive the window through {@link #driver()}.
