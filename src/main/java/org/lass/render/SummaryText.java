@@ -189,16 +189,16 @@ public final class SummaryText {
      * {@code lass spark}'s summary: the image and its rays, where and how the frame was rendered,
      * the time of each stage, and the task attempts Spark retried.
      */
-    private static RenderSummary spark(RenderResult result, RenderResult.Spark spark) {
+    private static RenderSummary spark(RenderResult result, SparkResult spark) {
         RenderSummary summary = new RenderSummary();
         RenderResult.Frame frame = result.frame();
         if (frame != null) {
             summary.add("frame", frame.frame() + " of " + frame.first() + ".." + frame.last());
         }
         RenderResult.Samples samples = result.samples();
-        RenderResult.Tasks tasks = spark.tasks();
-        RenderResult.Shipped shipped = spark.shipped();
-        RenderResult.Stages stages = spark.stages();
+        SparkResult.Tasks tasks = spark.tasks();
+        SparkResult.Shipped shipped = spark.shipped();
+        SparkResult.Stages stages = spark.stages();
         summary.add("scene", result.scene())
             .add("resolution", result.width() + "x" + result.height())
             .add("sampler", result.sampler() + " (" + spark.policy() + ")")
@@ -209,7 +209,7 @@ public final class SummaryText {
             .add("total rays", Long.toString(samples.totalRays()))
             .add("master", spark.master())
             .add("executors used", spark.executors().size() + " (" + String.join(", ", spark.executors().stream()
-                .map(RenderResult.Executor::name).toList()) + ")")
+                .map(SparkResult.Executor::name).toList()) + ")")
             .add("tasks", String.format(Locale.ROOT, "%d of %d buckets (%dx%d of %d px)", tasks.count(), tasks.buckets(),
                 tasks.bucketsX(), tasks.bucketsY(), tasks.bucketSize()))
             .add("shipped", shipped == null ? "none (--shared-fs)" : String.format(Locale.ROOT,
@@ -220,7 +220,7 @@ public final class SummaryText {
                 + seconds(stages.executors()) : ""))
             .add("stage: render", seconds(stages.render()) + String.format(Locale.ROOT,
                 " (in tasks: %.3f s loading scenes, %.3f s rendering)", stages.taskLoading(), stages.taskRendering()));
-        RenderResult.DriverLearning learning = spark.learning();
+        SparkResult.DriverLearning learning = spark.learning();
         if (learning != null) {
             String description = learning.outcome() == RenderResult.Outcome.RULE_BY_PROBE ? "Sunflow's contrast rule (learning would not pay for itself)" : learning.classifier()
                 + (learning.outcome() == RenderResult.Outcome.LEARNED ? ""
@@ -230,7 +230,7 @@ public final class SummaryText {
                     ? ", cutoff " + learning.cutoff() : ""));
             summary.add("  buckets", String.format(Locale.ROOT, "%d, %d tasks, %.3f s (each task traces the driver's"
                 + " patches in its buckets again)", learning.buckets(), learning.tasks(), learning.bucketSeconds()));
-            for (RenderResult.Wave wave : learning.waves()) {
+            for (SparkResult.Wave wave : learning.waves()) {
                 summary.add("    wave " + wave.wave(), String.format(Locale.ROOT, "%d buckets, %d tasks, %.3f s: %s",
                     wave.buckets(), wave.tasks(), wave.seconds(), wave.policy()));
             }

@@ -11,7 +11,7 @@ import org.apache.spark.scheduler.SparkListener;
 import org.apache.spark.scheduler.SparkListenerExecutorAdded;
 import org.apache.spark.scheduler.SparkListenerExecutorRemoved;
 import org.apache.spark.scheduler.SparkListenerTaskEnd;
-import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 
 /**
  * What happened to the executors and task attempts of one Spark context, for the driver of
@@ -26,7 +26,7 @@ final class ExecutorWatch extends SparkListener {
     private final SparkContext sc;
     private final boolean cluster;
     private final long timeoutNanos;
-    private final List<RenderResult.FailedAttempt> failedAttempts = new ArrayList<>();
+    private final List<SparkResult.FailedAttempt> failedAttempts = new ArrayList<>();
     private final List<String> lost = new ArrayList<>();
     private volatile String cause;
 
@@ -57,7 +57,7 @@ final class ExecutorWatch extends SparkListener {
     public synchronized void onTaskEnd(SparkListenerTaskEnd end) {
         if (!end.taskInfo().successful() && !end.taskInfo().killed()) {
             String reason = end.reason() == null ? "failed" : oneLine(end.reason().toString());
-            failedAttempts.add(new RenderResult.FailedAttempt(end.taskInfo().index(), end.taskInfo().attemptNumber(),
+            failedAttempts.add(new SparkResult.FailedAttempt(end.taskInfo().index(), end.taskInfo().attemptNumber(),
                 end.taskInfo().executorId(), reason));
         }
     }
@@ -72,7 +72,7 @@ final class ExecutorWatch extends SparkListener {
     }
 
     /** Failed task attempts so far (Spark retried them, or the job failed). */
-    synchronized List<RenderResult.FailedAttempt> failedAttempts() {
+    synchronized List<SparkResult.FailedAttempt> failedAttempts() {
         return List.copyOf(failedAttempts);
     }
 

@@ -8,6 +8,7 @@ import org.apache.spark.api.java.JavaSparkContext;
 import org.apache.spark.broadcast.Broadcast;
 import org.lass.render.BucketRender;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.sampling.QualityTarget;
 
 /**
@@ -20,7 +21,7 @@ final class LearnStages {
     }
 
     /** What {@link #learn} did: the learned model's file (null when none was written) and its figures. */
-    record Outcome(Path model, RenderResult.DriverLearning report) {
+    record Outcome(Path model, SparkResult.DriverLearning report) {
     }
 
     /** {@code --save-model}: the learned model's file, copied atomically into place. */
@@ -58,7 +59,7 @@ final class LearnStages {
             long t0 = System.nanoTime();
             Broadcast<ShippedFile> learnedModel = learned.rule() ? null : sc.broadcast(ShippedFile.of(modelFile));
             String dir = sceneAbsolute.getParent().toString();
-            List<RenderResult.Wave> waves = List.of();
+            List<SparkResult.Wave> waves = List.of();
             RenderResult.Quality quality = null;
             if (render.quality()) {
                 waves = waves(sc, render, plan, sceneBroadcast, learnedModel, sceneAbsolute, tileCount, frame, learned,
@@ -74,7 +75,7 @@ final class LearnStages {
                 tasks.addAll(split);
             }
             long t1 = System.nanoTime();
-            RenderResult.DriverLearning report = new RenderResult.DriverLearning(learned.seconds(),
+            SparkResult.DriverLearning report = new SparkResult.DriverLearning(learned.seconds(),
                 learned.tracedPatches(), learned.outcome(), learned.classifier(), learned.cutoff(), plan.buckets(),
                 tasks.size(), (t1 - t0) / 1e9, waves, quality);
             // A model that lost its match is still written (with its cutoff), as the local render saves it.
@@ -92,12 +93,12 @@ final class LearnStages {
      * buckets and the wave's policy alone, so a retried task returns the same; the probes' totals sum
      * in bucket order whatever order the tasks return in, so every wave gets the local render's policy.
      */
-    private static List<RenderResult.Wave> waves(JavaSparkContext sc, BucketRender render, BucketRender.Plan plan,
+    private static List<SparkResult.Wave> waves(JavaSparkContext sc, BucketRender render, BucketRender.Plan plan,
                                                  Broadcast<SceneBundle> sceneBroadcast,
                                                  Broadcast<ShippedFile> learnedModel, Path sceneAbsolute,
                                                  int tileCount, int frame, BucketRender.Learned learned,
                                                  List<TileTask> tasks, List<TileResult> results) {
-        List<RenderResult.Wave> waves = new ArrayList<>();
+        List<SparkResult.Wave> waves = new ArrayList<>();
         int[][] buckets = render.waves();
         // The waves' buckets are dealt to tasks by position: a task's result depends on them and the wave's policy alone.
         int done = 0;
@@ -126,7 +127,7 @@ final class LearnStages {
             if (!render.inWaves()) {
                 break; // one stage of every bucket at full depth: no wave to report
             }
-            waves.add(new RenderResult.Wave(w + 1, policy.describe(render.contrast()), buckets[w].length, split.size(),
+            waves.add(new SparkResult.Wave(w + 1, policy.describe(render.contrast()), buckets[w].length, split.size(),
                 (System.nanoTime() - w0) / 1e9));
         }
         return waves;

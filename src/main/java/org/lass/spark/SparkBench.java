@@ -17,6 +17,7 @@ import org.lass.render.Io;
 import org.lass.render.Outputs;
 import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.io.AtomicFile;
 
 /**
@@ -96,9 +97,9 @@ public final class SparkBench {
     }
 
     /** A spark run's tasks and stage times, from its result. */
-    private static String stages(RenderResult.Spark spark) {
-        RenderResult.Tasks tasks = spark.tasks();
-        RenderResult.Stages s = spark.stages();
+    private static String stages(SparkResult spark) {
+        SparkResult.Tasks tasks = spark.tasks();
+        SparkResult.Stages s = spark.stages();
         return String.format(Locale.ROOT, "tasks: %d of %d buckets; checks on the driver %.3f s; spark start-up %.3f s;"
                 + " render %.3f s (in tasks: %.3f s loading scenes, %.3f s rendering); assemble and write %.3f s",
             tasks.count(), tasks.buckets(), s.checks(), s.sparkStartup() + s.executors(), s.render(), s.taskLoading(),

@@ -6,6 +6,7 @@ import java.util.TreeMap;
 
 import org.lass.render.BucketRender;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.sampling.LassSampler;
 import org.lass.scene.SceneSettings;
 
@@ -20,27 +21,27 @@ final class SparkFrameResult {
      */
     static RenderResult of(BucketRender render, BucketRender.Plan plan, String master,
                            List<TileTask> tasks, List<TileResult> results, SceneBundle bundle,
-                           ShippedFile model, long[] t, RenderResult.DriverLearning learning,
-                           List<RenderResult.FailedAttempt> failed, Path output) {
+                           ShippedFile model, long[] t, SparkResult.DriverLearning learning,
+                           List<SparkResult.FailedAttempt> failed, Path output) {
         SceneSettings s = plan.settings();
         double pixels = (double) s.width() * s.height();
         TileResult.Rays rays = TileResult.Rays.NONE;
         long renderNanos = 0;
         long loadNanos = 0;
-        TreeMap<String, RenderResult.Executor> executors = new TreeMap<>();
+        TreeMap<String, SparkResult.Executor> executors = new TreeMap<>();
         for (TileResult r : results) {
             rays = rays.plus(r.rays());
             renderNanos += r.renderNanos();
             loadNanos += r.loadNanos();
-            RenderResult.Executor executor = new RenderResult.Executor(r.executorId(), r.host());
+            SparkResult.Executor executor = new SparkResult.Executor(r.executorId(), r.host());
             executors.put(executor.name(), executor);
         }
-        RenderResult.Shipped shipped = bundle == null ? null : new RenderResult.Shipped(bundle.files(), bundle.size(),
+        SparkResult.Shipped shipped = bundle == null ? null : new SparkResult.Shipped(bundle.files(), bundle.size(),
             model == null ? null : model.size());
-        RenderResult.Stages stages = new RenderResult.Stages(seconds(t[1] - t[0]), seconds(t[2] - t[1]),
+        SparkResult.Stages stages = new SparkResult.Stages(seconds(t[1] - t[0]), seconds(t[2] - t[1]),
             seconds(t[3] - t[2]), seconds(t[4] - t[3]), loadNanos / 1e9, renderNanos / 1e9, seconds(t[5] - t[4]));
-        RenderResult.Spark spark = new RenderResult.Spark(master, plan.policy(), List.copyOf(executors.values()),
-            new RenderResult.Tasks(tasks.size(), plan.buckets(), plan.bucketsX(), plan.bucketsY(), s.bucketSize()),
+        SparkResult spark = new SparkResult(master, plan.policy(), List.copyOf(executors.values()),
+            new SparkResult.Tasks(tasks.size(), plan.buckets(), plan.bucketsX(), plan.bucketsY(), s.bucketSize()),
             shipped, stages, learning, failed.size(), failed.isEmpty() ? null : failed.get(0));
         RenderResult.Samples samples = new RenderResult.Samples(rays.eye() / pixels, rays.eye(), rays.shadow(),
             rays.reflection(), rays.glossy(), rays.refraction(), rays.total());

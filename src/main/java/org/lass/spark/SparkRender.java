@@ -11,6 +11,7 @@ import org.apache.spark.broadcast.Broadcast;
 import org.lass.render.BucketRender;
 import org.lass.render.Io;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.render.UsageException;
 import org.lass.scene.ImageFile;
 import org.lass.scene.SunflowLog;
@@ -106,8 +107,8 @@ final class SparkRender {
                         long written = System.nanoTime();
                         long[] t = i == 0 ? new long[] {start, checked, started, executorsUp, rendered, written}
                             : new long[] {frameStart, planned, planned, planned, rendered, written};
-                        List<RenderResult.FailedAttempt> failed = watch.failedAttempts();
-                        List<RenderResult.FailedAttempt> retried = failed.subList(failedBefore, failed.size());
+                        List<SparkResult.FailedAttempt> failed = watch.failedAttempts();
+                        List<SparkResult.FailedAttempt> retried = failed.subList(failedBefore, failed.size());
                         RenderResult result = SparkFrameResult.of(render, plan, master, tasks, results, bundle, model, t,
                             learning == null ? null : learning.report(),
                             retried, render.output(frame));

@@ -21,22 +21,22 @@ class SparkSummaryTest {
 
     /** The first frame of an animation, learned on the driver, a shipped model, four retried attempts. */
     static RenderResult learnedFrame() {
-        RenderResult.Spark spark = new RenderResult.Spark("local[2,2]", "learned in the render",
-            List.of(new RenderResult.Executor("0", "node-a"), new RenderResult.Executor("1", "node-b")),
-            new RenderResult.Tasks(4, 20, 5, 4, 16), new RenderResult.Shipped(30, 79749, 4521L),
-            new RenderResult.Stages(1.5204, 6.1661, 0.25, 8.8912, 0.6534, 2.4761, 0.0554),
-            new RenderResult.DriverLearning(2.8281, 15, RenderResult.Outcome.LEARNED, "J48 -C 0.25 -M 2", 0.35, 20, 4,
-                5.4884), 4, new RenderResult.FailedAttempt(1, 0, "0", "ExecutorLostFailure (executor 0 exited)"));
+        SparkResult spark = new SparkResult("local[2,2]", "learned in the render",
+            List.of(new SparkResult.Executor("0", "node-a"), new SparkResult.Executor("1", "node-b")),
+            new SparkResult.Tasks(4, 20, 5, 4, 16), new SparkResult.Shipped(30, 79749, 4521L),
+            new SparkResult.Stages(1.5204, 6.1661, 0.25, 8.8912, 0.6534, 2.4761, 0.0554),
+            new SparkResult.DriverLearning(2.8281, 15, RenderResult.Outcome.LEARNED, "J48 -C 0.25 -M 2", 0.35, 20, 4,
+                5.4884), 4, new SparkResult.FailedAttempt(1, 0, "0", "ExecutorLostFailure (executor 0 exited)"));
         return new RenderResult(new RenderResult.Frame(1, 1, 3), "scenes/include_textured.sc", 80, 60, "lass", 0, 2,
             "gaussian", SAMPLES, 16_633_400_000L, null, null, RenderResult.Files.NONE.withImage("out/f.0001.png"), spark);
     }
 
     /** A later frame: no start-up, the scene at the driver's paths, the probe sent the buckets to the rule. */
     static RenderResult ruleFrame() {
-        RenderResult.Spark spark = new RenderResult.Spark("spark://127.0.0.1:7077", "learned in the render",
-            List.of(new RenderResult.Executor("0", "node-a")), new RenderResult.Tasks(3, 20, 5, 4, 16), null,
-            new RenderResult.Stages(0.0121, 0, 0, 2.5, 0.1, 1.25, 0.01),
-            new RenderResult.DriverLearning(0.5, 4, RenderResult.Outcome.RULE_BY_PROBE, null, 0.5, 20, 3, 2.0), 0, null);
+        SparkResult spark = new SparkResult("spark://127.0.0.1:7077", "learned in the render",
+            List.of(new SparkResult.Executor("0", "node-a")), new SparkResult.Tasks(3, 20, 5, 4, 16), null,
+            new SparkResult.Stages(0.0121, 0, 0, 2.5, 0.1, 1.25, 0.01),
+            new SparkResult.DriverLearning(0.5, 4, RenderResult.Outcome.RULE_BY_PROBE, null, 0.5, 20, 3, 2.0), 0, null);
         return new RenderResult(null, "scenes/include_textured.sc", 80, 60, "lass", 0, 2, "gaussian", SAMPLES,
             2_522_100_000L, null, null, RenderResult.Files.NONE.withImage("out/f.png"), spark);
     }
@@ -92,12 +92,12 @@ class SparkSummaryTest {
     static RenderResult qualityFrame() {
         RenderResult.Quality quality = new RenderResult.Quality(40, "the model", "wave 1: cutoff 0.6221 (ratio 1.00);"
             + " wave 2: full depth (ratio 3.10)", 40.21, 39.92, 40.51, 0.9, 14400, 41049, false, false);
-        RenderResult.DriverLearning learning = new RenderResult.DriverLearning(4.484, 31, RenderResult.Outcome.LEARNED,
-            "REPTree -M 20", 0.6289, 15, 5, 3.071, List.of(new RenderResult.Wave(1, "cutoff 0.6221", 5, 3, 2.279),
-            new RenderResult.Wave(2, "full depth", 10, 2, 0.792)), quality);
-        RenderResult.Spark spark = new RenderResult.Spark("local[2]", "learned in the render",
-            List.of(new RenderResult.Executor("driver", "vm")), new RenderResult.Tasks(5, 15, 5, 3, 32), null,
-            new RenderResult.Stages(0.0121, 0, 0, 7.5, 0.1, 1.25, 0.01), learning, 0, null);
+        SparkResult.DriverLearning learning = new SparkResult.DriverLearning(4.484, 31, RenderResult.Outcome.LEARNED,
+            "REPTree -M 20", 0.6289, 15, 5, 3.071, List.of(new SparkResult.Wave(1, "cutoff 0.6221", 5, 3, 2.279),
+            new SparkResult.Wave(2, "full depth", 10, 2, 0.792)), quality);
+        SparkResult spark = new SparkResult("local[2]", "learned in the render",
+            List.of(new SparkResult.Executor("driver", "vm")), new SparkResult.Tasks(5, 15, 5, 3, 32), null,
+            new SparkResult.Stages(0.0121, 0, 0, 7.5, 0.1, 1.25, 0.01), learning, 0, null);
         return new RenderResult(null, "scenes/gumbo_teapot.sc", 160, 90, "lass", 0, 2, "gaussian", SAMPLES,
             7_522_100_000L, null, null, RenderResult.Files.NONE.withImage("q.png"), spark);
     }
@@ -123,12 +123,12 @@ class SparkSummaryTest {
 
     @Test
     void aModelTheMatchTurnedDownIsNamedWithTheRule() {
-        RenderResult.DriverLearning matched = new RenderResult.DriverLearning(1.0, 15, RenderResult.Outcome.RULE_BY_MATCH,
+        SparkResult.DriverLearning matched = new SparkResult.DriverLearning(1.0, 15, RenderResult.Outcome.RULE_BY_MATCH,
             "J48 -C 0.25 -M 2", 0.4, 20, 4, 3.0);
         RenderResult frame = learnedFrame();
-        RenderResult.Spark s = frame.spark();
+        SparkResult s = frame.spark();
         RenderResult result = new RenderResult(null, frame.scene(), 80, 60, "lass", 0, 2, "gaussian", SAMPLES, 1L, null,
-            null, RenderResult.Files.NONE, new RenderResult.Spark(s.master(), s.policy(), s.executors(), s.tasks(),
+            null, RenderResult.Files.NONE, new SparkResult(s.master(), s.policy(), s.executors(), s.tasks(),
             s.shipped(), s.stages(), matched, 0, null));
         assertEquals("1.000 s: 15 full-depth patches, J48 -C 0.25 -M 2, not cheaper than Sunflow's rule at its quality:"
             + " the rule renders", SummaryText.of(result).value("  learning on the driver"));
@@ -157,12 +157,12 @@ class SparkSummaryTest {
 
     @Test
     void failedAttemptsComeWithTheFirstOrNotAtAll() {
-        RenderResult.Spark s = learnedFrame().spark();
-        assertThrows(IllegalArgumentException.class, () -> new RenderResult.Spark(s.master(), s.policy(), s.executors(),
+        SparkResult s = learnedFrame().spark();
+        assertThrows(IllegalArgumentException.class, () -> new SparkResult(s.master(), s.policy(), s.executors(),
             s.tasks(), s.shipped(), s.stages(), s.learning(), 2, null));
-        assertThrows(IllegalArgumentException.class, () -> new RenderResult.Spark(s.master(), s.policy(), s.executors(),
+        assertThrows(IllegalArgumentException.class, () -> new SparkResult(s.master(), s.policy(), s.executors(),
             s.tasks(), s.shipped(), s.stages(), s.learning(), 0, s.firstFailedAttempt()));
-        assertThrows(IllegalArgumentException.class, () -> new RenderResult.DriverLearning(1, 4,
+        assertThrows(IllegalArgumentException.class, () -> new SparkResult.DriverLearning(1, 4,
             RenderResult.Outcome.RULE_BY_PROBE, "J48", 0.5, 20, 3, 1));
     }
 }

@@ -14,6 +14,7 @@ import java.util.concurrent.TimeUnit;
 
 import org.lass.io.JsonText;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.render.ResultJson;
 import org.lass.testkit.CliRun;
 import org.junit.jupiter.api.Test;
@@ -51,10 +52,10 @@ class SparkFaultsTest {
             "--tiles", TILES, "--master", "local[2,2]", "--conf", RenderTiles.FAIL_FIRST_ATTEMPT + "=true"));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(retried), "the retried render differs");
-        RenderResult.Spark spark = s.spark();
+        SparkResult spark = s.spark();
         assertEquals(Integer.parseInt(TILES), spark.tasks().count(), s.out());
         assertEquals(spark.tasks().count(), spark.failedAttempts(), "every task's first attempt failed once: " + s.out());
-        RenderResult.FailedAttempt first = spark.firstFailedAttempt();
+        SparkResult.FailedAttempt first = spark.firstFailedAttempt();
         assertEquals(0, first.attempt(), s.out());
         assertEquals("driver", first.executor(), s.out());
         assertTrue(first.task() >= 0 && first.task() < spark.tasks().count(), s.out());
@@ -105,7 +106,7 @@ class SparkFaultsTest {
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(retried), "the retried waves' image differs");
         assertEquals(s.spark().tasks().count(), s.spark().failedAttempts(), s.out());
-        RenderResult.DriverLearning learning = s.spark().learning();
+        SparkResult.DriverLearning learning = s.spark().learning();
         assertEquals(r.session().learning().quality(), learning.quality(), s.out());
         assertFalse(learning.waves().isEmpty(), s.out());
         List<String> lines = s.out().lines().toList();

@@ -16,6 +16,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.render.SummaryText;
 import org.lass.testkit.CliRun;
 import org.lass.testkit.ProjectDir;
@@ -68,10 +69,10 @@ class SparkRenderTest {
      */
     static void assertSparkResult(CliRun s, RenderResult local, Path image) {
         RenderResult result = s.result();
-        RenderResult.Spark spark = s.spark();
+        SparkResult spark = s.spark();
         assertEquals(1, s.results().size(), s.out());
         assertEquals("local[2]", spark.master(), s.out());
-        assertEquals(List.of("driver"), spark.executors().stream().map(RenderResult.Executor::id).toList(), s.out());
+        assertEquals(List.of("driver"), spark.executors().stream().map(SparkResult.Executor::id).toList(), s.out());
         assertTrue(spark.tasks().count() >= 1 && spark.tasks().count() <= spark.tasks().buckets(), s.out());
         assertEquals(spark.tasks().bucketsX() * spark.tasks().bucketsY(), spark.tasks().buckets(), s.out());
         assertTrue(spark.stages().render() > 0 && spark.stages().taskRendering() > 0, s.out());
@@ -136,7 +137,7 @@ class SparkRenderTest {
             assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark --quality image differs");
             assertSparkResult(s, r.result(), spark);
             RenderResult.Quality localQuality = r.session().learning().quality();
-            RenderResult.DriverLearning learning = s.spark().learning();
+            SparkResult.DriverLearning learning = s.spark().learning();
             assertNotNull(localQuality, r.out());
             assertNotNull(learning, s.out());
             // The same choice, waves and estimate, to the last bit.
@@ -146,15 +147,15 @@ class SparkRenderTest {
             String[] logged = localQuality.waves().split("; ");
             assertEquals(logged.length, learning.waves().size(), s.out());
             for (int w = 0; w < logged.length; w++) {
-                RenderResult.Wave wave = learning.waves().get(w);
+                SparkResult.Wave wave = learning.waves().get(w);
                 assertTrue(logged[w].startsWith("wave " + wave.wave() + ": " + wave.policy() + " ("), logged[w] + " / "
                     + wave);
                 assertTrue(wave.tasks() >= 1 && wave.tasks() <= Math.min(3, wave.buckets()), wave.toString());
             }
-            assertEquals(s.spark().tasks().buckets(), learning.waves().stream().mapToInt(RenderResult.Wave::buckets)
+            assertEquals(s.spark().tasks().buckets(), learning.waves().stream().mapToInt(SparkResult.Wave::buckets)
                 .sum(), s.out());
             assertEquals(s.spark().tasks().count(), learning.tasks(), s.out());
-            assertEquals(learning.waves().stream().mapToInt(RenderResult.Wave::tasks).sum(), learning.tasks(), s.out());
+            assertEquals(learning.waves().stream().mapToInt(SparkResult.Wave::tasks).sum(), learning.tasks(), s.out());
             assertTrue(s.out().contains("estimated PSNR:"), s.out());
         }
     }
@@ -198,7 +199,7 @@ class SparkRenderTest {
             assertEquals(0, s.code(), s.err());
             assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(spark), name + ": spark --learn image differs");
             assertSparkResult(s, r.result(), spark);
-            RenderResult.DriverLearning learning = s.spark().learning();
+            SparkResult.DriverLearning learning = s.spark().learning();
             assertNotNull(learning, s.out());
             // The driver learned as the local render did: the same outcome, patches and cutoff.
             RenderResult.Learning localLearning = r.session().learning();
@@ -243,7 +244,7 @@ class SparkRenderTest {
             assertArrayEquals(Files.readAllBytes(folder.resolve("qlocal." + n + ".png")),
                 Files.readAllBytes(folder.resolve("qspark." + n + ".png")), "frame " + frame + " differs");
             RenderResult.Quality local = r.results().get(frame - 1).lass().learning().quality();
-            RenderResult.DriverLearning learning = s.results().get(frame - 1).spark().learning();
+            SparkResult.DriverLearning learning = s.results().get(frame - 1).spark().learning();
             assertNotNull(local, r.out());
             assertEquals(local, learning.quality(), s.out());
             assertFalse(learning.waves().isEmpty(), s.out());

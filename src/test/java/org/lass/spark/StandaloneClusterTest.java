@@ -21,7 +21,7 @@ import org.junit.jupiter.api.TestInstance;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 import org.lass.testkit.CliRun;
 
 /**
@@ -70,7 +70,7 @@ class StandaloneClusterTest {
         assertEquals(0, s.code(), s.err() + cluster.log("master") + cluster.log("worker"));
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(clusterImage), "cluster image differs");
         // The executor is the worker's JVM, not the driver.
-        List<RenderResult.Executor> executors = s.spark().executors();
+        List<SparkResult.Executor> executors = s.spark().executors();
         assertEquals(1, executors.size(), s.out());
         assertNotEquals("driver", executors.get(0).id(), s.out());
         assertEquals(cluster.url(), s.spark().master(), s.out());
@@ -104,18 +104,18 @@ class StandaloneClusterTest {
         assertTrue(executors.get(0).destroyForcibly(), "kill -9 the executor");
         CliRun s = job.get(180, TimeUnit.SECONDS);
         assertEquals(0, s.code(), s.err() + cluster.log("worker"));
-        RenderResult.Spark spark = s.spark();
+        SparkResult spark = s.spark();
         System.out.printf("after kill -9 of the executor: %d failed attempts (first: %s), executors %s, render %.3f s%n",
             spark.failedAttempts(), spark.firstFailedAttempt() == null ? "none" : spark.firstFailedAttempt().text(),
             spark.executors(), spark.stages().render());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(image), "the image after the kill differs");
         // The tasks running on the killed executor failed (at most all 8) and were retried elsewhere.
         assertTrue(spark.failedAttempts() >= 1 && spark.failedAttempts() <= spark.tasks().count(), s.out());
-        RenderResult.FailedAttempt first = spark.firstFailedAttempt();
+        SparkResult.FailedAttempt first = spark.firstFailedAttempt();
         assertEquals(0, first.attempt(), s.out());
         assertEquals("0", first.executor(), s.out());
         assertTrue(first.reason().contains("ExecutorLostFailure") || first.reason().contains("exited"), first.reason());
-        List<String> ids = spark.executors().stream().map(RenderResult.Executor::id).toList();
+        List<String> ids = spark.executors().stream().map(SparkResult.Executor::id).toList();
         assertTrue(ids.size() <= 2 && ids.contains("1"), "the replacement executor (id 1) rendered: " + ids);
     }
 

@@ -14,6 +14,7 @@ import java.util.List;
 import org.lass.cli.Main;
 import org.lass.metrics.ErrorReport;
 import org.lass.render.RenderResult;
+import org.lass.render.SparkResult;
 
 /**
  * One in-process run of the {@code lass} command line: its exit code, what it wrote to standard
@@ -60,8 +61,8 @@ public record CliRun(int code, String out, String err, List<RenderResult> result
     }
 
     /** The Spark part of {@link #result} (fails for a local render). */
-    public RenderResult.Spark spark() {
-        RenderResult.Spark spark = result().spark();
+    public SparkResult spark() {
+        SparkResult spark = result().spark();
         assertNotNull(spark, "not a lass spark render:\n" + out);
         return spark;
     }
