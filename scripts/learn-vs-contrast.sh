@@ -18,7 +18,9 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$refs"
 
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
-field() { grep "^$1:" | head -1 | sed "s|^$1: *||; s| .*||"; }
+# Renders print their typed result (--json, one object per frame); fig JSON PATH reads one figure with jq.
+command -v jq > /dev/null || { echo "learn-vs-contrast.sh needs jq (apt-get install jq)" >&2; exit 2; }
+fig() { jq -r "$2" <<< "$1"; }
 now() { date +%s.%N; }
 
 reference() { # NAME W H EXT [ANIM]: the full-depth reference (per frame with -anim)
@@ -49,19 +51,23 @@ for entry in "${scenes[@]}"; do
   ref=$(reference "$name" "$w" "$h" sc)
   : > "$work/c.txt"; : > "$work/l.txt"
   for ((i = 0; i < repeats; i++)); do
-    c=$(./lass render "scenes/$name.sc" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast 0.1 --reference "$ref")
-    l=$(./lass render "scenes/$name.sc" -resolution "$w" "$h" -aa 0 2 --learn "${learn_flags[@]}" --reference "$ref")
-    echo "$c" | field "wall time" >> "$work/c.txt"
-    echo "$l" | field "wall time" >> "$work/l.txt"
+    c=$(./lass render "scenes/$name.sc" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast 0.1 --reference "$ref" \
+      --json)
+    l=$(./lass render "scenes/$name.sc" -resolution "$w" "$h" -aa 0 2 --learn "${learn_flags[@]}" --reference "$ref" \
+      --json)
+    fig "$c" '.wallTimeNanos / 1e9' >> "$work/c.txt"
+    fig "$l" '.wallTimeNanos / 1e9' >> "$work/l.txt"
   done
   ct=$(median < "$work/c.txt"); lt=$(median < "$work/l.txt")
-  cs=$(echo "$c" | field "primary samples/pixel"); ls=$(echo "$l" | field "primary samples/pixel")
-  cp=$(echo "$c" | field "PSNR"); lp=$(echo "$l" | field "PSNR")
-  fd=$(echo "$l" | grep "^full-depth patches:" | sed 's/.*image), \([0-9.]* s\).*/\1/')
-  tm=$(echo "$l" | grep "^learning cost:" | sed 's/.* \([0-9.]* s\) training and match.*/\1/')
-  bk=$(echo "$l" | grep "^buckets:" | sed 's/^[^,]*, \([0-9.]* s\).*/\1/')
-  probe=$(echo "$l" | grep "^learning budget:" | sed 's/.*: //')
-  match=$(echo "$l" | grep "^policy:" | grep -q "contrast rule" && echo "rule renders" || echo "model renders")
+  cs=$(fig "$c" '.samples.primarySamplesPerPixel * 1000 | round / 1000')
+  ls=$(fig "$l" '.samples.primarySamplesPerPixel * 1000 | round / 1000')
+  cp=$(fig "$c" '.reference.error.psnr * 100 | round / 100'); lp=$(fig "$l" '.reference.error.psnr * 100 | round / 100')
+  fd=$(fig "$l" '.lass.learning.patches.seconds // 0 | "\(. * 100 | round / 100) s"')
+  tm=$(fig "$l" '.lass.learning.cost.learnSeconds // 0 | "\(. * 100 | round / 100) s"')
+  bk=$(fig "$l" '.lass.learning.buckets.seconds // 0 | "\(. * 100 | round / 100) s"')
+  probe=$(fig "$l" '.lass.learning | if .outcome == "RULE_BY_PROBE" then "learning would not pay: the rule at once"
+    else "\(.patches.count) patches" end')
+  match=$(fig "$l" 'if .lass.learning.outcome == "LEARNED" then "model renders" else "rule renders" end')
   printf "| %s | %sx%s | %.2f s, %s, %s dB | %.2f s, %s, %s dB | %.3fx | %.3fx | %+.2f dB | %s / %s / %s | %s; %s |\n" \
     "$name" "$w" "$h" "$ct" "$cs" "$cp" "$lt" "$ls" "$lp" "$(echo "$lt / $ct" | bc -l)" "$(echo "$ls / $cs" | bc -l)" \
     "$(echo "$lp - $cp" | bc -l)" "$fd" "$tm" "$bk" "$probe" "$match"
@@ -79,18 +85,18 @@ for entry in "${anims[@]}"; do
   for ((i = 0; i < anim_repeats; i++)); do
     t0=$(now)
     ./lass render "scenes/$name.java" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast 0.1 -anim 1 8 \
-      --reference "$ref" > "$work/c.out"
+      --reference "$ref" --json > "$work/c.out"
     t1=$(now)
     ./lass render "scenes/$name.java" -resolution "$w" "$h" -aa 0 2 --learn "${learn_flags[@]}" -anim 1 8 \
-      --reference "$ref" > "$work/l.out"
+      --reference "$ref" --json > "$work/l.out"
     t2=$(now)
     echo "$t1 - $t0" | bc -l >> "$work/c.txt"
     echo "$t2 - $t1" | bc -l >> "$work/l.txt"
   done
   ct=$(median < "$work/c.txt"); lt=$(median < "$work/l.txt")
-  csum=$(grep "^primary samples/pixel:" "$work/c.out" | awk '{s += $3} END {print s}')
-  lsum=$(grep "^primary samples/pixel:" "$work/l.out" | awk '{s += $3} END {print s}')
-  diffs=$(paste <(grep "^PSNR:" "$work/l.out" | awk '{print $2}') <(grep "^PSNR:" "$work/c.out" | awk '{print $2}') \
+  csum=$(jq -s 'map(.samples.primarySamplesPerPixel) | add' "$work/c.out")
+  lsum=$(jq -s 'map(.samples.primarySamplesPerPixel) | add' "$work/l.out")
+  diffs=$(paste <(jq '.reference.error.psnr' "$work/l.out") <(jq '.reference.error.psnr' "$work/c.out") \
     | awk '{printf "%s%+.2f", (NR > 1 ? ", " : ""), $1 - $2}')
   worst=$(echo "$diffs" | tr ',' '\n' | sort -g | head -1 | tr -d ' ')
   printf "| %sx%s | %.2f s | %.2f s | %.3fx | %.3fx | %s dB | %s |\n" "$w" "$h" "$ct" "$lt" \

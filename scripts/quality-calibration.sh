@@ -18,7 +18,12 @@ mkdir -p "$refs" "$csv_dir"
 csv=$csv_dir/quality.csv
 sweep_csv=$csv_dir/sweep.csv
 
-field() { grep "^$1:" | head -1 | sed "s|^$1: *||; s| .*||"; }
+# Renders print their typed result (--json); fig JSON PATH reads one figure with jq.
+command -v jq > /dev/null || { echo "quality-calibration.sh needs jq (apt-get install jq)" >&2; exit 2; }
+fig() { jq -r "$2" <<< "$1"; }
+psnr='.reference.error.psnr * 100 | round / 100'
+spp='.samples.primarySamplesPerPixel * 1000 | round / 1000'
+seconds='.wallTimeNanos / 1e6 | round / 1000'
 
 echo "scene,size,target,psnr,estimate,lower,upper,met,spp,seconds" > "$csv"
 echo "scene,size,contrast,psnr,spp,seconds" > "$sweep_csv"
@@ -38,17 +43,19 @@ for entry in "${scenes[@]}"; do
   [ -f "$ref" ] || ./lass render "scenes/$file" -resolution "$w" "$h" -aa 2 2 -sampler bucket -o "$ref" > /dev/null
   sweep=()
   for c in "${contrasts[@]}"; do
-    out=$(./lass render "scenes/$file" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast "$c" --reference "$ref")
-    p=$(echo "$out" | field "PSNR"); s=$(echo "$out" | field "primary samples/pixel"); t=$(echo "$out" | field "wall time")
+    out=$(./lass render "scenes/$file" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast "$c" --reference "$ref" \
+      --json)
+    p=$(fig "$out" "$psnr"); s=$(fig "$out" "$spp"); t=$(fig "$out" "$seconds")
     echo "$name,$size,$c,$p,$s,$t" >> "$sweep_csv"
     sweep+=("$c $p $s $t")
   done
   for target in "${targets[@]}"; do
-    out=$(./lass render "scenes/$file" -resolution "$w" "$h" -aa 0 2 --quality "$target" --reference "$ref")
-    p=$(echo "$out" | field "PSNR"); s=$(echo "$out" | field "primary samples/pixel"); t=$(echo "$out" | field "wall time")
-    est=$(echo "$out" | grep "^estimated PSNR:" | sed 's/^estimated PSNR: *//')
-    e=${est%% *}; lo=${est#*(}; lo=${lo%% dB to*}; hi=${est#* to }; hi=${hi%% dB at*}
-    met=$(echo "$out" | grep "^quality met:" | sed 's/^quality met: *//; s/,.*//; s/ .*//')
+    out=$(./lass render "scenes/$file" -resolution "$w" "$h" -aa 0 2 --quality "$target" --reference "$ref" --json)
+    p=$(fig "$out" "$psnr"); s=$(fig "$out" "$spp"); t=$(fig "$out" "$seconds")
+    e=$(fig "$out" '.lass.learning.quality.estimate * 100 | round / 100')
+    lo=$(fig "$out" '.lass.learning.quality.lower * 100 | round / 100')
+    hi=$(fig "$out" '.lass.learning.quality.upper * 100 | round / 100')
+    met=$(fig "$out" '.lass.learning.quality | if .met then "yes" elif .estimate >= .target then "by" else "no" end')
     echo "$name,$size,$target,$p,$e,$lo,$hi,$met,$s,$t" >> "$csv"
     rule=$(printf '%s\n' "${sweep[@]}" | awk -v want="$p" '
       { c[NR] = $1; p[NR] = $2; s[NR] = $3; t[NR] = $4 }

@@ -11,7 +11,7 @@ import org.lass.metrics.ErrorReport;
  * in-process instead of parsing text. Immutable; only what the render measured, nothing derived
  * beyond what the summary prints. Sections that do not apply are null (no lass sampler, no
  * learning, no reference, not on Spark). {@code lass spark} gives one per frame too, with its
- * {@link Spark} part.
+ * {@link SparkResult} part.
  *
  * @param frame the frame of an animation ({@code -anim}), or null
  * @param scene the scene file as given
