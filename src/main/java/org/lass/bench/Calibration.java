@@ -10,7 +10,7 @@ import java.util.Locale;
 import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.sampling.ContrastPolicy;
 import org.lass.sampling.FullDepthStore;

@@ -6,7 +6,7 @@ import java.util.Arrays;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 
 /**
  * Bench renders made rows: each render's error against the full-depth reference, the median wall

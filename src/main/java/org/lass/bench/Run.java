@@ -1,6 +1,6 @@
 package org.lass.bench;
 
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.CapturingDisplay;

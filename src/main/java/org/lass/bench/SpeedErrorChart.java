@@ -21,7 +21,7 @@ import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageIo;
 
 /**
  * PSNR against primary samples per pixel and against wall time, one curve per method family, with

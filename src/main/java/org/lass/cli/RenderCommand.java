@@ -5,7 +5,7 @@ import java.util.concurrent.Callable;
 import java.util.function.Consumer;
 
 import org.lass.gui.PreviewWindow;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.render.Io;
 import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;

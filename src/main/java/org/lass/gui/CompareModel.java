@@ -7,7 +7,7 @@ import java.util.Locale;
 
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.Heatmap;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 
 /**
  * Two renders of one scene with two policies (A and B, each a {@link PreviewModel}) and how the

@@ -7,7 +7,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.lass.grid.DisplayColour;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.sunflow.image.Color;
 
 /**

@@ -12,8 +12,8 @@ import javax.swing.JButton;
 import javax.swing.JFileChooser;
 import javax.swing.filechooser.FileNameExtensionFilter;
 
-import org.lass.metrics.ImageBuffer;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageBuffer;
+import org.lass.image.ImageIo;
 
 /**
  * The preview's image files and its reference: Reference... (a PNG read as the reference of both

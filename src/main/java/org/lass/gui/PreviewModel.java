@@ -7,7 +7,7 @@ import java.util.function.BooleanSupplier;
 import java.util.function.LongSupplier;
 
 import org.lass.metrics.ErrorMetrics;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.RenderCounters;
 import org.sunflow.core.Display;
 import org.sunflow.image.Color;

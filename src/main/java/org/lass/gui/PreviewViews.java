@@ -4,7 +4,7 @@ import java.awt.image.BufferedImage;
 import java.util.List;
 
 import org.lass.metrics.Heatmap;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 
 /**
  * What the image area draws of a {@link PreviewModel}'s render: the chosen view, its per-pixel

@@ -21,7 +21,7 @@ import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.WindowConstants;
 
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.RenderStats;
 import org.sunflow.core.Display;

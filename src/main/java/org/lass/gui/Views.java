@@ -8,7 +8,7 @@ import java.util.Locale;
 
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.Heatmap;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.RenderCounters;
 
 /**

@@ -1,5 +1,7 @@
 package org.lass.metrics;
 
+import org.lass.image.ImageBuffer;
+
 /**
  * Error metrics between a render and its reference, as DESIGN.md "Metrics" fixes them: over
  * display-referred RGB in [0, 1] ({@link ImageBuffer#displayRgb}), so linear renders and 8-bit

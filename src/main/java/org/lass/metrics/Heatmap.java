@@ -1,5 +1,8 @@
 package org.lass.metrics;
 
+import org.lass.image.ImageBuffer;
+import org.lass.image.ImageIo;
+
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;

@@ -6,8 +6,8 @@ import java.util.Locale;
 
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
-import org.lass.metrics.ImageBuffer;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageBuffer;
+import org.lass.image.ImageIo;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelFileException;
 import org.lass.model.RefineClassifier;

@@ -10,7 +10,7 @@ import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;

@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.function.Consumer;
 
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderStats;

@@ -1,6 +1,6 @@
 package org.lass.scene;
 
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 
 import org.sunflow.core.Display;
 import org.sunflow.image.Color;

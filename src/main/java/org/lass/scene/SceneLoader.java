@@ -197,7 +197,7 @@ public final class SceneLoader {
                 problems.add(place + " not found");
                 continue;
             }
-            int[] size = org.lass.metrics.ImageIo.size(Path.of(name));
+            int[] size = org.lass.image.ImageIo.size(Path.of(name));
             if (size != null && 8L * size[0] * size[1] > Runtime.getRuntime().maxMemory() / 2) {
                 problems.add(place + " is " + size[0] + "x" + size[1] + " pixels by its header, too large for the "
                         + RenderBudget.heapText() + " heap");

@@ -14,7 +14,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.metrics.ErrorMetrics;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 
 /**
  * The compare state without a window, on two real renders of one scene (contrast and full, one

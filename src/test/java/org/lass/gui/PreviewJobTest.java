@@ -15,7 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageIo;
 import org.lass.render.Backend;
 import org.lass.render.ImageSettings;
 import org.lass.render.PolicyChoice;

@@ -14,7 +14,7 @@ import java.util.Locale;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageIo;
 import org.lass.render.RenderResult;
 import org.lass.sampling.LearnBuckets;
 import org.lass.testkit.CliRun;

@@ -14,7 +14,7 @@ import java.util.concurrent.atomic.AtomicLong;
 
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.Heatmap;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.RenderCounters;
 import org.junit.jupiter.api.Test;
 import org.sunflow.image.Color;

@@ -186,7 +186,7 @@ class PreviewRendererTest {
             "-v", "0", "-o", cli.toString()}, new java.io.PrintStream(new java.io.ByteArrayOutputStream()),
                 new java.io.PrintStream(new java.io.ByteArrayOutputStream()));
         assertEquals(0, code);
-        java.awt.image.BufferedImage expected = org.lass.metrics.ImageIo.readImage(cli);
+        java.awt.image.BufferedImage expected = org.lass.image.ImageIo.readImage(cli);
         java.awt.image.BufferedImage shown = model.imageForSaving();
         for (int y = 0; y < 30; y++) {
             for (int x = 0; x < 40; x++) {

@@ -11,8 +11,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
-import org.lass.metrics.ImageBuffer;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageBuffer;
+import org.lass.image.ImageIo;
 import org.lass.render.Io;
 import org.lass.render.RenderJob;
 import org.lass.render.Rendered;

@@ -20,7 +20,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.metrics.ImageIo;
+import org.lass.image.ImageIo;
 
 /**
  * The real window, on an X server: Surefire runs headless, so a child JVM opens the window

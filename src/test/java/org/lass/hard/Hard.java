@@ -9,7 +9,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.CapturingDisplay;

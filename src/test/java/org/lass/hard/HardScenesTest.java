@@ -22,7 +22,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;

@@ -17,7 +17,7 @@ import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.Policies;

@@ -1,5 +1,7 @@
 package org.lass.metrics;
 
+import org.lass.image.ImageBuffer;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;

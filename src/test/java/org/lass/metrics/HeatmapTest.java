@@ -1,5 +1,8 @@
 package org.lass.metrics;
 
+import org.lass.image.ImageBuffer;
+import org.lass.image.ImageIo;
+
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;

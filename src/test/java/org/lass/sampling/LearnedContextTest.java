@@ -16,7 +16,7 @@ import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;

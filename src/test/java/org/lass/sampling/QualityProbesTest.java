@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.Arrays;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import org.lass.metrics.ImageBuffer;
+import org.lass.image.ImageBuffer;
 
 /**
  * The probes measure the image's error against full depth as the two images are written (8-bit

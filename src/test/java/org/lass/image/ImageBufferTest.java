@@ -1,4 +1,6 @@
-package org.lass.metrics;
+package org.lass.image;
+
+import org.lass.metrics.ErrorMetrics;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

@@ -1,4 +1,4 @@
-package org.lass.metrics;
+package org.lass.image;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
