@@ -1,7 +1,6 @@
 package org.lass.gui;
 
 import java.io.IOException;
-import java.nio.file.Path;
 
 import org.lass.features.FeatureSchema;
 import org.lass.features.LabelRule;
@@ -62,8 +61,7 @@ final class InspectableRender implements PixelInspector.Source {
                         learn.learnedFactory() != null ? learn.learnedFactory() : Policies.CONTRAST.factory(rule),
                         null, null, rule);
             }
-            String saved = rendered.render().files().model();
-            ModelFile model = saved != null ? ModelFile.load(Path.of(saved))
+            ModelFile model = rendered.learnedModel() != null ? rendered.learnedModel()
                     : p instanceof org.lass.render.PolicyChoice.Match m ? ModelFile.load(m.model()) : null;
             String name = choice.isLearn() ? "learned in the render (cutoff " + lass.cutoff()
                     + "; its learning patches end at full depth)" : choice.describe() + " (cutoff " + lass.cutoff() + ")";

@@ -3,7 +3,6 @@ package org.lass.gui;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.PrintStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.function.BooleanSupplier;
@@ -11,7 +10,6 @@ import java.util.function.Consumer;
 
 import org.lass.image.ImageBuffer;
 import org.lass.render.Io;
-import org.lass.render.Outputs;
 import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
 import org.lass.render.Rendered;
@@ -73,13 +71,7 @@ final class PreviewRun {
         // The window's console owns Sunflow's log: the job renders at the verbosity chosen there.
         SunflowLog sunflowLog = SunflowLog.install();
         int verbosity = sunflowLog.verbosity();
-        Path savedModel = null;
         try {
-            if (choice.isLearn()) {
-                // The model the render learns, for the inspector (render's --save-model; the pixels are the same).
-                savedModel = Files.createTempFile("lass-preview-", ".model");
-            }
-            Path modelFile = savedModel;
             Io io = new Io(new PrintStream(OutputStream.nullOutputStream()), sunflowLog.stream());
             RenderJob.Viewer viewer = new RenderJob.Viewer() {
                 @Override
@@ -102,9 +94,9 @@ final class PreviewRun {
             };
             Ran ran;
             if (request.source() != null) {
-                ran = request.source().withFile(file -> renderJob(file, verbosity, modelFile, io, viewer));
+                ran = request.source().withFile(file -> renderJob(file, verbosity, io, viewer));
             } else {
-                ran = renderJob(request.scene(), verbosity, modelFile, io, viewer);
+                ran = renderJob(request.scene(), verbosity, io, viewer);
             }
             progressive = false;
             Rendered rendered = ran.rendered();
@@ -135,22 +127,12 @@ final class PreviewRun {
         } finally {
             progressive = false;
             session = null;
-            if (savedModel != null) {
-                try {
-                    Files.deleteIfExists(savedModel);
-                } catch (IOException ignored) {
-                    // a temporary file the system cleans
-                }
-            }
         }
     }
 
-    private Ran renderJob(Path file, int verbosity, Path savedModel, Io io, RenderJob.Viewer viewer) {
+    private Ran renderJob(Path file, int verbosity, Io io, RenderJob.Viewer viewer) {
         RenderJob job = request.job(file);
         job = job.withImage(job.image().withVerbosity(verbosity));
-        if (savedModel != null) {
-            job = job.withOutputs(new Outputs(null, null, null, savedModel, null));
-        }
         List<Rendered> frames = job.render(io, viewer, r -> { }, true);
         return new Ran(job, frames.isEmpty() ? null : frames.get(0));
     }

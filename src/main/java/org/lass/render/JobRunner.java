@@ -204,7 +204,7 @@ final class JobRunner {
                 io.err().println("close the preview window to finish");
                 view.awaitClosed();
             }
-            return new Rendered(scene, display, stats, lass.session(), result);
+            return new Rendered(scene, display, stats, lass.session(), result, lass.learnedModel());
         } catch (IOException e) {
             throw new UncheckedIOException(e.getMessage(), e);
         } catch (InterruptedException e) {

@@ -1,6 +1,7 @@
 package org.lass.render;
 
 import org.lass.metrics.ErrorReport;
+import org.lass.model.ModelFile;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
@@ -9,10 +10,12 @@ import org.lass.scene.RenderSummary;
 
 /**
  * One frame a {@link RenderJob} rendered: the scene, its pixels, its cost, lass's session (null for
- * Sunflow's own sampler) and the typed result its summary is printed from.
+ * Sunflow's own sampler), the typed result its summary is printed from, and the model a learning
+ * render trained or matched, with the cutoff it rendered at (null when it learned none), so a caller
+ * need not write it to a file to read it back.
  */
 public record Rendered(LoadedScene scene, CapturingDisplay image, RenderStats stats, RenderSession session,
-                       RenderResult render) {
+                       RenderResult render, ModelFile learnedModel) {
     /** The error against the reference, or null without one. */
     public ErrorReport error() {
         return render.reference() == null ? null : render.reference().error();
@@ -24,6 +27,6 @@ public record Rendered(LoadedScene scene, CapturingDisplay image, RenderStats st
     }
 
     Rendered withRender(RenderResult r) {
-        return new Rendered(scene, image, stats, session, r);
+        return new Rendered(scene, image, stats, session, r, learnedModel);
     }
 }
