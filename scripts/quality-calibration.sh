@@ -6,7 +6,9 @@
 # rule swept over thresholds, and its samples and time at the achieved PSNR, interpolated between
 # the two thresholds around it (a sweep the user could not run without the reference).
 # Usage: scripts/quality-calibration.sh > docs/results/quality.md (CSV beside it in out/quality/).
-# SCENES (space-separated NAME.EXT:WxH) and TARGETS replace the default lists.
+# SCENES (space-separated NAME.EXT:WxH) and TARGETS replace the default lists; SWEEP_FROM=CSV takes
+# the rule's sweep from an earlier run's sweep.csv instead of rendering it again (its samples and PSNR
+# are exact, so only its times are that run's).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 read -r -a scenes <<< "${SCENES:-gumbo_teapot.sc:800x450 still_life.sc:320x180 interior.sc:640x360 flat_room.sc:640x360 gumbo_view_high.sc:400x225 gumbo_view_side.sc:400x225 include_textured.sc:400x225}"
@@ -25,6 +27,12 @@ psnr='.reference.error.psnr * 100 | round / 100'
 spp='.samples.primarySamplesPerPixel * 1000 | round / 1000'
 seconds='.wallTimeNanos / 1e6 | round / 1000'
 
+sweep_from=
+if [ -n "${SWEEP_FROM:-}" ]; then
+  sweep_from=$(mktemp)
+  trap 'rm -f "$sweep_from"' EXIT
+  cp "$SWEEP_FROM" "$sweep_from"
+fi
 echo "scene,size,target,psnr,estimate,lower,upper,met,spp,seconds" > "$csv"
 echo "scene,size,contrast,psnr,spp,seconds" > "$sweep_csv"
 echo "# --quality: asked for a PSNR, what it reached and what Sunflow's rule would have cost there"
@@ -42,7 +50,17 @@ for entry in "${scenes[@]}"; do
   ref=$refs/$name.${w}x$h.png
   [ -f "$ref" ] || ./lass render "scenes/$file" -resolution "$w" "$h" -aa 2 2 -sampler bucket -o "$ref" > /dev/null
   sweep=()
+  if [ -n "$sweep_from" ]; then
+    while IFS=, read -r sn ss c p s t; do
+      if [ "$sn" = "$name" ] && [ "$ss" = "$size" ]; then
+        echo "$name,$size,$c,$p,$s,$t" >> "$sweep_csv"
+        sweep+=("$c $p $s $t")
+      fi
+    done < "$sweep_from"
+    [ ${#sweep[@]} -gt 0 ] || { echo "quality-calibration.sh: no sweep of $name at $size in $SWEEP_FROM" >&2; exit 2; }
+  fi
   for c in "${contrasts[@]}"; do
+    [ -z "$sweep_from" ] || break
     out=$(./lass render "scenes/$file" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast "$c" --reference "$ref" \
       --json)
     p=$(fig "$out" "$psnr"); s=$(fig "$out" "$spp"); t=$(fig "$out" "$seconds")
