@@ -26,12 +26,12 @@ public final class QualityProbes {
     private final TreeMap<Long, double[]> errors = new TreeMap<>();
 
     /** Fewest pixels drawn over an image by {@link #forImage}: at most {@link #POINTS} samples each. */
-    public static final long DRAWS = 16_384;
+    public static final long DRAWS = 8_192;
     /**
      * Least share of the pixels drawn: an image's error sits in few pixels, and a mean over a small
      * share of them falls short of it more often than not (the larger the image, the more so).
      */
-    public static final double SHARE = 0.125;
+    public static final double SHARE = 0.0625;
 
     /** Probes drawing {@link #SHARE} of an image's pixels, at least {@link #DRAWS} (all of a small image). */
     public static QualityProbes forImage(SamplerSettings s) {
@@ -39,8 +39,14 @@ public final class QualityProbes {
         return new QualityProbes(Math.min(1, Math.max(SHARE, DRAWS / pixels)), POINTS);
     }
 
-    /** Filled points traced per drawn pixel. */
-    public static final int POINTS = 4;
+    /**
+     * Filled points traced per drawn pixel. A pixel's error often sits in one or two of its points,
+     * which few draws miss more often than not: the estimate is unbiased but skewed, and reads
+     * optimistic (on a test scene +0.47 dB with 2 points a pixel, +0.21 with 4, within 0.2 with 8).
+     * Eight points on half the pixels trace what four on all of them did, and land more renders on
+     * their target (docs/results/quality.md).
+     */
+    public static final int POINTS = 8;
 
     private final int pointsPerPixel;
 
