@@ -57,6 +57,12 @@ final class LearnPreview {
                 }
 
                 @Override
+                public boolean cannotWin(SamplerSettings settings) throws Exception {
+                    model.setPhase("checking a model of the first patches against Sunflow's rule");
+                    return learner.cannotWin(settings);
+                }
+
+                @Override
                 public WaveControl waves() {
                     WaveControl control = learner.waves();
                     watcher.waves = control != null;

@@ -124,6 +124,11 @@ final class FrameLearning {
                 }
 
                 @Override
+                public boolean cannotWin(SamplerSettings grid) throws Exception {
+                    return learning.cannotWin(grid);
+                }
+
+                @Override
                 public WaveControl waves() {
                     return learning.waves();
                 }

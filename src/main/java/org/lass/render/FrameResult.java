@@ -98,8 +98,8 @@ final class FrameResult {
                 QualityMatch.Cost ref = quality.reference();
                 match = new RenderResult.Match(quality.cutoff(), frame.model().labels().cutoffSpread(),
                     learning.matchNanos() / 1e9, quality.evaluated(), learning.heldOut(), c.squaredError(),
-                    ref.squaredError(), quality.reached(), learning.slack(), RenderDefaults.MATCH_CONFIDENCE,
-                    c.samples() / (double) Math.max(1, ref.samples()));
+                    ref.squaredError(), quality.reached(), learning.slack(), learning.matchConfidence(),
+                    c.samples() / (double) Math.max(1, ref.samples()), learning.lostEarly());
             }
             uninformative = learning.uninformative();
         }

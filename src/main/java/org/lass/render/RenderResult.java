@@ -227,9 +227,12 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param slack the factor of the rule's error allowed
      * @param confidence the bootstrap confidence required, in [0, 1]
      * @param sampleRatio the model's samples over the rule's on the patches
+     * @param early whether this was a model of the first patches, which lost plainly and stopped the
+     *     learning there (the other patches were not traced, nothing trained again)
      */
     public record Match(double cutoff, double spread, double seconds, int tried, boolean heldOut, double error,
-                        double ruleError, boolean reached, double slack, double confidence, double sampleRatio) {
+                        double ruleError, boolean reached, double slack, double confidence, double sampleRatio,
+                        boolean early) {
     }
 
     /**

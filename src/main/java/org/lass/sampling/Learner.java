@@ -13,6 +13,16 @@ public interface Learner {
      */
     PolicyFactory learn(SamplerSettings settings) throws Exception;
 
+    /**
+     * Called once after a share of the patches ({@link LearningPhase#EARLY_SHARE}): whether a model
+     * of the patches so far plainly cannot win (not even its most refining cutoff reaches the rule's
+     * quality on the held-out ones), so that the render skips the other patches and {@link #learn}
+     * hands the buckets to the rule. It must depend on the patches alone, not on time.
+     */
+    default boolean cannotWin(SamplerSettings settings) throws Exception {
+        return false;
+    }
+
     /** The control that sets the buckets' policy wave by wave after {@link #learn}, or null (one policy for all). */
     default WaveControl waves() {
         return null;

@@ -14,6 +14,13 @@ import org.sunflow.system.UI.Module;
  * again; or, for a render to a quality, the buckets in the {@link WavePhase}'s waves.
  */
 final class LearningPhase {
+    /**
+     * Share of a learning's patches traced before {@link Learner#cannotWin} is asked: enough held-out
+     * patches to see a model that cannot reach the rule, few enough that stopping there saves most
+     * of the learning's cost.
+     */
+    static final double EARLY_SHARE = 1.0 / 3;
+
     private LearningPhase() {
     }
 
@@ -29,6 +36,7 @@ final class LearningPhase {
         List<SampleGrid> probeGrids = new ArrayList<>();
         BucketPhases.PhaseResult full = phases.tracePatches(patches, 0, early, plan.observer(), traced, probeGrids);
         LearnBudget.Estimate budget = null;
+        long checkNanos = 0;
         if (full.failure() == null && !phases.stopped()) {
             budget = LearnBudget.decide(geometries(patches, early), probeGrids, plan.rule(), plan.trains(),
                 plan.frames(), s, patches.size());
@@ -46,9 +54,25 @@ final class LearningPhase {
             }
             session.budget(budget);
             if (full.failure() == null && !budget.fallsBack() && budget.patches() > probe) {
-                BucketPhases.PhaseResult rest = phases.tracePatches(patches, probe, budget.patches(), plan.observer(),
-                    traced, null);
+                // A share of the rest first: a model of those that plainly cannot win stops the learning there.
+                int check = plan.trains() ? Math.max(probe, (int) Math.round(budget.patches() * EARLY_SHARE)) : probe;
+                BucketPhases.PhaseResult rest = phases.tracePatches(patches, probe, check, plan.observer(), traced, null);
                 full = new BucketPhases.PhaseResult(full.stats().plus(rest.stats()), rest.failure());
+                boolean lost = false;
+                if (full.failure() == null && check > probe && check < budget.patches() && !phases.stopped()) {
+                    long c0 = System.nanoTime();
+                    try {
+                        lost = plan.learner().cannotWin(s);
+                        checkNanos = System.nanoTime() - c0;
+                    } catch (Exception | LinkageError e) {
+                        session.learned(full.stats(), 0, null);
+                        return e;
+                    }
+                }
+                if (full.failure() == null && !lost && check < budget.patches()) {
+                    rest = phases.tracePatches(patches, check, budget.patches(), plan.observer(), traced, null);
+                    full = new BucketPhases.PhaseResult(full.stats().plus(rest.stats()), rest.failure());
+                }
             }
         }
         if (full.failure() != null || phases.stopped()) {
@@ -69,7 +93,8 @@ final class LearningPhase {
                 return e;
             }
         }
-        long learnNanos = System.nanoTime() - t0;
+        // The early check trained and matched too: its time is the learning's.
+        long learnNanos = System.nanoTime() - t0 + checkNanos;
         WaveControl control = budget.fallsBack() ? null : plan.learner().waves();
         if (control != null && session.probes() != null) {
             return WavePhase.render(control, full.stats(), learnNanos, phases, traced);

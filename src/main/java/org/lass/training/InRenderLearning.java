@@ -47,6 +47,13 @@ public final class InRenderLearning implements Learner {
         }
     }
 
+    /**
+     * A model of the first patches loses plainly when it needs this many times the rule's samples
+     * at the rule's error on the held-out ones so far: the final match decides anything closer.
+     */
+    static final double EARLY_LOSS = 1.25;
+    /** The early match's confidence: its point estimate (a bound over few patches is wide). */
+    static final double EARLY_CONFIDENCE = 0.5;
     private final Plan plan;
     private final InstanceSample sample;
     private final TrainingObserver nodes;
@@ -71,6 +78,10 @@ public final class InRenderLearning implements Learner {
     private long matchNanos;
     private int matchedBuckets;
     private volatile boolean uninformative;
+    /** The model of the first patches and its match, when it could not win ({@link #cannotWin}); else null. */
+    private volatile Trainer.FixedTraining early;
+    private volatile RefineClassifier earlyBackend;
+    private volatile QualityMatch.Match earlyMatch;
 
     /**
      * @param plan the model's metadata (feature set, label, threshold, level scale, target, depths,
@@ -146,10 +157,58 @@ public final class InRenderLearning implements Learner {
         return chosen;
     }
 
+    /**
+     * After a share of the patches: a model of those, matched on the held-out ones so far at the
+     * point estimate (not the bound: few patches make a bound wide), that reaches the rule's error
+     * at no cutoff, or only with {@link #EARLY_LOSS} times its samples, cannot win, and {@link
+     * #learn} then hands the buckets to the rule without training again. Only for a render that
+     * trains and matches the rule.
+     */
+    @Override
+    public boolean cannotWin(SamplerSettings settings) throws Exception {
+        if (given != null || match == null || !heldOut || plan.quality() != null) {
+            return false;
+        }
+        setSlack(settings);
+        ModelInfo info = plan.info();
+        phases.accept("checking a model of the first " + match.buckets() * 2 + " patches against Sunflow's rule");
+        Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
+        if (trained.constant()) {
+            return false;
+        }
+        long matchStart = System.nanoTime();
+        ModelFile file = trained.model();
+        RefineClassifier queried = file.backend(plan.compiled());
+        QualityMatch.Match m = match.match(Policies.factory("contrast", plan.rule()), new LearnedModel(file.schema(),
+            queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, EARLY_CONFIDENCE, settings);
+        matchNanos = System.nanoTime() - matchStart;
+        boolean lost = m.reference().squaredError() > 0
+            && (!m.reached() || m.cost().samples() >= EARLY_LOSS * m.reference().samples());
+        if (lost) {
+            early = trained;
+            earlyBackend = queried;
+            earlyMatch = m;
+        }
+        return lost;
+    }
+
     private PolicyFactory choose(SamplerSettings settings) throws Exception {
         setSlack(settings);
         if (given != null) {
             return matchGiven(settings);
+        }
+        if (early != null) {
+            // The first patches' model could not reach the rule: the rule renders, nothing is trained again.
+            training = early;
+            backend = earlyBackend;
+            ModelFile file = early.model();
+            model = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder().cutoff(earlyMatch.cutoff())
+                .cutoffSpread(spread > 0 ? spread : null).build());
+            quality = earlyMatch;
+            matchedBuckets = match.buckets();
+            cutoff = earlyMatch.cutoff();
+            ruleFallback = true;
+            return Policies.factory("contrast", plan.rule());
         }
         ModelInfo info = plan.info();
         phases.accept("training on " + sample.offered() + " nodes of the even full-depth patches");
@@ -309,6 +368,16 @@ public final class InRenderLearning implements Learner {
      */
     public boolean uninformative() {
         return uninformative;
+    }
+
+    /** Whether a model of the first patches lost plainly and stopped the learning there ({@link #cannotWin}). */
+    public boolean lostEarly() {
+        return early != null;
+    }
+
+    /** The confidence of the match reported: the point estimate's for a model of the first patches. */
+    public double matchConfidence() {
+        return early != null ? EARLY_CONFIDENCE : RenderDefaults.MATCH_CONFIDENCE;
     }
 
     /** Whether the quality match ran on buckets the model was not trained on. */

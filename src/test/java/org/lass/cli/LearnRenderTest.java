@@ -274,4 +274,36 @@ class LearnRenderTest {
             return file.getInputStream(file.getEntry(entry)).readAllBytes();
         }
     }
+
+    /**
+     * A model of the first third of the patches that plainly cannot win stops the learning there:
+     * on flat_room (measured: at no cutoff does it reach the rule's error on the held-out patches)
+     * the render traces a third of the patches, trains once, and the rule renders the buckets; on
+     * gumbo_teapot the same check lets the learning go on to every patch.
+     */
+    @Test
+    void aModelThatPlainlyLosesOnTheFirstPatchesStopsTheLearningThere() throws IOException {
+        String[] size = {"-resolution", "128", "72", "-aa", "0", "2", "-threads", "2", "-v", "0", "--learn",
+            "--learn-share", "0.2"};
+        CliRun flat = MainTest.run(LassRenderTest.concat(new String[] {"render",
+            MainTest.PROJECT.resolve("scenes/flat_room.sc").toString(), "-o", folder.resolve("flat.png").toString()},
+            size));
+        assertEquals(0, flat.code(), flat.err());
+        RenderResult.Learning lost = flat.session().learning();
+        assertEquals(RenderResult.Outcome.RULE_BY_MATCH, lost.outcome(), flat.out());
+        assertTrue(lost.match().early(), flat.out());
+        assertTrue(!lost.match().reached() || lost.match().sampleRatio() >= 1.25, flat.out());
+        assertEquals(0.5, lost.match().confidence(), flat.out());
+        assertEquals(Math.round(lost.budget().patches() / 3.0), lost.patches().count(), flat.out());
+        assertNotNull(lost.training(), flat.out());
+        assertTrue(flat.out().contains("the other patches are not traced"), flat.out());
+        CliRun gumbo = MainTest.run(LassRenderTest.concat(new String[] {"render",
+            MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString(), "-o", folder.resolve("gumbo.png").toString()},
+            size));
+        assertEquals(0, gumbo.code(), gumbo.err());
+        RenderResult.Learning won = gumbo.session().learning();
+        assertEquals(RenderResult.Outcome.LEARNED, won.outcome(), gumbo.out());
+        assertTrue(!won.match().early(), gumbo.out());
+        assertEquals(won.budget().patches(), won.patches().count(), gumbo.out());
+    }
 }

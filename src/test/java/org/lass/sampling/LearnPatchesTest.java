@@ -109,10 +109,14 @@ class LearnPatchesTest {
     }
 
     private static CapturingDisplay render(LoadedScene scene, RenderSession session) {
+        return render(scene, session, W, H);
+    }
+
+    private static CapturingDisplay render(LoadedScene scene, RenderSession session, int width, int height) {
         LassSampler.register();
         session.register();
         try {
-            scene.apply(new RenderOptions().resolution(W, H).antiAliasing(0, 2).threads(2).sampler(LassSampler.NAME)
+            scene.apply(new RenderOptions().resolution(width, height).antiAliasing(0, 2).threads(2).sampler(LassSampler.NAME)
                 .parameter(RenderSession.OPTION, session.id()));
             CapturingDisplay d = new CapturingDisplay();
             Renderer.render(scene, d);
@@ -215,5 +219,64 @@ class LearnPatchesTest {
         assertEquals(all, buckets + learning.fullDepthPhase().counters().samplesTaken);
         assertTrue(buckets < rule.counters().samplesTaken, buckets + " vs the rule's " + rule.counters().samplesTaken);
         assertTrue(all > rule.counters().samplesTaken, all + " vs the rule's " + rule.counters().samplesTaken);
+    }
+
+    /**
+     * A learner that cannot win after the first third of the patches: the render traces those and no
+     * more, asks once, and the rule renders every other pixel (the traced patches end at full depth,
+     * as always).
+     */
+    @Test
+    void aLearnerThatCannotWinStopsThePatchesAndTheRuleRendersTheRest() {
+        int w = 192;
+        int h = 96;
+        LoadedScene scene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
+        int[] full = bytes(render(scene, new RenderSession("full", s -> new FullPolicy()), w, h));
+        int[] contrast = bytes(render(scene, new RenderSession("contrast", s -> new ContrastPolicy()), w, h));
+        Map<Integer, Seen> seen = new ConcurrentHashMap<>();
+        SamplerSettings[] grid = new SamplerSettings[1];
+        int[] asked = new int[1];
+        LearnPlan plan = new LearnPlan(48, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
+            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
+            seen.put(sequence, new Seen(geometry, g)), new Learner() {
+                @Override
+                public PolicyFactory learn(SamplerSettings s) {
+                    return ss -> new ContrastPolicy();
+                }
+
+                @Override
+                public boolean cannotWin(SamplerSettings s) {
+                    grid[0] = s;
+                    asked[0]++;
+                    return true;
+                }
+            });
+        int[] learned = bytes(render(scene, new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan), w, h));
+        assertEquals(1, asked[0], "asked once");
+        List<LearnPatches.Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(grid[0], 48));
+        int check = (int) Math.round(all.size() * LearningPhase.EARLY_SHARE);
+        assertTrue(check > LearnBudget.PROBE && check < all.size(), check + " of " + all.size());
+        assertEquals(check, seen.size(), "the patches traced before the check, and no more");
+        List<LearnPatches.Patch> traced = all.subList(0, check);
+        int inPatches = 0;
+        int away = 0;
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int distance = Integer.MAX_VALUE;
+                for (LearnPatches.Patch p : traced) {
+                    distance = Math.min(distance, p.distance(x, y));
+                }
+                int i = x + y * w;
+                if (distance == 0) {
+                    assertEquals(full[i], learned[i], "patch pixel " + x + "," + y);
+                    inPatches++;
+                } else if (distance > 3) {
+                    assertEquals(contrast[i], learned[i], "pixel " + x + "," + y);
+                    away++;
+                }
+            }
+        }
+        assertEquals(check * LearnPatches.SIDE * LearnPatches.SIDE, inPatches);
+        assertTrue(away > w * h / 2, away + " pixels away from the patches");
     }
 }
