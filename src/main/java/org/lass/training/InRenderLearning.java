@@ -178,7 +178,8 @@ public final class InRenderLearning implements Learner {
         }
         long matchStart = System.nanoTime();
         ModelFile file = trained.model();
-        RefineClassifier queried = file.backend(plan.compiled());
+        // Weka's own tree, not compiled: the match queries each held-out node once, a few thousand of them.
+        RefineClassifier queried = file.backend(false);
         QualityMatch.Match m = match.match(Policies.factory("contrast", plan.rule()), new LearnedModel(file.schema(),
             queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, EARLY_CONFIDENCE, settings);
         matchNanos = System.nanoTime() - matchStart;
