@@ -191,26 +191,7 @@ class LearnPatchesTest {
             }
         }
         assertTrue(nodes > 1000, nodes + " nodes compared");
-        int inPatches = 0;
-        int away = 0;
-        for (int y = 0; y < H; y++) {
-            for (int x = 0; x < W; x++) {
-                int distance = Integer.MAX_VALUE;
-                for (LearnPatches.Patch p : patches) {
-                    distance = Math.min(distance, p.distance(x, y));
-                }
-                int i = x + y * W;
-                if (distance == 0) {
-                    assertEquals(full[i], learned[i], "patch pixel " + x + "," + y);
-                    inPatches++;
-                } else if (distance > 3) {
-                    // Beyond the gaussian's footprint of the patch's full-depth points: the rule's pixels.
-                    assertEquals(contrast[i], learned[i], "pixel " + x + "," + y);
-                    away++;
-                }
-            }
-        }
-        assertEquals(patches.size() * LearnPatches.SIDE * LearnPatches.SIDE, inPatches);
+        int away = assertFullInPatchesRuleAway(full, contrast, learned, patches, W, H);
         assertTrue(away > W * H / 8, away + " pixels away from the patches");
         // No sample is traced twice: the buckets take the patches' samples instead of tracing them, so they trace
         // fewer than the rule alone, and the whole render (patches included) at least as many.
@@ -257,13 +238,22 @@ class LearnPatchesTest {
         int check = (int) Math.round(all.size() * LearningPhase.EARLY_SHARE);
         assertTrue(check > LearnBudget.PROBE && check < all.size(), check + " of " + all.size());
         assertEquals(check, seen.size(), "the patches traced before the check, and no more");
-        List<LearnPatches.Patch> traced = all.subList(0, check);
+        int away = assertFullInPatchesRuleAway(full, contrast, learned, all.subList(0, check), w, h);
+        assertTrue(away > w * h / 2, away + " pixels away from the patches");
+    }
+
+    /**
+     * The patches' pixels of {@code learned} are full depth's; pixels beyond the gaussian's footprint
+     * of every patch's full-depth points (more than 3 away) are the rule's. Returns how many of those.
+     */
+    private static int assertFullInPatchesRuleAway(int[] full, int[] contrast, int[] learned,
+                                                   List<LearnPatches.Patch> patches, int w, int h) {
         int inPatches = 0;
         int away = 0;
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 int distance = Integer.MAX_VALUE;
-                for (LearnPatches.Patch p : traced) {
+                for (LearnPatches.Patch p : patches) {
                     distance = Math.min(distance, p.distance(x, y));
                 }
                 int i = x + y * w;
@@ -276,7 +266,7 @@ class LearnPatchesTest {
                 }
             }
         }
-        assertEquals(check * LearnPatches.SIDE * LearnPatches.SIDE, inPatches);
-        assertTrue(away > w * h / 2, away + " pixels away from the patches");
+        assertEquals(patches.size() * LearnPatches.SIDE * LearnPatches.SIDE, inPatches);
+        return away;
     }
 }
