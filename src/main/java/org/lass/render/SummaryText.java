@@ -140,12 +140,13 @@ public final class SummaryText {
                 trimmed(l.contrast()), match.ruleError(), match.reached() ? "within" : "not within", match.slack(),
                 100 * match.confidence(), match.sampleRatio()));
             if (l.outcome() != RenderResult.Outcome.LEARNED) {
-                summary.add("note", (match.early() && l.patches() != null ? "a model of the first "
-                    + l.patches().count() + " full-depth patches" : "on the full-depth patches the model") + " " + (match.reached()
-                    ? "needs more samples than" : "reaches at no cutoff the error of") + " Sunflow's contrast "
-                    + trimmed(l.contrast()) + ": the buckets render with the rule" + (match.early()
-                    ? ", and the other patches are not traced" : "") + " (a saved model keeps cutoff "
-                    + trimmed(match.cutoff()) + ")");
+                boolean early = match.early() && l.patches() != null;
+                String model = early ? "a model of the first " + l.patches().count() + " full-depth patches"
+                    : "on the full-depth patches the model";
+                String loses = match.reached() ? "needs more samples than" : "reaches at no cutoff the error of";
+                summary.add("note", model + " " + loses + " Sunflow's contrast " + trimmed(l.contrast())
+                    + ": the buckets render with the rule" + (early ? ", and the other patches are not traced" : "")
+                    + " (a saved model keeps cutoff " + trimmed(match.cutoff()) + ")");
             }
         }
         if (l.uninformative()) {

@@ -171,7 +171,7 @@ public final class InRenderLearning implements Learner {
         }
         setSlack(settings);
         ModelInfo info = plan.info();
-        phases.accept("checking a model of the first " + match.buckets() * 2 + " patches against Sunflow's rule");
+        phases.accept("checking a model of the full-depth patches so far against Sunflow's rule");
         Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
         if (trained.constant()) {
             return false;
@@ -202,9 +202,7 @@ public final class InRenderLearning implements Learner {
             // The first patches' model could not reach the rule: the rule renders, nothing is trained again.
             training = early;
             backend = earlyBackend;
-            ModelFile file = early.model();
-            model = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder().cutoff(earlyMatch.cutoff())
-                .cutoffSpread(spread > 0 ? spread : null).build());
+            model = withCutoff(early.model(), earlyMatch.cutoff());
             quality = earlyMatch;
             matchedBuckets = match.buckets();
             cutoff = earlyMatch.cutoff();
@@ -232,9 +230,8 @@ public final class InRenderLearning implements Learner {
             matched(matchStart, cutoff);
         }
         if (!trained.constant()) {
-            file = ModelFile.of(file.classifier(), file.header(), file.info().toBuilder()
-                .cutoff(info.labels().target() == ModelTarget.CLASS || quality != null || target != null ? cutoff : null)
-                .cutoffSpread(spread > 0 ? spread : null).build());
+            file = withCutoff(file,
+                info.labels().target() == ModelTarget.CLASS || quality != null || target != null ? cutoff : null);
         }
         model = file;
         backend = queried;
@@ -255,8 +252,7 @@ public final class InRenderLearning implements Learner {
             aimed(settings, new LearnedModel(given.schema(), givenBackend, given.labels().levelScale(), spread,
                 given.labels().threshold() == null ? plan.info().labels().threshold() : given.labels().threshold()), System.nanoTime());
             backend = givenBackend;
-            model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
-                .cutoffSpread(spread > 0 ? spread : null).build());
+            model = withCutoff(given, cutoff);
             return target.policy(LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.labels().levelScale(),
                 spread));
         }
@@ -267,8 +263,7 @@ public final class InRenderLearning implements Learner {
             ? plan.info().labels().threshold() : given.labels().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE, settings);
         backend = givenBackend;
         matched(matchStart, given.labels().cutoff() != null ? given.labels().cutoff() : plan.defaultCutoff());
-        model = ModelFile.of(given.classifier(), given.header(), given.info().toBuilder().cutoff(cutoff)
-            .cutoffSpread(spread > 0 ? spread : null).build());
+        model = withCutoff(given, cutoff);
         if (ruleFallback) {
             return Policies.factory("contrast", plan.rule());
         }
@@ -291,6 +286,12 @@ public final class InRenderLearning implements Learner {
             cutoff = target.setting();
         }
         ruleFallback = target.kind() == QualityTarget.Kind.RULE;
+    }
+
+    /** {@code file} with the cutoff (null: none) and the spread it renders with, as a saved model keeps them. */
+    private ModelFile withCutoff(ModelFile file, Double cutoff) {
+        return ModelFile.of(file.classifier(), file.header(), file.info().toBuilder().cutoff(cutoff)
+            .cutoffSpread(spread > 0 ? spread : null).build());
     }
 
     /** The model's policy at {@code cutoff}, for a wave that takes the model (read when the wave starts). */
