@@ -237,12 +237,16 @@
         <version>3.8.1</version>
         <executions>
           <execution>
+            <!-- Before the tests, which check it (LauncherClasspathTest). -->
             <id>runtime-classpath</id>
-            <phase>package</phase>
+            <phase>process-test-classes</phase>
             <goals><goal>build-classpath</goal></goals>
             <configuration>
               <outputFile>${project.build.directory}/classpath.txt</outputFile>
               <includeScope>runtime</includeScope>
+              <!-- netlib's "all" is a pom: on the classpath, Weka's class discovery reads it as a
+                   jar and prints a ZipException's stack trace (e.g. for classifier rf). -->
+              <excludeTypes>pom</excludeTypes>
             </configuration>
           </execution>
           <execution>
@@ -253,6 +257,7 @@
             <configuration>
               <outputFile>${project.build.directory}/spark-classpath.txt</outputFile>
               <includeScope>provided</includeScope>
+              <excludeTypes>pom</excludeTypes>
               <excludeArtifactIds>jmh-generator-annprocess</excludeArtifactIds>
             </configuration>
           </execution>
@@ -264,6 +269,7 @@
             <configuration>
               <outputFile>${project.build.directory}/cluster-test-classpath.txt</outputFile>
               <includeScope>compile</includeScope>
+              <excludeTypes>pom</excludeTypes>
               <excludeArtifactIds>jmh-generator-annprocess</excludeArtifactIds>
             </configuration>
           </execution>
