@@ -78,10 +78,12 @@ public final class InRenderLearning implements Learner {
     private long matchNanos;
     private int matchedBuckets;
     private volatile boolean uninformative;
-    /** The model of the first patches and its match, when it could not win ({@link #cannotWin}); else null. */
-    private volatile Trainer.FixedTraining early;
-    private volatile RefineClassifier earlyBackend;
-    private volatile QualityMatch.Match earlyMatch;
+    /** The model of the first patches, when it could not win ({@link #cannotWin}); else null. */
+    private volatile Early early;
+
+    /** A model of the first patches that lost plainly: its training, the back end it was matched with, the match. */
+    private record Early(Trainer.FixedTraining training, RefineClassifier backend, QualityMatch.Match match) {
+    }
 
     /**
      * @param plan the model's metadata (feature set, label, threshold, level scale, target, depths,
@@ -186,9 +188,7 @@ public final class InRenderLearning implements Learner {
         boolean lost = m.reference().squaredError() > 0
             && (!m.reached() || m.cost().samples() >= EARLY_LOSS * m.reference().samples());
         if (lost) {
-            early = trained;
-            earlyBackend = queried;
-            earlyMatch = m;
+            early = new Early(trained, queried, m);
         }
         return lost;
     }
@@ -200,12 +200,12 @@ public final class InRenderLearning implements Learner {
         }
         if (early != null) {
             // The first patches' model could not reach the rule: the rule renders, nothing is trained again.
-            training = early;
-            backend = earlyBackend;
-            model = withCutoff(early.model(), earlyMatch.cutoff());
-            quality = earlyMatch;
+            training = early.training();
+            backend = early.backend();
+            model = withCutoff(early.training().model(), early.match().cutoff());
+            quality = early.match();
             matchedBuckets = match.buckets();
-            cutoff = earlyMatch.cutoff();
+            cutoff = early.match().cutoff();
             ruleFallback = true;
             return Policies.factory("contrast", plan.rule());
         }

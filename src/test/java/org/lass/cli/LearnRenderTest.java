@@ -283,11 +283,7 @@ class LearnRenderTest {
      */
     @Test
     void aModelThatPlainlyLosesOnTheFirstPatchesStopsTheLearningThere() throws IOException {
-        String[] size = {"-resolution", "128", "72", "-aa", "0", "2", "-threads", "2", "-v", "0", "--learn",
-            "--learn-share", "0.2"};
-        CliRun flat = MainTest.run(LassRenderTest.concat(new String[] {"render",
-            MainTest.PROJECT.resolve("scenes/flat_room.sc").toString(), "-o", folder.resolve("flat.png").toString()},
-            size));
+        CliRun flat = learnAt128x72("flat_room");
         assertEquals(0, flat.code(), flat.err());
         RenderResult.Learning lost = flat.session().learning();
         assertEquals(RenderResult.Outcome.RULE_BY_MATCH, lost.outcome(), flat.out());
@@ -297,13 +293,18 @@ class LearnRenderTest {
         assertEquals(Math.round(lost.budget().patches() / 3.0), lost.patches().count(), flat.out());
         assertNotNull(lost.training(), flat.out());
         assertTrue(flat.out().contains("the other patches are not traced"), flat.out());
-        CliRun gumbo = MainTest.run(LassRenderTest.concat(new String[] {"render",
-            MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString(), "-o", folder.resolve("gumbo.png").toString()},
-            size));
+        CliRun gumbo = learnAt128x72("gumbo_teapot");
         assertEquals(0, gumbo.code(), gumbo.err());
         RenderResult.Learning won = gumbo.session().learning();
         assertEquals(RenderResult.Outcome.LEARNED, won.outcome(), gumbo.out());
         assertTrue(!won.match().early(), gumbo.out());
         assertEquals(won.budget().patches(), won.patches().count(), gumbo.out());
+    }
+
+    /** {@code render scenes/NAME.sc --learn} at 128x72 with a fifth of the pixels in patches, into the test's folder. */
+    private CliRun learnAt128x72(String name) {
+        return MainTest.run("render", MainTest.PROJECT.resolve("scenes/" + name + ".sc").toString(), "-o",
+            folder.resolve(name + ".png").toString(), "-resolution", "128", "72", "-aa", "0", "2", "-threads", "2",
+            "-v", "0", "--learn", "--learn-share", "0.2");
     }
 }
