@@ -61,16 +61,23 @@ for entry in "${scenes[@]}"; do
   ct=$(median < "$work/c.txt"); lt=$(median < "$work/l.txt")
   cs=$(fig "$c" '.samples.primarySamplesPerPixel * 1000 | round / 1000')
   ls=$(fig "$l" '.samples.primarySamplesPerPixel * 1000 | round / 1000')
-  cp=$(fig "$c" '.reference.error.psnr * 100 | round / 100'); lp=$(fig "$l" '.reference.error.psnr * 100 | round / 100')
+  # An exact render (no error against the reference) has no finite PSNR: JSON null, shown as inf.
+  cp=$(fig "$c" '.reference.error.psnr // "inf" | if . == "inf" then . else . * 100 | round / 100 end')
+  lp=$(fig "$l" '.reference.error.psnr // "inf" | if . == "inf" then . else . * 100 | round / 100 end')
+  if [ "$cp" = inf ] || [ "$lp" = inf ]; then
+    [ "$cp" = "$lp" ] && pd="+0.00 dB (both exact)" || pd="$lp against $cp dB"
+  else
+    pd=$(printf "%+.2f dB" "$(echo "$lp - $cp" | bc -l)")
+  fi
   fd=$(fig "$l" '.lass.learning.patches.seconds // 0 | "\(. * 100 | round / 100) s"')
   tm=$(fig "$l" '.lass.learning.cost.learnSeconds // 0 | "\(. * 100 | round / 100) s"')
   bk=$(fig "$l" '.lass.learning.buckets.seconds // 0 | "\(. * 100 | round / 100) s"')
   probe=$(fig "$l" '.lass.learning | if .outcome == "RULE_BY_PROBE" then "learning would not pay: the rule at once"
     else "\(.patches.count) patches" end')
   match=$(fig "$l" 'if .lass.learning.outcome == "LEARNED" then "model renders" else "rule renders" end')
-  printf "| %s | %sx%s | %.2f s, %s, %s dB | %.2f s, %s, %s dB | %.3fx | %.3fx | %+.2f dB | %s / %s / %s | %s; %s |\n" \
+  printf "| %s | %sx%s | %.2f s, %s, %s dB | %.2f s, %s, %s dB | %.3fx | %.3fx | %s | %s / %s / %s | %s; %s |\n" \
     "$name" "$w" "$h" "$ct" "$cs" "$cp" "$lt" "$ls" "$lp" "$(echo "$lt / $ct" | bc -l)" "$(echo "$ls / $cs" | bc -l)" \
-    "$(echo "$lp - $cp" | bc -l)" "$fd" "$tm" "$bk" "$probe" "$match"
+    "$pd" "$fd" "$tm" "$bk" "$probe" "$match"
 done
 
 echo

@@ -63,6 +63,11 @@ final class LearnPreview {
                 }
 
                 @Override
+                public int aimPatches(SamplerSettings settings, org.lass.sampling.LearnBudget.Estimate budget) {
+                    return learner.aimPatches(settings, budget);
+                }
+
+                @Override
                 public WaveControl waves() {
                     WaveControl control = learner.waves();
                     watcher.waves = control != null;
@@ -70,7 +75,7 @@ final class LearnPreview {
                         : "phase 2: the buckets with the learned model");
                     return control;
                 }
-            }));
+            }, plan.aimedCap()));
         model.setPhase("phase 1: full-depth patches 0/" + plan.patches());
         return watcher;
     }

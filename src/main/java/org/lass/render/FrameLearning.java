@@ -5,6 +5,7 @@ import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
+import org.lass.sampling.LearnBudget;
 import org.lass.sampling.LearnPatches;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.Learner;
@@ -102,14 +103,19 @@ final class FrameLearning {
      * renders ({@link QualityProbes}).
      */
     RenderSession session(String policyName, SamplerSettings grid) {
-        RenderSession s = new RenderSession(policyName, x -> new FullPolicy()).learnFirst(plan());
+        RenderSession s = new RenderSession(policyName, x -> new FullPolicy()).learnFirst(plan(grid));
         return v.quality == null ? s : s.probing(QualityProbes.forImage(grid));
     }
 
-    /** The two phases over {@link #learning}: between them it learns (or matches), and this takes its results. */
-    private LearnPlan plan() {
-        return new LearnPlan(patches, rule, !matchOnly, matchOnly ? 1 : framesServed,
-            v.givenShare == null && v.quality == null, learning.observer(), new Learner() {
+    /**
+     * The two phases over {@link #learning}: between them it learns (or matches), and this takes its
+     * results. A learning whose probe sets the patches may grow them for its match's aim.
+     */
+    private LearnPlan plan(SamplerSettings grid) {
+        boolean budgeted = v.givenShare == null && v.quality == null;
+        int aimedCap = budgeted && !matchOnly ? LearnPatches.aimedCap(grid, patches) : patches;
+        return new LearnPlan(patches, rule, !matchOnly, matchOnly ? 1 : framesServed, budgeted, learning.observer(),
+            new Learner() {
                 @Override
                 public PolicyFactory learn(SamplerSettings grid) throws Exception {
                     PolicyFactory adaptive = learning.learn(grid);
@@ -129,10 +135,15 @@ final class FrameLearning {
                 }
 
                 @Override
+                public int aimPatches(SamplerSettings grid, LearnBudget.Estimate budget) {
+                    return learning.aimPatches(grid, budget);
+                }
+
+                @Override
                 public WaveControl waves() {
                     return learning.waves();
                 }
-            });
+            }, aimedCap);
     }
 
     /** The learning itself (its timings, match figures, waves and quality choice). */

@@ -79,7 +79,7 @@ final class FrameResult {
         RenderResult.Budget probe = budget == null ? null : new RenderResult.Budget(budget.probed(),
             budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),
             budget.oracleSamples() / (double) Math.max(1, budget.fullSamples()), budget.possibleSaving() / pixels,
-            budget.costPerPatch(), budget.fixedCost(), budget.patches(), budget.given());
+            budget.costPerPatch(), budget.fixedCost(), budget.patches(), budget.given(), budget.bought());
         RenderResult.Patches patches = full == null ? null : new RenderResult.Patches(full.buckets(), LearnPatches.SIDE,
             full.pixels() / pixels, full.seconds(), full.samplesPerPixel(s));
         RenderResult.Training training = null;

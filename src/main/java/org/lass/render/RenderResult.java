@@ -180,12 +180,18 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param fixedCost training and the match, in samples
      * @param patches patches to trace in all (0: the buckets render with the rule)
      * @param given whether the count was given ({@code --learn-share})
+     * @param bought the patches the allowance bought ({@code patches} unless the match's aim grew them)
      */
     public record Budget(int probed, double ruleShare, double oracleShare, double possibleSavingPerPixel,
-                         double costPerPatch, long fixedCost, int patches, boolean given) {
+                         double costPerPatch, long fixedCost, int patches, boolean given, int bought) {
         /** Whether the probe sent the buckets to the rule. */
         public boolean fallsBack() {
             return patches == 0;
+        }
+
+        /** Whether the match's aim grew the patches past the {@code bought} the allowance bought. */
+        public boolean grown() {
+            return patches > bought;
         }
     }
 

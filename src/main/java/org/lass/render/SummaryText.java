@@ -116,7 +116,8 @@ public final class SummaryText {
                 budget.given() ? budget.patches() + " patches (" + (l.quality() != null ? "--quality" : "--learn-share")
                     + ")" : budget.fallsBack()
                     ? "learning would cost more than " + trimmed(LearnBudget.SHARE_OF_SAVING) + " of that, so the buckets render with"
-                    + " the rule" : budget.patches() + " patches"));
+                    + " the rule" : budget.grown() ? budget.bought() + " patches, grown to " + budget.patches()
+                    + " for the match's aim" : budget.patches() + " patches"));
         }
         RenderResult.Patches patches = l.patches();
         if (patches != null) {

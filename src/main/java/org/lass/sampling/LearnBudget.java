@@ -54,9 +54,12 @@ public final class LearnBudget {
      * @param fixedCost the training and match as samples
      * @param patches patches to trace in all (the probe included); 0 to fall back to the rule
      * @param given whether the count was given (a share the user chose) rather than decided here
+     * @param imageRuleSamples the rule's samples over one frame of the image, estimated
+     * @param bought the patches the allowance bought ({@code patches} unless the match's aim grew them)
      */
     public record Estimate(int probed, long ruleSamples, long oracleSamples, long fullSamples, double possibleSaving,
-                           double costPerPatch, long fixedCost, int patches, boolean given) {
+                           double costPerPatch, long fixedCost, int patches, boolean given, double imageRuleSamples,
+                           int bought) {
         public boolean fallsBack() {
             return patches == 0;
         }
@@ -64,7 +67,18 @@ public final class LearnBudget {
         /** The same figures with a count of patches given instead of decided. */
         public Estimate given(int count) {
             return new Estimate(probed, ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost,
-                count, true);
+                count, true, imageRuleSamples, count);
+        }
+
+        /** The same figures with the patches grown to {@code count} for the match's aim ({@link Learner#aimPatches}). */
+        public Estimate grownTo(int count) {
+            return new Estimate(probed, ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost,
+                count, given, imageRuleSamples, bought);
+        }
+
+        /** Whether the match's aim grew the patches past what the allowance bought. */
+        public boolean grown() {
+            return patches > bought;
         }
 
         /** Whether even four times this saving would not pay for the training and the match. */
@@ -155,7 +169,8 @@ public final class LearnBudget {
             double affordable = costPerPatch > 0 ? left / costPerPatch : maxPatches;
             patches = affordable < MIN_PATCHES ? 0 : (int) Math.min(maxPatches, Math.floor(affordable));
         }
+        double imageRuleSamples = windowArea == 0 ? 0 : ruleSamples * imageArea / windowArea;
         return new Estimate(probe.size(), ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch,
-            fixedCost, patches, false);
+            fixedCost, patches, false, imageRuleSamples, patches);
     }
 }

@@ -49,6 +49,45 @@ public final class LearnPatches {
     private LearnPatches() {
     }
 
+    /**
+     * Most patches a learning may grow to for the match's aim ({@link Learner#aimPatches}): the held-out
+     * patches' grids stay in memory until the match, about 200 kB each at aa 0 2.
+     */
+    public static final int MAX_AIMED_PATCHES = 512;
+    /** Most bytes of patch grids a learning that grows its patches keeps (the held-out ones, each a grid of 60-byte points). */
+    static final long AIMED_PATCH_BYTES = 128L << 20;
+
+    /**
+     * The most patches a learning on this grid may grow to for its match's aim: {@link
+     * #MAX_AIMED_PATCHES}, fewer when their grids would pass {@link #AIMED_PATCH_BYTES} (finer
+     * grids), never fewer than {@code patches}.
+     */
+    public static int aimedCap(SamplerSettings s, int patches) {
+        long side = gridSide(s);
+        long bytes = side * side * 60;
+        return (int) Math.max(patches, Math.min(MAX_AIMED_PATCHES, AIMED_PATCH_BYTES / Math.max(1, bytes)));
+    }
+
+    /**
+     * The patches of a learning that may grow from {@code patches} to {@code cap}: the spread order
+     * of {@code patches} of them first (the same as without growth), then the spread order of the
+     * lattice of {@code cap}, less those already taken.
+     */
+    public static List<Patch> grownOrder(SamplerSettings s, int patches, int cap) {
+        List<Patch> first = spreadOrder(choose(s, patches));
+        if (cap <= first.size()) {
+            return first;
+        }
+        java.util.Set<Patch> taken = new java.util.HashSet<>(first);
+        List<Patch> all = new ArrayList<>(first);
+        for (Patch p : spreadOrder(choose(s, cap))) {
+            if (taken.add(p)) {
+                all.add(p);
+            }
+        }
+        return all;
+    }
+
     /** The default number of patches for an image: {@link #DEFAULT_SHARE} of its pixels, within the bounds (about). */
     public static int defaultCount(int width, int height) {
         return (int) Math.max(MIN_PATCHES, Math.min(MAX_PATCHES, count(width, height, DEFAULT_SHARE)));
@@ -142,7 +181,7 @@ public final class LearnPatches {
         int fb = s.filterBorder;
         int m = 2 * s.maxStep;
         int window = roundUp(SIDE * sps + 2 * fb, s.maxStep);
-        int gw = window + 1 + 2 * m;
+        int gw = gridSide(s);
         int px0 = bx0 + ox;
         int py0 = by0 + oy;
         BucketGeometry geometry = new BucketGeometry(px0, py0, SIDE, SIDE, gw, gw, fb + m, s, m, m, m + window,
@@ -159,7 +198,7 @@ public final class LearnPatches {
         int fb = s.filterBorder;
         int m = 2 * s.maxStep;
         int bucketGrid = roundUp(bucketPixels * sps + 2 * fb, s.maxStep) + 1;
-        int patchGrid = roundUp(SIDE * sps + 2 * fb, s.maxStep) + 1 + 2 * m;
+        int patchGrid = gridSide(s);
         int align = Math.max(1, s.maxStep / sps);
         List<Integer> valid = new ArrayList<>();
         for (int o = cellStart; o + SIDE <= Math.min(cellStart + cell, bucketPixels); o++) {
@@ -169,6 +208,11 @@ public final class LearnPatches {
             }
         }
         return valid.isEmpty() ? -1 : valid.get(Math.floorMod(hash, valid.size()));
+    }
+
+    /** A patch grid's side in points: the window (the patch and its filter footprint) and two coarse steps around it. */
+    private static int gridSide(SamplerSettings s) {
+        return roundUp(SIDE * s.subpixelsPerPixel + 2 * s.filterBorder, s.maxStep) + 1 + 4 * s.maxStep;
     }
 
     private static int roundUp(int v, int step) {

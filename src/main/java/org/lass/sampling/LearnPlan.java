@@ -19,15 +19,27 @@ package org.lass.sampling;
  *     the user gave)
  * @param observer sees the patches only, with sequence numbers 0, 1, ... in patch order
  * @param learner makes the buckets' policy
+ * @param aimedCap the most patches the match's aim may grow them to ({@link Learner#aimPatches}):
+ *     {@code patches} for none
  */
 public record LearnPlan(int patches, org.lass.features.LabelRule rule, boolean trains, int frames, boolean budgeted,
-                        BucketObserver observer, Learner learner) {
+                        BucketObserver observer, Learner learner, int aimedCap) {
     public LearnPlan {
         if (patches < 1) {
             throw new IllegalArgumentException("a learning plan needs at least one patch, got " + patches);
         }
+        if (aimedCap < patches) {
+            throw new IllegalArgumentException("the aim's cap of " + aimedCap + " patches is below the " + patches
+                + " planned");
+        }
         if (rule == null || observer == null || learner == null) {
             throw new IllegalArgumentException("a learning plan needs an observer and a learner");
         }
+    }
+
+    /** A plan whose patches do not grow for the match's aim. */
+    public LearnPlan(int patches, org.lass.features.LabelRule rule, boolean trains, int frames, boolean budgeted,
+                     BucketObserver observer, Learner learner) {
+        this(patches, rule, trains, frames, budgeted, observer, learner, patches);
     }
 }

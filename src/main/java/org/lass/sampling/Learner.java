@@ -23,6 +23,19 @@ public interface Learner {
         return false;
     }
 
+    /**
+     * Called after {@link #cannotWin} said no: how many patches in all would make the cheapest render,
+     * weighing what the match's bound costs on the held-out patches so far (it narrows as one over
+     * the root of their number) against what each further patch costs beyond the rule; 0 when it
+     * has no figure. The render traces more only when this is above the budget's count, up to the
+     * plan's cap. Like {@link #cannotWin} it must depend on the patches alone.
+     *
+     * @param budget the probe's estimate (a patch's cost beyond the rule, the rule's samples over the image)
+     */
+    default int aimPatches(SamplerSettings settings, LearnBudget.Estimate budget) {
+        return 0;
+    }
+
     /** The control that sets the buckets' policy wave by wave after {@link #learn}, or null (one policy for all). */
     default WaveControl waves() {
         return null;

@@ -9,7 +9,8 @@ import org.sunflow.system.UI.Module;
 /**
  * The phases of a {@link LearnPlan}: the probe's patches at full depth on the render threads
  * (sequence = position in {@link LearnPatches#spreadOrder}), the budget's decision, the rest of
- * the patches it buys, the learner on this thread (unless the budget sends the render to the
+ * the patches it buys (more when, after a share of them, the match's aim asks: {@link
+ * Learner#aimPatches}), the learner on this thread (unless the budget sends the render to the
  * rule), then every bucket in bucket order, taking the patches' samples instead of tracing them
  * again; or, for a render to a quality, the buckets in the {@link WavePhase}'s waves.
  */
@@ -28,29 +29,34 @@ final class LearningPhase {
     static Throwable render(LearnPlan plan, BucketPhases phases) {
         SamplerSettings s = phases.settings();
         RenderSession session = phases.session();
+        // The planned patches in spread order, then those the match's aim may grow them to.
         List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
+        int planned = patches.size();
+        if (plan.aimedCap() > plan.patches()) {
+            patches = LearnPatches.grownOrder(s, plan.patches(), plan.aimedCap());
+        }
         PatchSamples traced = new PatchSamples();
         // The probe in two steps: its first patches alone stop a learning that plainly cannot pay.
-        int early = Math.min(LearnBudget.EARLY_PROBE, patches.size());
-        int probe = Math.min(LearnBudget.PROBE, patches.size());
+        int early = Math.min(LearnBudget.EARLY_PROBE, planned);
+        int probe = Math.min(LearnBudget.PROBE, planned);
         List<SampleGrid> probeGrids = new ArrayList<>();
         BucketPhases.PhaseResult full = phases.tracePatches(patches, 0, early, plan.observer(), traced, probeGrids);
         LearnBudget.Estimate budget = null;
         long checkNanos = 0;
         if (full.failure() == null && !phases.stopped()) {
             budget = LearnBudget.decide(geometries(patches, early), probeGrids, plan.rule(), plan.trains(),
-                plan.frames(), s, patches.size());
+                plan.frames(), s, planned);
             if (!plan.budgeted() || !budget.plainlyUnpaid()) {
                 BucketPhases.PhaseResult more = phases.tracePatches(patches, early, probe, plan.observer(), traced,
                     probeGrids);
                 full = new BucketPhases.PhaseResult(full.stats().plus(more.stats()), more.failure());
                 if (more.failure() == null) {
                     budget = LearnBudget.decide(geometries(patches, probe), probeGrids, plan.rule(), plan.trains(),
-                        plan.frames(), s, patches.size());
+                        plan.frames(), s, planned);
                 }
             }
             if (!plan.budgeted()) {
-                budget = budget.given(patches.size());
+                budget = budget.given(planned);
             }
             session.budget(budget);
             if (full.failure() == null && !budget.fallsBack() && budget.patches() > probe) {
@@ -63,6 +69,12 @@ final class LearningPhase {
                     long c0 = System.nanoTime();
                     try {
                         lost = plan.learner().cannotWin(s);
+                        int aimed = lost ? 0 : Math.min(Math.min(plan.aimedCap(), patches.size()),
+                            plan.learner().aimPatches(s, budget));
+                        if (aimed > budget.patches()) {
+                            budget = budget.grownTo(aimed);
+                            session.budget(budget);
+                        }
                         checkNanos = System.nanoTime() - c0;
                     } catch (Exception | LinkageError e) {
                         session.learned(full.stats(), 0, null);

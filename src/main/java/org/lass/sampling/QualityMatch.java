@@ -146,19 +146,32 @@ public final class QualityMatch implements BucketObserver {
      */
     public Match match(PolicyFactory reference, LearnedModel model, double slack, double confidence,
                        SamplerSettings settings) {
+        return matches(reference, model, slack, new double[] {confidence}, settings)[0];
+    }
+
+    /** {@link #match} at each of {@code confidences}, the model's outputs and the reference replayed once. */
+    public Match[] matches(PolicyFactory reference, LearnedModel model, double slack, double[] confidences,
+                           SamplerSettings settings) {
         if (!(slack >= 1) || Double.isInfinite(slack)) {
             throw new IllegalArgumentException("the error slack must be a finite number >= 1, got " + slack);
         }
-        if (!(confidence >= 0.5 && confidence < 1)) {
-            throw new IllegalArgumentException("the match confidence must be in [0.5, 1), got " + confidence);
+        for (double confidence : confidences) {
+            if (!(confidence >= 0.5 && confidence < 1)) {
+                throw new IllegalArgumentException("the match confidence must be in [0.5, 1), got " + confidence);
+            }
         }
         ModelReplay replay = replay(model, settings);
         Cost reached = cost(reference, settings);
-        java.util.function.Predicate<Cost> within = c -> confidence == 0.5
-            ? c.squaredError() <= reached.squaredError() * slack
-            : ratioQuantile(c.bucketErrors(), reached.bucketErrors(), confidence) <= slack;
-        Search found = search(replay.family(), within, settings);
-        return new Match(model.cutoffAt(found.at()), found.cost(), reached, found.reached(), found.evaluated());
+        Match[] found = new Match[confidences.length];
+        for (int k = 0; k < confidences.length; k++) {
+            double confidence = confidences[k];
+            java.util.function.Predicate<Cost> within = c -> confidence == 0.5
+                ? c.squaredError() <= reached.squaredError() * slack
+                : ratioQuantile(c.bucketErrors(), reached.bucketErrors(), confidence) <= slack;
+            Search at = search(replay.family(), within, settings);
+            found[k] = new Match(model.cutoffAt(at.at()), at.cost(), reached, at.reached(), at.evaluated());
+        }
+        return found;
     }
 
     /**

@@ -7,6 +7,7 @@ import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.BucketObserver;
+import org.lass.sampling.LearnBudget;
 import org.lass.sampling.LearnedModel;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Learner;
@@ -83,6 +84,16 @@ public final class InRenderLearning implements Learner {
 
     /** A model of the first patches that lost plainly: its training, the back end it was matched with, the match. */
     private record Early(Trainer.FixedTraining training, RefineClassifier backend, QualityMatch.Match match) {
+    }
+
+    /**
+     * What the match's bound cost the model of the first patches: the samples of its cutoff at
+     * {@link RenderDefaults#MATCH_CONFIDENCE} beyond those of its point estimate's, as a share of
+     * the rule's on the held-out patches so far, and their number; null before the early check.
+     */
+    private volatile AimCost aimCost;
+
+    private record AimCost(double share, int heldOut) {
     }
 
     /**
@@ -182,15 +193,50 @@ public final class InRenderLearning implements Learner {
         ModelFile file = trained.model();
         // Weka's own tree, not compiled: the match queries each held-out node once, a few thousand of them.
         RefineClassifier queried = file.backend(false);
-        QualityMatch.Match m = match.match(Policies.factory("contrast", plan.rule()), new LearnedModel(file.schema(),
-            queried, file.labels().levelScale(), spread, info.labels().threshold()), slack, EARLY_CONFIDENCE, settings);
+        QualityMatch.Match[] both = match.matches(Policies.factory("contrast", plan.rule()), new LearnedModel(
+            file.schema(), queried, file.labels().levelScale(), spread, info.labels().threshold()), slack,
+            new double[] {EARLY_CONFIDENCE, RenderDefaults.MATCH_CONFIDENCE}, settings);
+        QualityMatch.Match m = both[0];
         matchNanos = System.nanoTime() - matchStart;
         boolean lost = m.reference().squaredError() > 0
             && (!m.reached() || m.cost().samples() >= EARLY_LOSS * m.reference().samples());
         if (lost) {
             early = new Early(trained, queried, m);
+        } else if (m.reference().squaredError() > 0 && m.reached()) {
+            aimCost = new AimCost(Math.max(0, both[1].cost().samples() - m.cost().samples())
+                / (double) Math.max(1, m.reference().samples()), match.buckets());
         }
         return lost;
+    }
+
+    /**
+     * The patches in all at which the match's bound and the patches cost least together, from what
+     * the bound cost at the early check ({@link #aimPatches(double, int, double, double)}); 0 before
+     * that check, or when it had no figure (the rule made no error on the held-out patches).
+     */
+    @Override
+    public int aimPatches(SamplerSettings settings, LearnBudget.Estimate budget) {
+        AimCost a = aimCost;
+        return a == null ? 0 : aimPatches(a.share(), a.heldOut(), budget.costPerPatch(), budget.imageRuleSamples());
+    }
+
+    /**
+     * The patches in all that make the learning's two costs least: the match's bound, {@code share}
+     * of the rule's samples at {@code heldOut} held-out patches, narrows as one over the root of
+     * their number (a bootstrap's spread), so n held out cost share * sqrt(heldOut / n) of the
+     * render; each held-out patch and its training twin cost 2 * costPerPatch samples beyond the
+     * rule, of the rule's imageRuleSamples. The sum is least at n = (A / 2c)^(2/3), with A = share *
+     * sqrt(heldOut) and c = 2 * costPerPatch / imageRuleSamples; 2n patches in all, or 0 without
+     * the figures.
+     */
+    static int aimPatches(double share, int heldOut, double costPerPatch, double imageRuleSamples) {
+        if (!(share > 0) || heldOut < 1 || !(costPerPatch > 0) || !(imageRuleSamples > 0)) {
+            return 0;
+        }
+        double a = share * Math.sqrt(heldOut);
+        double c = 2 * costPerPatch / imageRuleSamples;
+        double n = Math.pow(a / (2 * c), 2.0 / 3);
+        return (int) Math.min(1 << 20, 2 * Math.ceil(n));
     }
 
     private PolicyFactory choose(SamplerSettings settings) throws Exception {

@@ -243,6 +243,81 @@ class LearnPatchesTest {
     }
 
     /**
+     * A learner whose match's aim asks for more patches after the early check: the render traces
+     * that many (the planned ones first, in their own order, then the grown lattice's), no more than
+     * the plan's cap, and the image is full depth in every one of them and the rule's elsewhere.
+     */
+    @ParameterizedTest(name = "asks for {0}")
+    @CsvSource({"44, 44", "200, 60"})
+    void aLearnerThatAsksForMorePatchesGetsThemUpToTheCap(int asked, int traced) {
+        int w = 192;
+        int h = 96;
+        int planned = 32;
+        int cap = 60;
+        LoadedScene scene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
+        int[] full = bytes(render(scene, new RenderSession("full", s -> new FullPolicy()), w, h));
+        int[] contrast = bytes(render(scene, new RenderSession("contrast", s -> new ContrastPolicy()), w, h));
+        Map<Integer, Seen> seen = new ConcurrentHashMap<>();
+        SamplerSettings[] grid = new SamplerSettings[1];
+        LearnPlan plan = new LearnPlan(planned, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
+            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
+            seen.put(sequence, new Seen(geometry, g)), new Learner() {
+                @Override
+                public PolicyFactory learn(SamplerSettings s) {
+                    return ss -> new ContrastPolicy();
+                }
+
+                @Override
+                public int aimPatches(SamplerSettings s, LearnBudget.Estimate budget) {
+                    grid[0] = s;
+                    return asked;
+                }
+            }, cap);
+        RenderSession session = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
+        int[] learned = bytes(render(scene, session, w, h));
+        List<LearnPatches.Patch> all = LearnPatches.grownOrder(grid[0], planned, cap);
+        assertTrue(all.size() >= cap, all.size() + " patches to grow into");
+        assertEquals(traced, seen.size(), "the patches traced");
+        assertEquals(traced, session.budget().patches());
+        assertEquals(planned, session.budget().bought(), "what the allowance bought");
+        for (int k = 0; k < traced; k++) {
+            assertEquals(all.get(k).geometry(), seen.get(k).geometry(), "patch " + k + " in the grown order");
+        }
+        int away = assertFullInPatchesRuleAway(full, contrast, learned, all.subList(0, traced), w, h);
+        assertTrue(away > w * h / 4, away + " pixels away from the patches");
+    }
+
+    @Test
+    void grownPatchesKeepThePlannedOnesFirstAndRepeatNone() {
+        SamplerSettings s = settings(800, 450, 0, 2, "gaussian", 32);
+        List<LearnPatches.Patch> planned = LearnPatches.spreadOrder(LearnPatches.choose(s, 96));
+        List<LearnPatches.Patch> grown = LearnPatches.grownOrder(s, 96, 300);
+        assertEquals(planned, grown.subList(0, planned.size()), "the planned patches, in their order, first");
+        assertEquals(grown.size(), new HashSet<>(grown).size(), "no patch twice");
+        // The grown lattice's share, less what it shares with the planned one: near the cap, never above it by much.
+        assertTrue(grown.size() >= 300 * 0.85 && grown.size() <= 96 + 300 * 1.15, grown.size() + " patches");
+        assertEquals(planned, LearnPatches.grownOrder(s, 96, 96), "no growth at the planned count");
+    }
+
+    @Test
+    void theAimedCapKeepsThePatchGridsWithinTheirMemory() {
+        for (int aaMax = 2; aaMax <= 4; aaMax++) {
+            SamplerSettings s = settings(1920, 1080, 0, aaMax, "gaussian", 32);
+            BucketGeometry g = LearnPatches.choose(s, 1).get(0).geometry();
+            long bytes = (long) g.gridWidth() * g.gridHeight() * 60;
+            int cap = LearnPatches.aimedCap(s, 96);
+            assertTrue(cap <= LearnPatches.MAX_AIMED_PATCHES && cap >= 96, cap + " at aa 0 " + aaMax);
+            // Within the memory, or at the planned count; and as many as the memory holds, up to the most.
+            assertTrue(cap == 96 || cap * bytes <= LearnPatches.AIMED_PATCH_BYTES, cap + " grids of " + bytes + " bytes");
+            assertTrue(cap == LearnPatches.MAX_AIMED_PATCHES || (cap + 1) * bytes > LearnPatches.AIMED_PATCH_BYTES
+                || cap == 96, cap + " grids of " + bytes + " bytes at aa 0 " + aaMax);
+        }
+        assertEquals(LearnPatches.MAX_AIMED_PATCHES, LearnPatches.aimedCap(settings(1920, 1080, 0, 2, "gaussian", 32), 96));
+        assertEquals(600, LearnPatches.aimedCap(settings(1920, 1080, 0, 4, "gaussian", 32), 600),
+            "never below the planned count");
+    }
+
+    /**
      * The patches' pixels of {@code learned} are full depth's; pixels beyond the gaussian's footprint
      * of every patch's full-depth points (more than 3 away) are the rule's. Returns how many of those.
      */
