@@ -61,7 +61,8 @@ public final class LassFlags {
         description = "With --learn (or --adaptive --match): share of the image's pixels traced at full depth first, in "
             + "8x8-pixel patches spread over the image, in (0, 1): half train, half set the cutoff. Default: up to 0.03 "
             + "(32 to 96 patches), as many as a probe of 8 finds the learning pays for against Sunflow's rule, or none "
-            + "(the rule renders every bucket).")
+            + "(the rule renders every bucket); with --learn, more (up to 512) where the match's bound would cost more "
+            + "than the patches that narrow it, as on large images.")
     Double learnShare;
 
     @Option(names = "--match", description = "With --adaptive: set the model's cutoff in this render, as --learn does "
