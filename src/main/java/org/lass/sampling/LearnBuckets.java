@@ -52,14 +52,13 @@ public final class LearnBuckets {
         int best = 1;
         long bestLength = -1;
         for (int s = 1; s < period; s++) {
-            long shortest = Long.MAX_VALUE;
-            for (int dy = 0; dy <= period; dy++) {
-                for (int dx = -period; dx <= period; dx++) {
-                    if ((dx == 0 && dy == 0) || Math.floorMod(dx + (long) s * dy, period) != 0) {
-                        continue;
-                    }
-                    shortest = Math.min(shortest, (long) dx * dx + (long) dy * dy);
-                }
+            // Row dy's shortest vector has dx the residue of -s*dy nearest 0; row 0's is (N, 0). Rows
+            // with dy^2 at or past the shortest so far cannot beat it: O(N^1.5) in all, not O(N^3).
+            long shortest = (long) period * period;
+            for (long dy = 1; dy * dy < shortest; dy++) {
+                long m = Math.floorMod(-s * dy, (long) period);
+                long dx = Math.min(m, period - m);
+                shortest = Math.min(shortest, dx * dx + dy * dy);
             }
             if (shortest > bestLength) {
                 bestLength = shortest;

@@ -50,11 +50,12 @@ public final class LearnPatches {
     }
 
     /**
-     * Most patches a learning may grow to for the match's aim ({@link Learner#aimPatches}): the held-out
-     * patches' grids stay in memory until the match, about 200 kB each at aa 0 2.
+     * Most patches a learning may grow to for the match's aim ({@link Learner#aimPatches}): every
+     * patch's samples stay in memory until its bucket renders, and the held-out ones' grids until
+     * the match, about 200 kB a grid at aa 0 2.
      */
     public static final int MAX_AIMED_PATCHES = 512;
-    /** Most bytes of patch grids a learning that grows its patches keeps (the held-out ones, each a grid of 60-byte points). */
+    /** Most bytes of patch grids (one per patch, 60 bytes a point as {@code SampleGrid} holds it) grown patches may take. */
     static final long AIMED_PATCH_BYTES = 128L << 20;
 
     /**

@@ -303,7 +303,9 @@ class LearnPatchesTest {
     void theAimedCapKeepsThePatchGridsWithinTheirMemory() {
         for (int aaMax = 2; aaMax <= 4; aaMax++) {
             SamplerSettings s = settings(1920, 1080, 0, aaMax, "gaussian", 32);
-            BucketGeometry g = LearnPatches.choose(s, 1).get(0).geometry();
+            // A patch's grid does not depend on the image's size: one of a small image's (all its cells, no lattice).
+            BucketGeometry g = LearnPatches.choose(settings(64, 64, 0, aaMax, "gaussian", 32), Integer.MAX_VALUE).get(0)
+                .geometry();
             long bytes = (long) g.gridWidth() * g.gridHeight() * 60;
             int cap = LearnPatches.aimedCap(s, 96);
             assertTrue(cap <= LearnPatches.MAX_AIMED_PATCHES && cap >= 96, cap + " at aa 0 " + aaMax);
