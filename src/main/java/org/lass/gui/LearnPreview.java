@@ -21,7 +21,8 @@ import org.lass.sampling.WaveControl;
  */
 final class LearnPreview {
     private final PreviewModel model;
-    private final int patches;
+    /** The patches the learning will trace: the plan's, or more once the match's aim asks for them. */
+    private volatile int patches;
     private final AtomicInteger patchesSeen = new AtomicInteger();
     private volatile PolicyFactory learnedFactory;
     private volatile boolean waves;
@@ -64,7 +65,9 @@ final class LearnPreview {
 
                 @Override
                 public int aimPatches(SamplerSettings settings, org.lass.sampling.LearnBudget.Estimate budget) {
-                    return learner.aimPatches(settings, budget);
+                    int asked = learner.aimPatches(settings, budget);
+                    watcher.patches = Math.max(watcher.patches, Math.min(asked, plan.aimedCap()));
+                    return asked;
                 }
 
                 @Override
