@@ -108,6 +108,16 @@ class LearnPatchesTest {
     private record Seen(BucketGeometry geometry, SampleGrid grid) {
     }
 
+    /**
+     * A plan of {@code patches} given (growing up to {@code cap}) whose observer keeps each patch in
+     * {@code seen}; the label rule is the default --learn's (the learners here ignore it).
+     */
+    private static LearnPlan recording(int patches, int cap, Map<Integer, Seen> seen, Learner learner) {
+        return new LearnPlan(patches, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
+            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
+            seen.put(sequence, new Seen(geometry, g)), learner, cap);
+    }
+
     private static CapturingDisplay render(LoadedScene scene, RenderSession session) {
         return render(scene, session, W, H);
     }
@@ -139,9 +149,7 @@ class LearnPatchesTest {
         int[] contrast = bytes(render(scene, rule));
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
-        LearnPlan plan = new LearnPlan(20, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
-            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
-            seen.put(sequence, new Seen(geometry, g)), s -> {
+        LearnPlan plan = recording(20, 20, seen, s -> {
             grid[0] = s;
             return ss -> new ContrastPolicy();
         });
@@ -217,9 +225,7 @@ class LearnPatchesTest {
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
         int[] asked = new int[1];
-        LearnPlan plan = new LearnPlan(48, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
-            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
-            seen.put(sequence, new Seen(geometry, g)), new Learner() {
+        LearnPlan plan = recording(48, 48, seen, new Learner() {
                 @Override
                 public PolicyFactory learn(SamplerSettings s) {
                     return ss -> new ContrastPolicy();
@@ -259,9 +265,7 @@ class LearnPatchesTest {
         int[] contrast = bytes(render(scene, new RenderSession("contrast", s -> new ContrastPolicy()), w, h));
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
-        LearnPlan plan = new LearnPlan(planned, new org.lass.features.LabelRule(org.lass.features.LabelKind.MEAN, 0.05,
-            org.lass.features.LabelRule.DEFAULT_LEVEL_SCALE), true, 1, false, (sequence, geometry, g) ->
-            seen.put(sequence, new Seen(geometry, g)), new Learner() {
+        LearnPlan plan = recording(planned, cap, seen, new Learner() {
                 @Override
                 public PolicyFactory learn(SamplerSettings s) {
                     return ss -> new ContrastPolicy();
@@ -272,7 +276,7 @@ class LearnPatchesTest {
                     grid[0] = s;
                     return asked;
                 }
-            }, cap);
+            });
         RenderSession session = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
         int[] learned = bytes(render(scene, session, w, h));
         List<LearnPatches.Patch> all = LearnPatches.grownOrder(grid[0], planned, cap);
