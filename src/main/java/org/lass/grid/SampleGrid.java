@@ -12,6 +12,8 @@ import org.sunflow.core.Shader;
  * a bilinear interpolation, or empty. Colours are linear radiance as Sunflow returns it.
  */
 public final class SampleGrid {
+    /** Bytes a grid point takes: 13 floats, an index and a state byte, with the arrays' slack. */
+    public static final int BYTES_PER_POINT = 60;
     public static final byte EMPTY = 0;
     public static final byte FILLED = 1;
     public static final byte SAMPLED = 2;

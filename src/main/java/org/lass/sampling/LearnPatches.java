@@ -2,6 +2,7 @@ package org.lass.sampling;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.lass.grid.SampleGrid;
 
 /**
  * Where a render that learns ({@link LearnPlan}) traces full depth: small square patches of
@@ -55,7 +56,7 @@ public final class LearnPatches {
      * the match, about 200 kB a grid at aa 0 2.
      */
     public static final int MAX_AIMED_PATCHES = 512;
-    /** Most bytes of patch grids (one per patch, 60 bytes a point as {@code SampleGrid} holds it) grown patches may take. */
+    /** Most bytes of patch grids (one per patch, {@link SampleGrid#BYTES_PER_POINT} a point) grown patches may take. */
     static final long AIMED_PATCH_BYTES = 128L << 20;
 
     /**
@@ -65,22 +66,21 @@ public final class LearnPatches {
      */
     public static int aimedCap(SamplerSettings s, int patches) {
         long side = gridSide(s);
-        long bytes = side * side * 60;
+        long bytes = side * side * SampleGrid.BYTES_PER_POINT;
         return (int) Math.max(patches, Math.min(MAX_AIMED_PATCHES, AIMED_PATCH_BYTES / Math.max(1, bytes)));
     }
 
     /**
-     * The patches of a learning that may grow from {@code patches} to {@code cap}: the spread order
-     * of {@code patches} of them first (the same as without growth), then the spread order of the
-     * lattice of {@code cap}, less those already taken.
+     * The patches of a learning that may grow to {@code cap}: the {@code planned} ones first, in
+     * their order (the same as without growth), then the spread order of the lattice of {@code
+     * cap}, less those already taken.
      */
-    public static List<Patch> grownOrder(SamplerSettings s, int patches, int cap) {
-        List<Patch> first = spreadOrder(choose(s, patches));
-        if (cap <= first.size()) {
-            return first;
+    public static List<Patch> grownOrder(SamplerSettings s, List<Patch> planned, int cap) {
+        if (cap <= planned.size()) {
+            return planned;
         }
-        java.util.Set<Patch> taken = new java.util.HashSet<>(first);
-        List<Patch> all = new ArrayList<>(first);
+        java.util.Set<Patch> taken = new java.util.HashSet<>(planned);
+        List<Patch> all = new ArrayList<>(planned);
         for (Patch p : spreadOrder(choose(s, cap))) {
             if (taken.add(p)) {
                 all.add(p);

@@ -33,7 +33,7 @@ final class LearningPhase {
         List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
         int planned = patches.size();
         if (plan.aimedCap() > plan.patches()) {
-            patches = LearnPatches.grownOrder(s, plan.patches(), plan.aimedCap());
+            patches = LearnPatches.grownOrder(s, patches, plan.aimedCap());
         }
         PatchSamples traced = new PatchSamples();
         // The probe in two steps: its first patches alone stop a learning that plainly cannot pay.

@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
+import org.lass.grid.SampleGrid;
 import org.lass.sampling.SamplerSettings;
 import org.sunflow.PluginRegistry;
 import org.sunflow.core.Filter;
@@ -21,8 +22,6 @@ import org.sunflow.core.Filter;
 public final class RenderBudget {
     /** Captured pixels ({@link CapturingDisplay}: RGB and alpha floats). */
     static final int CAPTURE_BYTES_PER_PIXEL = 16;
-    /** A grid point of lass's sampler ({@code SampleGrid}: 13 floats, an index and a state byte). */
-    static final int LASS_BYTES_PER_POINT = 60;
     /** A grid point of Sunflow's bucket sampler (an {@code ImageSample} object and its colour). */
     static final int STOCK_BYTES_PER_POINT = 100;
 
@@ -55,7 +54,7 @@ public final class RenderBudget {
             budget.add("image writer", pixels * writerBytesPerPixel(output));
         }
         long points = budget.gridPointsPerThread();
-        budget.add("sample grids", budget.threads() * points * (lassSampler ? LASS_BYTES_PER_POINT : STOCK_BYTES_PER_POINT));
+        budget.add("sample grids", budget.threads() * points * (lassSampler ? SampleGrid.BYTES_PER_POINT : STOCK_BYTES_PER_POINT));
         if (lassSampler) {
             budget.add("samples per pixel", pixels * Integer.BYTES);
         }

@@ -279,7 +279,8 @@ class LearnPatchesTest {
             });
         RenderSession session = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
         int[] learned = bytes(render(scene, session, w, h));
-        List<LearnPatches.Patch> all = LearnPatches.grownOrder(grid[0], planned, cap);
+        List<LearnPatches.Patch> all = LearnPatches.grownOrder(grid[0],
+            LearnPatches.spreadOrder(LearnPatches.choose(grid[0], planned)), cap);
         assertTrue(all.size() >= cap, all.size() + " patches to grow into");
         assertEquals(traced, seen.size(), "the patches traced");
         assertEquals(traced, session.budget().patches());
@@ -295,12 +296,12 @@ class LearnPatchesTest {
     void grownPatchesKeepThePlannedOnesFirstAndRepeatNone() {
         SamplerSettings s = settings(800, 450, 0, 2, "gaussian", 32);
         List<LearnPatches.Patch> planned = LearnPatches.spreadOrder(LearnPatches.choose(s, 96));
-        List<LearnPatches.Patch> grown = LearnPatches.grownOrder(s, 96, 300);
+        List<LearnPatches.Patch> grown = LearnPatches.grownOrder(s, planned, 300);
         assertEquals(planned, grown.subList(0, planned.size()), "the planned patches, in their order, first");
         assertEquals(grown.size(), new HashSet<>(grown).size(), "no patch twice");
         // The grown lattice's share, less what it shares with the planned one: near the cap, never above it by much.
         assertTrue(grown.size() >= 300 * 0.85 && grown.size() <= 96 + 300 * 1.15, grown.size() + " patches");
-        assertEquals(planned, LearnPatches.grownOrder(s, 96, 96), "no growth at the planned count");
+        assertEquals(planned, LearnPatches.grownOrder(s, planned, planned.size()), "no growth at the planned count");
     }
 
     @Test
@@ -310,7 +311,7 @@ class LearnPatchesTest {
             // A patch's grid does not depend on the image's size: one of a small image's (all its cells, no lattice).
             BucketGeometry g = LearnPatches.choose(settings(64, 64, 0, aaMax, "gaussian", 32), Integer.MAX_VALUE).get(0)
                 .geometry();
-            long bytes = (long) g.gridWidth() * g.gridHeight() * 60;
+            long bytes = (long) g.gridWidth() * g.gridHeight() * SampleGrid.BYTES_PER_POINT;
             int cap = LearnPatches.aimedCap(s, 96);
             assertTrue(cap <= LearnPatches.MAX_AIMED_PATCHES && cap >= 96, cap + " at aa 0 " + aaMax);
             // Within the memory, or at the planned count; and as many as the memory holds, up to the most.
