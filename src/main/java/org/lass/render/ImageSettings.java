@@ -88,6 +88,13 @@ public record ImageSettings(Integer width, Integer height, Integer aaMin, Intege
             quickAmbientOcclusion, verbosity, progress, buildOnly);
     }
 
+    /** These settings with buckets of {@code size} pixels in {@code order} ({@code -bucket}). */
+    public ImageSettings withBucket(int size, String order) {
+        return new ImageSettings(width, height, aaMin, aaMax, threads, sampler, filter, contrast, samples, size,
+            order, lowPriority, showAntiAliasing, noGlobalIllumination, noCaustics, pathGiSamples, quickShader,
+            quickAmbientOcclusion, verbosity, progress, buildOnly);
+    }
+
     /** These settings with Sunflow's contrast threshold {@code c}. */
     public ImageSettings withContrast(Float c) {
         return new ImageSettings(width, height, aaMin, aaMax, threads, sampler, filter, c, samples, bucketSize,

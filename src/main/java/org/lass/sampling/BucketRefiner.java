@@ -153,8 +153,9 @@ final class BucketRefiner {
 
     /**
      * Decides a recorded full-depth bucket again with this refiner's policy, tracing nothing, and
-     * returns the summed squared difference of its filtered pixels from the full-depth ones, in
-     * display colour (what an image's PSNR measures), all three channels. The samples the
+     * returns the summed squared difference of its filtered pixels from the full-depth ones as they
+     * are written (display colour of colour over coverage: what an image's PSNR measures), all three
+     * channels. The samples the
      * policy took are added to {@link #counters()}, those inside the node window kept for
      * {@link #replaySamples()}; no pixel is shown or counted per pixel.
      * {@code fullPixels[0]} caches the full-depth pixels (display colour) between replays.
@@ -179,18 +180,19 @@ final class BucketRefiner {
         synchronized (fullPixels) {
             if (fullPixels[0] == null) {
                 float[] p = pixels.pixels(full, bucket.x0(), bucket.y0(), bucket.width(), bucket.height(), bucket.border());
-                for (int i = 0; i < p.length; i++) {
-                    p[i] = DisplayColour.encodeFast(p[i]);
+                float[] encoded = new float[p.length / 4 * 3];
+                for (int i = 0; i < encoded.length; i++) {
+                    encoded[i] = DisplayColour.encodeFast(PixelFilter.written(p, i / 3, i % 3));
                 }
-                fullPixels[0] = p;
+                fullPixels[0] = encoded;
             }
             best = fullPixels[0];
         }
         double sum = 0;
-        for (int i = 0; i < mine.length; i += 4) {
+        for (int i = 0; i < best.length; i += 3) {
             double e = 0;
             for (int c = 0; c < 3; c++) {
-                double d = DisplayColour.encodeFast(mine[i + c]) - best[i + c];
+                double d = DisplayColour.encodeFast(PixelFilter.written(mine, i / 3, c)) - best[i + c];
                 e += d * d;
             }
             if (Double.isFinite(e)) {

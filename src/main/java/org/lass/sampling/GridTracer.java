@@ -73,8 +73,8 @@ final class GridTracer {
             float gr = 0f;
             float b = 0f;
             // Sunflow resets the colour of a filled point it traces, but not its coverage: the rays'
-            // hits add to the interpolated alpha (BucketRenderer.ImageSample.add). Mirror that.
-            float a = g.state[i] == SampleGrid.FILLED ? g.alpha[i] : 0f;
+            // hits add to the interpolated alpha. Mirrored only where Sunflow's bytes are the promise.
+            float a = settings.sunflowCoverage && g.state[i] == SampleGrid.FILLED ? g.alpha[i] : 0f;
             double inv = 1.0 / n;
             for (int k = 0; k < n; k++) {
                 ShadingState state;
@@ -126,12 +126,15 @@ final class GridTracer {
         g.state[i] = SampleGrid.SAMPLED;
     }
 
-    /** Copies point f of {@code from} into point {@code to} of {@code into}, as tracing it there would have set it. */
+    /**
+     * Copies point f of {@code from} into point {@code to} of {@code into}, as tracing it there would
+     * have set it (with {@link SamplerSettings#sunflowCoverage}, a filled point keeps its coverage).
+     */
     void copyTraced(SampleGrid into, SampleGrid from, int f, int to) {
         float filledAlpha = into.alpha[to];
         boolean wasFilled = into.state[to] == SampleGrid.FILLED;
         into.copySample(from, f, to);
-        if (wasFilled && settings.samplesPerPoint > 1) {
+        if (wasFilled && settings.sunflowCoverage && settings.samplesPerPoint > 1) {
             into.alpha[to] = retracedAlpha(filledAlpha, from.alpha[f]);
         }
     }

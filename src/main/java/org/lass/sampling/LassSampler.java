@@ -49,9 +49,9 @@ public final class LassSampler implements ImageSampler {
     @Override
     public boolean prepare(Options options, Scene scene, int width, int height) {
         this.scene = scene;
-        this.settings = new SamplerSettings(options, width, height);
         String sessionId = options.getString(RenderSession.OPTION, null);
         this.session = sessionId != null ? RenderSession.lookup(sessionId) : sessionFromOptions(options);
+        this.settings = new SamplerSettings(options, width, height, session.sunflowCoverage());
         BucketOrder order = BucketOrderFactory.create(settings.bucketOrder);
         int bucketsX = (width + settings.bucketSize - 1) / settings.bucketSize;
         int bucketsY = (height + settings.bucketSize - 1) / settings.bucketSize;
@@ -78,7 +78,8 @@ public final class LassSampler implements ImageSampler {
         LabelKind label = LabelKind.parse(options.getString("lass.label", "mean"));
         double threshold = options.getFloat("lass.threshold", 0.1f);
         double levelScale = options.getFloat("lass.levelscale", (float) LabelRule.DEFAULT_LEVEL_SCALE);
-        return new RenderSession(policy.id(), policy.factory(new LabelRule(label, threshold, levelScale)));
+        RenderSession session = new RenderSession(policy.id(), policy.factory(new LabelRule(label, threshold, levelScale)));
+        return policy == Policies.CONTRAST ? session.withSunflowCoverage() : session;
     }
 
     @Override

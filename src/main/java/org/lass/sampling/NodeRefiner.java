@@ -171,7 +171,7 @@ final class NodeRefiner {
                     int f = from.index(lx, ly);
                     int to = grid.index(lx + k.offsetX(), ly + k.offsetY());
                     if (from.isSampled(f) && !grid.isSampled(to)) {
-                        tracer.copyTraced(grid, from, f, to);
+                        grid.copySample(from, f, to);
                     }
                 }
             }

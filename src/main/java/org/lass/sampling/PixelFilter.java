@@ -30,6 +30,18 @@ final class PixelFilter {
     }
 
     /**
+     * Channel {@code c} of pixel {@code i} of {@link #pixels}' output as Sunflow's writers store it:
+     * colour divided by coverage (alpha), so a pixel partly against empty space shows its objects'
+     * colour at full strength. No coverage gives black, or white for light with none (as 0 times
+     * infinity and x times infinity do there).
+     */
+    static float written(float[] rgba, int i, int c) {
+        float a = rgba[4 * i + 3];
+        float v = rgba[4 * i + c];
+        return a > 0f ? v / a : (v > 0f ? Float.POSITIVE_INFINITY : 0f);
+    }
+
+    /**
      * The pixels (x0, y0, bw, bh) filtered from grid {@code g}, whose first pixel's first subpixel
      * is grid point (border, border): red, green, blue, alpha per pixel, row by row.
      */

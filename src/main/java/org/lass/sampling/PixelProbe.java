@@ -38,12 +38,11 @@ final class PixelProbe {
         int side = 2 * fs + 1;
         float[] weights = new float[side * side];
         int[] points = new int[side * side];
-        float[] first = new float[3];
-        float[] second = new float[3];
+        float[] first = new float[4];
         double[] slope = new double[3];
         double[] lastError = new double[3];
         int[] picked = new int[Math.max(2, probes.pointsPerPixel())];
-        float[][] errs = new float[Math.max(2, probes.pointsPerPixel())][3];
+        float[][] errs = new float[Math.max(2, probes.pointsPerPixel())][4];
         int sps = s.subpixelsPerPixel;
         int shift = border - fs;
         int x0 = bx * s.bucketSize;
@@ -67,6 +66,7 @@ final class PixelProbe {
                 double vr = 0;
                 double vg = 0;
                 double vb = 0;
+                double va = 0;
                 for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
                     for (int i = -fs, p = x * sps + shift + sy * grid.width; i <= fs; i++, p++) {
                         float dx = grid.rasterX[p] - cx;
@@ -80,6 +80,7 @@ final class PixelProbe {
                             vg += f * grid.green[p];
                             vb += f * grid.blue[p];
                         }
+                        va += f * grid.alpha[p];
                         total += f;
                         // Only filled points can be in error: the draws are among them.
                         if (f > 0 && grid.state[p] != SampleGrid.SAMPLED) {
@@ -92,7 +93,15 @@ final class PixelProbe {
                 if (n == 0) {
                     continue;
                 }
+                // The pixel as written: colour over coverage. A point's error moves both, so each
+                // is taken to the written pixel's error to first order (toWritten).
+                double cover = va / total;
                 double[] v = {vr / total, vg / total, vb / total};
+                if (cover > 0) {
+                    for (int c = 0; c < 3; c++) {
+                        v[c] /= cover;
+                    }
+                }
                 double share = filled / total;
                 double e;
                 if (probes.pointsPerPixel() == 0) {
@@ -102,6 +111,7 @@ final class PixelProbe {
                     double lb = 0;
                     for (int k = 0; k < n; k++) {
                         traced += probeError(points[k], first);
+                        toWritten(first, v, cover);
                         double a = weightOf(weights, k, filled);
                         lr += a * first[0];
                         lg += a * first[1];
@@ -119,13 +129,14 @@ final class PixelProbe {
                         boolean seen = false;
                         for (int j = 0; j < k; j++) {
                             if (picked[j] == picked[k]) {
-                                System.arraycopy(errs[j], 0, errs[k], 0, 3);
+                                System.arraycopy(errs[j], 0, errs[k], 0, 4);
                                 seen = true;
                                 break;
                             }
                         }
                         if (!seen) {
                             traced += probeError(points[picked[k]], errs[k]);
+                            toWritten(errs[k], v, cover);
                         }
                     }
                     double lr = 0;
@@ -163,6 +174,21 @@ final class PixelProbe {
         }
         probes.record(bx, by, (long) bw * bh, drawn, traced, sum, sumSquares);
         grid = null;
+    }
+
+    /**
+     * A point's colour and coverage error ({@link #probeError}) as the error it puts into its
+     * pixel's written colour, to first order: (colour error - written colour x coverage error) /
+     * coverage, {@code written} the pixel's colour over its coverage {@code cover}. A pixel with no
+     * coverage keeps the colour error (it is black as written, whatever its points hold).
+     */
+    private static void toWritten(float[] error, double[] written, double cover) {
+        if (!(cover > 0)) {
+            return;
+        }
+        for (int c = 0; c < 3; c++) {
+            error[c] = (float) ((error[c] - written[c] * error[3]) / cover);
+        }
     }
 
     /** Point k's share of the filter's weight, from the cumulative weights. */
@@ -231,14 +257,16 @@ final class PixelProbe {
     }
 
     /**
-     * The display-colour error of point i (traced minus as the policy left it) into {@code out};
-     * 1 when the point had to be traced, 0 when the policy had traced it (no error).
+     * The linear colour and coverage error of point i (traced minus as the policy left it: red,
+     * green, blue, alpha) into {@code out}; 1 when the point had to be traced, 0 when the policy had
+     * traced it (no error).
      */
     private int probeError(int i, float[] out) {
         if (grid.state[i] == SampleGrid.SAMPLED) {
             out[0] = 0;
             out[1] = 0;
             out[2] = 0;
+            out[3] = 0;
             return 0;
         }
         probeScratch.copySample(grid, i, 0);
@@ -247,6 +275,7 @@ final class PixelProbe {
         out[0] = grid.red[i] - probeScratch.red[0];
         out[1] = grid.green[i] - probeScratch.green[0];
         out[2] = grid.blue[i] - probeScratch.blue[0];
+        out[3] = grid.alpha[i] - probeScratch.alpha[0];
         grid.copySample(probeScratch, 0, i);
         return 1;
     }

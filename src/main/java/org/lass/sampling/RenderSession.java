@@ -38,11 +38,25 @@ public final class RenderSession {
     private volatile boolean[] bucketMask;
     private volatile int maskBucketsX;
     private volatile int maskBucketsY;
+    private volatile boolean sunflowCoverage;
 
     public RenderSession(String policyName, PolicyFactory policyFactory) {
         this.id = "session-" + NEXT_ID.getAndIncrement();
         this.policyName = policyName;
         this.policyFactory = policyFactory;
+    }
+
+    /**
+     * Renders as Sunflow's sampler does down to a filled point's coverage when it is traced ({@link
+     * SamplerSettings#sunflowCoverage}): for the contrast policy alone, whose promise is Sunflow's bytes.
+     */
+    public RenderSession withSunflowCoverage() {
+        this.sunflowCoverage = true;
+        return this;
+    }
+
+    boolean sunflowCoverage() {
+        return sunflowCoverage;
     }
 
     /** Makes the session visible to samplers; pass {@link #id()} as the option {@value #OPTION}. */

@@ -36,8 +36,22 @@ public final class SamplerSettings {
     public final int filterBorder;
     public final int sigmaOrder;
     public final int sigmaLength;
+    /**
+     * Whether a point traced after it was filled keeps the fill's coverage, as Sunflow's bucket
+     * sampler does with several rays per point: its alpha becomes (filled alpha + hits) / rays,
+     * above 1 on a covered point, and Sunflow's writers divide the colour by it, so such pixels
+     * come out darker. Only a render that must equal Sunflow's byte for byte (the contrast policy
+     * alone) keeps it; everywhere else a traced point is hits / rays, whatever was there before.
+     */
+    public final boolean sunflowCoverage;
 
+    /** The grid of a lass render: a traced point's coverage is its own ({@link #sunflowCoverage} off). */
     public SamplerSettings(Options options, int imageWidth, int imageHeight) {
+        this(options, imageWidth, imageHeight, false);
+    }
+
+    public SamplerSettings(Options options, int imageWidth, int imageHeight, boolean sunflowCoverage) {
+        this.sunflowCoverage = sunflowCoverage;
         this.imageWidth = imageWidth;
         this.imageHeight = imageHeight;
         bucketSize = clampBucketSize(options.getInt("bucket.size", 32));
@@ -94,6 +108,6 @@ public final class SamplerSettings {
     public String toString() {
         return "SamplerSettings(" + imageWidth + "x" + imageHeight + ", aa=" + minDepth + ".." + maxDepth
             + ", samples=" + samplesPerPoint + ", filter=" + filterName + ", jitter=" + useJitter
-            + ", bucket=" + bucketSize + " " + bucketOrder + ")";
+            + ", bucket=" + bucketSize + " " + bucketOrder + (sunflowCoverage ? ", Sunflow's coverage" : "") + ")";
     }
 }

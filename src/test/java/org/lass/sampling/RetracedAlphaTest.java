@@ -7,7 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.grid.Node;
@@ -16,9 +17,10 @@ import org.sunflow.SunflowAPI;
 
 /**
  * With several rays per point ({@code aa.samples > 1}) Sunflow adds a retraced point's hits to
- * the coverage it had by interpolation. The oracle and replay copy such a point instead of
- * tracing it ({@code GridTracer.copyTraced}); their pixels, coverage included, must equal
- * a render that traces with the same decisions.
+ * the coverage it had by interpolation; lass does so only with {@link SamplerSettings#sunflowCoverage}
+ * (the contrast policy's Sunflow bytes). The oracle and replay copy such a point instead of tracing
+ * it ({@code GridTracer.copyTraced}); with the quirk and without, their pixels, coverage included,
+ * must equal a render that traces with the same decisions.
  */
 class RetracedAlphaTest {
     private static final int W = 40;
@@ -82,7 +84,12 @@ class RetracedAlphaTest {
         }
     }
 
+    private static boolean sunflowCoverage;
+
     private static TestScenes.Capture render(SunflowAPI api, RenderSession session) {
+        if (sunflowCoverage) {
+            session.withSunflowCoverage();
+        }
         session.register();
         try {
             api.parameter("aa.samples", 3);
@@ -100,8 +107,10 @@ class RetracedAlphaTest {
         return p;
     }
 
-    @Test
-    void oracleAndReplayEqualATracedRenderWithTheirDecisions() {
+    @ParameterizedTest(name = "Sunflow''s coverage {0}")
+    @ValueSource(booleans = {true, false})
+    void oracleAndReplayEqualATracedRenderWithTheirDecisions(boolean sunflowCoverage) {
+        RetracedAlphaTest.sunflowCoverage = sunflowCoverage;
         SunflowAPI api = TestScenes.spheres(W, H);
         List<Boolean> decisions = new ArrayList<>();
         LabelRule rule = new LabelRule(LabelKind.MEAN, 0.05, 1.0);
