@@ -28,8 +28,8 @@ public final class PolicyFlags {
     public Path adaptive;
 
     @Option(names = "--learn",
-        description = "Learn inside the render: a share of the buckets (a lattice over the image) at full depth, "
-            + "a fixed-parameter model trained on their nodes in memory, then the other buckets with it (the preview"
+        description = "Learn inside the render: 8x8-pixel patches spread over the image at full depth, a"
+            + " fixed-parameter model trained on their nodes in memory, then every bucket with it (the preview"
             + " shows the two phases with render's defaults).")
     public boolean learn;
 }
