@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Rebuilds models/general-context-reptree-t0.05.model (and its .json report): one model trained
 # on full-depth ARFFs of every shipped scene, with the settings render --learn uses
-# (training.LearnDefaults: context features, label mean, class target, T 0.05, level scale 2,
-# REPTree, balance weight). Each scene renders small (320x180, or its own size when smaller) at
-# aa 0 2; its ARFF stays in $WORK (default out/general), not in git.
+# (training.RenderDefaults, with render.JobValues for the label and level scale: context features,
+# label mean, class target, T 0.05, level scale 2, REPTree, balance weight). Each scene renders
+# small (320x180, or its own size when smaller) at aa 0 2; its ARFF stays in $WORK (default
+# out/general), not in git.
 #
 #   scripts/general-model.sh            # ARFFs kept in $WORK are reused when their scene is unchanged
 #   FRESH=1 scripts/general-model.sh    # render every ARFF again
@@ -27,7 +28,7 @@ SCENES=(
     "scenes/still_life.sc 320 180"
 )
 
-# The labels and learner of render --learn (training.LearnDefaults), for every scene's ARFF.
+# The labels and learner of render --learn (training.RenderDefaults), for every scene's ARFF.
 RENDER_FLAGS=(-aa 0 2 -v 0 --features context --threshold 0.05 --label mean --level-scale 2
     --classifier reptree --balance weight --max-instances 20000 --folds 2)
 TRAIN_FLAGS=(--classifier reptree --balance weight)
