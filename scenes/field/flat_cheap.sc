@@ -1,10 +1,11 @@
 % lass field scene: the cheap case, a plaster stage. Written for lass (scenes/field/README.md).
 % Z is up; the floor is z = 0. A floor, a back wall and a side wall at an angle, two broad low
 % steps running across the view and a tall panel leaning on the back wall, all diffuse in close
-% shades of plaster and stone. One directional light (parallel rays from the upper left) casts the
-% only hard lines, the steps' and the panel's shadows; Sunflow's fake GI (no rays, no noise) lifts
-% the shadows off black. Most of the frame is large smooth areas, where a contrast rule stops at
-% the pixel corners: the rule should need 1.2 to 2 samples per pixel. Triangle filter.
+% shades of plaster and stone. One point light high on the left casts the only hard lines, the
+% steps' and the panel's shadows, and its fall-off shades each surface in a slow gradient;
+% Sunflow's fake GI (no rays, no noise) lifts the shadows off black. Most of the frame is large
+% smooth areas, where a contrast rule stops at the pixel corners: the rule should need 1.2 to 2
+% samples per pixel. Triangle filter.
 
 image {
   resolution 640 360
@@ -30,18 +31,17 @@ camera {
 gi {
   type fake
   up 0 0 1
-  sky 0.5 0.5 0.52
-  ground 0.22 0.21 0.19
+  sky 0.36 0.36 0.38
+  ground 0.16 0.15 0.14
 }
 
-% Parallel light in a cylinder of radius 30 around the line from source to target.
+% One point light high on the left, a little in front of the steps: its fall-off gives every surface a
+% slow gradient.
 light {
-  type directional
-  source -8 -6 12
-  target 0 0 0
-  radius 30
-  emit 1 0.96 0.9
-  intensity 2.2
+  type point
+  color 1 0.96 0.9
+  power 1100
+  p -6.5 -0.5 5
 }
 
 shader { name floor_stone type diffuse diff 0.6 0.57 0.52 }
