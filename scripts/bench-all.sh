@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the speed-against-error bench on the four bench scenes, one after the other (so their wall
+# Runs the speed-against-error bench on the four bench scenes and a field scene with depth of field
+# and 4 rays per sample (scenes/field/dof_samples.sc), one after the other (so their wall
 # times are not disturbed by each other), and copies each report into docs/results/<scene>/.
 # Run from the lass folder on a quiet machine; takes about an hour on 2 cores.
 set -euo pipefail
@@ -29,3 +30,4 @@ bench still_life.sc 320 180
 bench interior.sc 640 360
 bench gumbo_teapot.sc 800 450
 bench flat_room.sc 640 360
+bench field/dof_samples.sc 320 180

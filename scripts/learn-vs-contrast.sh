@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 repeats=${1:-3}
 anim_repeats=${2:-$repeats}
-read -r -a scenes <<< "${SCENES:-still_life:320x180 flat_room:640x360 interior:640x360 interior:1280x720 gumbo_teapot:800x450 gumbo_teapot:1920x1080}"
+read -r -a scenes <<< "${SCENES:-still_life:320x180 flat_room:640x360 interior:640x360 interior:1280x720 gumbo_teapot:800x450 gumbo_teapot:1920x1080 field/dof_samples:320x180}"
 read -r -a anims <<< "${ANIMS:-turntable:400x225 turntable:800x450}"
 refs=out/learn-vs-contrast/ref
 work=$(mktemp -d)
@@ -25,6 +25,7 @@ now() { date +%s.%N; }
 
 reference() { # NAME W H EXT [ANIM]: the full-depth reference (per frame with -anim)
   local name=$1 w=$2 h=$3 ext=$4 out="$refs/$1.$2x$3"
+  mkdir -p "$(dirname "$out")"
   if [ -n "${5:-}" ]; then
     [ -f "$out.0008.png" ] || ./lass render "scenes/$name.$ext" -resolution "$w" "$h" -aa 2 2 -sampler bucket \
       -anim 1 8 -o "$out.#.png" > /dev/null

@@ -47,6 +47,7 @@ final class PixelProbe {
         int shift = border - fs;
         int x0 = bx * s.bucketSize;
         int y0 = by * s.bucketSize;
+        double[] chance = drawChances(bw, bh, x0, y0, shift);
         long drawn = 0;
         long traced = 0;
         double sum = 0;
@@ -55,8 +56,9 @@ final class PixelProbe {
         for (int y = 0; y < bh; y++, cy--) {
             float cx = x0 + 0.5f;
             for (int x = 0; x < bw; x++, cx++) {
-                long draw = probes.draw(x0 + x, y0 + y);
-                if (draw == 0) {
+                double chanceHere = chance[x + y * bw];
+                long draw = probes.key(x0 + x, y0 + y);
+                if (!(QualityProbes.uniform(draw) < chanceHere)) {
                     continue;
                 }
                 drawn++;
@@ -167,13 +169,113 @@ final class PixelProbe {
                 e *= share * share;
                 e += quantization(v, slope, lastError);
                 if (Double.isFinite(e)) {
-                    sum += e;
-                    sumSquares += e * e;
+                    // Horvitz-Thompson: a pixel drawn with chance p stands for 1/p pixels like it.
+                    sum += e / chanceHere;
+                    sumSquares += (e / chanceHere) * (e / chanceHere);
                 }
             }
         }
         probes.record(bx, by, (long) bw * bh, drawn, traced, sum, sumSquares);
         grid = null;
+    }
+
+    /**
+     * Each pixel's chance of being drawn: 0 for a pixel whose filter weighs no filled point (it has
+     * no error), else the probes' rate times a weight of mean 1 over the bucket's pixels with
+     * filled points: {@link QualityProbes#FLOOR} for every one, the rest in proportion to the
+     * pixel's risk, the range of the display colours its filter's traced points hold (where the
+     * policy stopped at a high contrast, an unrefined node's error is large). The draws follow the
+     * error where it can be seen and keep a floor where it cannot (a highlight between dark
+     * corners), at the cost of uniform draws.
+     */
+    private double[] drawChances(int bw, int bh, int x0, int y0, int shift) {
+        SamplerSettings s = settings;
+        int fs = s.filterBorder;
+        int sps = s.subpixelsPerPixel;
+        double[] risk = new double[bw * bh];
+        double riskSum = 0;
+        int atRisk = 0;
+        float cy = s.imageHeight - (y0 + 0.5f);
+        for (int y = 0; y < bh; y++, cy--) {
+            float cx = x0 + 0.5f;
+            for (int x = 0; x < bw; x++, cx++) {
+                boolean filled = false;
+                float r0 = Float.MAX_VALUE;
+                float g0 = Float.MAX_VALUE;
+                float b0 = Float.MAX_VALUE;
+                float r1 = -Float.MAX_VALUE;
+                float g1 = -Float.MAX_VALUE;
+                float b1 = -Float.MAX_VALUE;
+                for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
+                    for (int i = -fs, p = x * sps + shift + sy * grid.width; i <= fs; i++, p++) {
+                        float dx = grid.rasterX[p] - cx;
+                        float dy = grid.rasterY[p] - cy;
+                        if (Math.abs(dx) > s.filterHalfSize || Math.abs(dy) > s.filterHalfSize
+                            || !(s.filter.get(dx, dy) > 0)) {
+                            continue;
+                        }
+                        if (grid.state[p] != SampleGrid.SAMPLED) {
+                            filled = true;
+                        } else {
+                            r0 = Math.min(r0, grid.displayRed[p]);
+                            g0 = Math.min(g0, grid.displayGreen[p]);
+                            b0 = Math.min(b0, grid.displayBlue[p]);
+                            r1 = Math.max(r1, grid.displayRed[p]);
+                            g1 = Math.max(g1, grid.displayGreen[p]);
+                            b1 = Math.max(b1, grid.displayBlue[p]);
+                        }
+                    }
+                }
+                if (!filled) {
+                    risk[x + y * bw] = -1;
+                    continue;
+                }
+                double range = r1 >= r0 ? (r1 - r0) + (g1 - g0) + (b1 - b0) : 0;
+                risk[x + y * bw] = range;
+                riskSum += range;
+                atRisk++;
+            }
+        }
+        double meanRisk = atRisk == 0 ? 0 : riskSum / atRisk;
+        double[] weight = new double[bw * bh];
+        for (int k = 0; k < weight.length; k++) {
+            if (risk[k] >= 0) {
+                weight[k] = meanRisk > 0 ? QualityProbes.FLOOR + (1 - QualityProbes.FLOOR) * risk[k] / meanRisk : 1;
+            }
+        }
+        // The scale c whose chances min(1, c w) add up to the rate's draws: a chance cannot pass 1,
+        // so the draws it loses there go to the others (all pixels at a rate of 1).
+        double wanted = probes.rate() * atRisk;
+        double lo = 0;
+        double hi = probes.rate() / QualityProbes.FLOOR;
+        double[] chance = new double[bw * bh];
+        if (wanted >= atRisk) {
+            lo = hi = Double.POSITIVE_INFINITY;
+        } else {
+            while (chanceSum(weight, hi) < wanted) {
+                hi *= 2;
+            }
+            for (int k = 0; k < 50; k++) {
+                double mid = (lo + hi) / 2;
+                if (chanceSum(weight, mid) < wanted) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        }
+        for (int k = 0; k < chance.length; k++) {
+            chance[k] = weight[k] > 0 ? Math.min(1, hi * weight[k]) : 0;
+        }
+        return chance;
+    }
+
+    private static double chanceSum(double[] weight, double scale) {
+        double sum = 0;
+        for (double w : weight) {
+            sum += w > 0 ? Math.min(1, scale * w) : 0;
+        }
+        return sum;
     }
 
     /**

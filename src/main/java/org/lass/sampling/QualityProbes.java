@@ -5,18 +5,19 @@ import java.util.TreeMap;
 /**
  * Measures a render's error against full depth over the whole image while it renders, so that
  * what lass says of an image's quality is not extrapolated from a few patches. In every bucket,
- * after the policy has decided, a seeded hash of each pixel's position draws a share of the
- * pixels; for each, a few of the points its filter weighs that the policy filled by interpolation
- * are drawn by weight, traced, compared with their filled colour and put back (the image is the
- * one the policy gives; points the policy traced have no error).
+ * after the policy has decided, a seeded hash of each pixel's position draws a share of the pixels
+ * whose filter weighs a filled point (the others have no error), each with its own chance: more
+ * where the policy stopped at a high contrast ({@link PixelProbe}); for each, a few of its filled
+ * points are drawn by weight, traced, compared with their filled colour and coverage and put back
+ * (the image is the one the policy gives; points the policy traced have no error).
  *
  * <p>A pixel is the weighted mean of its points, so its linear error is the weighted mean of
  * theirs and its squared error a sum over pairs of points. The products of two drawn points'
  * errors (distinct points) and each drawn point's weight times its own squared error (a point with
  * itself) have that sum as expectation; the display colour is reached through the encoding's
- * slope at the pixel's colour. The drawn pixels are a sample of the image spread by a hash, and
- * each one's estimate is independent of the others', so their mean has the normal interval of a
- * mean ({@link #estimate}).
+ * slope at the pixel's colour. Each drawn pixel's estimate over its chance (Horvitz-Thompson)
+ * sums to the image's squared error, and the draws are independent, so the sum has a normal
+ * interval whose variance the squared terms bound ({@link #estimate}).
  *
  * <p>Totals are summed in bucket order, so they do not depend on the threads.
  */
@@ -70,10 +71,26 @@ public final class QualityProbes {
         return pointsPerPixel;
     }
 
-    /** A non-zero key for pixel (x, y) when it is drawn (its points are drawn from the key), else 0. */
-    long draw(int x, int y) {
-        long h = mix(((long) x << 32) ^ (y & 0xffffffffL) ^ 0x6C617373L);
-        return (h >>> 11) * 0x1.0p-53 < rate ? h | 1 : 0;
+    /** The share of the pixels with filled points drawn, on average over a bucket. */
+    double rate() {
+        return rate;
+    }
+
+    /**
+     * Share of the draws every pixel with filled points keeps whatever its risk ({@link
+     * PixelProbe}): the rest go where the policy stopped at a high contrast. Half keeps the
+     * estimate's variance within twice the uniform draws' where the risk says nothing.
+     */
+    static final double FLOOR = 0.5;
+
+    /** Pixel (x, y)'s key: its draw ({@link #uniform(long)} below its chance) and its points are drawn from it. */
+    long key(int x, int y) {
+        return mix(((long) x << 32) ^ (y & 0xffffffffL) ^ 0x6C617373L);
+    }
+
+    /** The uniform number in [0, 1) a pixel's key draws it with. */
+    static double uniform(long key) {
+        return (key >>> 11) * 0x1.0p-53;
     }
 
     /** Uniform number k in [0, 1) of a drawn pixel's key. */
@@ -93,8 +110,9 @@ public final class QualityProbes {
      * @param points its pixels
      * @param drawn those drawn
      * @param traced the samples traced to measure them
-     * @param squaredError the drawn pixels' estimated squared display-referred errors, RGB summed
-     * @param squaredErrorSquared the sum of each drawn pixel's estimate squared (for the variance)
+     * @param squaredError the drawn pixels' estimated squared display-referred errors (RGB summed),
+     *     each over its chance of being drawn: an estimate of the bucket's summed squared error
+     * @param squaredErrorSquared the sum of those terms squared (for the variance)
      */
     void record(int bx, int by, long points, long drawn, long traced, double squaredError, double squaredErrorSquared) {
         long key = ((long) by << 32) | bx;
@@ -144,7 +162,7 @@ public final class QualityProbes {
      * @param points the pixels of those buckets
      * @param drawn the pixels drawn
      * @param traced the samples traced (the probes' cost)
-     * @param meanError the mean squared error of a drawn pixel (RGB summed)
+     * @param meanError the mean squared error of a pixel of those buckets (RGB summed)
      * @param meanErrorSe its standard error
      */
     public record Totals(long buckets, long points, long drawn, long traced, double meanError, double meanErrorSe) {
@@ -169,9 +187,11 @@ public final class QualityProbes {
                 sumSquares += e[1];
             }
         }
-        double mean = drawn == 0 ? 0 : sum / drawn;
-        double variance = drawn < 2 ? 0 : Math.max(0, (sumSquares - drawn * mean * mean) / (drawn - 1));
-        return new Totals(buckets, points, drawn, traced, mean, drawn == 0 ? 0 : Math.sqrt(variance / drawn));
+        // Horvitz-Thompson over the pixels, each drawn with its own chance: the weighted sum over
+        // the pixels is the squared error's total; the sum of the weighted terms squared bounds its
+        // variance from above (it also holds the spread of each pixel's own estimate).
+        double mean = points == 0 ? 0 : sum / points;
+        return new Totals(buckets, points, drawn, traced, mean, points == 0 ? 0 : Math.sqrt(sumSquares) / points);
     }
 
     /**
@@ -186,9 +206,9 @@ public final class QualityProbes {
     }
 
     /**
-     * The image's PSNR from the probes' totals: the mean of the drawn pixels' error products is
-     * the mean squared error of a pixel (RGB summed); its interval is the normal one of a mean of
-     * {@code drawn} independent draws.
+     * The image's PSNR from the probes' totals: the weighted sum of the drawn pixels' error
+     * products over the pixels is the mean squared error of a pixel (RGB summed); its interval is
+     * the normal one of that sum of independent draws.
      */
     public static Estimate estimate(Totals totals, double confidence) {
         if (!(confidence >= 0.5 && confidence < 1)) {

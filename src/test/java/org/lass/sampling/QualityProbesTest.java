@@ -39,7 +39,9 @@ class QualityProbesTest {
         QualityProbes.Totals t = probed(new QualityProbes(1, 0), image);
         double truth = psnr8(plain, full);
         QualityProbes.Estimate e = QualityProbes.estimate(t, 0.9);
-        assertEquals((long) QualityMatchTest.W * QualityMatchTest.H, t.drawn());
+        // Every pixel counts; those whose filter weighs no filled point have no error and are not drawn.
+        assertEquals((long) QualityMatchTest.W * QualityMatchTest.H, t.points());
+        assertTrue(t.drawn() > t.points() / 4 && t.drawn() <= t.points(), t.drawn() + " drawn of " + t.points());
         assertTrue(truth < 60, "the contrast rule should miss something at this size: " + truth);
         // Exact but for the 8-bit rounding, taken in expectation over where its steps fall: 0.3 dB.
         assertEquals(truth, e.psnr(), 0.3, "exact probes: " + e + " against " + truth);
