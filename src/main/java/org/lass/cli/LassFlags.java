@@ -78,6 +78,15 @@ public final class LassFlags {
         description = "With --learn: write the trained model (a lass model file, for --adaptive).")
     Path saveModel;
 
+    @Option(names = "--store", paramLabel = "DIR",
+        description = "With --learn or --quality: keep learned models in DIR (made when missing), keyed by the scene's"
+            + " set (every file it reads, its camera and frame aside) and the settings a model depends on (aa, filter,"
+            + " samples, label, features, classifier, target). A later render of the same set and settings, from any"
+            + " camera or at any size, renders with the stored model as --adaptive ENTRY --match would: no training,"
+            + " only the match's full-depth patches; a miss learns and writes DIR/KEY.model after the render."
+            + " Default: none.")
+    Path store;
+
     /** --cutoff, shared with the preview and lass train. */
     @Mixin
     CutoffFlag cutoffFlag = new CutoffFlag();
@@ -140,7 +149,7 @@ public final class LassFlags {
             new LabelSettings(labels.label, labels.threshold, levelScale),
             new TrainingSettings(training.classifier, training.folds, training.seed, training.balance,
                 training.maxInstances, training.selecting(), target, features),
-            new Outputs(sunflow.output, heatmap, referenceFlag.reference, saveModel, training.arff));
+            new Outputs(sunflow.output, heatmap, referenceFlag.reference, saveModel, training.arff, store));
     }
 
     /** Whether any flag needs lass's own sampler. */

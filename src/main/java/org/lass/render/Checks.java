@@ -119,4 +119,25 @@ public final class Checks {
         }
     }
 
+
+    /**
+     * {@code --store DIR}: only beside a render that learns ({@code --learn} or {@code --quality}
+     * without a model), and DIR a folder or not there yet (the first write makes it).
+     */
+    static void requireStore(Path store, boolean train, boolean adaptive, boolean learn) {
+        if (train) {
+            throw new UsageException("--store keeps the models --learn and --quality learn: not with --train (which"
+                + " writes its model itself)");
+        }
+        if (adaptive) {
+            throw new UsageException("--store keeps the models --learn and --quality learn: not with --adaptive (render"
+                + " with a stored entry as --adaptive DIR/KEY.model --match)");
+        }
+        if (!learn) {
+            throw new UsageException("--store needs --learn or --quality: it keeps the model they learn");
+        }
+        if (Files.exists(store) && !Files.isDirectory(store)) {
+            throw new UsageException("--store " + store + " is not a folder");
+        }
+    }
 }

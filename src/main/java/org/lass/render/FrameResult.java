@@ -43,7 +43,14 @@ final class FrameResult {
     static RenderResult.Session withDump(RenderResult.Session s, RenderResult.TrainingDump dump) {
         return new RenderResult.Session(s.policy(), s.model(), s.cutoff(), s.oracleRule(), s.gridSamplesPerPixel(),
             s.learning(), s.levels(), s.minDepth(), s.maxDepth(), s.policyShare(), s.oracleLookAheadSamples(),
-            s.inexactOracle(), s.nonFiniteSamples(), dump);
+            s.inexactOracle(), s.nonFiniteSamples(), dump, s.stored());
+    }
+
+    /** The session's figures with what the model store gave or took ({@code --store}). */
+    static RenderResult.Session withStored(RenderResult.Session s, RenderResult.Stored stored) {
+        return new RenderResult.Session(s.policy(), s.model(), s.cutoff(), s.oracleRule(), s.gridSamplesPerPixel(),
+            s.learning(), s.levels(), s.minDepth(), s.maxDepth(), s.policyShare(), s.oracleLookAheadSamples(),
+            s.inexactOracle(), s.nonFiniteSamples(), s.trainingDump(), stored);
     }
 
     /**
@@ -64,7 +71,7 @@ final class FrameResult {
             ? new RenderResult.OracleRule(label.id(), threshold, rule.levelScale()) : null;
         return new RenderResult.Session(session.policyName(), backend == null ? null : backend.describe(), cutoff, oracle,
             session.primarySamplesPerPixel(), learningFigures, levels, s.minDepth, s.maxDepth, session.policyShare(),
-            c.fullDepthSamples, inexactOracle, c.nonFiniteSamples, null);
+            c.fullDepthSamples, inexactOracle, c.nonFiniteSamples, null, null);
     }
 
     /** The split of a {@code --learn} render: full-depth patches, training, the buckets. */

@@ -44,15 +44,22 @@ record GivenModel(ModelFile model, RefineClassifier backend, double cutoff) {
                 + " (over REPTrees) model; " + v.givenModel + " holds "
                 + model.info().provenance().classifierClass());
         }
+        return new GivenModel(model, backend, cutoff(model, backend, v.givenCutoff, cutoff));
+    }
+
+    /**
+     * The cutoff a model refines at: {@code givenCutoff} when given, else the model's own, else
+     * {@code cutoff} (a score model's default is its threshold).
+     */
+    static double cutoff(ModelFile model, RefineClassifier backend, Double givenCutoff, double cutoff) {
         if (backend.predictsScore()) {
-            cutoff = v.givenCutoff != null ? v.givenCutoff : model.labels().cutoff() != null ? model.labels().cutoff()
+            return givenCutoff != null ? givenCutoff : model.labels().cutoff() != null ? model.labels().cutoff()
                 : model.labels().threshold() != null ? model.labels().threshold() : RenderDefaults.THRESHOLD;
-        } else if (v.givenCutoff == null && model.labels().cutoff() != null) {
-            cutoff = model.labels().cutoff();
-        } else {
-            Checks.requireProbabilityCutoff(cutoff);
+        } else if (givenCutoff == null && model.labels().cutoff() != null) {
+            return model.labels().cutoff();
         }
-        return new GivenModel(model, backend, cutoff);
+        Checks.requireProbabilityCutoff(cutoff);
+        return cutoff;
     }
 
     /** The reference image, which must be the render's size (refused from its header, before its pixels are decoded). */

@@ -47,6 +47,8 @@ final class JobValues {
     /** The trainer's settings when the render trains, else null. */
     final TrainerOptions trainerOptions;
     final double learnShare;
+    /** The model store's folder ({@code --store}), or null. */
+    final Path store;
 
     JobValues(RenderJob job) {
         this.job = job;
@@ -145,6 +147,10 @@ final class JobValues {
             }
         } else if (t.target() != null) {
             throw new UsageException("--target is a training option: use it with --train or --learn");
+        }
+        store = out.store();
+        if (store != null) {
+            Checks.requireStore(store, trainModel != null, givenModel != null, learnMode);
         }
         if (givenModel != null && !Files.isRegularFile(givenModel)) {
             throw new UsageException("model file not found: " + givenModel);

@@ -3,6 +3,7 @@ package org.lass.render;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
+import java.nio.file.Path;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
@@ -64,10 +65,18 @@ final class LassRun {
     /** The frame's learning or matching in the render, or null. */
     private FrameLearning learning;
 
-    /** A model from an earlier frame ({@code -anim} with {@code --learn}), rendered with instead of learning. */
+    /**
+     * A model learned before, rendered with instead of learning: an earlier frame's ({@code -anim} with
+     * {@code --learn}) or the model store's ({@code --store}, a hit).
+     */
     private ModelFile reused;
     private RefineClassifier reusedBackend;
-    private int reusedFrom;
+    /** Where {@link #reused} came from, for the policy's name ("model of frame 1", "stored model 3fa2..."). */
+    private String reusedFrom;
+    /** The model store ({@code --store}) and what this frame's key found there; null without a store or on later frames. */
+    private ModelStore store;
+    private StoreKey storeKey;
+    private ModelStore.Lookup storeLookup;
 
     LassRun(RenderJob job) {
         this.job = job;
@@ -85,10 +94,11 @@ final class LassRun {
      */
     static LassRun reusing(RenderJob job, LassRun first, int fromFrame) {
         LassRun run = new LassRun(job);
-        if (job.policy() instanceof PolicyChoice.Learn && first.learning != null && first.learning.learned() != null) {
+        if (job.policy() instanceof PolicyChoice.Learn && first.learning != null
+            && (first.learning.learned() != null || first.storeHit())) {
             run.reused = first.model;
             run.reusedBackend = first.backend;
-            run.reusedFrom = fromFrame;
+            run.reusedFrom = "model of frame " + fromFrame;
         }
         return run;
     }
@@ -96,13 +106,18 @@ final class LassRun {
     /** Checks the job's values on their own, before the scene is loaded (the command line's messages). */
     void validate() {
         v = new JobValues(job);
-        label = v.label;
-        threshold = v.threshold;
-        rule = v.rule;
-        featureSet = v.featureSet;
-        cutoff = v.cutoff;
-        target = v.target;
-        trainerOptions = v.trainerOptions;
+        take(v);
+    }
+
+    /** The label, features, cutoff and trainer settings of {@code values} become this run's. */
+    private void take(JobValues values) {
+        label = values.label;
+        threshold = values.threshold;
+        rule = values.rule;
+        featureSet = values.featureSet;
+        cutoff = values.cutoff;
+        target = values.target;
+        trainerOptions = values.trainerOptions;
     }
 
     /** Adds what the job holds beside the image and the grids to the memory estimate. */
@@ -139,6 +154,9 @@ final class LassRun {
         // The grid as the sampler will read it (Sunflow's keys, defaults and clamping): the fit
         // check and the recorded depths use these values, not the scene's raw ones.
         grid = new SamplerSettings(SceneSettings.options(scene.api()), settings.width(), settings.height());
+        if (reused == null && v.store != null) {
+            lookUpStore(scene, err);
+        }
         if (v.trainModel != null) {
             if (grid.maxDepth <= 0 || grid.maxDepth <= grid.minDepth) {
                 throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth
@@ -153,12 +171,13 @@ final class LassRun {
             model.checkFits(grid.minDepth, grid.maxDepth, featureSet, null, null);
             backend = reusedBackend;
             if (v.givenCutoff != null) {
-                session = new RenderSession("learned (model of frame " + reusedFrom + ")", Checks.parse(() ->
+                session = new RenderSession("learned (" + reusedFrom + ")", Checks.parse(() ->
                     LearnedPolicy.factory(model.schema(), backend, cutoff, model.labels().levelScale(),
                         model.labels().cutoffSpread())));
             } else {
                 // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
-                prepareMatch("learned (model of frame " + reusedFrom + "), cutoff matched in this frame");
+                prepareMatch("learned (" + reusedFrom + "), cutoff matched in this "
+                    + (storeHit() ? "render" : "frame"));
             }
         } else if (v.learnMode) {
             prepareLearning(scene);
@@ -189,6 +208,38 @@ final class LassRun {
         session.register();
         LassSampler.register();
         return new RenderOptions().sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id());
+    }
+
+    /**
+     * {@code --store}: looks the frame's key up. On a hit the stored model is this run's {@link #reused}
+     * model and the render goes on as {@code --adaptive ENTRY --match} would (its label, features and
+     * cutoff those of that job; {@code --adaptive ENTRY --cutoff C} with a cutoff, {@code --adaptive
+     * ENTRY --quality DB} with a target): no training, no model learned, only the match's full-depth
+     * patches traced. On a miss the render learns, and {@link #finish} writes the entry.
+     */
+    private void lookUpStore(LoadedScene scene, PrintStream err) {
+        store = new ModelStore(v.store);
+        storeKey = StoreKey.of(scene.set().hash(), grid, rule, featureSet, trainerOptions, target);
+        storeLookup = store.find(storeKey, grid, featureSet, rule, v.backendChoice != Backend.WEKA, err);
+        if (!storeLookup.hit()) {
+            return;
+        }
+        ModelStore.Entry entry = storeLookup.entry();
+        PolicyChoice same = v.givenCutoff != null ? new PolicyChoice.Learned(entry.file(), v.givenCutoff, v.backendChoice)
+            : new PolicyChoice.Match(entry.file(), v.givenShare, v.backendChoice, v.quality);
+        Outputs o = v.out;
+        JobValues matching = new JobValues(job.withPolicy(same)
+            .withOutputs(new Outputs(o.image(), o.heatmap(), o.reference(), null, null, null)));
+        take(matching);
+        reused = entry.model();
+        reusedBackend = entry.backend();
+        cutoff = GivenModel.cutoff(reused, reusedBackend, v.givenCutoff, matching.cutoff);
+        reusedFrom = "stored model " + storeKey.hex().substring(0, 12);
+    }
+
+    /** Whether this frame renders with the model store's entry (a hit). */
+    private boolean storeHit() {
+        return storeLookup != null && storeLookup.hit();
     }
 
     /** {@code --learn}: the frame's learning plan ({@link FrameLearning}) and the session that learns first. */
@@ -257,10 +308,13 @@ final class LassRun {
             String savedModel = null;
             String trainingReport = null;
             String arff = null;
-            if (learning != null && (learning.learned() != null || (learning.matchOnly() && reused == null))
+            if (learning != null && (learning.learned() != null || (learning.matchOnly() && (reused == null || storeHit())))
                 && v.out.savedModel() != null) {
                 model = model.save(v.out.savedModel());
                 savedModel = v.out.savedModel().toString();
+            }
+            if (storeKey != null) {
+                described = FrameResult.withStored(described, stored(scene, described, err));
             }
             if (dump != null) {
                 described = FrameResult.withDump(described, dump.figures());
@@ -276,6 +330,40 @@ final class LassRun {
             if (session != null) {
                 session.unregister();
             }
+        }
+    }
+
+    /**
+     * What the model store gave or took: the entry a hit rendered with, or, after a render that
+     * learned a model, the entry written (a store that cannot be written is said on {@code err}; the
+     * render stands).
+     */
+    private RenderResult.Stored stored(LoadedScene scene, RenderResult.Session described, PrintStream err) {
+        String key = storeKey.hex();
+        if (storeHit()) {
+            ModelStore.Entry e = storeLookup.entry();
+            return new RenderResult.Stored(key, e.file().toString(), true, false, e.learnedOn(), e.learnedAt(),
+                e.patches(), e.seconds(), e.samples(), null);
+        }
+        Path file = store.modelFile(storeKey);
+        RenderResult.Learning l = described == null ? null : described.learning();
+        if (learning == null || learning.learned() == null || model == null || l == null || l.patches() == null) {
+            return new RenderResult.Stored(key, file.toString(), false, false, null, null, -1, -1, -1,
+                storeLookup.ignored());
+        }
+        RenderResult.Patches p = l.patches();
+        double seconds = p.seconds() + (l.cost() == null ? 0 : l.cost().learnSeconds());
+        // Per pixel of the patches (their share of the image), filter border included.
+        long samples = Math.round(p.samplesPerPixel() * p.imageShare() * settings.width() * settings.height());
+        ModelStore.Cost cost = new ModelStore.Cost(p.count(), seconds, samples);
+        try {
+            String at = store.write(storeKey, model, scene.file().toString(), scene.set().describe(), cost);
+            return new RenderResult.Stored(key, file.toString(), false, true, scene.file().toString(), at, p.count(),
+                seconds, samples, storeLookup.ignored());
+        } catch (IOException | RuntimeException e) {
+            err.println("lass: store: cannot write " + file + ": " + e.getMessage());
+            return new RenderResult.Stored(key, file.toString(), false, false, null, null, -1, -1, -1,
+                storeLookup.ignored());
         }
     }
 

@@ -93,14 +93,39 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param inexactOracle whether the oracle's image is inexact (an order-dependent shading cache)
      * @param nonFiniteSamples samples with a non-finite channel
      * @param trainingDump the instances a {@code --train} render wrote, or null
+     * @param stored the model store's entry this render used or wrote ({@code --store}), or null
      */
     public record Session(String policy, String model, double cutoff, OracleRule oracleRule, double gridSamplesPerPixel,
                           Learning learning, List<Level> levels, int minDepth, int maxDepth, double policyShare,
                           long oracleLookAheadSamples, boolean inexactOracle, long nonFiniteSamples,
-                          TrainingDump trainingDump) {
+                          TrainingDump trainingDump, Stored stored) {
         public Session {
             Objects.requireNonNull(policy, "policy");
             levels = List.copyOf(levels);
+        }
+    }
+
+    /**
+     * A render with a model store ({@code --store DIR}): the entry its key names, and whether the
+     * render used it (a hit: no training, the stored model's cutoff matched on this render's
+     * full-depth patches) or learned and wrote it.
+     *
+     * @param key the entry's key (hex SHA-256 of the scene's set and the learning's settings)
+     * @param entry the entry's model file
+     * @param hit whether the stored model rendered this image
+     * @param written whether this render wrote the entry (false on a hit, or when it learned no model)
+     * @param learnedOn the scene the stored model was learned on (this render's scene when written)
+     * @param learnedAt when it was learned (ISO-8601), or null when unknown
+     * @param patches full-depth patches its learning traced, -1 when unknown
+     * @param seconds what its learning took (patches, training and match), -1 when unknown
+     * @param samples samples its patches traced, -1 when unknown
+     * @param ignored why an entry found at the key was ignored (then learned and replaced), or null
+     */
+    public record Stored(String key, String entry, boolean hit, boolean written, String learnedOn, String learnedAt,
+                         int patches, double seconds, long samples, String ignored) {
+        public Stored {
+            Objects.requireNonNull(key, "key");
+            Objects.requireNonNull(entry, "entry");
         }
     }
 

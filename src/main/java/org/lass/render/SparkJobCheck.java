@@ -23,6 +23,10 @@ final class SparkJobCheck {
             || "ipr".equals(r.sampler()) || r.showAntiAliasing()) {
             throw new UsageException("lass spark does not take " + UNSUPPORTED + " (render locally for those)");
         }
+        if (o.store() != null) {
+            throw new UsageException("lass spark does not take --store yet: learn locally with lass render --learn"
+                + " --store DIR, or render on Spark with --adaptive DIR/KEY.model --match");
+        }
         RenderJob.Frames frames = job.frames();
         if (frames != null && stage == BucketRender.Stage.RENDER) {
             int start = frames.start();

@@ -82,6 +82,9 @@ public final class SummaryText {
             + s.model() + ", cutoff " + trimmed(s.cutoff()) + ")" : oracle != null ? " (" + oracle.label() + " label, T "
             + oracle.threshold() + ", level scale " + oracle.levelScale() + ")" : ""));
         summary.add("grid samples/pixel", String.format(Locale.ROOT, "%.3f", s.gridSamplesPerPixel()));
+        if (s.stored() != null) {
+            stored(s.stored(), summary);
+        }
         if (learning != null) {
             learning(learning, s.cutoff(), summary);
         }
@@ -102,6 +105,21 @@ public final class SummaryText {
         }
         if (s.nonFiniteSamples() > 0) {
             summary.add("non-finite samples", Long.toString(s.nonFiniteSamples()));
+        }
+    }
+
+    /** The model store's part: the entry used (and what its learning cost then), or the entry written. */
+    private static void stored(RenderResult.Stored st, RenderSummary summary) {
+        String cost = st.patches() < 0 ? "" : String.format(Locale.ROOT, "; its learning: %d patches, %.2f s, %d samples",
+            st.patches(), st.seconds(), st.samples());
+        String ignored = st.ignored() == null ? "" : " (an unusable entry there was ignored: " + st.ignored() + ")";
+        if (st.hit()) {
+            summary.add("model store", "used " + st.entry() + ", learned on " + st.learnedOn()
+                + (st.learnedAt() == null ? "" : " at " + st.learnedAt()) + cost + "; nothing trained in this render");
+        } else if (st.written()) {
+            summary.add("model store", "stored " + st.entry() + cost + ignored);
+        } else {
+            summary.add("model store", "nothing stored at " + st.entry() + " (no model was learned)" + ignored);
         }
     }
 

@@ -41,6 +41,7 @@ public class LineTrackingScParser extends SCParser {
         SunflowAPIInterface checked = CheckingApi.wrap(filename, api, position, () -> annotateMessages(filename, true));
         boolean ok;
         String failure = null;
+        ParseProblems.addParsed(filename);
         IncludeStack.enter(filename);
         try (SunflowLog.Capture capture = SunflowLog.capture()) {
             this.capture = capture;

@@ -14,13 +14,20 @@ public final class LoadedScene {
     private final String contentHash;
     private final int frame;
     private final boolean animated;
+    private final SceneSet set;
 
-    LoadedScene(SunflowAPI api, Path file, String contentHash, int frame, boolean animated) {
+    LoadedScene(SunflowAPI api, Path file, String contentHash, int frame, boolean animated, SceneSet set) {
         this.api = api;
         this.file = file;
         this.contentHash = contentHash;
         this.frame = frame;
         this.animated = animated;
+        this.set = set;
+    }
+
+    /** The files the scene read (main file, includes, textures): what a model store keys it by. */
+    public SceneSet set() {
+        return set;
     }
 
     /** The frame number the scene was built at (Sunflow's {@code currentFrame()}). */

@@ -9,7 +9,8 @@ import java.util.Set;
 
 /**
  * What a {@code .sc} parse on this thread found, carried from the parser and its checking API to
- * {@link SceneLoader}: problems, the texture files named (for the decode check after the parse), and
+ * {@link SceneLoader}: problems, the texture files named (for the decode check after the parse), the
+ * files parsed (for the scene's {@link SceneSet}), and
  * the Sunflow errors a problem already explains. Sunflow's parser is created by name and nested for
  * includes, so these are per thread, not per parser; each {@code take} returns what was recorded and
  * clears it.
@@ -19,6 +20,8 @@ final class ParseProblems {
     /** Resolved texture file name to where the scene names it ("file, line N"), for later checks. */
     private static final ThreadLocal<Map<String, String>> TEXTURES = ThreadLocal.withInitial(LinkedHashMap::new);
     private static final ThreadLocal<Set<String>> EXPLAINED = ThreadLocal.withInitial(HashSet::new);
+    /** Every {@code .sc} file parsed, in the order its parse began (the main file first, then its includes). */
+    private static final ThreadLocal<List<String>> PARSED = ThreadLocal.withInitial(ArrayList::new);
 
     private ParseProblems() {
     }
@@ -45,6 +48,18 @@ final class ParseProblems {
         Map<String, String> places = new LinkedHashMap<>(TEXTURES.get());
         TEXTURES.get().clear();
         return places;
+    }
+
+    /** Records that the parse of the {@code .sc} file {@code filename} begins (for {@link SceneSet}). */
+    static void addParsed(String filename) {
+        PARSED.get().add(filename);
+    }
+
+    /** The {@code .sc} files parsed on this thread since the last call, in order, cleared by the call. */
+    static List<String> takeParsed() {
+        List<String> parsed = new ArrayList<>(PARSED.get());
+        PARSED.get().clear();
+        return parsed;
     }
 
     /** Marks a Sunflow message as explained; false when it was already. */

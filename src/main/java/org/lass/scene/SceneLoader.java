@@ -72,7 +72,8 @@ public final class SceneLoader {
                     + "\" (expected .sc, .sca, .scb or .java)");
         };
         boolean animated = api instanceof FrameAwareApi script && script.frameRead();
-        return new LoadedScene(api, file, sha256(bytes), frame, animated);
+        SceneSet set = SceneSet.of(file, extension, ParseProblems.takeParsed(), cachedTextures(api).keySet());
+        return new LoadedScene(api, file, sha256(bytes), frame, animated, set);
     }
 
     private static SunflowAPI loadSceneFile(Path file) {
@@ -81,6 +82,7 @@ public final class SceneLoader {
         ParseProblems.takeProblems();
         ParseProblems.takeTexturePlaces();
         ParseProblems.takeExplained();
+        ParseProblems.takeParsed();
         List<String> problems = new ArrayList<>();
         boolean ok;
         try (SunflowLog.Capture capture = SunflowLog.capture()) {
@@ -258,6 +260,7 @@ public final class SceneLoader {
         ParseProblems.takeProblems();
         ParseProblems.takeTexturePlaces();
         ParseProblems.takeExplained();
+        ParseProblems.takeParsed();
         List<String> problems = new ArrayList<>();
         try (SunflowLog.Capture capture = SunflowLog.capture()) {
             try {
