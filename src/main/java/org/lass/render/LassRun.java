@@ -3,7 +3,6 @@ package org.lass.render;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
-import java.nio.file.Path;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
@@ -333,38 +332,12 @@ final class LassRun {
         }
     }
 
-    /**
-     * What the model store gave or took: the entry a hit rendered with, or, after a render that
-     * learned a model, the entry written (a store that cannot be written is said on {@code err}; the
-     * render stands).
-     */
+    /** What the model store gave or took ({@link ModelStore#result}): the model is stored only when this frame learned one. */
     private RenderResult.Stored stored(LoadedScene scene, RenderResult.Session described, PrintStream err) {
-        String key = storeKey.hex();
-        if (storeHit()) {
-            ModelStore.Entry e = storeLookup.entry();
-            return new RenderResult.Stored(key, e.file().toString(), true, false, e.learnedOn(), e.learnedAt(),
-                e.patches(), e.seconds(), e.samples(), null);
-        }
-        Path file = store.modelFile(storeKey);
-        RenderResult.Learning l = described == null ? null : described.learning();
-        if (learning == null || learning.learned() == null || model == null || l == null || l.patches() == null) {
-            return new RenderResult.Stored(key, file.toString(), false, false, null, null, -1, -1, -1,
-                storeLookup.ignored());
-        }
-        RenderResult.Patches p = l.patches();
-        double seconds = p.seconds() + (l.cost() == null ? 0 : l.cost().learnSeconds());
-        // Per pixel of the patches (their share of the image), filter border included.
-        long samples = Math.round(p.samplesPerPixel() * p.imageShare() * settings.width() * settings.height());
-        ModelStore.Cost cost = new ModelStore.Cost(p.count(), seconds, samples);
-        try {
-            String at = store.write(storeKey, model, scene.file().toString(), scene.set().describe(), cost);
-            return new RenderResult.Stored(key, file.toString(), false, true, scene.file().toString(), at, p.count(),
-                seconds, samples, storeLookup.ignored());
-        } catch (IOException | RuntimeException e) {
-            err.println("lass: store: cannot write " + file + ": " + e.getMessage());
-            return new RenderResult.Stored(key, file.toString(), false, false, null, null, -1, -1, -1,
-                storeLookup.ignored());
-        }
+        boolean learned = learning != null && learning.learned() != null && model != null;
+        return store.result(storeKey, storeLookup, learned ? model : null, scene.file().toString(),
+            scene.set().describe(), described == null ? null : described.learning(),
+            (long) settings.width() * settings.height(), err);
     }
 
     private String settingsText() {

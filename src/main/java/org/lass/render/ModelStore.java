@@ -164,6 +164,40 @@ final class ModelStore {
         return learnedAt;
     }
 
+    /**
+     * What the store gave or took in a render: the entry a hit rendered with; else, when the render
+     * learned {@code learned} (null: no model), the entry written, with what the learning cost from its
+     * {@code learning} figures over an image of {@code pixels}. A store that cannot be written is said
+     * on {@code err}; the render stands.
+     */
+    RenderResult.Stored result(StoreKey key, Lookup lookup, ModelFile learned, String scene, String sceneSet,
+                               RenderResult.Learning learning, long pixels, PrintStream err) {
+        String hex = key.hex();
+        if (lookup.hit()) {
+            Entry e = lookup.entry();
+            return new RenderResult.Stored(hex, e.file().toString(), true, false, e.learnedOn(), e.learnedAt(),
+                e.patches(), e.seconds(), e.samples(), null);
+        }
+        Path file = modelFile(key);
+        RenderResult.Stored none = new RenderResult.Stored(hex, file.toString(), false, false, null, null, -1, -1, -1,
+            lookup.ignored());
+        if (learned == null || learning == null || learning.patches() == null) {
+            return none;
+        }
+        RenderResult.Patches p = learning.patches();
+        double seconds = p.seconds() + (learning.cost() == null ? 0 : learning.cost().learnSeconds());
+        // Per pixel of the patches (their share of the image), filter border included.
+        long samples = Math.round(p.samplesPerPixel() * p.imageShare() * pixels);
+        try {
+            String at = write(key, learned, scene, sceneSet, new Cost(p.count(), seconds, samples));
+            return new RenderResult.Stored(hex, file.toString(), false, true, scene, at, p.count(), seconds, samples,
+                lookup.ignored());
+        } catch (IOException | RuntimeException e) {
+            err.println("lass: store: cannot write " + file + ": " + e.getMessage());
+            return none;
+        }
+    }
+
     /** A reason on one line, at most 300 characters. */
     private static String oneLine(String text) {
         String line = String.valueOf(text).replaceAll("\\s*[\\r\\n]+\\s*", " ").trim();
