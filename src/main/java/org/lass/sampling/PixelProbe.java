@@ -13,12 +13,17 @@ final class PixelProbe {
     private final QualityProbes probes;
     private final GridTracer tracer;
     private final SampleGrid probeScratch = new SampleGrid(1, 1, 0, 0);
+    private final int[] windowPoint;
+    private final float[] windowWeight;
     private SampleGrid grid;
 
     PixelProbe(SamplerSettings settings, QualityProbes probes, GridTracer tracer) {
         this.settings = settings;
         this.probes = probes;
         this.tracer = tracer;
+        int side = 2 * settings.filterBorder + 1;
+        windowPoint = new int[side * side];
+        windowWeight = new float[side * side];
     }
 
     /**
@@ -43,7 +48,6 @@ final class PixelProbe {
         double[] lastError = new double[3];
         int[] picked = new int[Math.max(2, probes.pointsPerPixel())];
         float[][] errs = new float[Math.max(2, probes.pointsPerPixel())][4];
-        int sps = s.subpixelsPerPixel;
         int shift = border - fs;
         int x0 = bx * s.bucketSize;
         int y0 = by * s.bucketSize;
@@ -69,27 +73,22 @@ final class PixelProbe {
                 double vg = 0;
                 double vb = 0;
                 double va = 0;
-                for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
-                    for (int i = -fs, p = x * sps + shift + sy * grid.width; i <= fs; i++, p++) {
-                        float dx = grid.rasterX[p] - cx;
-                        float dy = grid.rasterY[p] - cy;
-                        if (Math.abs(dx) > s.filterHalfSize || Math.abs(dy) > s.filterHalfSize) {
-                            continue;
-                        }
-                        float f = s.filter.get(dx, dy);
-                        if (grid.hasColour(p)) {
-                            vr += f * grid.red[p];
-                            vg += f * grid.green[p];
-                            vb += f * grid.blue[p];
-                        }
-                        va += f * grid.alpha[p];
-                        total += f;
-                        // Only filled points can be in error: the draws are among them.
-                        if (f > 0 && grid.state[p] != SampleGrid.SAMPLED) {
-                            filled += f;
-                            weights[n] = filled;
-                            points[n++] = p;
-                        }
+                int inWindow = window(x, y, shift, cx, cy);
+                for (int k = 0; k < inWindow; k++) {
+                    int p = windowPoint[k];
+                    float f = windowWeight[k];
+                    if (grid.hasColour(p)) {
+                        vr += f * grid.red[p];
+                        vg += f * grid.green[p];
+                        vb += f * grid.blue[p];
+                    }
+                    va += f * grid.alpha[p];
+                    total += f;
+                    // Only filled points can be in error: the draws are among them.
+                    if (f > 0 && grid.state[p] != SampleGrid.SAMPLED) {
+                        filled += f;
+                        weights[n] = filled;
+                        points[n++] = p;
                     }
                 }
                 if (n == 0) {
@@ -190,8 +189,6 @@ final class PixelProbe {
      */
     private double[] drawChances(int bw, int bh, int x0, int y0, int shift) {
         SamplerSettings s = settings;
-        int fs = s.filterBorder;
-        int sps = s.subpixelsPerPixel;
         double[] risk = new double[bw * bh];
         double riskSum = 0;
         int atRisk = 0;
@@ -206,24 +203,21 @@ final class PixelProbe {
                 float r1 = -Float.MAX_VALUE;
                 float g1 = -Float.MAX_VALUE;
                 float b1 = -Float.MAX_VALUE;
-                for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
-                    for (int i = -fs, p = x * sps + shift + sy * grid.width; i <= fs; i++, p++) {
-                        float dx = grid.rasterX[p] - cx;
-                        float dy = grid.rasterY[p] - cy;
-                        if (Math.abs(dx) > s.filterHalfSize || Math.abs(dy) > s.filterHalfSize
-                            || !(s.filter.get(dx, dy) > 0)) {
-                            continue;
-                        }
-                        if (grid.state[p] != SampleGrid.SAMPLED) {
-                            filled = true;
-                        } else {
-                            r0 = Math.min(r0, grid.displayRed[p]);
-                            g0 = Math.min(g0, grid.displayGreen[p]);
-                            b0 = Math.min(b0, grid.displayBlue[p]);
-                            r1 = Math.max(r1, grid.displayRed[p]);
-                            g1 = Math.max(g1, grid.displayGreen[p]);
-                            b1 = Math.max(b1, grid.displayBlue[p]);
-                        }
+                int inWindow = window(x, y, shift, cx, cy);
+                for (int k = 0; k < inWindow; k++) {
+                    int p = windowPoint[k];
+                    if (!(windowWeight[k] > 0)) {
+                        continue;
+                    }
+                    if (grid.state[p] != SampleGrid.SAMPLED) {
+                        filled = true;
+                    } else {
+                        r0 = Math.min(r0, grid.displayRed[p]);
+                        g0 = Math.min(g0, grid.displayGreen[p]);
+                        b0 = Math.min(b0, grid.displayBlue[p]);
+                        r1 = Math.max(r1, grid.displayRed[p]);
+                        g1 = Math.max(g1, grid.displayGreen[p]);
+                        b1 = Math.max(b1, grid.displayBlue[p]);
                     }
                 }
                 if (!filled) {
@@ -268,6 +262,30 @@ final class PixelProbe {
             chance[k] = weight[k] > 0 ? Math.min(1, hi * weight[k]) : 0;
         }
         return chance;
+    }
+
+    /**
+     * The grid points bucket pixel (x, y) weighs, as the pixel filter visits them (within half the
+     * filter's width of its centre (cx, cy), in raster units), into {@link #windowPoint} with their
+     * filter weights in {@link #windowWeight}; returns how many.
+     */
+    private int window(int x, int y, int shift, float cx, float cy) {
+        SamplerSettings s = settings;
+        int fs = s.filterBorder;
+        int sps = s.subpixelsPerPixel;
+        int n = 0;
+        for (int j = -fs, sy = y * sps + shift; j <= fs; j++, sy++) {
+            for (int i = -fs, p = x * sps + shift + sy * grid.width; i <= fs; i++, p++) {
+                float dx = grid.rasterX[p] - cx;
+                float dy = grid.rasterY[p] - cy;
+                if (Math.abs(dx) > s.filterHalfSize || Math.abs(dy) > s.filterHalfSize) {
+                    continue;
+                }
+                windowPoint[n] = p;
+                windowWeight[n++] = s.filter.get(dx, dy);
+            }
+        }
+        return n;
     }
 
     private static double chanceSum(double[] weight, double scale) {
