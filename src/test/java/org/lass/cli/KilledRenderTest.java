@@ -68,8 +68,19 @@ class KilledRenderTest {
     }
 
     private Process animation() throws IOException {
+        return animation(SIZE);
+    }
+
+    private Process animation(String[] size) throws IOException {
         return start(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
-            "-o", out.resolve("f.#.png").toString()}, SIZE));
+            "-o", out.resolve("f.#.png").toString()}, size));
+    }
+
+    /** {@link #SIZE} with Sunflow's info lines on standard error, among them {@code Rendering ...} as a frame starts. */
+    private static String[] sizeLogged() {
+        String[] size = SIZE.clone();
+        size[List.of(size).indexOf("-v") + 1] = "3";
+        return size;
     }
 
     private static void kill9(Process p) throws InterruptedException {
@@ -113,10 +124,15 @@ class KilledRenderTest {
 
     @Test
     void killNineBeforeTheFirstImageLeavesNothing() throws Exception {
-        Process p = animation();
-        // Killed while the JVM starts, loads the scene or renders the first frame (well over a second here).
-        Thread.sleep(700);
+        Process p = animation(sizeLogged());
+        // Killed the moment Sunflow says the first frame renders (the scene is loaded; its image is some
+        // hundreds of milliseconds away): waited for, not guessed with a sleep.
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(120);
+        while (p.isAlive() && !err().contains("Rendering ...") && System.nanoTime() < deadline) {
+            Thread.sleep(1);
+        }
         assertTrue(p.isAlive(), "the render ended before the kill: " + err());
+        assertTrue(err().contains("Rendering ..."), "the first frame did not start in 120 s: " + err());
         assertEquals(List.of(), names(), "a file exists before the first image is complete");
         kill9(p);
         assertEquals(List.of(), names(), "the killed render left files");

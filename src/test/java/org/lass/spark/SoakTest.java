@@ -12,6 +12,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.FutureTask;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 
@@ -145,10 +147,13 @@ class SoakTest {
         int frames = 240;
         Path pattern = folder.resolve("f.#.png");
         List<Sample> samples = new ArrayList<>();
-        Thread render = new Thread(() -> assertEquals(0, Main.run(new String[] {"render", SparkRenderTest.SCENE,
+        // The render's exit code, or what it threw, is kept by the task and checked on the test thread after the join
+        // (an assertion failing in the render thread would end only that thread, not the test).
+        FutureTask<Integer> animation = new FutureTask<>(() -> Main.run(new String[] {"render", SparkRenderTest.SCENE,
             "-anim", "0", Integer.toString(frames - 1), "-resolution", "16", "12", "-aa", "0", "0", "-threads", "1", "-v", "0",
             "-o", pattern.toString()}, new PrintStream(PrintStream.nullOutputStream()),
-            new PrintStream(PrintStream.nullOutputStream()))), "soak-animation");
+            new PrintStream(PrintStream.nullOutputStream())));
+        Thread render = new Thread(animation, "soak-animation");
         render.start();
         // A sample every 20 frames written (a warm JVM writes 240 tiny frames in a few seconds).
         int next = WARM_UP;
@@ -163,6 +168,7 @@ class SoakTest {
                 next = done + 20;
             }
         }
+        assertEquals(0, exitCode(animation), "exit code of the -anim render");
         assertEquals(frames, Files.list(folder).filter(p -> p.getFileName().toString().endsWith(".png")).count());
         write("anim", samples);
         List<Sample> early = samples.stream().filter(s -> s.renders() >= WARM_UP && s.renders() <= frames / 3).toList();
@@ -176,6 +182,21 @@ class SoakTest {
         assertTrue(lateFloor - earlyFloor <= ANIM_HEAP_BOUND, String.format(Locale.ROOT,
             "heap after GC grew by %.1f MB from frames %d..%d to the last third: %s", (lateFloor - earlyFloor) / 1048576.0,
             WARM_UP, frames / 3, samples));
+    }
+
+    /** The finished task's value; what its thread threw is thrown again here, on the test thread. */
+    private static int exitCode(FutureTask<Integer> task) throws Exception {
+        try {
+            return task.get();
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof Error error) {
+                throw error;
+            }
+            if (e.getCause() instanceof Exception thrown) {
+                throw thrown;
+            }
+            throw e;
+        }
     }
 
     private static void write(String name, List<Sample> samples) throws IOException {
