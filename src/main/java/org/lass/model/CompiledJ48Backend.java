@@ -3,8 +3,6 @@ package org.lass.model;
 import static org.lass.model.GeneratedJava.literal;
 
 import java.lang.reflect.Field;
-import java.util.ArrayDeque;
-import java.util.Deque;
 import weka.classifiers.trees.J48;
 import weka.classifiers.trees.j48.BinC45Split;
 import weka.classifiers.trees.j48.C45Split;
@@ -26,26 +24,19 @@ import weka.core.Instances;
  * stateless and reentrant, and {@link #copyForThread()} returns {@code this}. Large trees are
  * split into several methods to stay inside the JVM's method size limit.
  */
-public final class CompiledJ48Backend implements RefineClassifier {
+public final class CompiledJ48Backend extends CompiledBackend {
     /** What the generated class implements; public so the generated class can see it. */
     public interface CompiledTree {
         double probabilityOfRefine(double[] features);
     }
 
     private static final String CLASS_NAME = "LassCompiledJ48";
-    /** Nesting depth of ifs in one method before the rest goes into further methods. */
-    private static final int DEPTH_PER_METHOD = 48;
 
     private final CompiledTree tree;
-    private final String source;
-    private final int featureCount;
-    private final int treeNodes;
 
     private CompiledJ48Backend(CompiledTree tree, String source, int featureCount, int treeNodes) {
+        super(source, featureCount, treeNodes);
         this.tree = tree;
-        this.source = source;
-        this.featureCount = featureCount;
-        this.treeNodes = treeNodes;
     }
 
     /**
@@ -79,28 +70,8 @@ public final class CompiledJ48Backend implements RefineClassifier {
     }
 
     @Override
-    public RefineClassifier copyForThread() {
-        return this;
-    }
-
-    @Override
-    public int featureCount() {
-        return featureCount;
-    }
-
-    /** Number of tree nodes compiled (internal nodes and leaves). */
-    public int treeNodes() {
-        return treeNodes;
-    }
-
-    /** The generated Java source, for inspection. */
-    public String source() {
-        return source;
-    }
-
-    @Override
     public String describe() {
-        return "compiled J48 (" + treeNodes + " nodes)";
+        return "compiled J48 (" + treeNodes() + " nodes)";
     }
 
     /** J48 keeps its tree in a protected field with no getter; read it reflectively. */
@@ -134,15 +105,12 @@ public final class CompiledJ48Backend implements RefineClassifier {
         private final boolean laplace;
         private final Instance probe;
         private final StringBuilder methods = new StringBuilder();
-        private final Deque<ClassifierTree> pending = new ArrayDeque<>();
-        private final int nodesPerMethod;
-        private int methodCount;
-        private int nodesInMethod;
+        private final TreeMethods<ClassifierTree> treeMethods;
         int nodes;
 
         Generator(Instances header, int yes, boolean laplace, int nodesPerMethod) {
             this.yes = yes;
-            this.nodesPerMethod = nodesPerMethod;
+            this.treeMethods = new TreeMethods<>(methods, "double", "n", nodesPerMethod);
             this.laplace = laplace;
             // Any non-missing instance: leaf probabilities do not depend on it.
             this.probe = new DenseInstance(1.0, new double[header.numAttributes()]);
@@ -150,15 +118,7 @@ public final class CompiledJ48Backend implements RefineClassifier {
         }
 
         String generate(ClassifierTree root) {
-            pending.add(root);
-            while (!pending.isEmpty()) {
-                ClassifierTree start = pending.poll();
-                int id = methodCount++;
-                nodesInMethod = 0;
-                methods.append("  private static double n").append(id).append("(double[] f) {\n");
-                emit(start, 2, methods);
-                methods.append("  }\n");
-            }
+            treeMethods.write(root, null, start -> emit(start, 2, methods));
             return "public final class " + CLASS_NAME + " implements " + CompiledTree.class.getCanonicalName() + " {\n"
                 + "  public double probabilityOfRefine(double[] f) {\n    return n0(f);\n  }\n"
                 + methods + "}\n";
@@ -175,13 +135,10 @@ public final class CompiledJ48Backend implements RefineClassifier {
                 out.append(pad).append("return ").append(literal(leafProbability(leaf))).append(";\n");
                 return;
             }
-            if (nodesInMethod >= nodesPerMethod || depth >= DEPTH_PER_METHOD) {
-                pending.add(node);
-                out.append(pad).append("return n").append(methodCount + pending.size() - 1).append("(f);\n");
+            if (treeMethods.cut(node, depth, pad, out)) {
                 return;
             }
             nodes++;
-            nodesInMethod++;
             ClassifierSplitModel split = node.getLocalModel();
             int attribute;
             double splitPoint;

@@ -2,9 +2,7 @@ package org.lass.model;
 
 import static org.lass.model.GeneratedJava.literal;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
 import java.util.List;
 import weka.classifiers.Classifier;
 import weka.classifiers.meta.AdditiveRegression;
@@ -33,7 +31,7 @@ import weka.core.Instances;
  * reentrant, allocates nothing per query, and {@link #copyForThread()} returns {@code this}. Trees
  * are cut into methods of at most {@value #NODES_PER_METHOD} nodes so HotSpot JIT-compiles them.
  */
-public final class CompiledTreesBackend implements RefineClassifier {
+public final class CompiledTreesBackend extends CompiledBackend {
     /** What the generated class implements; public so the generated class can see it. */
     public interface CompiledModel {
         double predict(double[] features);
@@ -42,23 +40,16 @@ public final class CompiledTreesBackend implements RefineClassifier {
     private static final String CLASS_NAME = "LassCompiledTrees";
     /** Tree nodes per generated method; see {@link GeneratedJava#NODES_PER_METHOD} for why 200. */
     static final int NODES_PER_METHOD = GeneratedJava.NODES_PER_METHOD;
-    /** Nesting depth of ifs in one method before the rest goes into further methods. */
-    private static final int DEPTH_PER_METHOD = 48;
     /** Trees combined inline in one method; more go into group methods (8000-byte JIT limit). */
     private static final int TREES_PER_METHOD = 100;
 
     private final CompiledModel model;
-    private final String source;
     private final WekaTrees.Model trees;
-    private final int featureCount;
-    private final int nodes;
 
     private CompiledTreesBackend(CompiledModel model, String source, WekaTrees.Model trees, int featureCount, int nodes) {
+        super(source, featureCount, nodes);
         this.model = model;
-        this.source = source;
         this.trees = trees;
-        this.featureCount = featureCount;
-        this.nodes = nodes;
     }
 
     /** True for the model kinds this compiler reads (it may still refuse an unusual structure). */
@@ -113,55 +104,32 @@ public final class CompiledTreesBackend implements RefineClassifier {
         return trees.score();
     }
 
-    @Override
-    public RefineClassifier copyForThread() {
-        return this;
-    }
-
-    @Override
-    public int featureCount() {
-        return featureCount;
-    }
-
     /** Number of trees compiled. */
     public int treeCount() {
         return trees.trees().size();
     }
 
-    /** Number of tree nodes compiled (internal nodes and leaves, over all trees). */
-    public int treeNodes() {
-        return nodes;
-    }
-
-    /** The generated Java source, for inspection. */
-    public String source() {
-        return source;
-    }
-
     @Override
     public String describe() {
         return "compiled " + trees.kind().wekaName() + (trees.score() ? " score" : "") + " ("
-            + (treeCount() == 1 ? "" : treeCount() + " trees, ") + nodes + " nodes)";
+            + (treeCount() == 1 ? "" : treeCount() + " trees, ") + treeNodes() + " nodes)";
     }
 
     /** Writes the model as Java source: one method per chunk of each tree, then the combination. */
     private static final class Generator {
         private final WekaTrees.Model model;
-        private final int nodesPerMethod;
         private final int treesPerMethod;
         private final StringBuilder methods = new StringBuilder();
-        private final Deque<WekaTrees.Node> pending = new ArrayDeque<>();
+        private final TreeMethods<WekaTrees.Node> treeMethods;
         private final List<Double> leaf0 = new ArrayList<>();
         private final List<Double> leaf1 = new ArrayList<>();
         private final List<Boolean> treeHasMissingLeaf = new ArrayList<>();
-        private int methodCount;
-        private int nodesInMethod;
         private boolean missingLeafSeen;
         int nodes;
 
         Generator(WekaTrees.Model model, int nodesPerMethod, int treesPerMethod) {
             this.model = model;
-            this.nodesPerMethod = nodesPerMethod;
+            this.treeMethods = new TreeMethods<>(methods, "int", "m", nodesPerMethod);
             this.treesPerMethod = treesPerMethod;
         }
 
@@ -185,17 +153,7 @@ public final class CompiledTreesBackend implements RefineClassifier {
             List<WekaTrees.Node> trees = model.trees();
             for (int t = 0; t < trees.size(); t++) {
                 missingLeafSeen = false;
-                pending.add(trees.get(t));
-                boolean first = true;
-                while (!pending.isEmpty()) {
-                    WekaTrees.Node start = pending.poll();
-                    int id = methodCount++;
-                    nodesInMethod = 0;
-                    methods.append("  private static int ").append(first ? "t" + t : "m" + id).append("(double[] f) {\n");
-                    first = false;
-                    emit(start, 2, methods);
-                    methods.append("  }\n");
-                }
+                treeMethods.write(trees.get(t), "t" + t, start -> emit(start, 2, methods));
                 treeHasMissingLeaf.add(missingLeafSeen);
             }
             StringBuilder predict = new StringBuilder();
@@ -220,14 +178,11 @@ public final class CompiledTreesBackend implements RefineClassifier {
                 out.append(pad).append("return ").append(index).append(";\n");
                 return;
             }
-            if (nodesInMethod >= nodesPerMethod || depth >= DEPTH_PER_METHOD) {
-                pending.add(node);
-                out.append(pad).append("return m").append(methodCount + pending.size() - 1).append("(f);\n");
+            if (treeMethods.cut(node, depth, pad, out)) {
                 return;
             }
             WekaTrees.Split split = (WekaTrees.Split) node;
             nodes++;
-            nodesInMethod++;
             out.append(pad).append("if (f[").append(split.attribute()).append("] < ").append(literal(split.splitPoint()))
                 .append(") {\n");
             emit(split.below(), depth + 1, out);

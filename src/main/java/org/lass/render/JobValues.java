@@ -173,7 +173,7 @@ final class JobValues {
     void addTo(org.lass.scene.RenderBudget budget) {
         long pixels = budget.pixels();
         if (out.heatmap() != null && job.usesLassSampler()) {
-            int scale = Math.max(1, Math.min(8, 640 / Math.max(1, budget.settings().width())));
+            int scale = HeatmapScale.forWidth(budget.settings().width());
             budget.add("heatmap", pixels * (8 + 4L * scale * scale));
         }
         if (out.reference() != null) {

@@ -249,7 +249,7 @@ final class LassRun {
             if (v.out.heatmap() != null && session != null) {
                 int max = 1 << (2 * Math.max(0, settings.aaMax()));
                 Heatmap.of(session.samplesPerPixel(), settings.width(), settings.height(), "primary samples / pixel")
-                    .withScale(Math.max(1, Math.min(8, 640 / Math.max(1, settings.width()))))
+                    .withScale(HeatmapScale.forWidth(settings.width()))
                     .withRange(0, Math.max(max, maxOf(session.samplesPerPixel())))
                     .writePng(v.out.heatmap());
                 heatmap = v.out.heatmap().toString();

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -32,7 +33,7 @@ class AnimationTest {
 
     @BeforeAll
     static void renderThreeFrames() {
-        animation = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "1", "3", "-o",
+        animation = MainTest.run(concat(new String[] {"render", TURNTABLE, "-anim", "1", "3", "-o",
             shared.resolve("turn.#.png").toString()}, SMALL));
         assertEquals(0, animation.code(), animation.err());
     }
@@ -57,7 +58,7 @@ class AnimationTest {
 
     @Test
     void aFrameOfTheAnimationEqualsThatFrameRenderedAlone() throws IOException {
-        CliRun alone = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "3", "3",
+        CliRun alone = MainTest.run(concat(new String[] {"render", TURNTABLE, "-anim", "3", "3",
             "-o", folder.resolve("alone.#.png").toString()}, SMALL));
         assertEquals(0, alone.code(), alone.err());
         assertArrayEquals(LassRenderTest.pixels(shared.resolve("turn.0003.png")),
@@ -67,7 +68,7 @@ class AnimationTest {
     @Test
     void frameOneIsTheViewOfTheSceneTheTurntableOrbits() throws IOException {
         Path still = folder.resolve("gumbo.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-o", still.toString()},
+        CliRun r = MainTest.run(concat(new String[] {"render", GUMBO, "-o", still.toString()},
             SMALL));
         assertEquals(0, r.code(), r.err());
         assertArrayEquals(LassRenderTest.pixels(still), LassRenderTest.pixels(shared.resolve("turn.0001.png")));
@@ -75,7 +76,7 @@ class AnimationTest {
 
     @Test
     void aSceneWithoutFramesRendersEqualFramesWithAWarning() throws IOException {
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-anim", "4", "5", "-o",
+        CliRun r = MainTest.run(concat(new String[] {"render", GUMBO, "-anim", "4", "5", "-o",
             folder.resolve("still.#.png").toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(r.err().contains("does not read currentFrame(): every frame is the same image"), r.err());
@@ -87,7 +88,7 @@ class AnimationTest {
     void learnTrainsOnTheFirstFrameAndMatchesItsModelsCutoffOnEachOther() throws IOException {
         Path model = folder.resolve("frame1.model");
         String[] learn = {"--learn", "--learn-share", "0.25", "--save-model", model.toString()};
-        CliRun r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", TURNTABLE,
+        CliRun r = MainTest.run(concat(concat(new String[] {"render", TURNTABLE,
             "-anim", "1", "2", "-o", folder.resolve("learn.#.png").toString()}, learn), SMALL2));
         assertEquals(0, r.code(), r.err());
         assertEquals(2, r.results().size(), r.out());
@@ -97,7 +98,7 @@ class AnimationTest {
             assertNotNull(frame.lass().learning().match(), r.out());
         }
         // Frame 2 is frame 1's saved model with its cutoff matched on frame 2's own patches.
-        CliRun adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
+        CliRun adaptive = MainTest.run(concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
             "--adaptive", model.toString(), "--match", "--learn-share", "0.25", "-o",
             folder.resolve("adaptive.#.png").toString()}, SMALL2));
         assertEquals(0, adaptive.code(), adaptive.err());
@@ -117,7 +118,7 @@ class AnimationTest {
         CliRun backwards = MainTest.run(new String[] {"render", TURNTABLE, "-anim", "3", "1"});
         assertEquals(2, backwards.code());
         assertTrue(backwards.err().contains("first frame comes after the last"), backwards.err());
-        CliRun unwritable = MainTest.run(LassRenderTest.concat(new String[] {"render", TURNTABLE, "-anim", "1",
+        CliRun unwritable = MainTest.run(concat(new String[] {"render", TURNTABLE, "-anim", "1",
             "2", "-o", folder.resolve("missing/f.#.png").toString()}, SMALL));
         assertEquals(1, unwritable.code(), unwritable.err());
         assertTrue(unwritable.out().isEmpty(), "no frame rendered: " + unwritable.out());

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -46,7 +47,7 @@ class GeneralModelTest {
 
     static Path arff(String scene, String name, String... labels) {
         Path arff = shared.resolve(name + ".arff.gz");
-        CliRun r = MainTest.run(LassRenderTest.concat(LassRenderTest.concat(new String[] {"render", scene,
+        CliRun r = MainTest.run(concat(concat(new String[] {"render", scene,
             "--train", shared.resolve(name + ".model").toString(), "--arff", arff.toString()}, TINY), labels));
         assertEquals(0, r.code(), r.err());
         return arff;
@@ -124,10 +125,10 @@ class GeneralModelTest {
         String gumbo = MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
         String[] size = {"-resolution", "96", "54", "-aa", "0", "2", "-v", "0"};
         Path full = folder.resolve("full.png");
-        CliRun fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--policy", "full", "-o",
+        CliRun fullRun = MainTest.run(concat(new String[] {"render", gumbo, "--policy", "full", "-o",
             full.toString()}, size));
         assertEquals(0, fullRun.code(), fullRun.err());
-        CliRun adaptive = MainTest.run(LassRenderTest.concat(new String[] {"render", gumbo, "--adaptive",
+        CliRun adaptive = MainTest.run(concat(new String[] {"render", gumbo, "--adaptive",
             general.toString(), "--reference", full.toString()}, size));
         assertEquals(0, adaptive.code(), adaptive.err());
         // Measured: 9.209 of 18.552 samples per pixel (0.50) at 44.22 dB.

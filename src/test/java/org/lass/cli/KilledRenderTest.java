@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -43,7 +44,7 @@ class KilledRenderTest {
     @BeforeAll
     static void renderReference() throws IOException {
         Path ref = shared.resolve("ref.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-o", ref.toString()}, SIZE));
+        CliRun r = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o", ref.toString()}, SIZE));
         assertEquals(0, r.code(), r.err());
         reference = Files.readAllBytes(ref);
     }
@@ -72,7 +73,7 @@ class KilledRenderTest {
     }
 
     private Process animation(String[] size) throws IOException {
-        return start(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
+        return start(concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
             "-o", out.resolve("f.#.png").toString()}, size));
     }
 
@@ -162,7 +163,7 @@ class KilledRenderTest {
         if (!temporaries.isEmpty()) {
             String frame = temporaries.get(0).substring(1, ".f.NNNN.png".length());
             Path target = out.resolve(frame);
-            CliRun again = MainTest.run(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-o",
+            CliRun again = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o",
                 target.toString()}, SIZE));
             assertEquals(0, again.code(), again.err());
             assertFalse(names().contains(temporaries.get(0)), "the stale temporary was not cleaned: " + names());
@@ -171,7 +172,7 @@ class KilledRenderTest {
 
         // After: once a frame is in place, kill -9 while the next one renders.
         Path afterFolder = Files.createDirectories(out.resolve("after"));
-        Process q = start(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
+        Process q = start(concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
             "-o", afterFolder.resolve("f.#.png").toString()}, SIZE));
         long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(120);
         while (q.isAlive() && !Files.exists(afterFolder.resolve("f.0001.png")) && System.nanoTime() < deadline) {

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -45,9 +46,6 @@ class LassRenderTest {
             "extended", "--threshold", "0.02", "--folds", "3", "-o", reference.toString()}, SMALL));
     }
 
-    static String[] concat(String[] a, String... b) {
-        return Stream.concat(Stream.of(a), Stream.of(b)).toArray(String[]::new);
-    }
 
     /**
      * Asserts that {@code run} took fewer than {@code maxShare} of {@code fullRun}'s grid samples per

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Path;
@@ -50,13 +51,13 @@ class LearnRenderTest {
     @BeforeAll
     static void renderFullAndLearned() {
         full = shared.resolve("full.png");
-        fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "full", "-o",
+        fullRun = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "full", "-o",
             full.toString()}, SMALL));
         assertEquals(0, fullRun.code(), fullRun.err());
         learned = shared.resolve("learned.png");
         model = shared.resolve("learned.model");
         // A fixed cutoff: on this small image the held-out quality match prefers the rule (tested below).
-        learnRun = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
+        learnRun = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "--learn-share",
             Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", model.toString(), "--reference", full.toString(),
             "-threads", "2", "-o", learned.toString()}, SMALL));
         assertEquals(0, learnRun.code(), learnRun.err());
@@ -65,7 +66,7 @@ class LearnRenderTest {
     @Test
     void fullDepthPatchesAreFullAndTheRestIsTheSavedModelsAdaptiveRender() throws IOException {
         Path adaptive = folder.resolve("adaptive.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "-o", adaptive.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         // The cutoff the render used travels with the model.
@@ -82,7 +83,7 @@ class LearnRenderTest {
     void sameImageAndModelWithOneAndTwoThreads() throws IOException {
         Path image = folder.resolve("one-thread.png");
         Path oneThreadModel = folder.resolve("one-thread.model");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "--learn-share",
+        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "--learn-share",
             Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", oneThreadModel.toString(), "-threads", "1", "-o",
             image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
@@ -122,7 +123,7 @@ class LearnRenderTest {
         // The default share on an image this small: the probe's possible saving (a few thousand samples) cannot pay
         // for training, so the render traces the probe alone and renders every bucket with the rule.
         Path ruled = folder.resolve("ruled.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o",
+        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "-o",
             ruled.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         RenderResult.Learning probed = r.session().learning();
@@ -134,7 +135,7 @@ class LearnRenderTest {
             r.out());
         assertNull(probed.training(), r.out());
         Path contrast = folder.resolve("contrast.png");
-        CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
+        CliRun c = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, SMALL));
         assertEquals(0, c.code(), c.err());
         assertPatchesFullThenTheRest(ruled, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W, H)))
@@ -146,7 +147,7 @@ class LearnRenderTest {
         // A match without training falls back the same way; it costs less than training, so its probe may go on
         // longer: the rule's pixels beyond its own probe's patches.
         Path matched = folder.resolve("ruled-match.png");
-        CliRun m = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun m = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "-o", matched.toString()}, SMALL));
         assertEquals(0, m.code(), m.err());
         assertEquals(RenderResult.Outcome.RULE_BY_PROBE, m.session().learning().outcome(), m.out());
@@ -159,12 +160,12 @@ class LearnRenderTest {
     void anImageWithNoRoomForAPatchRendersWithTheRule() throws IOException {
         String[] tiny = {"-resolution", "12", "10", "-aa", "0", "2", "-v", "0"};
         Path image = folder.resolve("tiny.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--learn", "-o", image.toString()},
+        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "-o", image.toString()},
             tiny));
         assertEquals(0, r.code(), r.err());
         assertEquals(RenderResult.Outcome.RULE_BY_PROBE, r.session().learning().outcome(), r.out());
         Path contrast = folder.resolve("tiny-contrast.png");
-        CliRun c = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
+        CliRun c = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
             contrast.toString()}, tiny));
         assertEquals(0, c.code(), c.err());
         assertArrayEquals(LassRenderTest.pixels(contrast), LassRenderTest.pixels(image));
@@ -176,7 +177,7 @@ class LearnRenderTest {
         // this render: those equal full depth, the pixels away from them --adaptive with the re-matched model.
         Path matched = folder.resolve("matched.png");
         Path rematched = folder.resolve("rematched.model");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
             matched.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
@@ -186,15 +187,15 @@ class LearnRenderTest {
         assertEquals(24, matching.matchPatches(), r.out());
         assertNull(matching.training(), r.out());
         Path again = folder.resolve("again.png");
-        CliRun a = MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive",
+        CliRun a = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive",
             rematched.toString(), "-o", again.toString()}, SMALL));
         assertEquals(0, a.code(), a.err());
         assertEquals(matching.match().cutoff(), a.session().cutoff(), 1e-12, a.out() + "\n" + r.out());
         assertNotNull(a.session().model(), a.out());
         assertPatchesFullThenTheRest(matched, again);
         // --match is an --adaptive option and sets the cutoff itself.
-        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
-        assertEquals(2, MainTest.run(LassRenderTest.concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
+        assertEquals(2, MainTest.run(concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
+        assertEquals(2, MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
             "--match", "--cutoff", "0.5"}, SMALL)).code());
     }
 
@@ -260,7 +261,7 @@ class LearnRenderTest {
         String empty = MainTest.PROJECT.resolve("scenes/hard/empty.sc").toString();
         Path image = folder.resolve("empty.png");
         Path saved = folder.resolve("empty.model");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", empty, "--learn", "--learn-share",
+        CliRun r = MainTest.run(concat(new String[] {"render", empty, "--learn", "--learn-share",
             "0.5", "--save-model", saved.toString(), "-o", image.toString()}, SMALL));
         assertEquals(0, r.code(), r.err());
         assertTrue(r.session().learning().training().constantNote().contains("never refines"), r.out());

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -203,11 +204,6 @@ class MainTest {
         return line.replaceFirst(" \\(see: lass \\w+ --help\\)$", "");
     }
 
-    private static String[] concat(String[] first, String[] second) {
-        String[] all = java.util.Arrays.copyOf(first, first.length + second.length);
-        System.arraycopy(second, 0, all, first.length, second.length);
-        return all;
-    }
 
     @Test
     void badOutputsFailWithoutWritingAnything() throws IOException {

@@ -2,6 +2,7 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Path;
 import java.util.List;
@@ -24,14 +25,14 @@ class ReuseTest {
     @Test
     void aModelFromHalfTheSizeRendersTheFullSize() {
         Path model = folder.resolve("half.model");
-        CliRun learn = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "64", "36",
+        CliRun learn = MainTest.run(concat(new String[] {"render", GUMBO, "-resolution", "64", "36",
             "--learn", "--learn-share", "0.25", "--save-model", model.toString()}, AA));
         assertEquals(0, learn.code(), learn.err());
         Path full = folder.resolve("full.png");
-        CliRun fullRun = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
+        CliRun fullRun = MainTest.run(concat(new String[] {"render", GUMBO, "-resolution", "128",
             "72", "--policy", "full", "-o", full.toString()}, AA));
         assertEquals(0, fullRun.code(), fullRun.err());
-        CliRun reused = MainTest.run(LassRenderTest.concat(new String[] {"render", GUMBO, "-resolution", "128",
+        CliRun reused = MainTest.run(concat(new String[] {"render", GUMBO, "-resolution", "128",
             "72", "--adaptive", model.toString(), "--reference", full.toString()}, AA));
         assertEquals(0, reused.code(), reused.err());
         // Measured (cutoff matched on held-out buckets at 64x36): 7.368 of 21.102 samples per pixel (0.35) at

@@ -2,6 +2,7 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.lass.testkit.Args.concat;
 
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -34,7 +35,7 @@ class SideBySideProcessesTest {
     @Test
     void rendersInParallelProcessesWriteCompleteCorrectImages() throws Exception {
         Path reference = ref.resolve("edges.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-o", reference.toString()},
+        CliRun r = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o", reference.toString()},
             SIZE));
         assertEquals(0, r.code(), r.err());
         byte[] expected = Files.readAllBytes(reference);
@@ -50,7 +51,7 @@ class SideBySideProcessesTest {
             List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Xmx256m", "-XX:TieredStopAtLevel=1", "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"),
                 "org.lass.cli.Main"));
-            command.addAll(List.of(LassRenderTest.concat(runs.get(i), SIZE)));
+            command.addAll(List.of(concat(runs.get(i), SIZE)));
             processes.add(new ProcessBuilder(command).redirectErrorStream(true)
                 .redirectOutput(ref.resolve("log" + i + ".txt").toFile()).start());
         }

@@ -24,15 +24,12 @@ import org.lass.features.NodeLabel;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 import org.lass.sampling.BucketGeometry;
-import org.lass.sampling.LassSampler;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.scene.CapturingDisplay;
-import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
-import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
+import org.lass.testkit.SessionRender;
 
 /**
  * The inspector's nodes against the same nodes taken independently: the test renders the whole
@@ -70,9 +67,6 @@ class PixelInspectorTest {
     }
 
     private static Grids renderKeepingGrids(String policy) {
-        LassSampler.register();
-        LoadedScene loaded = SceneLoader.load(scene);
-        loaded.apply(new RenderOptions().sampler(LassSampler.NAME).threads(2));
         Map<Long, SampleGrid> grids = new HashMap<>();
         Map<Long, BucketGeometry> geometry = new HashMap<>();
         RenderSession session = new RenderSession(policy, Policies.factory(policy,
@@ -81,13 +75,8 @@ class PixelInspectorTest {
                         grids.put(key(g.x0(), g.y0()), grid);
                         geometry.put(key(g.x0(), g.y0()), g);
                     }
-                }).register();
-        try {
-            loaded.apply(new RenderOptions().parameter(RenderSession.OPTION, session.id()));
-            Renderer.render(loaded, new CapturingDisplay());
-        } finally {
-            session.unregister();
-        }
+                });
+        SessionRender.render(SceneLoader.load(scene), session, new RenderOptions().threads(2));
         return new Grids(grids, geometry, session.settings(), session.samplesPerPixel());
     }
 

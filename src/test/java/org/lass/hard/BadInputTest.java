@@ -2,6 +2,7 @@ package org.lass.hard;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.io.OutputStream;
@@ -63,7 +64,7 @@ class BadInputTest {
 
     private static String[] render(String scene, String... more) {
         // The small size first: a repeated flag takes its last value, so a case's own flags win.
-        return HardScenesTest.concat(HardScenesTest.concat(new String[] {"render", scene}, SMALL), more);
+        return concat(concat(new String[] {"render", scene}, SMALL), more);
     }
 
     @BeforeAll

@@ -10,12 +10,8 @@ import java.util.List;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.lass.image.ImageBuffer;
-import org.lass.sampling.LassSampler;
-import org.lass.sampling.RenderSession;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
-import org.lass.scene.RenderOptions;
-import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.testkit.CliRun;
 import org.lass.testkit.ProjectDir;
@@ -78,20 +74,6 @@ final class Hard {
     static List<Path> filesIn(Path folder) throws IOException {
         try (Stream<Path> files = Files.list(folder)) {
             return files.sorted().toList();
-        }
-    }
-
-    /** Renders the scene with its own settings plus {@code options}, by lass's sampler and the session. */
-    static CapturingDisplay renderLass(LoadedScene scene, RenderSession session, RenderOptions options) {
-        LassSampler.register();
-        session.register();
-        try {
-            scene.apply(options.sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id()));
-            CapturingDisplay display = new CapturingDisplay();
-            Renderer.render(scene, display);
-            return display;
-        } finally {
-            session.unregister();
         }
     }
 

@@ -3,6 +3,7 @@ package org.lass.hard;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -33,6 +34,7 @@ import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
 import org.lass.testkit.CliRun;
+import org.lass.testkit.SessionRender;
 
 /**
  * Every hard scene through lass: no crash or hang, the same bytes from repeated runs and any thread
@@ -162,15 +164,15 @@ class HardScenesTest {
     @MethodSource("scenes")
     void oracleAndLearnedStayWithinMeasuredBounds(Hard.Scene s) throws IOException {
         LoadedScene scene = Hard.load(s.path());
-        ImageBuffer full = Hard.image(Hard.renderLass(scene, new RenderSession("full",
+        ImageBuffer full = Hard.image(SessionRender.render(scene, new RenderSession("full",
             Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))), new RenderOptions()));
         RenderSession oracleSession = new RenderSession("oracle",
             Policies.factory("oracle", new org.lass.features.LabelRule(LabelKind.MEAN, Double.parseDouble(Hard.THRESHOLD), 1.0)));
-        ImageBuffer oracle = Hard.image(Hard.renderLass(scene, oracleSession, new RenderOptions()));
+        ImageBuffer oracle = Hard.image(SessionRender.render(scene, oracleSession, new RenderOptions()));
         ModelFile modelFile = ModelFile.load(model(s));
         RenderSession learnedSession = new RenderSession("learned",
             LearnedPolicy.factory(modelFile.schema(), modelFile.backend(true), 0.5));
-        ImageBuffer learned = Hard.image(Hard.renderLass(scene, learnedSession, new RenderOptions()));
+        ImageBuffer learned = Hard.image(SessionRender.render(scene, learnedSession, new RenderOptions()));
 
         ErrorReport oracleError = compareFinite(oracle, full);
         ErrorReport learnedError = compareFinite(learned, full);
@@ -200,10 +202,5 @@ class HardScenesTest {
             generated.getWidth()), committed, "rerun FineCheckerTexture.main to regenerate the texture");
     }
 
-    static String[] concat(String[] a, String... b) {
-        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
-        System.arraycopy(b, 0, all, a.length, b.length);
-        return all;
-    }
 
 }

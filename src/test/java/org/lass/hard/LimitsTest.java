@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -67,24 +68,24 @@ class LimitsTest {
         String[] size = {"-resolution", "" + width, "" + height, "-bucket", "" + bucket, "hilbert"};
         for (Path scene : new Path[] {HAIR, Hard.scene("nonfinite.java")}) {
             String what = scene.getFileName() + " at " + width + "x" + height;
-            Hard.render(scene, HardScenesTest.concat(size, "-sampler", "bucket", "-aa", "2", "2", "-o",
+            Hard.render(scene, concat(size, "-sampler", "bucket", "-aa", "2", "2", "-o",
                 png("stock").toString())).ok();
-            Hard.render(scene, HardScenesTest.concat(size, "--policy", "full", "-aa", "0", "2", "-o",
+            Hard.render(scene, concat(size, "--policy", "full", "-aa", "0", "2", "-o",
                 png("full").toString())).ok();
             assertSameImage(png("stock"), png("full"), what + ": full against stock aa 2 2");
             assertSize(png("full"), width, height);
-            Hard.render(scene, HardScenesTest.concat(size, "-aa", "0", "2", "-o", png("stock02").toString())).ok();
-            Hard.render(scene, HardScenesTest.concat(size, "--policy", "contrast", "-aa", "0", "2", "-o",
+            Hard.render(scene, concat(size, "-aa", "0", "2", "-o", png("stock02").toString())).ok();
+            Hard.render(scene, concat(size, "--policy", "contrast", "-aa", "0", "2", "-o",
                 png("contrast").toString())).ok();
             assertSameImage(png("stock02"), png("contrast"), what + ": contrast against stock aa 0 2");
-            Hard.render(scene, HardScenesTest.concat(size, "--policy", "oracle", "--threshold", "0.05", "-o",
+            Hard.render(scene, concat(size, "--policy", "oracle", "--threshold", "0.05", "-o",
                 png("oracle").toString())).ok();
             assertSize(png("oracle"), width, height);
         }
-        Hard.render(HAIR, HardScenesTest.concat(size, "--adaptive", model.toString(), "-o", png("learned").toString())).ok();
+        Hard.render(HAIR, concat(size, "--adaptive", model.toString(), "-o", png("learned").toString())).ok();
         assertSize(png("learned"), width, height);
         Path tiny = folder.resolve("tiny.model");
-        CliRun train = Hard.render(HAIR, HardScenesTest.concat(size, "--train", tiny.toString(), "--folds", "3",
+        CliRun train = Hard.render(HAIR, concat(size, "--train", tiny.toString(), "--folds", "3",
             "--no-select")).ok();
         assertTrue(train.session().trainingDump().instances() > 0, train.out());
         assertTrue(Files.size(tiny) > 0);
@@ -97,22 +98,22 @@ class LimitsTest {
         String[] size = {"-resolution", "" + width, "" + height};
         for (Path scene : new Path[] {HAIR, GLASS}) {
             String what = scene.getFileName() + " aa " + min + " " + max;
-            Hard.render(scene, HardScenesTest.concat(size, "-sampler", "bucket", "-aa", "" + min, "" + max, "-o",
+            Hard.render(scene, concat(size, "-sampler", "bucket", "-aa", "" + min, "" + max, "-o",
                 png("stock").toString())).ok();
-            Hard.render(scene, HardScenesTest.concat(size, "--policy", "contrast", "-aa", "" + min, "" + max, "-o",
+            Hard.render(scene, concat(size, "--policy", "contrast", "-aa", "" + min, "" + max, "-o",
                 png("contrast").toString())).ok();
             assertSameImage(png("stock"), png("contrast"), what + ": contrast against stock");
-            Hard.render(scene, HardScenesTest.concat(size, "-sampler", "bucket", "-aa", "" + max, "" + max, "-o",
+            Hard.render(scene, concat(size, "-sampler", "bucket", "-aa", "" + max, "" + max, "-o",
                 png("stockMax").toString())).ok();
-            Hard.render(scene, HardScenesTest.concat(size, "--policy", "full", "-aa", "" + min, "" + max, "-o",
+            Hard.render(scene, concat(size, "--policy", "full", "-aa", "" + min, "" + max, "-o",
                 png("full").toString())).ok();
             assertSameImage(png("stockMax"), png("full"), what + ": full against stock aa max max");
-            Hard.render(scene, HardScenesTest.concat(size, "--policy", "oracle", "-aa", "" + min, "" + max)).ok();
+            Hard.render(scene, concat(size, "--policy", "oracle", "-aa", "" + min, "" + max)).ok();
         }
         if (max > min && max >= 1) {
-            CliRun train = Hard.render(GLASS, HardScenesTest.concat(size, "-aa", "" + min, "" + max, "--train",
+            CliRun train = Hard.render(GLASS, concat(size, "-aa", "" + min, "" + max, "--train",
                 folder.resolve("m.model").toString(), "--folds", "3", "--no-select")).ok();
-            Hard.render(GLASS, HardScenesTest.concat(size, "-aa", "" + min, "" + max, "--adaptive",
+            Hard.render(GLASS, concat(size, "-aa", "" + min, "" + max, "--adaptive",
                 folder.resolve("m.model").toString())).ok();
             assertTrue(train.session().trainingDump().instances() > 0);
         }

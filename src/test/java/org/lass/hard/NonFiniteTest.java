@@ -31,6 +31,7 @@ import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
 import org.lass.testkit.CliRun;
+import org.lass.testkit.SessionRender;
 
 /**
  * The scene whose shader returns NaN and +infinity: non-finite samples are counted and reported,
@@ -92,7 +93,7 @@ class NonFiniteTest {
             }
             rows[0]++;
         });
-        Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0)))
+        SessionRender.render(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0)))
             .addObserver(observer), new RenderOptions());
         assertTrue(observer.nonFiniteCorners() > 0);
         assertEquals(nonFiniteCorners, observer.nonFiniteCorners(), "the MEAN and MSE runs see the same corners");
@@ -133,7 +134,7 @@ class NonFiniteTest {
         scene.apply(new RenderOptions().sampler("bucket").antiAliasing(2, 2));
         CapturingDisplay stock = new CapturingDisplay();
         Renderer.render(scene, stock);
-        CapturingDisplay full = Hard.renderLass(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))),
+        CapturingDisplay full = SessionRender.render(scene, new RenderSession("full", Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))),
             new RenderOptions().antiAliasing(0, 2));
         assertArrayEquals(stock.rgbPixels(), full.rgbPixels(), "NaN for NaN, bit for bit");
         ImageBuffer image = Hard.image(full);
@@ -165,9 +166,9 @@ class NonFiniteTest {
     @Test
     void errorReportCountsNonFinitePixels() {
         LoadedScene scene = Hard.load(SCENE);
-        ImageBuffer full = Hard.image(Hard.renderLass(scene, new RenderSession("full",
+        ImageBuffer full = Hard.image(SessionRender.render(scene, new RenderSession("full",
             Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))), new RenderOptions()));
-        ImageBuffer oracle = Hard.image(Hard.renderLass(scene, new RenderSession("oracle",
+        ImageBuffer oracle = Hard.image(SessionRender.render(scene, new RenderSession("oracle",
             Policies.factory("oracle", new org.lass.features.LabelRule(LabelKind.MEAN, 0.05, 1.0))), new RenderOptions()));
         ErrorReport report = ErrorMetrics.compare(oracle, full);
         long either = 0;

@@ -3,6 +3,7 @@ package org.lass.hard;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -23,7 +24,7 @@ class ScoreTrainingCliTest {
     void scoreTargetFromRenderToTrain() throws Exception {
         Path arff = dir.resolve("s.arff");
         Path first = dir.resolve("s.model");
-        Hard.cli(HardScenesTest.concat(HardScenesTest.concat(new String[] {"render", BadInputTest.EDGES},
+        Hard.cli(concat(concat(new String[] {"render", BadInputTest.EDGES},
             BadInputTest.SMALL), new String[] {"--train", first.toString(), "--target", "score", "--classifier", "reptree",
             "--folds", "3", "-aa", "0", "2", "--arff", arff.toString()})).ok();
         assertTrue(Files.readString(arff).contains("@attribute label_score numeric"));

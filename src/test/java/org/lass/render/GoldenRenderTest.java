@@ -2,6 +2,7 @@ package org.lass.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -113,9 +114,4 @@ class GoldenRenderTest {
         return Sha256.hex(digest);
     }
 
-    private static List<String> concat(List<String> a, List<String> b) {
-        List<String> all = new ArrayList<>(a);
-        all.addAll(b);
-        return all;
-    }
 }

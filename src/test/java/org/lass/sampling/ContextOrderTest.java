@@ -30,6 +30,7 @@ import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.testkit.ProjectDir;
+import org.lass.testkit.SessionRender;
 
 /**
  * The context order (coarse grid first, a refined node's five new points before its children)
@@ -81,16 +82,7 @@ class ContextOrderTest {
     }
 
     private static CapturingDisplay lass(LoadedScene scene, RenderSession session) {
-        LassSampler.register();
-        session.register();
-        try {
-            scene.apply(small().sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id()));
-            CapturingDisplay d = new CapturingDisplay();
-            Renderer.render(scene, d);
-            return d;
-        } finally {
-            session.unregister();
-        }
+        return SessionRender.render(scene, session, small());
     }
 
     private static CapturingDisplay stock(LoadedScene scene) {

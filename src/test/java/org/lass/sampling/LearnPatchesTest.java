@@ -23,9 +23,9 @@ import org.lass.grid.SampleGrid;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
-import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.testkit.ProjectDir;
+import org.lass.testkit.SessionRender;
 import org.sunflow.core.Options;
 
 /**
@@ -123,17 +123,7 @@ class LearnPatchesTest {
     }
 
     private static CapturingDisplay render(LoadedScene scene, RenderSession session, int width, int height) {
-        LassSampler.register();
-        session.register();
-        try {
-            scene.apply(new RenderOptions().resolution(width, height).antiAliasing(0, 2).threads(2).sampler(LassSampler.NAME)
-                .parameter(RenderSession.OPTION, session.id()));
-            CapturingDisplay d = new CapturingDisplay();
-            Renderer.render(scene, d);
-            return d;
-        } finally {
-            session.unregister();
-        }
+        return SessionRender.render(scene, session, new RenderOptions().resolution(width, height).antiAliasing(0, 2).threads(2));
     }
 
     private static int[] bytes(CapturingDisplay d) {

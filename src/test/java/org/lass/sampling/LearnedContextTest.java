@@ -23,7 +23,6 @@ import org.lass.model.RefineClassifier;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
-import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Balance;
@@ -31,6 +30,7 @@ import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
 import org.lass.testkit.ProjectDir;
+import org.lass.testkit.SessionRender;
 
 /**
  * Context models end to end on a small render of gumbo_teapot: trained from the training pass,
@@ -88,17 +88,8 @@ class LearnedContextTest {
     }
 
     private static CapturingDisplay render(RenderSession session) {
-        LassSampler.register();
-        session.register();
-        try {
-            scene.apply(new RenderOptions().resolution(W, H).antiAliasing(0, 2).filter("gaussian").threads(2)
-                .sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id()));
-            CapturingDisplay d = new CapturingDisplay();
-            Renderer.render(scene, d);
-            return d;
-        } finally {
-            session.unregister();
-        }
+        return SessionRender.render(scene, session, new RenderOptions().resolution(W, H).antiAliasing(0, 2).filter("gaussian")
+            .threads(2));
     }
 
     /** Queries the compiled back end, checks Weka's answer for the same features, counts both. */

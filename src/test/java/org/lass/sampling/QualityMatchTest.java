@@ -12,7 +12,6 @@ import org.lass.image.ImageBuffer;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
-import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
@@ -25,6 +24,7 @@ import org.lass.training.InstanceSample;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.testkit.ProjectDir;
+import org.lass.testkit.SessionRender;
 
 /**
  * The quality match replays policies on recorded full-depth buckets: its samples equal those of a
@@ -55,17 +55,8 @@ class QualityMatchTest {
     }
 
     static CapturingDisplay render(RenderSession session) {
-        LassSampler.register();
-        session.register();
-        try {
-            scene.apply(new RenderOptions().resolution(W, H).antiAliasing(0, 2).filter("gaussian").threads(2)
-                .bucket(16, "hilbert").sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id()));
-            CapturingDisplay d = new CapturingDisplay();
-            Renderer.render(scene, d);
-            return d;
-        } finally {
-            session.unregister();
-        }
+        return SessionRender.render(scene, session, new RenderOptions().resolution(W, H).antiAliasing(0, 2).filter("gaussian")
+            .threads(2).bucket(16, "hilbert"));
     }
 
     @Test

@@ -3,6 +3,7 @@ package org.lass.spark;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -223,9 +224,4 @@ class SoakTest {
         AtomicFile.write(OUT.resolve(name + ".png"), "soak plot", out -> javax.imageio.ImageIO.write(image, "png", out));
     }
 
-    private static List<String> concat(List<String> a, List<String> b) {
-        List<String> all = new ArrayList<>(a);
-        all.addAll(b);
-        return all;
-    }
 }
