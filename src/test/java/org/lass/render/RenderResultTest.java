@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Path;
 import java.util.List;
@@ -31,12 +32,6 @@ class RenderResultTest {
     @TempDir
     Path folder;
 
-    static String[] args(String[] head, String... tail) {
-        String[] all = new String[head.length + tail.length];
-        System.arraycopy(head, 0, all, 0, head.length);
-        System.arraycopy(tail, 0, all, head.length, tail.length);
-        return all;
-    }
 
     @SuppressWarnings("unchecked")
     static Map<String, Object> object(Map<String, Object> json, String field) {
@@ -54,11 +49,11 @@ class RenderResultTest {
     @Test
     void jsonAndTextOfALearningRenderCarryTheSameValues() {
         Path full = folder.resolve("full.png");
-        CliRun reference = CliRun.of(args(new String[] {"render", GLASS, "--policy", "full", "-o", full.toString()},
+        CliRun reference = CliRun.of(concat(new String[] {"render", GLASS, "--policy", "full", "-o", full.toString()},
             SMALL)).ok();
         Path model = folder.resolve("learned.model");
         Path image = folder.resolve("learned.png");
-        CliRun run = CliRun.of(args(new String[] {"render", GLASS, "--learn", "--learn-share", "0.25", "--cutoff", "0.4",
+        CliRun run = CliRun.of(concat(new String[] {"render", GLASS, "--learn", "--learn-share", "0.25", "--cutoff", "0.4",
             "--save-model", model.toString(), "--reference", full.toString(), "-o", image.toString(), "--json"}, SMALL))
             .ok();
         RenderResult result = run.result();
@@ -124,8 +119,8 @@ class RenderResultTest {
     @Test
     void withoutJsonTheTextSummaryIsTheResultsFormatting() {
         Path stock = folder.resolve("stock.png");
-        CliRun.of(args(new String[] {"render", EDGES, "-o", stock.toString()}, SMALL)).ok();
-        CliRun run = CliRun.of(args(new String[] {"render", EDGES, "--policy", "contrast", "--reference",
+        CliRun.of(concat(new String[] {"render", EDGES, "-o", stock.toString()}, SMALL)).ok();
+        CliRun run = CliRun.of(concat(new String[] {"render", EDGES, "--policy", "contrast", "--reference",
             stock.toString(), "--heatmap", folder.resolve("h.png").toString()}, SMALL)).ok();
         assertEquals(SummaryText.of(run.result()).format(), run.out());
         // lass's contrast policy is Sunflow's rule: the image equals the stock render's.
@@ -142,7 +137,7 @@ class RenderResultTest {
 
     @Test
     void sunflowsOwnSamplerHasNoSession() {
-        CliRun run = CliRun.of(args(new String[] {"render", EDGES, "--json"}, SMALL)).ok();
+        CliRun run = CliRun.of(concat(new String[] {"render", EDGES, "--json"}, SMALL)).ok();
         Map<String, Object> json = JsonText.readObject(run.out().strip());
         assertTrue(json.containsKey("lass"));
         assertNull(json.get("lass"));

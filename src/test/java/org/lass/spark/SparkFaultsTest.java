@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -98,10 +99,10 @@ class SparkFaultsTest {
         String scene = SparkRenderTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
         String[] flags = {"-resolution", "160", "90", "-aa", "0", "2", "--quality", "40", "-v", "0"};
         Path local = folder.resolve("quality-local.png");
-        CliRun r = SparkRenderTest.lass(cat(cat(new String[] {"render", scene}, flags), "-o", local.toString()));
+        CliRun r = SparkRenderTest.lass(concat(concat(new String[] {"render", scene}, flags), "-o", local.toString()));
         assertEquals(0, r.code(), r.err());
         Path retried = folder.resolve("quality-retried.png");
-        CliRun s = SparkRenderTest.lass(cat(cat(new String[] {"spark", scene}, flags), "--master", "local[2,2]",
+        CliRun s = SparkRenderTest.lass(concat(concat(new String[] {"spark", scene}, flags), "--master", "local[2,2]",
             "--conf", RenderTiles.FAIL_FIRST_ATTEMPT + "=true", "--json", "-o", retried.toString()));
         assertEquals(0, s.code(), s.err());
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(retried), "the retried waves' image differs");
@@ -112,11 +113,5 @@ class SparkFaultsTest {
         List<String> lines = s.out().lines().toList();
         assertEquals(1, lines.size(), s.out());
         assertEquals(s.result(), JsonText.read(lines.get(0), RenderResult.class), s.out());
-    }
-
-    static String[] cat(String[] a, String... b) {
-        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
-        System.arraycopy(b, 0, all, a.length, b.length);
-        return all;
     }
 }

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -88,7 +89,7 @@ class StandaloneClusterTest {
 
     private CompletableFuture<CliRun> sparkJob(Path image, int executorTimeout) {
         return CompletableFuture.supplyAsync(() -> SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE,
-            image, FAULT_FLAGS, SparkFaultsTest.cat(cluster.sparkFlags(executorTimeout), "--tiles", "8"))));
+            image, FAULT_FLAGS, concat(cluster.sparkFlags(executorTimeout), "--tiles", "8"))));
     }
 
     @Test
