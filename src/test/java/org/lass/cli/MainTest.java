@@ -10,6 +10,7 @@ import static org.lass.testkit.Args.concat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -21,6 +22,8 @@ import org.lass.scene.RenderOptions;
 import picocli.CommandLine;
 import org.lass.testkit.CliRun;
 import org.lass.testkit.ProjectDir;
+import org.lass.render.RenderResult;
+import org.lass.render.SummaryText;
 
 class MainTest {
     static final Path PROJECT = ProjectDir.path();
@@ -233,13 +236,18 @@ class MainTest {
         Path image = folder.resolve("edges.png");
         CliRun run = run("render", EDGES, "-resolution", "32", "24", "-aa", "0", "1", "-threads", "2", "-o", image.toString());
         assertEquals(0, run.code(), run.err());
-        assertTrue(run.out().contains("resolution:"), run.out());
-        assertTrue(run.out().contains("32x24"), run.out());
-        assertTrue(run.out().contains("sampler:") && run.out().contains("bucket"), run.out());
-        assertTrue(run.out().contains("aa min/max:") && run.out().contains("0 1"), run.out());
-        assertTrue(run.out().contains("primary samples/pixel:"), run.out());
-        assertTrue(run.out().contains("total rays:"), run.out());
-        assertTrue(run.out().contains("wall time:"), run.out());
+        RenderResult result = run.result();
+        assertEquals(List.of(32, 24), List.of(result.width(), result.height()), run.out());
+        assertEquals("bucket", result.sampler(), run.out());
+        assertEquals(List.of(0, 1), List.of(result.aaMin(), result.aaMax()), run.out());
+        // aa 0 1: one to four eye rays a pixel.
+        double perPixel = result.samples().primarySamplesPerPixel();
+        assertTrue(perPixel >= 1 && perPixel <= 4, run.out());
+        assertTrue(result.samples().totalRays() >= result.samples().eyeRays() && result.samples().eyeRays() >= 32 * 24,
+            run.out());
+        assertTrue(result.wallTimeNanos() > 0, run.out());
+        // What it printed is the summary of that result (its wording: SummaryTextTest).
+        assertEquals(SummaryText.of(result).format(), run.out());
         assertTrue(Files.size(image) > 0);
         try (Stream<Path> files = Files.list(folder)) {
             assertArrayEquals(new Path[] {image}, files.toArray(Path[]::new), "only the image, no temporary file");

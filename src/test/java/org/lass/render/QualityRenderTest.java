@@ -62,7 +62,8 @@ class QualityRenderTest {
         RenderResult.Quality q = run.session().learning().quality();
         assertFalse(q.met(), q.toString());
         assertTrue(q.estimate() < 100 && run.error().psnr() < 100, q + " / " + run.error().psnr());
-        assertTrue(run.out().contains("quality met:           no"), run.out());
+        // Not even the estimate reaches it (the summary's "no: the estimate is under the target").
+        assertTrue(q.lower() < q.target() && q.estimate() < q.target(), q.toString());
     }
 
     @Test
@@ -72,7 +73,8 @@ class QualityRenderTest {
         assertTrue(q.cheapest() && q.met(), q.toString());
         // The cheapest setting still traces every pixel's coarse samples: far above 15 dB.
         assertTrue(run.error().psnr() > 25 && q.lower() > 25, q + " / " + run.error().psnr());
-        assertTrue(run.out().contains("quality note:          every wave took the cheapest setting"), run.out());
+        // Every wave took the cheapest setting, so there were waves to take it.
+        assertFalse(q.waves().isEmpty(), q.toString());
     }
 
     @ParameterizedTest

@@ -18,6 +18,7 @@ import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
 import org.lass.render.ResultJson;
 import org.lass.testkit.CliRun;
+import org.lass.render.SummaryText;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -61,9 +62,8 @@ class SparkFaultsTest {
         assertEquals("driver", first.executor(), s.out());
         assertTrue(first.task() >= 0 && first.task() < spark.tasks().count(), s.out());
         assertTrue(first.reason().contains("injected failure of task " + first.task() + "'s first attempt"), first.reason());
-        // What the user reads is the same count and first attempt.
-        assertTrue(s.out().lines().anyMatch(l -> l.matches("failed task attempts: +" + TILES + ", retried by Spark \\(first: "
-            + java.util.regex.Pattern.quote(first.text()) + "\\)")), s.out());
+        // What the user reads is the summary of this result, count and first attempt included (its wording: SummaryTextTest).
+        assertEquals(SummaryText.of(s.result()).format(), s.out());
 
         // Without retries the same fault ends the job in one line, and no image is written.
         Path never = folder.resolve("never.png");

@@ -83,29 +83,8 @@ class SparkRenderTest {
         assertEquals(local.samples().eyeRays(), result.samples().eyeRays(), s.out());
         assertEquals(local.samples().totalRays(), result.samples().totalRays(), s.out());
         assertEquals(image.toString(), result.files().image(), s.out());
-        // The summary printed is the one formatter's text of the result, with the lines users read, in order.
+        // The summary printed is the one formatter's text of the result (its lines, in order: SummaryTextTest).
         assertEquals(SummaryText.of(result).format(), s.out());
-        // Labels are padded to one width: every value starts in the column of the first line's (the scene).
-        int column = s.out().indexOf(result.scene());
-        List<String> labels = s.out().lines().map(l -> l.substring(0, column).stripTrailing())
-            .map(l -> l.substring(0, l.length() - 1)).toList();
-        List<String> expected = new ArrayList<>(List.of("scene", "resolution", "sampler", "aa min/max", "filter",
-            "primary samples/pixel", "eye rays", "total rays", "master", "executors used", "tasks", "shipped",
-            "stage: checks on the driver", "stage: spark start-up", "stage: render"));
-        if (spark.learning() != null) {
-            expected.addAll(List.of("  learning on the driver", "  buckets"));
-            spark.learning().waves().forEach(w -> expected.add("    wave " + w.wave()));
-        }
-        expected.addAll(List.of("stage: assemble and write", "wall time"));
-        RenderResult.Quality quality = spark.learning() == null ? null : spark.learning().quality();
-        if (quality != null) {
-            expected.addAll(List.of("quality target", "estimated PSNR", "quality met"));
-            if (quality.cheapest()) {
-                expected.add("quality note");
-            }
-        }
-        expected.add("output");
-        assertEquals(expected, labels, s.out());
     }
 
     @Test
@@ -156,7 +135,7 @@ class SparkRenderTest {
                 .sum(), s.out());
             assertEquals(s.spark().tasks().count(), learning.tasks(), s.out());
             assertEquals(learning.waves().stream().mapToInt(SparkResult.Wave::tasks).sum(), learning.tasks(), s.out());
-            assertTrue(s.out().contains("estimated PSNR:"), s.out());
+            assertTrue(learning.quality().drawn() > 0 && learning.quality().traced() > 0, s.out());
         }
     }
 
@@ -211,7 +190,8 @@ class SparkRenderTest {
             assertEquals(learning.buckets(), s.spark().tasks().buckets(), s.out());
             assertEquals(flags == matched, localLearning.match() != null, r.out());
             assertEquals(flags == probed, learning.outcome() == RenderResult.Outcome.RULE_BY_PROBE, s.out());
-            assertEquals(flags == probed, s.out().contains("learning would not pay for itself"), s.out());
+            // Sent to the rule before training: no classifier on the driver.
+            assertEquals(flags == probed, learning.classifier() == null, s.out());
             // A model is saved unless the probe sent the render to the rule before training.
             assertEquals(flags != probed, Files.isRegularFile(saved), name + "\n" + s.out());
             if (flags != probed) {
@@ -305,7 +285,10 @@ class SparkRenderTest {
         // Only the first frame pays for Spark's start-up.
         assertTrue(s.results().get(0).spark().stages().sparkStartup() > 0, s.out());
         assertEquals(0, s.results().get(2).spark().stages().sparkStartup(), s.out());
-        assertEquals(3, s.out().lines().filter(l -> l.startsWith("frame:")).count(), s.out());
+        // Each frame's summary is printed, as the formatter writes it from that frame's result.
+        for (RenderResult f : s.results()) {
+            assertTrue(s.out().contains(SummaryText.of(f).format()), s.out());
+        }
     }
 
     @Test

@@ -227,9 +227,12 @@ class TrainerTest {
     }
 
     @Test
-    void optionsValidateAndPrint() {
+    void optionsHaveDefaultsAndValidate() {
         TrainerOptions o = new TrainerOptions();
-        assertTrue(o.toString().startsWith("TrainerOptions(classifier=j48, selectJ48=true, folds=10, seed=1"), o.toString());
+        assertEquals("j48", o.classifier, o.toString());
+        assertTrue(o.selectJ48, o.toString());
+        assertEquals(10, o.folds, o.toString());
+        assertEquals(1, o.seed, o.toString());
         o.validate();
         o.folds = 1;
         assertThrows(IllegalArgumentException.class, o::validate);

@@ -1,0 +1,166 @@
+package org.lass.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * The wording of the summary {@code lass render} and {@code lass spark} print: labels, their order
+ * and padding, number formats and the sentences, checked here once on hand-built {@link RenderResult}s
+ * turned into text by {@link SummaryText}. The tests of rendering assert on the typed result and
+ * that what was printed is {@code SummaryText.of(result)}; they do not read figures back out of
+ * the text.
+ */
+class SummaryTextTest {
+    private static final RenderResult.Samples STOCK_SAMPLES = new RenderResult.Samples(1.5, 1152, 0, 0, 0, 0, 1152);
+
+    /** A render by Sunflow's own sampler: no lass session, no reference. */
+    static RenderResult stock() {
+        return new RenderResult(null, "scenes/edges.sc", 32, 24, "bucket", 0, 1, "box", STOCK_SAMPLES, 250_000_000L,
+            null, null, RenderResult.Files.NONE.withImage("edges.png"));
+    }
+
+    /** A learning render to a PSNR: lass's session with the quality lines and no other learning phase. */
+    static RenderResult quality(RenderResult.Quality quality) {
+        RenderResult.Learning learning = new RenderResult.Learning(RenderResult.Outcome.LEARNED, 0.1f, null, null, null,
+            null, false, 0, null, null, quality);
+        RenderResult.Session session = new RenderResult.Session("learned in the render", "compiled J48 (41 nodes)", 0.35,
+            null, 3.2, learning, List.of(new RenderResult.Level(0, 10, 20)), 0, 2, 0.01, 0, false, 0, null);
+        return new RenderResult(null, "scenes/gumbo_teapot.sc", 160, 90, "lass", 0, 2, "gaussian", STOCK_SAMPLES,
+            1_000_000_000L, session, null, RenderResult.Files.NONE);
+    }
+
+    private static List<String> lines(RenderResult result) {
+        return SummaryText.of(result).format().lines().toList();
+    }
+
+    @Test
+    void aStockRendersSummaryNamesItsImageRaysAndTime() {
+        assertEquals(String.join(System.lineSeparator(),
+            "scene:                 scenes/edges.sc",
+            "resolution:            32x24",
+            "sampler:               bucket",
+            "aa min/max:            0 1",
+            "filter:                box",
+            "primary samples/pixel: 1.500",
+            "eye rays:              1152",
+            "total rays:            1152",
+            "wall time:             0.250 s",
+            "output:                edges.png", ""), SummaryText.of(stock()).format());
+        assertEquals("frame:                 2 of 1..3",
+            lines(stock().withFrame(new RenderResult.Frame(2, 1, 3))).get(0), "a frame of -anim comes first");
+    }
+
+    @Test
+    void aQualityTargetSaysWhetherItWasMetAndWhy() {
+        RenderResult.Quality missed = new RenderResult.Quality(100, "full depth: neither the model nor the rule meets the"
+            + " target on the held-out patches", "", 45.5, 45.2, 45.8, 0.9, 1000, 2000, false, false);
+        List<String> text = lines(quality(missed));
+        assertEquals(List.of(
+            "policy:                learned in the render (compiled J48 (41 nodes), cutoff 0.35)",
+            "grid samples/pixel:    3.200",
+            "quality target:        100 dB: full depth: neither the model nor the rule meets the target on the held-out"
+                + " patches",
+            "estimated PSNR:        45.50 dB (45.20 dB to 45.80 dB at 90% confidence): 1000 pixels drawn over the"
+                + " image, 2000 samples traced to measure them",
+            "quality met:           no: the estimate is under the target",
+            "nodes refined/visited: level 0: 10/20",
+            "time deciding:         1.00% of render thread time"), text.subList(9, text.size()));
+
+        RenderResult.Quality unsure = new RenderResult.Quality(40, "the model", "", 40.2, 39.9, 40.5, 0.9, 1000, 2000,
+            false, false);
+        assertEquals("by the estimate, but not with 90% confidence", SummaryText.of(quality(unsure)).value("quality met"));
+
+        RenderResult.Quality cheapest = new RenderResult.Quality(15, "Sunflow's rule", "wave 1: contrast 0.1 x1"
+            + " (ratio 1.00)", 38.0, 37.5, 38.5, 0.9, 1000, 2000, true, true);
+        List<String> exceeded = lines(quality(cheapest));
+        assertEquals("quality target:        15 dB: Sunflow's rule (wave 1: contrast 0.1 x1 (ratio 1.00))",
+            exceeded.get(11));
+        assertEquals(List.of("quality met:           yes, with 90% confidence",
+            "quality note:          every wave took the cheapest setting of its family, so the image lies above the"
+                + " target at the least this render traces: a lower target would cost no less"), exceeded.subList(13, 15));
+        assertNull(SummaryText.of(quality(unsure)).value("quality note"), "no note unless every wave was the cheapest");
+    }
+
+    @Test
+    void aSparkRendersSummaryHasTheLinesUsersRead() {
+        assertEquals(String.join(System.lineSeparator(),
+            "frame:                       1 of 1..3",
+            "scene:                       scenes/include_textured.sc",
+            "resolution:                  80x60",
+            "sampler:                     lass (learned in the render)",
+            "aa min/max:                  0 2",
+            "filter:                      gaussian",
+            "primary samples/pixel:       12.603",
+            "eye rays:                    60496",
+            "total rays:                  113784",
+            "master:                      local[2,2]",
+            "executors used:              2 (0@node-a, 1@node-b)",
+            "tasks:                       4 of 20 buckets (5x4 of 16 px)",
+            "shipped:                     scene folder 30 files, 79.7 kB; model 4.5 kB",
+            "stage: checks on the driver: 1.520 s",
+            "stage: spark start-up:       6.166 s, executors 0.250 s",
+            "stage: render:               8.891 s (in tasks: 0.653 s loading scenes, 2.476 s rendering)",
+            "  learning on the driver:    2.828 s: 15 full-depth patches, J48 -C 0.25 -M 2, cutoff 0.35",
+            "  buckets:                   20, 4 tasks, 5.488 s (each task traces the driver's patches in its buckets"
+                + " again)",
+            "stage: assemble and write:   0.055 s",
+            "wall time:                   16.633 s",
+            "output:                      out/f.0001.png",
+            "failed task attempts:        4, retried by Spark (first: task 1 attempt 0 on executor 0:"
+                + " ExecutorLostFailure (executor 0 exited))", ""), SummaryText.of(SparkResultTest.learnedFrame()).format());
+
+        String rule = SummaryText.of(SparkResultTest.ruleFrame()).format();
+        assertEquals(String.join(System.lineSeparator(),
+            "master:                      spark://127.0.0.1:7077",
+            "executors used:              1 (0@node-a)",
+            "tasks:                       3 of 20 buckets (5x4 of 16 px)",
+            "shipped:                     none (--shared-fs)",
+            "stage: checks on the driver: 0.012 s",
+            "stage: spark start-up:       0.000 s",
+            "stage: render:               2.500 s (in tasks: 0.100 s loading scenes, 1.250 s rendering)",
+            "  learning on the driver:    0.500 s: 4 full-depth patches, Sunflow's contrast rule (learning would not pay"
+                + " for itself)",
+            "  buckets:                   20, 3 tasks, 2.000 s (each task traces the driver's patches in its buckets"
+                + " again)",
+            "stage: assemble and write:   0.010 s",
+            "wall time:                   2.522 s",
+            "output:                      out/f.png", ""),
+            rule.substring(rule.indexOf("master:")), "no frame line, no failed attempts");
+    }
+
+    @Test
+    void aQualityTargetsWavesAreStagesAndItsEstimateIsALocalRendersLines() {
+        String text = SummaryText.of(SparkResultTest.qualityFrame()).format();
+        assertEquals(String.join(System.lineSeparator(),
+            "  buckets:                   15, 5 tasks, 3.071 s (each task traces the driver's patches in its buckets"
+                + " again)",
+            "    wave 1:                  5 buckets, 3 tasks, 2.279 s: cutoff 0.6221",
+            "    wave 2:                  10 buckets, 2 tasks, 0.792 s: full depth",
+            "stage: assemble and write:   0.010 s",
+            "wall time:                   7.522 s",
+            "quality target:              40 dB: the model (wave 1: cutoff 0.6221 (ratio 1.00); wave 2: full depth"
+                + " (ratio 3.10))",
+            "estimated PSNR:              40.21 dB (39.92 dB to 40.51 dB at 90% confidence): 14400 pixels drawn over the"
+                + " image, 41049 samples traced to measure them",
+            "quality met:                 by the estimate, but not with 90% confidence",
+            "output:                      q.png", ""), text.substring(text.indexOf("  buckets:")));
+    }
+
+    @Test
+    void aModelTheMatchTurnedDownIsNamedWithTheRule() {
+        SparkResult.DriverLearning matched = new SparkResult.DriverLearning(1.0, 15, RenderResult.Outcome.RULE_BY_MATCH,
+            "J48 -C 0.25 -M 2", 0.4, 20, 4, 3.0);
+        RenderResult frame = SparkResultTest.learnedFrame();
+        SparkResult s = frame.spark();
+        RenderResult result = new RenderResult(null, frame.scene(), 80, 60, "lass", 0, 2, "gaussian", SparkResultTest.SAMPLES, 1L, null,
+            null, RenderResult.Files.NONE, new SparkResult(s.master(), s.policy(), s.executors(), s.tasks(),
+            s.shipped(), s.stages(), matched, 0, null));
+        assertEquals("1.000 s: 15 full-depth patches, J48 -C 0.25 -M 2, not cheaper than Sunflow's rule at its quality:"
+            + " the rule renders", SummaryText.of(result).value("  learning on the driver"));
+        assertNull(SummaryText.of(result).value("output"), "no image, no output line");
+    }
+}
