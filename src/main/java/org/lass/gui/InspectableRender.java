@@ -45,7 +45,7 @@ final class InspectableRender implements PixelInspector.Source {
      * model with the cutoff the result reports; a learning render with the policy its learning handed
      * the buckets (Sunflow's rule when it fell back) and the model it saved.
      */
-    static InspectableRender of(Rendered rendered, RenderJob job, PolicyChoice choice, LearnPreview learn)
+    static InspectableRender of(Rendered rendered, RenderJob job, PreviewChoice choice, LearnPreview learn)
             throws IOException {
         LabelRule rule = job.labelRule();
         RenderResult.Session lass = rendered.render().lass();

@@ -26,8 +26,8 @@ import org.lass.sampling.Policies;
  * thread unless noted.
  */
 final class PolicyControls {
-    private final JComboBox<PolicyChoice> policyBox = new JComboBox<>();
-    private final JComboBox<PolicyChoice> policyBBox = new JComboBox<>();
+    private final JComboBox<PreviewChoice> policyBox = new JComboBox<>();
+    private final JComboBox<PreviewChoice> policyBBox = new JComboBox<>();
     private final JTextField qualityField = new JTextField(5);
     private final Runnable refresh;
 
@@ -40,7 +40,7 @@ final class PolicyControls {
      */
     PolicyControls(PreviewRequest request, Runnable chosen, Runnable refresh) {
         this.refresh = refresh;
-        policyBox.setPrototypeDisplayValue(PolicyChoice.defaults());
+        policyBox.setPrototypeDisplayValue(PreviewChoice.defaults());
         policyBox.setPreferredSize(new Dimension(250, 26));
         policyBox.setMaximumSize(new Dimension(250, 30));
         policyBBox.setPreferredSize(new Dimension(250, 26));
@@ -55,11 +55,11 @@ final class PolicyControls {
     }
 
     /** The policies offered: the one asked for first, then the built-in ones. */
-    private static List<PolicyChoice> choicesAround(PolicyChoice asked) {
-        List<PolicyChoice> list = new ArrayList<>();
+    private static List<PreviewChoice> choicesAround(PreviewChoice asked) {
+        List<PreviewChoice> list = new ArrayList<>();
         list.add(asked);
-        for (PolicyChoice c : List.of(PolicyChoice.builtIn(Policies.CONTRAST), PolicyChoice.builtIn(Policies.FULL),
-                PolicyChoice.builtIn(Policies.ORACLE), PolicyChoice.learn(), PolicyChoice.ipr())) {
+        for (PreviewChoice c : List.of(PreviewChoice.builtIn(Policies.CONTRAST), PreviewChoice.builtIn(Policies.FULL),
+                PreviewChoice.builtIn(Policies.ORACLE), PreviewChoice.learn(), PreviewChoice.ipr())) {
             if (!list.contains(c)) {
                 list.add(c);
             }
@@ -68,10 +68,10 @@ final class PolicyControls {
     }
 
     /** Fills the policy boxes (B without ipr) and picks B: learn, or contrast when A is learn. */
-    private void offerPolicies(List<PolicyChoice> policies) {
-        DefaultComboBoxModel<PolicyChoice> a = (DefaultComboBoxModel<PolicyChoice>) policyBox.getModel();
-        DefaultComboBoxModel<PolicyChoice> b = (DefaultComboBoxModel<PolicyChoice>) policyBBox.getModel();
-        for (PolicyChoice c : policies) {
+    private void offerPolicies(List<PreviewChoice> policies) {
+        DefaultComboBoxModel<PreviewChoice> a = (DefaultComboBoxModel<PreviewChoice>) policyBox.getModel();
+        DefaultComboBoxModel<PreviewChoice> b = (DefaultComboBoxModel<PreviewChoice>) policyBBox.getModel();
+        for (PreviewChoice c : policies) {
             a.addElement(c);
             if (!c.isIpr()) {
                 b.addElement(c);
@@ -84,25 +84,25 @@ final class PolicyControls {
             public Component getListCellRendererComponent(JList<?> list, Object value, int index,
                     boolean selected, boolean focus) {
                 return super.getListCellRendererComponent(list,
-                        value instanceof PolicyChoice p ? p.describe() : value, index, selected, focus);
+                        value instanceof PreviewChoice p ? p.describe() : value, index, selected, focus);
             }
         });
         policyBBox.setRenderer(policyBox.getRenderer());
         boolean learnFirst = b.getSize() > 0 && b.getElementAt(0).isLearn();
         for (int i = 0; i < b.getSize(); i++) {
-            PolicyChoice c = b.getElementAt(i);
-            if (learnFirst ? c.is(Policies.CONTRAST) : c.equals(PolicyChoice.learn())) {
+            PreviewChoice c = b.getElementAt(i);
+            if (learnFirst ? c.is(Policies.CONTRAST) : c.equals(PreviewChoice.learn())) {
                 policyBBox.setSelectedIndex(i);
                 break;
             }
         }
     }
 
-    JComboBox<PolicyChoice> policyBox() {
+    JComboBox<PreviewChoice> policyBox() {
         return policyBox;
     }
 
-    JComboBox<PolicyChoice> policyBBox() {
+    JComboBox<PreviewChoice> policyBBox() {
         return policyBBox;
     }
 
@@ -113,7 +113,7 @@ final class PolicyControls {
 
     /** Enables the quality field for the policy chosen. Swing thread. */
     void refreshControls() {
-        PolicyChoice chosen = (PolicyChoice) policyBox.getSelectedItem();
+        PreviewChoice chosen = (PreviewChoice) policyBox.getSelectedItem();
         qualityField.setEnabled(chosen != null && chosen.takesQuality());
     }
 
@@ -123,14 +123,14 @@ final class PolicyControls {
      *
      * @throws UsageException for a bad target, with render's message
      */
-    PolicyChoice policy(Supplier<PolicyChoice> fallback) {
-        PolicyChoice chosen = onEdtGet(() -> (PolicyChoice) policyBox.getSelectedItem());
+    PreviewChoice policy(Supplier<PreviewChoice> fallback) {
+        PreviewChoice chosen = onEdtGet(() -> (PreviewChoice) policyBox.getSelectedItem());
         return targeted(chosen != null ? chosen : fallback.get());
     }
 
     /** The policy chosen in Compare with, without the quality field's target; null when none is. */
-    PolicyChoice chosenB() {
-        return onEdtGet(() -> (PolicyChoice) policyBBox.getSelectedItem());
+    PreviewChoice chosenB() {
+        return onEdtGet(() -> (PreviewChoice) policyBBox.getSelectedItem());
     }
 
     /** Sets the quality field (as typing does): a PSNR in dB, or empty for none. */
@@ -146,7 +146,7 @@ final class PolicyControls {
      *
      * @throws UsageException for a bad target
      */
-    PolicyChoice targeted(PolicyChoice choice) {
+    PreviewChoice targeted(PreviewChoice choice) {
         if (!choice.takesQuality()) {
             return choice;
         }

@@ -144,22 +144,22 @@ public final class PreviewCommand implements Callable<Integer> {
         Checks.requireCutoff(cutoff);
         Checks.requireQuality(quality);
         PolicyName name = mode.policy;
-        PolicyChoice choice;
+        PreviewChoice choice;
         if (mode.adaptive != null) {
             ModelFile model = ModelFile.load(mode.adaptive);
             if (cutoff != null && model.target() == ModelTarget.CLASS) {
                 // A model of P(refine): its cutoff's range, checked before the window opens (render checks it on loading).
                 Checks.requireProbabilityCutoff(cutoff);
             }
-            choice = PolicyChoice.learned(mode.adaptive, cutoff);
+            choice = PreviewChoice.learned(mode.adaptive, cutoff);
         } else if (mode.learn || name == PolicyName.LEARN || (quality != null && mode.train == null && name == null)) {
-            choice = PolicyChoice.of(new org.lass.render.PolicyChoice.Learn(cutoff, null, Backend.AUTO), null);
+            choice = PreviewChoice.of(new org.lass.render.PolicyChoice.Learn(cutoff, null, Backend.AUTO), null);
         } else if (mode.train != null) {
-            choice = PolicyChoice.training(mode.train);
+            choice = PreviewChoice.training(mode.train);
         } else if (name == PolicyName.IPR) {
-            choice = PolicyChoice.ipr();
+            choice = PreviewChoice.ipr();
         } else {
-            choice = PolicyChoice.builtIn(name == null ? Policies.CONTRAST : name.builtIn());
+            choice = PreviewChoice.builtIn(name == null ? Policies.CONTRAST : name.builtIn());
         }
         if (quality != null) {
             choice = choice.withQuality(quality);

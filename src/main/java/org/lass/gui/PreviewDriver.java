@@ -53,13 +53,13 @@ public interface PreviewDriver {
     void renderCurrent();
 
     /** Renders the editor's text with policies {@code a} and {@code b} one after the other (as Compare does). */
-    void compare(PolicyChoice a, PolicyChoice b);
+    void compare(PreviewChoice a, PreviewChoice b);
 
     /** The compare mode (as the mode selector does). */
     void setCompareMode(CompareModel.Mode mode);
 
     /** The policy chosen in the policy box (Render's). */
-    PolicyChoice policy();
+    PreviewChoice policy();
 
     /** Waits until the current own jobs ended (at most {@code millis}, 0 forever); true when they did. */
     boolean awaitRender(long millis) throws InterruptedException;

@@ -21,7 +21,7 @@ import org.lass.render.TrainingSettings;
  * @param training how a render that learns trains
  * @param source the editor's text of the scene (rendered instead of the file), or null
  */
-public record PreviewRequest(Path scene, PolicyChoice policy, ImageSettings image, LabelSettings labels,
+public record PreviewRequest(Path scene, PreviewChoice policy, ImageSettings image, LabelSettings labels,
         TrainingSettings training, SceneText source) {
     public PreviewRequest {
         Objects.requireNonNull(policy, "policy");
@@ -34,14 +34,14 @@ public record PreviewRequest(Path scene, PolicyChoice policy, ImageSettings imag
      * A request for the scene file with the scene's settings but for these overrides (each null
      * for the scene's), the default labels and training.
      */
-    public PreviewRequest(Path scene, PolicyChoice policy, int[] resolution, int[] antiAliasing, Integer threads) {
+    public PreviewRequest(Path scene, PreviewChoice policy, int[] resolution, int[] antiAliasing, Integer threads) {
         this(scene, policy, overrides(resolution, antiAliasing, threads), LabelSettings.DEFAULT,
             TrainingSettings.DEFAULT, null);
     }
 
     /** The preview of {@code job}: its scene and settings (a preview writes nothing: its outputs are dropped). */
     public static PreviewRequest of(RenderJob job) {
-        return new PreviewRequest(job.scene(), PolicyChoice.of(job.policy(), job.image().sampler()), job.image(),
+        return new PreviewRequest(job.scene(), PreviewChoice.of(job.policy(), job.image().sampler()), job.image(),
             job.labels(), job.training(), null);
     }
 
@@ -80,7 +80,7 @@ public record PreviewRequest(Path scene, PolicyChoice policy, ImageSettings imag
     }
 
     /** The same scene and settings with another policy. */
-    public PreviewRequest withPolicy(PolicyChoice other) {
+    public PreviewRequest withPolicy(PreviewChoice other) {
         return new PreviewRequest(scene, other, image, labels, training, source);
     }
 

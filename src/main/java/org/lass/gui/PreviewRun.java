@@ -63,7 +63,7 @@ final class PreviewRun {
         target.renderStarted();
         target.setTitle(request.sceneName() + " - " + request.policy().describe());
         target.setNote(request.policy().note());
-        PolicyChoice choice = request.policy();
+        PreviewChoice choice = request.policy();
         target.setProgressive(choice.isIpr());
         results.forget(target);
         LearnPreview[] learn = new LearnPreview[1];

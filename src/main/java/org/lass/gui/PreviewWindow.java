@@ -157,7 +157,7 @@ public final class PreviewWindow {
         modelB.setReference(reference, referenceName);
         PreviewRenderer renderer = new PreviewRenderer(model);
         PreviewRequest base = request != null ? request : template != null ? template
-                : new PreviewRequest(null, PolicyChoice.defaults(), (int[]) null, null, null);
+                : new PreviewRequest(null, PreviewChoice.defaults(), (int[]) null, null, null);
         PreviewWindow window = onEdtGet(() -> new PreviewWindow(model, modelB, renderer, model, null, base,
                 "lass preview"));
         if (request != null && request.scene() != null) {

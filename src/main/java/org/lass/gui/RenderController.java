@@ -144,7 +144,7 @@ final class RenderController {
     /** Renders the editor's text with the chosen policy (as Render does). */
     void renderCurrent() {
         requireOwn();
-        PolicyChoice chosen;
+        PreviewChoice chosen;
         try {
             chosen = policy();
         } catch (UsageException e) {
@@ -162,7 +162,7 @@ final class RenderController {
     /** A quick look with Sunflow's progressive sampler (as IPR does). */
     void renderIpr() {
         requireOwn();
-        PreviewRequest next = currentRequest(PolicyChoice.ipr());
+        PreviewRequest next = currentRequest(PreviewChoice.ipr());
         if (next != null) {
             render(next);
         }
@@ -170,7 +170,7 @@ final class RenderController {
 
     /** Compare: the policy against the one chosen in Compare with. */
     void compareChosen() {
-        PolicyChoice b = policies.chosenB();
+        PreviewChoice b = policies.chosenB();
         if (b != null) {
             try {
                 compare(policy(), policies.targeted(b));
@@ -184,7 +184,7 @@ final class RenderController {
      * Renders the editor's text with policy {@code a} into the main model and then with {@code b}
      * into the second, one after the other, and shows them compared.
      */
-    void compare(PolicyChoice a, PolicyChoice b) {
+    void compare(PreviewChoice a, PreviewChoice b) {
         requireOwn();
         PreviewRequest first = currentRequest(a);
         if (first == null) {
@@ -203,7 +203,7 @@ final class RenderController {
      */
     void renderReference() {
         requireOwn();
-        PreviewRequest full = currentRequest(PolicyChoice.builtIn(Policies.FULL));
+        PreviewRequest full = currentRequest(PreviewChoice.builtIn(Policies.FULL));
         if (full == null) {
             model.setMessage("nothing to render: write a scene or open one");
             return;
@@ -224,7 +224,7 @@ final class RenderController {
      *
      * @throws UsageException for a bad target, with render's message
      */
-    PolicyChoice policy() {
+    PreviewChoice policy() {
         return policies.policy(() -> request.policy());
     }
 
@@ -234,7 +234,7 @@ final class RenderController {
     }
 
     /** The request for the editor's text now (null when there is nothing to render). */
-    private PreviewRequest currentRequest(PolicyChoice policy) {
+    private PreviewRequest currentRequest(PreviewChoice policy) {
         return source.apply(request.withPolicy(policy));
     }
 

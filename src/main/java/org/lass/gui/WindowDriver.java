@@ -80,7 +80,7 @@ final class WindowDriver implements PreviewDriver {
     }
 
     @Override
-    public void compare(PolicyChoice a, PolicyChoice b) {
+    public void compare(PreviewChoice a, PreviewChoice b) {
         render.compare(a, b);
     }
 
@@ -90,7 +90,7 @@ final class WindowDriver implements PreviewDriver {
     }
 
     @Override
-    public PolicyChoice policy() {
+    public PreviewChoice policy() {
         return render.policy();
     }
 

@@ -74,7 +74,7 @@ public final class ModelFile {
     }
 
     /** The label settings of its metadata: what a render must match to use it. */
-    public LabelSettings labels() {
+    public ModelLabelSettings labels() {
         return info.labels();
     }
 

@@ -14,7 +14,7 @@ final class ModelFit {
     }
 
     /** Every way a model with these label settings does not fit the render; empty when it fits. */
-    static List<String> problems(LabelSettings labels, int minDepth, int maxDepth, FeatureSet featureSet, LabelKind labelKind,
+    static List<String> problems(ModelLabelSettings labels, int minDepth, int maxDepth, FeatureSet featureSet, LabelKind labelKind,
                                  Double threshold) {
         List<String> problems = new ArrayList<>();
         if (labels.aaMaxDepth() != null && labels.aaMaxDepth() != maxDepth) {

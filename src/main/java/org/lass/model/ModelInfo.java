@@ -14,7 +14,7 @@ import org.lass.io.JsonText;
 
 /**
  * A model's metadata, the {@code info.json} of its file: the format version, the
- * {@linkplain LabelSettings label settings} a render must match, and the model's
+ * {@linkplain ModelLabelSettings label settings} a render must match, and the model's
  * {@linkplain Provenance provenance}. The JSON is one flat object in a fixed order (as every lass
  * model file has written it, so old files load and re-saved files keep their bytes). Every field
  * except the format version may be {@code null} meaning "unknown" (a model imported from the Weka
@@ -26,10 +26,10 @@ public final class ModelInfo {
     public static final int FORMAT_VERSION = 1;
 
     private final int formatVersion;
-    private final LabelSettings labels;
+    private final ModelLabelSettings labels;
     private final Provenance provenance;
 
-    private ModelInfo(int formatVersion, LabelSettings labels, Provenance provenance) {
+    private ModelInfo(int formatVersion, ModelLabelSettings labels, Provenance provenance) {
         this.formatVersion = formatVersion;
         this.labels = labels;
         this.provenance = provenance;
@@ -48,7 +48,7 @@ public final class ModelInfo {
     }
 
     /** What the model's labels and decisions were made with: what a render must match. */
-    public LabelSettings labels() {
+    public ModelLabelSettings labels() {
         return labels;
     }
 
@@ -126,7 +126,7 @@ public final class ModelInfo {
     /** Jackson's way out: the flat JSON object. */
     @JsonValue
     private Json json() {
-        LabelSettings l = labels;
+        ModelLabelSettings l = labels;
         Provenance p = provenance;
         return new Json(formatVersion, p.origin(), l.featureSet() == null ? null : l.featureSet().id(),
             l.labelKind() == null ? null : l.labelKind().id(), l.target() == null ? null : l.target().id(),
@@ -141,7 +141,7 @@ public final class ModelInfo {
         if (json.formatVersion() == null) {
             throw new IllegalArgumentException("metadata has no formatVersion");
         }
-        LabelSettings.checkRead(json.levelScale(), json.cutoff(), json.cutoffSpread());
+        ModelLabelSettings.checkRead(json.levelScale(), json.cutoff(), json.cutoffSpread());
         return new Builder().json(json).build();
     }
 
@@ -306,7 +306,7 @@ public final class ModelInfo {
 
         public ModelInfo build() {
             return new ModelInfo(formatVersion,
-                new LabelSettings(featureSet, labelKind, target, aaMinDepth, aaMaxDepth, threshold, levelScale, cutoff,
+                new ModelLabelSettings(featureSet, labelKind, target, aaMinDepth, aaMaxDepth, threshold, levelScale, cutoff,
                     cutoffSpread),
                 new Provenance(origin, classifierClass, classifierOptions, trainingScene, trainingSceneSha256,
                     trainingScenes, instancesNo, instancesYes, crossValidation, wekaVersion, createdAt));

@@ -10,7 +10,7 @@ import java.util.Map;
  * Where a model came from: how it was made ({@link #ORIGIN_TRAINED} or {@link #ORIGIN_IMPORTED}),
  * the classifier and its options, the training scene or scenes, the instance counts, the
  * cross-validation headline, the Weka version and the time. Tells a reader what the model is;
- * nothing here decides whether a render may use it ({@link LabelSettings} does). Any field may be
+ * nothing here decides whether a render may use it ({@link ModelLabelSettings} does). Any field may be
  * {@code null}, meaning unknown. Part of {@link ModelInfo}; built with {@link ModelInfo#builder()}.
  *
  * @param origin how the model came to be

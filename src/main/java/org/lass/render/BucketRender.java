@@ -261,7 +261,7 @@ public final class BucketRender {
         return driver.waves().policy(wave);
     }
 
-    /** Takes the probes of a wave's task ({@link Rendered#probes}), in any order: the totals sum in bucket order. */
+    /** Takes the probes of a wave's task ({@link RenderedBuckets#probes}), in any order: the totals sum in bucket order. */
     public void addProbes(java.util.List<QualityProbes.Bucket> buckets) {
         driver.waves().addProbes(buckets);
     }
@@ -296,14 +296,14 @@ public final class BucketRender {
      * @param counters lass's sampler counters (samples taken, nodes refined per level)
      * @param probes each bucket's probes for a wave's task ({@link Stage#WAVE}), else null
      */
-    public record Rendered(RenderStats stats, RenderCounters counters, java.util.List<QualityProbes.Bucket> probes) {
+    public record RenderedBuckets(RenderStats stats, RenderCounters counters, java.util.List<QualityProbes.Bucket> probes) {
     }
 
     /**
      * Renders the buckets marked in {@code mask} into {@code display} (a task's flags, see
      * {@link #forTask}). Several calls may run at once in one JVM.
      */
-    public Rendered render(int bucketsX, int bucketsY, boolean[] mask, Display display) {
+    public RenderedBuckets render(int bucketsX, int bucketsY, boolean[] mask, Display display) {
         return task.render(bucketsX, bucketsY, mask, display);
     }
 

@@ -82,7 +82,7 @@ final class BucketTask {
     }
 
     /** Renders the buckets marked in {@code mask} into {@code display}. Several calls may run at once in one JVM. */
-    BucketRender.Rendered render(int bucketsX, int bucketsY, boolean[] mask, Display display) {
+    BucketRender.RenderedBuckets render(int bucketsX, int bucketsY, boolean[] mask, Display display) {
         SunflowLog.install();
         LassSampler.register();
         LassRun lass = new LassRun(job);
@@ -104,7 +104,7 @@ final class BucketTask {
                 session.probing(QualityProbes.forImage(lass.grid()));
             }
             RenderStats stats = Renderer.render(scene, display);
-            return new BucketRender.Rendered(stats, session.counters(),
+            return new BucketRender.RenderedBuckets(stats, session.counters(),
                 stage == BucketRender.Stage.WAVE ? session.probes().buckets() : null);
         } catch (IOException e) {
             throw new UncheckedIOException(e.getMessage(), e);

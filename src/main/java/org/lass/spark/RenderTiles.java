@@ -100,7 +100,7 @@ final class RenderTiles implements Function<TileTask, TileResult> {
             BucketRender render = BucketRender.forTask(job, sceneFile, modelFile, threads, stage, cutoff, wave, frame,
                 requestedPatches, tracedPatches);
             TileDisplay display = new TileDisplay();
-            BucketRender.Rendered out = render.render(bucketsX, bucketsY, task.mask(bucketsX * bucketsY), display);
+            BucketRender.RenderedBuckets out = render.render(bucketsX, bucketsY, task.mask(bucketsX * bucketsY), display);
             long renderNanos = out.stats().wallTimeNanos();
             return new TileResult(task.index(), display.tiles(), null, executorId, host, out.counters().samplesTaken,
                 TileResult.Rays.of(out.stats()), renderNanos, System.nanoTime() - t0 - renderNanos, out.probes());

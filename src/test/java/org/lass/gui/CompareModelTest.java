@@ -36,9 +36,9 @@ class CompareModelTest {
         PreviewModel a = new PreviewModel();
         PreviewModel b = new PreviewModel();
         PreviewRenderer renderer = new PreviewRenderer(a);
-        PreviewRequest contrast = new PreviewRequest(scene, PolicyChoice.named("contrast"), null, null, 2);
+        PreviewRequest contrast = new PreviewRequest(scene, PreviewChoice.named("contrast"), null, null, 2);
         renderer.startAll(List.of(new PreviewRenderer.Step(contrast, a),
-                new PreviewRenderer.Step(contrast.withPolicy(PolicyChoice.named("full")), b)));
+                new PreviewRenderer.Step(contrast.withPolicy(PreviewChoice.named("full")), b)));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, a.state(), a.statusText());
         assertEquals(PreviewModel.RenderState.DONE, b.state(), b.statusText());

@@ -85,7 +85,7 @@ class PixelInspectorTest {
         scene = GuiTestScenes.spheres(folder, W, H, 0, 2);
         model = new PreviewModel();
         renderer = new PreviewRenderer(model);
-        renderer.start(new PreviewRequest(scene, PolicyChoice.named("contrast"), null, null, 2));
+        renderer.start(new PreviewRequest(scene, PreviewChoice.named("contrast"), null, null, 2));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
         contrast = renderKeepingGrids("contrast");

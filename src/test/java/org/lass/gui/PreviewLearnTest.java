@@ -49,7 +49,7 @@ class PreviewLearnTest {
             }
         });
         PreviewRenderer renderer = new PreviewRenderer(model);
-        renderer.start(new PreviewRequest(scene, PolicyChoice.learn(), null, null, 2));
+        renderer.start(new PreviewRequest(scene, PreviewChoice.learn(), null, null, 2));
         assertTrue(renderer.awaitIdle(120_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
 

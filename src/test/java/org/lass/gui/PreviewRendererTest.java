@@ -21,7 +21,7 @@ class PreviewRendererTest {
     Path folder;
 
     private static PreviewRequest request(Path scene, String policy, int w, int h, int aaMin, int aaMax, int threads) {
-        return new PreviewRequest(scene, PolicyChoice.named(policy), new int[] {w, h}, new int[] {aaMin, aaMax},
+        return new PreviewRequest(scene, PreviewChoice.named(policy), new int[] {w, h}, new int[] {aaMin, aaMax},
                 threads);
     }
 
@@ -124,7 +124,7 @@ class PreviewRendererTest {
         assertFalse(model.message().contains("\n"));
 
         Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 0);
-        renderer.start(new PreviewRequest(scene, PolicyChoice.named("full"), new int[] {0, 24}, null, 1));
+        renderer.start(new PreviewRequest(scene, PreviewChoice.named("full"), new int[] {0, 24}, null, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.FAILED, model.state());
         assertTrue(model.message().contains("width"), model.message());
@@ -132,10 +132,10 @@ class PreviewRendererTest {
 
     @Test
     void badPolicyChoicesGetRendersMessages() throws Exception {
-        UsageException unknown = assertThrows(UsageException.class, () -> PolicyChoice.named("sharpest"));
+        UsageException unknown = assertThrows(UsageException.class, () -> PreviewChoice.named("sharpest"));
         assertTrue(unknown.getMessage().contains("unknown policy"), unknown.getMessage());
         Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 1);
-        PreviewRequest negative = new PreviewRequest(scene, PolicyChoice.named("oracle"), ImageSettings.SCENE,
+        PreviewRequest negative = new PreviewRequest(scene, PreviewChoice.named("oracle"), ImageSettings.SCENE,
                 new LabelSettings(null, -1.0, null), TrainingSettings.DEFAULT, null);
         UsageException threshold = assertThrows(UsageException.class, () -> negative.job().checked());
         assertTrue(threshold.getMessage().startsWith("--threshold must be a finite number >= 0"), threshold.getMessage());
@@ -146,10 +146,10 @@ class PreviewRendererTest {
         assertEquals(PreviewModel.RenderState.FAILED, model.state());
         assertTrue(model.message().endsWith(threshold.getMessage()), "a render of the job fails as render does: "
                 + model.message());
-        assertThrows(UsageException.class, () -> PolicyChoice.named("contrast").withQuality(40.0),
+        assertThrows(UsageException.class, () -> PreviewChoice.named("contrast").withQuality(40.0),
                 "a built-in policy takes no quality target");
         assertThrows(IllegalArgumentException.class,
-                () -> renderer.start(new PreviewRequest(null, PolicyChoice.defaults(), (int[]) null, null, null)));
+                () -> renderer.start(new PreviewRequest(null, PreviewChoice.defaults(), (int[]) null, null, null)));
     }
 
     @Test
@@ -157,7 +157,7 @@ class PreviewRendererTest {
         Path scene = GuiTestScenes.spheres(folder, 32, 24, 0, 0);
         PreviewModel model = new PreviewModel();
         PreviewRenderer renderer = new PreviewRenderer(model);
-        PolicyChoice training = PolicyChoice.training(Path.of("models/spheres.model"));
+        PreviewChoice training = PreviewChoice.training(Path.of("models/spheres.model"));
         assertEquals(new org.lass.render.PolicyChoice.BuiltIn(org.lass.sampling.Policies.FULL), training.policy(),
                 "the preview shows the pass with the full policy and trains nothing");
         renderer.start(new PreviewRequest(scene, training, null, new int[] {0, 1}, 1));
@@ -175,7 +175,7 @@ class PreviewRendererTest {
         Path scene = GuiTestScenes.spheres(folder, 40, 30, 0, 1);
         PreviewModel model = new PreviewModel();
         PreviewRenderer renderer = new PreviewRenderer(model);
-        renderer.start(new PreviewRequest(scene, PolicyChoice.ipr(), null, null, 1));
+        renderer.start(new PreviewRequest(scene, PreviewChoice.ipr(), null, null, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
         assertEquals(40 * 30, model.progress().renderedPixels());

@@ -134,11 +134,11 @@ public final class PreviewScreenshotMain {
         System.out.println("screenshots written to " + out);
     }
 
-    private static PolicyChoice choice(String name) {
+    private static PreviewChoice choice(String name) {
         return switch (name) {
-            case "learn" -> PolicyChoice.learn();
-            case PolicyChoice.IPR -> PolicyChoice.ipr();
-            default -> PolicyChoice.named(name);
+            case "learn" -> PreviewChoice.learn();
+            case PreviewChoice.IPR -> PreviewChoice.ipr();
+            default -> PreviewChoice.named(name);
         };
     }
 
@@ -172,7 +172,7 @@ public final class PreviewScreenshotMain {
 
     /** What a user does in the window, step by step (see the class comment). */
     private static void tour(PreviewDriver window, Robot robot, Path scene, Path out, String[] edit,
-            PolicyChoice comparePolicy, int[] inspect, boolean inspectB) throws Exception {
+            PreviewChoice comparePolicy, int[] inspect, boolean inspectB) throws Exception {
         PreviewModel model = window.model();
         System.out.println("empty editor at start: " + window.editorText().isEmpty());
         window.loadEditor(scene);

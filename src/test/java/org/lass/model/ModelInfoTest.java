@@ -24,7 +24,7 @@ class ModelInfoTest {
     @Test
     void theBuilderFillsBothParts() {
         ModelInfo info = full();
-        LabelSettings labels = info.labels();
+        ModelLabelSettings labels = info.labels();
         assertEquals(FeatureSet.CONTEXT, labels.featureSet());
         assertEquals(ModelTarget.SCORE, labels.target());
         assertEquals(-1, labels.aaMinDepth());

@@ -27,7 +27,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.BucketRender;
 import org.lass.cli.Main;
-import org.lass.gui.PolicyChoice;
+import org.lass.gui.PreviewChoice;
 import org.lass.gui.PreviewModel;
 import org.lass.gui.PreviewRenderer;
 import org.lass.gui.PreviewRequest;
@@ -101,8 +101,8 @@ class SoakTest {
         RenderTiles contrast = new RenderTiles(BucketRender.of(org.lass.cli.RenderCommand.sparkJob(contrastArgs)).taskJob(), null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
             0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         TileTask all = TileTask.split(plan.buckets(), 1).get(0);
-        List<PolicyChoice> previews = List.of(PolicyChoice.learned(modelPath, 0.5), PolicyChoice.learn(),
-            PolicyChoice.named("contrast"), PolicyChoice.ipr());
+        List<PreviewChoice> previews = List.of(PreviewChoice.learned(modelPath, 0.5), PreviewChoice.learn(),
+            PreviewChoice.named("contrast"), PreviewChoice.ipr());
 
         PreviewModel previewModel = new PreviewModel();
         PreviewRenderer preview = new PreviewRenderer(previewModel);

@@ -21,11 +21,11 @@ import org.lass.sampling.Policies;
  * @param sampler Sunflow's sampler for {@link org.lass.render.PolicyChoice.Stock} ({@code ipr}), else null
  * @param trainTarget the model file a training render would write ({@code --train}), else null
  */
-public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, Path trainTarget) {
+public record PreviewChoice(org.lass.render.PolicyChoice policy, String sampler, Path trainTarget) {
     /** Sunflow's progressive sampler, for a quick look (no lass sampler, no sample counts). */
     public static final String IPR = "ipr";
 
-    public PolicyChoice {
+    public PreviewChoice {
         Objects.requireNonNull(policy, "policy");
         if (sampler != null && !(policy instanceof org.lass.render.PolicyChoice.Stock)) {
             throw new IllegalArgumentException("a sampler goes with Sunflow's own sampling only, not " + policy);
@@ -36,12 +36,12 @@ public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, 
     }
 
     /** The window's name for {@code policy} (Sunflow's own sampling with {@code sampler}, or the scene's when null). */
-    public static PolicyChoice of(org.lass.render.PolicyChoice policy, String sampler) {
-        return new PolicyChoice(policy, policy instanceof org.lass.render.PolicyChoice.Stock ? sampler : null, null);
+    public static PreviewChoice of(org.lass.render.PolicyChoice policy, String sampler) {
+        return new PreviewChoice(policy, policy instanceof org.lass.render.PolicyChoice.Stock ? sampler : null, null);
     }
 
     /** A built-in policy. */
-    public static PolicyChoice builtIn(Policies policy) {
+    public static PreviewChoice builtIn(Policies policy) {
         return of(new org.lass.render.PolicyChoice.BuiltIn(policy), null);
     }
 
@@ -50,7 +50,7 @@ public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, 
      *
      * @throws UsageException for another name, with render's message (the list of names)
      */
-    public static PolicyChoice named(String name) {
+    public static PreviewChoice named(String name) {
         try {
             return builtIn(Policies.parse(name));
         } catch (IllegalArgumentException e) {
@@ -59,28 +59,28 @@ public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, 
     }
 
     /** The learned policy of a model file ({@code --adaptive}, render's default back end); {@code cutoff} null for the model's own. */
-    public static PolicyChoice learned(Path model, Double cutoff) {
+    public static PreviewChoice learned(Path model, Double cutoff) {
         return of(new org.lass.render.PolicyChoice.Learned(model, cutoff, Backend.AUTO), null);
     }
 
     /** {@code render --learn}'s two phases, with its defaults. */
-    public static PolicyChoice learn() {
+    public static PreviewChoice learn() {
         return of(new org.lass.render.PolicyChoice.Learn(null, null, Backend.AUTO), null);
     }
 
     /** Sunflow's progressive {@code ipr} sampler. */
-    public static PolicyChoice ipr() {
+    public static PreviewChoice ipr() {
         return of(new org.lass.render.PolicyChoice.Stock(), IPR);
     }
 
     /** The full policy, as the training pass renders, with a note on how to train. */
-    public static PolicyChoice training(Path target) {
-        return new PolicyChoice(new org.lass.render.PolicyChoice.BuiltIn(Policies.FULL), null,
+    public static PreviewChoice training(Path target) {
+        return new PreviewChoice(new org.lass.render.PolicyChoice.BuiltIn(Policies.FULL), null,
             Objects.requireNonNull(target, "target"));
     }
 
     /** The default: Sunflow's contrast rule. */
-    public static PolicyChoice defaults() {
+    public static PreviewChoice defaults() {
         return builtIn(Policies.CONTRAST);
     }
 
@@ -107,8 +107,8 @@ public record PolicyChoice(org.lass.render.PolicyChoice policy, String sampler, 
     }
 
     /** The same choice rendering to {@code quality} dB, null for none (render's rule: {@link org.lass.render.PolicyChoice#withQuality}). */
-    public PolicyChoice withQuality(Double quality) {
-        return new PolicyChoice(policy.withQuality(quality), sampler, trainTarget);
+    public PreviewChoice withQuality(Double quality) {
+        return new PreviewChoice(policy.withQuality(quality), sampler, trainTarget);
     }
 
     /** The image settings of a render with this choice: Sunflow's sampler for its own sampling, lass's otherwise. */

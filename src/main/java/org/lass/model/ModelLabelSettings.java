@@ -13,7 +13,7 @@ import org.lass.features.LabelRule;
  * scale and the cutoff spread read their defaults instead. Part of {@link ModelInfo}; built with
  * {@link ModelInfo#builder()}.
  */
-public final class LabelSettings {
+public final class ModelLabelSettings {
     private final FeatureSet featureSet;
     private final LabelKind labelKind;
     private final ModelTarget target;
@@ -24,7 +24,7 @@ public final class LabelSettings {
     private final Double cutoff;
     private final Double cutoffSpread;
 
-    LabelSettings(FeatureSet featureSet, LabelKind labelKind, ModelTarget target, Integer aaMinDepth, Integer aaMaxDepth,
+    ModelLabelSettings(FeatureSet featureSet, LabelKind labelKind, ModelTarget target, Integer aaMinDepth, Integer aaMaxDepth,
                   Double threshold, Double levelScale, Double cutoff, Double cutoffSpread) {
         this.featureSet = featureSet;
         this.labelKind = labelKind;
@@ -124,7 +124,7 @@ public final class LabelSettings {
 
     @Override
     public boolean equals(Object o) {
-        return o instanceof LabelSettings s && featureSet == s.featureSet && labelKind == s.labelKind && target == s.target
+        return o instanceof ModelLabelSettings s && featureSet == s.featureSet && labelKind == s.labelKind && target == s.target
             && Objects.equals(aaMinDepth, s.aaMinDepth) && Objects.equals(aaMaxDepth, s.aaMaxDepth)
             && Objects.equals(threshold, s.threshold) && Objects.equals(levelScale, s.levelScale)
             && Objects.equals(cutoff, s.cutoff) && Objects.equals(cutoffSpread, s.cutoffSpread);
@@ -137,7 +137,7 @@ public final class LabelSettings {
 
     @Override
     public String toString() {
-        return "LabelSettings(featureSet=" + featureSet + ", labelKind=" + labelKind + ", target=" + target + ", aa="
+        return "ModelLabelSettings(featureSet=" + featureSet + ", labelKind=" + labelKind + ", target=" + target + ", aa="
             + aaMinDepth + ".." + aaMaxDepth + ", threshold=" + threshold + ", levelScale=" + levelScale + ", cutoff="
             + cutoff + ", cutoffSpread=" + cutoffSpread + ")";
     }
