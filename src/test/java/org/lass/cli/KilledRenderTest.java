@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -43,7 +44,7 @@ class KilledRenderTest {
     @BeforeAll
     static void renderReference() throws IOException {
         Path ref = shared.resolve("ref.png");
-        CliRun r = MainTest.run(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-o", ref.toString()}, SIZE));
+        CliRun r = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o", ref.toString()}, SIZE));
         assertEquals(0, r.code(), r.err());
         reference = Files.readAllBytes(ref);
     }
@@ -68,8 +69,19 @@ class KilledRenderTest {
     }
 
     private Process animation() throws IOException {
-        return start(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
-            "-o", out.resolve("f.#.png").toString()}, SIZE));
+        return animation(SIZE);
+    }
+
+    private Process animation(String[] size) throws IOException {
+        return start(concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
+            "-o", out.resolve("f.#.png").toString()}, size));
+    }
+
+    /** {@link #SIZE} with Sunflow's info lines on standard error, among them {@code Rendering ...} as a frame starts. */
+    private static String[] sizeLogged() {
+        String[] size = SIZE.clone();
+        size[List.of(size).indexOf("-v") + 1] = "3";
+        return size;
     }
 
     private static void kill9(Process p) throws InterruptedException {
@@ -113,10 +125,15 @@ class KilledRenderTest {
 
     @Test
     void killNineBeforeTheFirstImageLeavesNothing() throws Exception {
-        Process p = animation();
-        // Killed while the JVM starts, loads the scene or renders the first frame (well over a second here).
-        Thread.sleep(700);
+        Process p = animation(sizeLogged());
+        // Killed the moment Sunflow says the first frame renders (the scene is loaded; its image is some
+        // hundreds of milliseconds away): waited for, not guessed with a sleep.
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(120);
+        while (p.isAlive() && !err().contains("Rendering ...") && System.nanoTime() < deadline) {
+            Thread.sleep(1);
+        }
         assertTrue(p.isAlive(), "the render ended before the kill: " + err());
+        assertTrue(err().contains("Rendering ..."), "the first frame did not start in 120 s: " + err());
         assertEquals(List.of(), names(), "a file exists before the first image is complete");
         kill9(p);
         assertEquals(List.of(), names(), "the killed render left files");
@@ -146,7 +163,7 @@ class KilledRenderTest {
         if (!temporaries.isEmpty()) {
             String frame = temporaries.get(0).substring(1, ".f.NNNN.png".length());
             Path target = out.resolve(frame);
-            CliRun again = MainTest.run(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-o",
+            CliRun again = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o",
                 target.toString()}, SIZE));
             assertEquals(0, again.code(), again.err());
             assertFalse(names().contains(temporaries.get(0)), "the stale temporary was not cleaned: " + names());
@@ -155,7 +172,7 @@ class KilledRenderTest {
 
         // After: once a frame is in place, kill -9 while the next one renders.
         Path afterFolder = Files.createDirectories(out.resolve("after"));
-        Process q = start(LassRenderTest.concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
+        Process q = start(concat(new String[] {"render", MainTest.EDGES, "-anim", "0", Integer.toString(FRAMES - 1),
             "-o", afterFolder.resolve("f.#.png").toString()}, SIZE));
         long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(120);
         while (q.isAlive() && !Files.exists(afterFolder.resolve("f.0001.png")) && System.nanoTime() < deadline) {

@@ -3,6 +3,7 @@ package org.lass.spark;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -12,6 +13,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.FutureTask;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 
@@ -24,7 +27,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.BucketRender;
 import org.lass.cli.Main;
-import org.lass.gui.PolicyChoice;
+import org.lass.gui.PreviewChoice;
 import org.lass.gui.PreviewModel;
 import org.lass.gui.PreviewRenderer;
 import org.lass.gui.PreviewRequest;
@@ -98,8 +101,8 @@ class SoakTest {
         RenderTiles contrast = new RenderTiles(BucketRender.of(org.lass.cli.RenderCommand.sparkJob(contrastArgs)).taskJob(), null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
             0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         TileTask all = TileTask.split(plan.buckets(), 1).get(0);
-        List<PolicyChoice> previews = List.of(PolicyChoice.learned(modelPath, 0.5), PolicyChoice.learn(),
-            PolicyChoice.named("contrast"), PolicyChoice.ipr());
+        List<PreviewChoice> previews = List.of(PreviewChoice.learned(modelPath, 0.5), PreviewChoice.learn(),
+            PreviewChoice.named("contrast"), PreviewChoice.ipr());
 
         PreviewModel previewModel = new PreviewModel();
         PreviewRenderer preview = new PreviewRenderer(previewModel);
@@ -145,10 +148,13 @@ class SoakTest {
         int frames = 240;
         Path pattern = folder.resolve("f.#.png");
         List<Sample> samples = new ArrayList<>();
-        Thread render = new Thread(() -> assertEquals(0, Main.run(new String[] {"render", SparkRenderTest.SCENE,
+        // The render's exit code, or what it threw, is kept by the task and checked on the test thread after the join
+        // (an assertion failing in the render thread would end only that thread, not the test).
+        FutureTask<Integer> animation = new FutureTask<>(() -> Main.run(new String[] {"render", SparkRenderTest.SCENE,
             "-anim", "0", Integer.toString(frames - 1), "-resolution", "16", "12", "-aa", "0", "0", "-threads", "1", "-v", "0",
             "-o", pattern.toString()}, new PrintStream(PrintStream.nullOutputStream()),
-            new PrintStream(PrintStream.nullOutputStream()))), "soak-animation");
+            new PrintStream(PrintStream.nullOutputStream())));
+        Thread render = new Thread(animation, "soak-animation");
         render.start();
         // A sample every 20 frames written (a warm JVM writes 240 tiny frames in a few seconds).
         int next = WARM_UP;
@@ -163,6 +169,7 @@ class SoakTest {
                 next = done + 20;
             }
         }
+        assertEquals(0, exitCode(animation), "exit code of the -anim render");
         assertEquals(frames, Files.list(folder).filter(p -> p.getFileName().toString().endsWith(".png")).count());
         write("anim", samples);
         List<Sample> early = samples.stream().filter(s -> s.renders() >= WARM_UP && s.renders() <= frames / 3).toList();
@@ -176,6 +183,21 @@ class SoakTest {
         assertTrue(lateFloor - earlyFloor <= ANIM_HEAP_BOUND, String.format(Locale.ROOT,
             "heap after GC grew by %.1f MB from frames %d..%d to the last third: %s", (lateFloor - earlyFloor) / 1048576.0,
             WARM_UP, frames / 3, samples));
+    }
+
+    /** The finished task's value; what its thread threw is thrown again here, on the test thread. */
+    private static int exitCode(FutureTask<Integer> task) throws Exception {
+        try {
+            return task.get();
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof Error error) {
+                throw error;
+            }
+            if (e.getCause() instanceof Exception thrown) {
+                throw thrown;
+            }
+            throw e;
+        }
     }
 
     private static void write(String name, List<Sample> samples) throws IOException {
@@ -202,9 +224,4 @@ class SoakTest {
         AtomicFile.write(OUT.resolve(name + ".png"), "soak plot", out -> javax.imageio.ImageIO.write(image, "png", out));
     }
 
-    private static List<String> concat(List<String> a, List<String> b) {
-        List<String> all = new ArrayList<>(a);
-        all.addAll(b);
-        return all;
-    }
 }
