@@ -28,7 +28,7 @@ class SummaryTextTest {
         RenderResult.Learning learning = new RenderResult.Learning(RenderResult.Outcome.LEARNED, 0.1f, null, null, null,
             null, false, 0, null, null, quality);
         RenderResult.Session session = new RenderResult.Session("learned in the render", "compiled J48 (41 nodes)", 0.35,
-            null, 3.2, learning, List.of(new RenderResult.Level(0, 10, 20)), 0, 2, 0.01, 0, false, 0, null);
+            null, 3.2, learning, List.of(new RenderResult.Level(0, 10, 20)), 0, 2, 0.01, 0, false, 0, null, null);
         return new RenderResult(null, "scenes/gumbo_teapot.sc", 160, 90, "lass", 0, 2, "gaussian", STOCK_SAMPLES,
             1_000_000_000L, session, null, RenderResult.Files.NONE);
     }
