@@ -110,11 +110,13 @@ public final class SceneLoader {
     }
 
     /**
-     * Largest coordinate accepted in the scene's geometry. Sunflow's ray traversal never ends once
-     * geometry reaches about 1e32 (measured: a cylinder moved to x = 1e32 hangs the stock sampler,
-     * 1e31 renders); 1e30 leaves a margin, and no real scene comes near it.
+     * Largest coordinate accepted in the scene's geometry. Sunflow's ray traversal (its bounding
+     * interval hierarchy, in floats) never ends once geometry reaches far beyond the rest: a cylinder
+     * moved to x = 1e32 hangs the stock sampler, and beside objects of a tenth of a unit a sphere
+     * of radius 1e11 does (1e10 renders 8x6 pixels in 0.04 s). 1e9 leaves a margin, and no real
+     * scene comes near it (a sky is a light, not geometry).
      */
-    static final float MAX_COORDINATE = 1e30f;
+    static final float MAX_COORDINATE = 1e9f;
 
     /** Fails naming an instance whose world bounds are not finite or beyond {@link #MAX_COORDINATE}. */
     private static void checkBounds(SunflowAPI api, Path file) {

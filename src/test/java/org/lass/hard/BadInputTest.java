@@ -130,6 +130,9 @@ class BadInputTest {
         String header = "image { resolution 8 6 }\ncamera { type pinhole eye 0 -5 0 target 0 0 0 up 0 0 1 fov 45 aspect 1.3333 }\n"
             + "shader { name s type diffuse diff 0.5 0.5 0.5 }\n";
         Files.writeString(fixture("far.sc"), header + "object { shader s type sphere name far c 1e32 0 0 r 1 }\n");
+        // Found by the scene fuzz suite: beside small objects a huge one hangs Sunflow's traversal.
+        Files.writeString(fixture("huge.sc"), header + "object { shader s type sphere name small c 0 0 0 r 0.1 }\n"
+            + "object { shader s type sphere name huge c 0 1 0 r 1e11 }\n");
         Files.writeString(fixture("first-block-open.sc"), "% cut short\nimage {\n  resolution 8 6\n");
         Files.writeString(fixture("block-open.sc"), header + "object {\n  shader s\n  transform { trans");
         Files.writeString(fixture("name-in-use.sc"), header + "shader { name s type diffuse diff 1 1 1 }\n");
@@ -206,6 +209,8 @@ class BadInputTest {
             new Case("stack overflow", 1, o -> render(fixture("deep.java").toString()), "stack overflow"),
             new Case("object beyond the coordinates Sunflow can trace", 1, o -> render(fixture("far.sc").toString()),
                 "far.sc", "object \"far\"", "1.0E32", "beyond"),
+            new Case("object 10^12 times the size of another", 1, o -> render(fixture("huge.sc").toString()),
+                "huge.sc", "object \"huge\"", "beyond"),
             new Case("file ends inside its first block", 1, o -> render(fixture("first-block-open.sc").toString()),
                 "first-block-open.sc, line 2", "not closed"),
             new Case("file ends inside a later block", 1, o -> render(fixture("block-open.sc").toString()),
