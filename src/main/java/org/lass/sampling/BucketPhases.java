@@ -16,8 +16,11 @@ import org.sunflow.system.UI.Module;
  * depth. It holds what every phase of the render shares (the display, the samples per pixel, the
  * total counters, Sunflow's progress) and waits for a phase's threads, interrupted or not, before
  * it returns.
+ *
+ * <p>With {@link GridReplay} it is the sampler's public replay API: a render's plan ({@code
+ * org.lass.learning}) traces patches and renders buckets through it, never through the refiner.
  */
-final class BucketPhases {
+public final class BucketPhases {
     private final SamplerSettings settings;
     private final Scene scene;
     private final RenderSession session;
@@ -29,7 +32,7 @@ final class BucketPhases {
     private final Progress progress = new Progress();
 
     /** What one phase did, and the first failure of its threads (or null). */
-    record PhaseResult(PhaseStats stats, Throwable failure) {
+    public record PhaseResult(PhaseStats stats, Throwable failure) {
     }
 
     BucketPhases(SamplerSettings settings, Scene scene, RenderSession session, int[] bucketCoords, Display display,
@@ -44,21 +47,21 @@ final class BucketPhases {
         this.threadCount = threadCount;
     }
 
-    SamplerSettings settings() {
+    public SamplerSettings settings() {
         return settings;
     }
 
-    RenderSession session() {
+    public RenderSession session() {
         return session;
     }
 
     /** Buckets in this render's bucket order. */
-    int buckets() {
+    public int buckets() {
         return bucketCoords.length / 2;
     }
 
     /** The indices 0 .. buckets() - 1: every bucket in bucket order. */
-    int[] allBuckets() {
+    public int[] allBuckets() {
         int buckets = buckets();
         int[] all = new int[buckets];
         for (int b = 0; b < buckets; b++) {
@@ -68,7 +71,7 @@ final class BucketPhases {
     }
 
     /** Whether the render was cancelled or this thread interrupted. */
-    boolean stopped() {
+    public boolean stopped() {
         return session.isCancelled() || UI.taskCanceled() || Thread.currentThread().isInterrupted();
     }
 
@@ -83,7 +86,7 @@ final class BucketPhases {
      * Traces patches [from, to) at full depth on the render threads; each goes to the observer
      * (sequence = its index) and into {@code traced}, and its grid into {@code grids} (when not null).
      */
-    PhaseResult tracePatches(List<LearnPatches.Patch> patches, int from, int to, BucketObserver observer,
+    public PhaseResult tracePatches(List<Patch> patches, int from, int to, BucketObserver observer,
                              PatchSamples traced, List<SampleGrid> grids) {
         SamplerSettings s = settings;
         long start = System.nanoTime();
@@ -100,7 +103,7 @@ final class BucketPhases {
                 try {
                     for (int p; !Thread.currentThread().isInterrupted() && failure[0] == null && !session.isCancelled()
                         && (p = next.getAndIncrement()) < to; ) {
-                        LearnPatches.Patch patch = patches.get(p);
+                        Patch patch = patches.get(p);
                         SampleGrid grid = refiner.tracePatch(patch);
                         traced.add(patch, grid);
                         byIndex[p - from] = grid;
@@ -138,7 +141,7 @@ final class BucketPhases {
      * Renders the given buckets (indices into the bucket order) on the render threads with the
      * session's observers; returns when all are done.
      */
-    PhaseResult runPhase(int[] buckets, PolicyFactory policies, PatchSamples traced) {
+    public PhaseResult runPhase(int[] buckets, PolicyFactory policies, PatchSamples traced) {
         SamplerSettings s = settings;
         long start = System.nanoTime();
         RenderCounters phase = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());

@@ -133,7 +133,7 @@ final class BucketRefiner {
      * every point of its node window (full depth); returns the grid. Counts the samples, shows
      * nothing.
      */
-    SampleGrid tracePatch(LearnPatches.Patch patch) {
+    SampleGrid tracePatch(Patch patch) {
         BucketGeometry g = patch.geometry();
         SamplerSettings s = settings;
         SampleGrid traced = tracer.layout(g.gridWidth(), g.gridHeight(), patch.originX(), patch.originY());

@@ -102,7 +102,7 @@ public final class LassSampler implements ImageSampler {
             int[] reuse = session.reusedPatches();
             if (reuse != null) {
                 traced = new PatchSamples();
-                List<LearnPatches.Patch> mine = patchesInSelectedBuckets(reuse[0], reuse[1]);
+                List<Patch> mine = patchesInSelectedBuckets(reuse[0], reuse[1]);
                 BucketPhases.PhaseResult patches = phases.tracePatches(mine, 0, mine.size(), (q, g, grid) -> { },
                     traced, null);
                 if (patches.failure() != null) {
@@ -131,14 +131,14 @@ public final class LassSampler implements ImageSampler {
     }
 
     /** The first {@code traced} of a learning render's {@code requested} patches that lie in this render's buckets. */
-    private List<LearnPatches.Patch> patchesInSelectedBuckets(int requested, int traced) {
-        List<LearnPatches.Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(settings, requested));
+    private List<Patch> patchesInSelectedBuckets(int requested, int traced) {
+        List<Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(settings, requested));
         Set<Long> buckets = new HashSet<>();
         for (int b = 0; b + 1 < bucketCoords.length; b += 2) {
             buckets.add(PatchSamples.key(bucketCoords[b], bucketCoords[b + 1]));
         }
-        List<LearnPatches.Patch> mine = new ArrayList<>();
-        for (LearnPatches.Patch p : all.subList(0, Math.min(traced, all.size()))) {
+        List<Patch> mine = new ArrayList<>();
+        for (Patch p : all.subList(0, Math.min(traced, all.size()))) {
             if (buckets.contains(PatchSamples.key(p.bucketX(), p.bucketY()))) {
                 mine.add(p);
             }

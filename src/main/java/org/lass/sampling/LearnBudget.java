@@ -105,12 +105,13 @@ public final class LearnBudget {
     /** A policy's summed squared error and samples over the probe's windows: {error, samples}. */
     private static double[] replay(RefinePolicy policy, List<BucketGeometry> geometries, List<SampleGrid> probe,
                                    float[][][] pixels, SamplerSettings s) {
-        BucketRefiner refiner = new BucketRefiner(s, null, policy, new int[0], null);
+        GridReplay replay = new GridReplay(s, policy);
         double error = 0;
         long samples = 0;
         for (int k = 0; k < probe.size(); k++) {
-            error += refiner.replayError(probe.get(k), geometries.get(k), pixels[k]);
-            samples += refiner.replaySamples();
+            GridReplay.Replayed r = replay.replay(probe.get(k), geometries.get(k), pixels[k]);
+            error += r.squaredError();
+            samples += r.samples();
         }
         return new double[] {error, samples};
     }

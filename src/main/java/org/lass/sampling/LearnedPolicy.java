@@ -117,7 +117,7 @@ public final class LearnedPolicy implements RefinePolicy {
     }
 
     /** Whether a probability model's output refines at this cutoff and spread. */
-    static boolean refines(double probability, Node node, double cutoff, double spread) {
+    public static boolean refines(double probability, Node node, double cutoff, double spread) {
         return (spread == 0 ? probability : probability + spread * spreadOffset(node)) >= cutoff;
     }
 

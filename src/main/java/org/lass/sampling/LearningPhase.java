@@ -30,7 +30,7 @@ final class LearningPhase {
         SamplerSettings s = phases.settings();
         RenderSession session = phases.session();
         // The planned patches in spread order, then those the match's aim may grow them to.
-        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
+        List<Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
         int planned = patches.size();
         if (plan.aimedCap() > plan.patches()) {
             patches = LearnPatches.grownOrder(s, patches, plan.aimedCap());
@@ -116,7 +116,7 @@ final class LearningPhase {
         return adaptive.failure();
     }
 
-    private static List<BucketGeometry> geometries(List<LearnPatches.Patch> patches, int n) {
+    private static List<BucketGeometry> geometries(List<Patch> patches, int n) {
         List<BucketGeometry> geometries = new ArrayList<>();
         for (int p = 0; p < n; p++) {
             geometries.add(patches.get(p).geometry());

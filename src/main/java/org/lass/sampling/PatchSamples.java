@@ -20,7 +20,7 @@ public final class PatchSamples {
     private final Map<Long, List<Known>> byBucket = new ConcurrentHashMap<>();
 
     /** Keeps a traced patch for its bucket. */
-    public void add(LearnPatches.Patch patch, SampleGrid grid) {
+    public void add(Patch patch, SampleGrid grid) {
         byBucket.computeIfAbsent(key(patch.bucketX(), patch.bucketY()), k -> new CopyOnWriteArrayList<>())
             .add(new Known(grid, patch.offsetX(), patch.offsetY()));
     }

@@ -109,12 +109,13 @@ public final class QualityMatch implements BucketObserver {
         List<Recorded> buckets = recordedBuckets();
         double[] errors = new double[buckets.size()];
         long[] samples = new long[buckets.size()];
-        ThreadLocal<BucketRefiner> refiners = ThreadLocal.withInitial(() ->
-            new BucketRefiner(settings, null, policies.create(settings), new int[0], null));
+        ThreadLocal<GridReplay> replays = ThreadLocal.withInitial(() ->
+            new GridReplay(settings, policies.create(settings)));
         ReplayThreads.run(threads, buckets.size(), b -> {
-            BucketRefiner refiner = refiners.get();
-            errors[b] = refiner.replayError(buckets.get(b).grid(), buckets.get(b).geometry(), buckets.get(b).fullPixels());
-            samples[b] = refiner.replaySamples();
+            GridReplay.Replayed r = replays.get().replay(buckets.get(b).grid(), buckets.get(b).geometry(),
+                buckets.get(b).fullPixels());
+            errors[b] = r.squaredError();
+            samples[b] = r.samples();
         });
         double error = 0;
         long taken = 0;

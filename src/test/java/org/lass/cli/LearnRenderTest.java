@@ -18,6 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.model.ModelFile;
 import org.lass.render.RenderResult;
 import org.lass.sampling.LearnPatches;
+import org.lass.sampling.Patch;
 import org.lass.sampling.SamplerSettings;
 import org.lass.testkit.CliRun;
 
@@ -200,12 +201,12 @@ class LearnRenderTest {
     }
 
     /** The patches {@code --learn-share SHARE} traces in {@link #SMALL}'s image. */
-    static List<LearnPatches.Patch> patches() {
+    static List<Patch> patches() {
         return patches(LearnPatches.count(W, H, SHARE));
     }
 
     /** The patches of a learning render of {@link #SMALL}'s image that asks for {@code count}. */
-    static List<LearnPatches.Patch> patches(int count) {
+    static List<Patch> patches(int count) {
         org.sunflow.core.Options options = new org.sunflow.core.Options();
         options.addInteger("aa.min", 0);
         options.addInteger("aa.max", 2);
@@ -221,12 +222,12 @@ class LearnRenderTest {
      * Returns how many of the latter differ from full depth.
      */
     private static int assertPatchesFullThenTheRest(Path image, Path rest) throws IOException {
-        List<LearnPatches.Patch> patches = patches();
+        List<Patch> patches = patches();
         assertTrue(patches.size() >= 20, patches.size() + " patches");
         return assertPatchesFullThenTheRest(image, rest, patches);
     }
 
-    private static int assertPatchesFullThenTheRest(Path image, Path rest, List<LearnPatches.Patch> patches)
+    private static int assertPatchesFullThenTheRest(Path image, Path rest, List<Patch> patches)
             throws IOException {
         int[] mine = LassRenderTest.pixels(image);
         int[] others = LassRenderTest.pixels(rest);
@@ -238,7 +239,7 @@ class LearnRenderTest {
             for (int x = 0; x < W; x++) {
                 int i = x + y * W;
                 int distance = Integer.MAX_VALUE;
-                for (LearnPatches.Patch p : patches) {
+                for (Patch p : patches) {
                     distance = Math.min(distance, p.distance(x, y));
                 }
                 if (distance == 0) {

@@ -111,10 +111,10 @@ class PreviewLearnTest {
         options.addInteger("aa.max", 2);
         options.addString("filter", "box");
         org.lass.sampling.SamplerSettings s = new org.lass.sampling.SamplerSettings(options, W, H);
-        List<org.lass.sampling.LearnPatches.Patch> patches = org.lass.sampling.LearnPatches.spreadOrder(
+        List<org.lass.sampling.Patch> patches = org.lass.sampling.LearnPatches.spreadOrder(
                 org.lass.sampling.LearnPatches.choose(s, org.lass.sampling.LearnPatches.defaultCount(W, H)));
         // (the whole probe: a pixel near a patch the probe may have stopped before is skipped too)
-        for (org.lass.sampling.LearnPatches.Patch p : patches.subList(0, org.lass.sampling.LearnBudget.PROBE)) {
+        for (org.lass.sampling.Patch p : patches.subList(0, org.lass.sampling.LearnBudget.PROBE)) {
             if (p.distance(x, y) <= 3) {
                 return true;
             }

@@ -26,6 +26,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.lass.sampling.LearnPatches;
+import org.lass.sampling.Patch;
 import org.lass.sampling.Policies;
 import org.lass.sampling.SamplerSettings;
 import org.lass.testkit.ProjectDir;
@@ -203,12 +204,12 @@ class FeatureMatrixTest {
         RenderResult.Learning learning = learn.lass().learning();
         assertNotNull(learning.patches(), c + ": --learn traced patches");
         int traced = learning.patches().count();
-        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(grid(c),
+        List<Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(grid(c),
             LearnPatches.count(W, H, share)));
         assertTrue(traced >= 2 && traced <= patches.size(), c + ": " + traced + " of " + patches.size() + " patches");
         int[] learnPixels = pixels(learned);
         int checked = 0;
-        for (LearnPatches.Patch p : patches.subList(0, traced)) {
+        for (Patch p : patches.subList(0, traced)) {
             var g = p.geometry();
             for (int y = g.y0(); y < g.y0() + g.height(); y++) {
                 for (int x = g.x0(); x < g.x0() + g.width(); x++) {

@@ -55,12 +55,12 @@ class LearnBucketsTest {
         options.addInteger("aa.max", 2);
         options.addString("filter", "gaussian");
         SamplerSettings s = new SamplerSettings(options, 16384, 16384);
-        List<LearnPatches.Patch> patches = LearnPatches.choose(s, LearnPatches.MAX_PATCHES);
+        List<Patch> patches = LearnPatches.choose(s, LearnPatches.MAX_PATCHES);
         assertTrue(Math.abs(patches.size() - LearnPatches.MAX_PATCHES) <= 0.15 * LearnPatches.MAX_PATCHES,
             patches.size() + " patches");
         // Spread: they reach every quarter of the image.
         boolean[] quarters = new boolean[4];
-        for (LearnPatches.Patch p : patches) {
+        for (Patch p : patches) {
             quarters[(p.geometry().x0() < 8192 ? 0 : 1) + (p.geometry().y0() < 8192 ? 0 : 2)] = true;
         }
         for (boolean q : quarters) {

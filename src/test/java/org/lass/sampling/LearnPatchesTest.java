@@ -55,7 +55,7 @@ class LearnPatchesTest {
                                                   int bucket) {
         SamplerSettings s = settings(width, height, aaMin, aaMax, filter, bucket);
         int count = LearnPatches.defaultCount(width, height);
-        List<LearnPatches.Patch> patches = LearnPatches.choose(s, count);
+        List<Patch> patches = LearnPatches.choose(s, count);
         assertEquals(patches, LearnPatches.choose(s, count), "the same layout every time");
         // The lattice's share of the cells that hold one: within 15% of the count asked for, or all of them.
         int cells = LearnPatches.choose(s, Integer.MAX_VALUE).size();
@@ -64,7 +64,7 @@ class LearnPatchesTest {
         Set<Integer> pixels = new HashSet<>();
         Set<Integer> buckets = new HashSet<>();
         int size = s.bucketSize;
-        for (LearnPatches.Patch p : patches) {
+        for (Patch p : patches) {
             BucketGeometry g = p.geometry();
             int bx0 = p.bucketX() * size;
             int by0 = p.bucketY() * size;
@@ -146,7 +146,7 @@ class LearnPatchesTest {
         RenderSession learning = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
         int[] learned = bytes(render(scene, learning));
         SamplerSettings s = grid[0];
-        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, 20));
+        List<Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, 20));
         assertEquals(patches.size(), seen.size());
         FeatureSchema schema = FeatureSchema.of(FeatureSet.CONTEXT);
         FeatureExtractor inPatch = new FeatureExtractor(schema);
@@ -157,7 +157,7 @@ class LearnPatchesTest {
         Node bn = new Node();
         int nodes = 0;
         for (int k = 0; k < patches.size(); k++) {
-            LearnPatches.Patch p = patches.get(k);
+            Patch p = patches.get(k);
             Seen one = seen.get(k);
             assertEquals(p.geometry(), one.geometry());
             SampleGrid bucket = store.get(p.bucketX() * s.bucketSize, p.bucketY() * s.bucketSize);
@@ -230,7 +230,7 @@ class LearnPatchesTest {
             });
         int[] learned = bytes(render(scene, new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan), w, h));
         assertEquals(1, asked[0], "asked once");
-        List<LearnPatches.Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(grid[0], 48));
+        List<Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(grid[0], 48));
         int check = (int) Math.round(all.size() * LearningPhase.EARLY_SHARE);
         assertTrue(check > LearnBudget.PROBE && check < all.size(), check + " of " + all.size());
         assertEquals(check, seen.size(), "the patches traced before the check, and no more");
@@ -269,7 +269,7 @@ class LearnPatchesTest {
             });
         RenderSession session = new RenderSession("learning", s -> new FullPolicy()).learnFirst(plan);
         int[] learned = bytes(render(scene, session, w, h));
-        List<LearnPatches.Patch> all = LearnPatches.grownOrder(grid[0],
+        List<Patch> all = LearnPatches.grownOrder(grid[0],
             LearnPatches.spreadOrder(LearnPatches.choose(grid[0], planned)), cap);
         assertTrue(all.size() >= cap, all.size() + " patches to grow into");
         assertEquals(traced, seen.size(), "the patches traced");
@@ -285,8 +285,8 @@ class LearnPatchesTest {
     @Test
     void grownPatchesKeepThePlannedOnesFirstAndRepeatNone() {
         SamplerSettings s = settings(800, 450, 0, 2, "gaussian", 32);
-        List<LearnPatches.Patch> planned = LearnPatches.spreadOrder(LearnPatches.choose(s, 96));
-        List<LearnPatches.Patch> grown = LearnPatches.grownOrder(s, planned, 300);
+        List<Patch> planned = LearnPatches.spreadOrder(LearnPatches.choose(s, 96));
+        List<Patch> grown = LearnPatches.grownOrder(s, planned, 300);
         assertEquals(planned, grown.subList(0, planned.size()), "the planned patches, in their order, first");
         assertEquals(grown.size(), new HashSet<>(grown).size(), "no patch twice");
         // The grown lattice's share, less what it shares with the planned one: near the cap, never above it by much.
@@ -319,13 +319,13 @@ class LearnPatchesTest {
      * of every patch's full-depth points (more than 3 away) are the rule's. Returns how many of those.
      */
     private static int assertFullInPatchesRuleAway(int[] full, int[] contrast, int[] learned,
-                                                   List<LearnPatches.Patch> patches, int w, int h) {
+                                                   List<Patch> patches, int w, int h) {
         int inPatches = 0;
         int away = 0;
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 int distance = Integer.MAX_VALUE;
-                for (LearnPatches.Patch p : patches) {
+                for (Patch p : patches) {
                     distance = Math.min(distance, p.distance(x, y));
                 }
                 int i = x + y * w;
