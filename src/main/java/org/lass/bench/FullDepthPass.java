@@ -15,7 +15,7 @@ import org.lass.model.ModelInfo;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.RenderSession;
-import org.lass.sampling.TrainingObserver;
+import org.lass.learning.TrainingObserver;
 import org.lass.scene.LoadedScene;
 import org.lass.training.ArffStreamWriter;
 

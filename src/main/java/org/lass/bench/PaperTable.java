@@ -13,7 +13,7 @@ import org.lass.features.LabelKind;
 import org.lass.model.ModelInfo;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.RenderSession;
-import org.lass.sampling.TrainingObserver;
+import org.lass.learning.TrainingObserver;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneLoader;
 import org.lass.training.ArffStreamWriter;

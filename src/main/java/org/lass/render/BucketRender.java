@@ -4,7 +4,7 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 
 import org.lass.sampling.QualityProbes;
-import org.lass.sampling.QualityTarget;
+import org.lass.learning.QualityTarget;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.WavePolicy;
 import org.lass.scene.RenderStats;
@@ -47,7 +47,7 @@ public final class BucketRender {
      * @param kind the model, Sunflow's rule or full depth
      * @param setting the model's cutoff, the rule's contrast scale, or NaN for full depth
      */
-    public record WaveSetting(QualityTarget.Kind kind, double setting) implements java.io.Serializable {
+    public record WaveSetting(WavePolicy.Kind kind, double setting) implements java.io.Serializable {
         private static final long serialVersionUID = 1L;
 
         /** The wave's policy, as the summary names it (the local render's wave log writes the same settings). */

@@ -7,7 +7,7 @@ import java.nio.file.Path;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.Policies;
 import org.lass.sampling.QualityProbes;
-import org.lass.sampling.QualityTarget;
+import org.lass.learning.QualityTarget;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.WavePolicy;
 import org.lass.scene.LoadedScene;
@@ -60,7 +60,7 @@ final class BucketTask {
             training = new TrainingSettings(training.classifier(), training.folds(), training.seed(), training.balance(),
                 training.maxInstances(), training.selectJ48(), null, training.features());
             boolean model = stage == BucketRender.Stage.LEARNED ? modelFile != null
-                : wave.kind() == QualityTarget.Kind.LEARNED;
+                : wave.kind() == WavePolicy.Kind.LEARNED;
             if (model && modelFile == null) {
                 throw new IllegalArgumentException("a wave of the model needs the driver's model file");
             }
@@ -97,8 +97,8 @@ final class BucketTask {
                 session.reusePatches(requestedPatches, tracedPatches);
             }
             if (stage == BucketRender.Stage.WAVE) {
-                if (wave.kind() != QualityTarget.Kind.LEARNED) {
-                    session.renderWith(wave.kind() == QualityTarget.Kind.RULE ? WavePolicy.rule(wave.setting())
+                if (wave.kind() != WavePolicy.Kind.LEARNED) {
+                    session.renderWith(wave.kind() == WavePolicy.Kind.RULE ? WavePolicy.rule(wave.setting())
                         : WavePolicy.full());
                 }
                 session.probing(QualityProbes.forImage(lass.grid()));

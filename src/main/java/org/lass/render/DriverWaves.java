@@ -5,7 +5,7 @@ import java.util.List;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnBuckets;
 import org.lass.sampling.QualityProbes;
-import org.lass.sampling.QualityTarget;
+import org.lass.learning.QualityTarget;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.sampling.WaveControl;
@@ -50,7 +50,7 @@ final class DriverWaves {
     BucketRender.WaveSetting policy(int wave) {
         WaveControl control = run.waves();
         if (control == null) {
-            return new BucketRender.WaveSetting(QualityTarget.Kind.FULL, Double.NaN);
+            return new BucketRender.WaveSetting(WavePolicy.Kind.FULL, Double.NaN);
         }
         RenderSession session = run.session();
         WavePolicy policy = control.policy(wave, session.probes().totals(), session.settings());

@@ -10,13 +10,13 @@ import org.lass.sampling.LearnPatches;
 import org.lass.sampling.LearnPlan;
 import org.lass.sampling.Learner;
 import org.lass.sampling.PolicyFactory;
-import org.lass.sampling.QualityMatch;
+import org.lass.learning.QualityMatch;
 import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.sampling.WaveControl;
 import org.lass.scene.SceneSettings;
-import org.lass.training.InRenderLearning;
+import org.lass.learning.InRenderLearning;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 

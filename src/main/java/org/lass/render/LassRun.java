@@ -19,7 +19,7 @@ import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
-import org.lass.sampling.QualityTarget;
+import org.lass.learning.QualityTarget;
 import org.lass.sampling.WaveControl;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;

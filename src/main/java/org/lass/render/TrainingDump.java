@@ -14,7 +14,7 @@ import org.lass.io.AtomicFile;
 import org.lass.io.JsonText;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
-import org.lass.sampling.TrainingObserver;
+import org.lass.learning.TrainingObserver;
 import org.lass.scene.RenderStats;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Trainer;

@@ -29,6 +29,12 @@ public final class ContrastPolicy implements RefinePolicy {
         this.scale = scale;
     }
 
+    /** Sunflow's rule at {@code scale} times the render's contrast threshold. */
+    public static PolicyFactory scaled(double scale) {
+        float f = (float) scale;
+        return s -> new ContrastPolicy(f);
+    }
+
     @Override
     public String name() {
         return scale == 1 ? "contrast" : "contrast x" + scale;

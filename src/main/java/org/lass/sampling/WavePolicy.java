@@ -3,7 +3,7 @@ package org.lass.sampling;
 import java.util.Objects;
 
 /**
- * The policy a {@link WaveControl} sets for one wave, with what it is: the model at a cutoff, Sunflow's
+ * The policy a wave control ({@code learning.WaveControl}) sets for one wave, with what it is: the model at a cutoff, Sunflow's
  * rule at a scale of the render's contrast, or full depth. A local render only creates policies from
  * it; a distributed render ({@code lass spark --quality}) sends the kind and the setting to its
  * tasks, which build the same policy from their own copy of the model.
@@ -12,11 +12,16 @@ import java.util.Objects;
  * @param setting the model's cutoff (LEARNED), the rule's contrast scale (RULE), NaN (FULL)
  * @param factory the wave's policies
  */
-public record WavePolicy(QualityTarget.Kind kind, double setting, PolicyFactory factory) implements PolicyFactory {
+public record WavePolicy(Kind kind, double setting, PolicyFactory factory) implements PolicyFactory {
+    /** Which policy renders the buckets after a learning's patches (what a quality target chooses). */
+    public enum Kind {
+        LEARNED, RULE, FULL
+    }
+
     public WavePolicy {
         Objects.requireNonNull(kind, "kind");
         Objects.requireNonNull(factory, "factory");
-        if (kind == QualityTarget.Kind.FULL != Double.isNaN(setting)) {
+        if (kind == Kind.FULL != Double.isNaN(setting)) {
             throw new IllegalArgumentException("a setting exactly when the wave is not at full depth: " + kind + " "
                 + setting);
         }
@@ -24,17 +29,17 @@ public record WavePolicy(QualityTarget.Kind kind, double setting, PolicyFactory 
 
     /** Full depth. */
     public static WavePolicy full() {
-        return new WavePolicy(QualityTarget.Kind.FULL, Double.NaN, s -> new FullPolicy());
+        return new WavePolicy(Kind.FULL, Double.NaN, s -> new FullPolicy());
     }
 
-    /** Sunflow's rule at {@code scale} times the render's contrast threshold ({@link QualityTarget#rule}). */
+    /** Sunflow's rule at {@code scale} times the render's contrast threshold ({@link ContrastPolicy#scaled}). */
     public static WavePolicy rule(double scale) {
-        return new WavePolicy(QualityTarget.Kind.RULE, scale, QualityTarget.rule(scale));
+        return new WavePolicy(Kind.RULE, scale, ContrastPolicy.scaled(scale));
     }
 
     /** The model's policy {@code model}, refining at {@code cutoff}. */
     public static WavePolicy learned(double cutoff, PolicyFactory model) {
-        return new WavePolicy(QualityTarget.Kind.LEARNED, cutoff, model);
+        return new WavePolicy(Kind.LEARNED, cutoff, model);
     }
 
     @Override

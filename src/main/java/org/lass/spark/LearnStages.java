@@ -9,7 +9,8 @@ import org.apache.spark.broadcast.Broadcast;
 import org.lass.render.BucketRender;
 import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
-import org.lass.sampling.QualityTarget;
+import org.lass.learning.QualityTarget;
+import org.lass.sampling.WavePolicy;
 
 /**
  * The stages of a learning render ({@code --learn}): the driver learns, ships the model, and one
@@ -108,12 +109,12 @@ final class LearnStages {
             }
             long w0 = System.nanoTime();
             BucketRender.WaveSetting policy = render.wavePolicy(w);
-            if (policy.kind() == QualityTarget.Kind.LEARNED && learnedModel == null) {
+            if (policy.kind() == WavePolicy.Kind.LEARNED && learnedModel == null) {
                 throw new IllegalStateException("wave " + (w + 1) + " renders with a model the driver did not ship");
             }
             List<TileTask> split = TileTask.split(buckets[w], tileCount);
             RenderTiles function = new RenderTiles(render.taskJob(), sceneBroadcast,
-                policy.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null,
+                policy.kind() == WavePolicy.Kind.LEARNED ? learnedModel : null,
                 sceneAbsolute.toString(), null, sceneAbsolute.getParent().toString(), plan.bucketsX(), plan.bucketsY(),
                 render.verbosity(), BucketRender.Stage.WAVE, Double.NaN, policy, frame, learned.requestedPatches(),
                 learned.tracedPatches());

@@ -22,7 +22,7 @@ import org.lass.model.ModelFile;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
-import org.lass.sampling.TrainingObserver;
+import org.lass.learning.TrainingObserver;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;

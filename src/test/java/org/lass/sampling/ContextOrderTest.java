@@ -31,6 +31,7 @@ import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.testkit.ProjectDir;
 import org.lass.testkit.SessionRender;
+import org.lass.learning.TrainingObserver;
 
 /**
  * The context order (coarse grid first, a refined node's five new points before its children)

@@ -31,6 +31,7 @@ import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
 import org.lass.testkit.ProjectDir;
 import org.lass.testkit.SessionRender;
+import org.lass.learning.TrainingObserver;
 
 /**
  * Context models end to end on a small render of gumbo_teapot: trained from the training pass,

@@ -15,6 +15,7 @@ import org.lass.features.NodeLabel;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 import org.sunflow.SunflowAPI;
+import org.lass.learning.TrainingObserver;
 
 /** Sample counts, the oracle's contract, replays and training streams on a small scene. */
 class PolicyBehaviourTest {

@@ -9,6 +9,7 @@ import java.util.Arrays;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.lass.image.ImageBuffer;
+import org.lass.learning.QualityMatchTest;
 
 /**
  * The probes measure the image's error against full depth as the two images are written (8-bit

@@ -1,10 +1,15 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeMap;
 import java.util.function.DoubleFunction;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.BucketObserver;
+import org.lass.sampling.GridReplay;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * Sets a learned policy's quality from the buckets a render traced at full depth: it keeps (a

@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -25,6 +25,13 @@ import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.testkit.ProjectDir;
 import org.lass.testkit.SessionRender;
+import org.lass.sampling.ContrastPolicy;
+import org.lass.sampling.FullPolicy;
+import org.lass.sampling.LearnBuckets;
+import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.RenderSession;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * The quality match replays policies on recorded full-depth buckets: its samples equal those of a
@@ -33,18 +40,18 @@ import org.lass.testkit.SessionRender;
  * model replayed from its precomputed outputs decides as the learned policy does, and the search
  * stops at the largest cutoff that meets its target.
  */
-class QualityMatchTest {
+public class QualityMatchTest {
     private static final Path PROJECT = ProjectDir.path();
-    static final int W = 80;
-    static final int H = 48;
+    public static final int W = 80;
+    public static final int H = 48;
     static LoadedScene scene;
     static QualityMatch match;
-    static ImageBuffer full;
+    public static ImageBuffer full;
     static SamplerSettings settings;
     static int buckets;
 
     @BeforeAll
-    static void recordFullDepth() {
+    public static void recordFullDepth() {
         scene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
         buckets = LearnBuckets.bucketsAlong(W, 16) * LearnBuckets.bucketsAlong(H, 16);
         match = new QualityMatch(buckets, buckets, 2);
@@ -54,7 +61,7 @@ class QualityMatchTest {
         assertEquals(buckets, match.buckets());
     }
 
-    static CapturingDisplay render(RenderSession session) {
+    public static CapturingDisplay render(RenderSession session) {
         return SessionRender.render(scene, session, new RenderOptions().resolution(W, H).antiAliasing(0, 2).filter("gaussian")
             .threads(2).bucket(16, "hilbert"));
     }

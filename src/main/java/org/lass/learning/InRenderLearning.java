@@ -1,4 +1,4 @@
-package org.lass.training;
+package org.lass.learning;
 
 import java.util.function.Consumer;
 import org.lass.features.FeatureSchema;
@@ -8,17 +8,18 @@ import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.BucketObserver;
 import org.lass.sampling.LearnBudget;
-import org.lass.sampling.LearnedModel;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Learner;
 import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
-import org.lass.sampling.QualityMatch;
-import org.lass.sampling.QualityTarget;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.TrainingObserver;
 import org.lass.sampling.WaveControl;
 import org.lass.model.ModelInfo;
+import org.lass.training.Balance;
+import org.lass.training.InstanceSample;
+import org.lass.training.RenderDefaults;
+import org.lass.training.Trainer;
+import org.lass.sampling.WavePolicy;
 
 /**
  * The learning of a render that learns inside itself ({@code render --learn}, {@code preview
@@ -322,16 +323,16 @@ public final class InRenderLearning implements Learner {
      */
     private void aimed(SamplerSettings settings, LearnedModel learnedModel, long matchStart) {
         target = QualityTarget.choose(match, learnedModel, plan.quality(), 1 / slack, QualityTarget.CONFIDENCE, settings);
-        if (target.kind() != QualityTarget.Kind.FULL) {
-            aim = new QualityAim(match, plan.quality(), target.kind() == QualityTarget.Kind.LEARNED ? learnedModel : null,
+        if (target.kind() != WavePolicy.Kind.FULL) {
+            aim = new QualityAim(match, plan.quality(), target.kind() == WavePolicy.Kind.LEARNED ? learnedModel : null,
                 target.family(), this::learnedPolicyAt, settings);
         }
         matchNanos = System.nanoTime() - matchStart;
         matchedBuckets = match.buckets();
-        if (target.kind() == QualityTarget.Kind.LEARNED) {
+        if (target.kind() == WavePolicy.Kind.LEARNED) {
             cutoff = target.setting();
         }
-        ruleFallback = target.kind() == QualityTarget.Kind.RULE;
+        ruleFallback = target.kind() == WavePolicy.Kind.RULE;
     }
 
     /** {@code file} with the cutoff (null: none) and the spread it renders with, as a saved model keeps them. */

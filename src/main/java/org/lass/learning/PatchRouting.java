@@ -1,12 +1,10 @@
-package org.lass.training;
+package org.lass.learning;
 
 import java.io.IOException;
 import java.util.concurrent.atomic.AtomicLong;
 import org.lass.grid.SampleGrid;
 import org.lass.sampling.BucketGeometry;
 import org.lass.sampling.BucketObserver;
-import org.lass.sampling.QualityMatch;
-import org.lass.sampling.TrainingObserver;
 
 /**
  * Where a learning render's full-depth patches go: to the node sample that trains, to the quality

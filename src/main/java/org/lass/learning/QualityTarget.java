@@ -1,7 +1,12 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.function.DoubleFunction;
 import java.util.function.Predicate;
+import org.lass.sampling.ContrastPolicy;
+import org.lass.sampling.FullPolicy;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.SamplerSettings;
+import org.lass.sampling.WavePolicy;
 
 /**
  * Renders to a PSNR the user names ({@code --quality DB}) instead of to a threshold: on the
@@ -23,11 +28,6 @@ public final class QualityTarget {
     static final double RULE_LOG2_LO = -6;
     static final double RULE_LOG2_HI = 3;
 
-    /** Which policy renders the buckets after the patches. */
-    public enum Kind {
-        LEARNED, RULE, FULL
-    }
-
     /**
      * What renders the rest of the image.
      *
@@ -36,7 +36,7 @@ public final class QualityTarget {
      *     search ran over them (null for FULL), so that the waves search the same family again
      *     without querying the model anew
      */
-    public record Choice(double target, Kind kind, double setting, DoubleFunction<PolicyFactory> family) {
+    public record Choice(double target, WavePolicy.Kind kind, double setting, DoubleFunction<PolicyFactory> family) {
         /** The policy the rest of the image renders with, for {@code model} (null unless LEARNED). */
         public PolicyFactory policy(PolicyFactory model) {
             return switch (kind) {
@@ -52,8 +52,7 @@ public final class QualityTarget {
 
     /** Sunflow's rule at {@code scale} times the render's contrast threshold. */
     public static PolicyFactory rule(double scale) {
-        float f = (float) scale;
-        return s -> new ContrastPolicy(f);
+        return ContrastPolicy.scaled(scale);
     }
 
     /** The rule's contrast scale at u in [0, 1] of its search (more refining at 0). */
@@ -63,7 +62,7 @@ public final class QualityTarget {
 
     /**
      * The PSNR the whole image meets with {@code confidence}, from the patches' errors: the mean
-     * squared error of their pixels (summed over RGB, as {@link BucketRefiner} measures, so
+     * squared error of their pixels (summed over RGB, as the sampler's replay measures, so
      * divided by 3 for the per-channel mean) at the bootstrap's quantile, times the share of the
      * image outside every full-depth patch.
      *
@@ -78,7 +77,12 @@ public final class QualityTarget {
         if (!(restShare >= 0 && restShare <= 1) || !(confidence >= 0.5 && confidence < 1)) {
             throw new IllegalArgumentException("rest share " + restShare + " or confidence " + confidence + " out of range");
         }
-        return QualityProbes.psnr(restShare * QualityMatch.ratioQuantile(errors, pixels, confidence) / 3);
+        return psnr(restShare * QualityMatch.ratioQuantile(errors, pixels, confidence) / 3);
+    }
+
+    /** The PSNR of a mean squared error per channel, as {@code sampling.QualityProbes} computes it. */
+    private static double psnr(double mse) {
+        return mse <= 0 ? Double.POSITIVE_INFINITY : 10 * Math.log10(1 / mse);
     }
 
     /** Sunflow's rule over its contrast scales, by u in [0, 1] (more refining at 0). */
@@ -107,12 +111,12 @@ public final class QualityTarget {
             DoubleFunction<PolicyFactory> family = match.replay(model, settings).family();
             QualityMatch.Search learned = match.search(family, meets, settings);
             if (learned.reached() && (!rule.reached() || learned.cost().samples() < rule.cost().samples())) {
-                return new Choice(target, Kind.LEARNED, model.cutoffAt(learned.at()), family);
+                return new Choice(target, WavePolicy.Kind.LEARNED, model.cutoffAt(learned.at()), family);
             }
         }
         if (rule.reached()) {
-            return new Choice(target, Kind.RULE, ruleScaleAt(rule.at()), ruleFamily);
+            return new Choice(target, WavePolicy.Kind.RULE, ruleScaleAt(rule.at()), ruleFamily);
         }
-        return new Choice(target, Kind.FULL, Double.NaN, null);
+        return new Choice(target, WavePolicy.Kind.FULL, Double.NaN, null);
     }
 }

@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.IdentityHashMap;
 import java.util.List;
@@ -9,6 +9,11 @@ import org.lass.features.LabelRule;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 import org.lass.model.RefineClassifier;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.LearnedPolicy;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.RefinePolicy;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * A learned model replayed on a quality match's kept full-depth grids: its output for every

@@ -1,4 +1,4 @@
-package org.lass.training;
+package org.lass.learning;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;

@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import org.lass.features.FeatureSchema;
 import org.lass.model.RefineClassifier;

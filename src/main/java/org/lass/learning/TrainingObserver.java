@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.io.IOException;
 import java.util.Arrays;
@@ -10,6 +10,10 @@ import org.lass.features.LabelRule;
 import org.lass.features.NodeLabel;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.BucketObserver;
+import org.lass.sampling.InstanceSink;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * The training sampler's instance writer: after each bucket of a full-depth render (or learning

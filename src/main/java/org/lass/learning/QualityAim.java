@@ -1,12 +1,9 @@
-package org.lass.training;
+package org.lass.learning;
 
 import java.util.Locale;
 import java.util.function.DoubleFunction;
-import org.lass.sampling.LearnedModel;
 import org.lass.sampling.PolicyFactory;
-import org.lass.sampling.QualityMatch;
 import org.lass.sampling.QualityProbes;
-import org.lass.sampling.QualityTarget;
 import org.lass.sampling.SamplerSettings;
 import org.lass.sampling.WaveControl;
 import org.lass.sampling.WavePolicy;
