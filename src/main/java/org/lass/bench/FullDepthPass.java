@@ -11,11 +11,11 @@ import java.util.Map;
 import org.lass.features.FeatureSchema;
 import org.lass.image.ImageBuffer;
 import org.lass.image.ImageIo;
+import org.lass.learning.TrainingObserver;
 import org.lass.model.ModelInfo;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.RenderSession;
-import org.lass.learning.TrainingObserver;
 import org.lass.scene.LoadedScene;
 import org.lass.training.ArffStreamWriter;
 

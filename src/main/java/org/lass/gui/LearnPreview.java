@@ -3,13 +3,13 @@ package org.lass.gui;
 import java.util.Locale;
 import java.util.concurrent.atomic.AtomicInteger;
 
+import org.lass.learning.LearnPlan;
+import org.lass.learning.Learner;
+import org.lass.learning.WaveControl;
 import org.lass.render.RenderResult;
-import org.lass.sampling.LearnPlan;
-import org.lass.sampling.Learner;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
 
 /**
  * The phases of a render that learns ({@code --learn}, a model's match, {@code --quality}) in the
@@ -37,7 +37,7 @@ final class LearnPreview {
      * render starts.
      */
     static LearnPreview watch(RenderSession session, PreviewModel model) {
-        LearnPlan plan = session == null ? null : session.learnPlan();
+        LearnPlan plan = session != null && session.learnPlan() instanceof LearnPlan p ? p : null;
         if (plan == null) {
             return null;
         }
@@ -64,7 +64,7 @@ final class LearnPreview {
                 }
 
                 @Override
-                public int aimPatches(SamplerSettings settings, org.lass.sampling.LearnBudget.Estimate budget) {
+                public int aimPatches(SamplerSettings settings, org.lass.learning.LearnBudget.Estimate budget) {
                     int asked = learner.aimPatches(settings, budget);
                     watcher.patches = Math.max(watcher.patches, Math.min(asked, plan.aimedCap()));
                     return asked;

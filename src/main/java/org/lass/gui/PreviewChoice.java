@@ -3,10 +3,10 @@ package org.lass.gui;
 import java.nio.file.Path;
 import java.util.Objects;
 
+import org.lass.learning.LearnPatches;
 import org.lass.render.Backend;
 import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
-import org.lass.sampling.LearnPatches;
 import org.lass.sampling.Policies;
 
 /**

@@ -4,22 +4,19 @@ import java.util.function.Consumer;
 import org.lass.features.FeatureSchema;
 import org.lass.features.LabelRule;
 import org.lass.model.ModelFile;
+import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.BucketObserver;
-import org.lass.sampling.LearnBudget;
 import org.lass.sampling.LearnedPolicy;
-import org.lass.sampling.Learner;
 import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
-import org.lass.model.ModelInfo;
+import org.lass.sampling.WavePolicy;
 import org.lass.training.Balance;
 import org.lass.training.InstanceSample;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
-import org.lass.sampling.WavePolicy;
 
 /**
  * The learning of a render that learns inside itself ({@code render --learn}, {@code preview

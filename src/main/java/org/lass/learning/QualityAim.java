@@ -5,7 +5,6 @@ import java.util.function.DoubleFunction;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.QualityProbes;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
 import org.lass.sampling.WavePolicy;
 
 /**

@@ -3,8 +3,8 @@ package org.lass.render;
 import java.io.PrintStream;
 import java.nio.file.Path;
 
-import org.lass.sampling.QualityProbes;
 import org.lass.learning.QualityTarget;
+import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.WavePolicy;
 import org.lass.scene.RenderStats;

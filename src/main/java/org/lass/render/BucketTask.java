@@ -4,10 +4,11 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 
+import org.lass.learning.LearnPatches;
+import org.lass.learning.QualityTarget;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.Policies;
 import org.lass.sampling.QualityProbes;
-import org.lass.learning.QualityTarget;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.WavePolicy;
 import org.lass.scene.LoadedScene;
@@ -94,7 +95,7 @@ final class BucketTask {
             RenderSession session = lass.session();
             session.onlyBuckets(bucketsX, bucketsY, mask);
             if (stage != BucketRender.Stage.RENDER && tracedPatches > 0) {
-                session.reusePatches(requestedPatches, tracedPatches);
+                session.reusePatches(s -> LearnPatches.traced(s, requestedPatches, tracedPatches));
             }
             if (stage == BucketRender.Stage.WAVE) {
                 if (wave.kind() != WavePolicy.Kind.LEARNED) {

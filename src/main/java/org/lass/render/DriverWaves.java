@@ -2,13 +2,14 @@ package org.lass.render;
 
 import java.util.List;
 
-import org.lass.sampling.LassSampler;
-import org.lass.sampling.LearnBuckets;
-import org.lass.sampling.QualityProbes;
+import org.lass.learning.LearnBuckets;
 import org.lass.learning.QualityTarget;
+import org.lass.learning.WaveControl;
+import org.lass.learning.WavePhase;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
 import org.lass.sampling.WavePolicy;
 
 /**
@@ -31,7 +32,7 @@ final class DriverWaves {
     int[][] buckets() {
         SamplerSettings s = run.session().settings();
         if (run.waves() != null) {
-            return LassSampler.waveBuckets(s);
+            return WavePhase.waveBuckets(s);
         }
         int bucketsX = LearnBuckets.bucketsAlong(s.imageWidth, s.bucketSize);
         int[] all = new int[bucketsX * LearnBuckets.bucketsAlong(s.imageHeight, s.bucketSize)];

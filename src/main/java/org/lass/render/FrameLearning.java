@@ -1,22 +1,22 @@
 package org.lass.render;
 
 import org.lass.features.LabelRule;
+import org.lass.learning.InRenderLearning;
+import org.lass.learning.LearnBudget;
+import org.lass.learning.LearnPatches;
+import org.lass.learning.LearnPlan;
+import org.lass.learning.Learner;
+import org.lass.learning.QualityMatch;
+import org.lass.learning.WaveControl;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
-import org.lass.sampling.LearnBudget;
-import org.lass.sampling.LearnPatches;
-import org.lass.sampling.LearnPlan;
-import org.lass.sampling.Learner;
 import org.lass.sampling.PolicyFactory;
-import org.lass.learning.QualityMatch;
 import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
 import org.lass.scene.SceneSettings;
-import org.lass.learning.InRenderLearning;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 

@@ -2,20 +2,21 @@ package org.lass.render;
 
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
-import org.lass.model.RefineClassifier;
-import org.lass.sampling.LearnBudget;
-import org.lass.sampling.LearnPatches;
-import org.lass.sampling.PhaseStats;
+import org.lass.learning.InRenderLearning;
+import org.lass.learning.LearnBudget;
+import org.lass.learning.LearnPatches;
+import org.lass.learning.LearnPlan;
 import org.lass.learning.QualityMatch;
-import org.lass.sampling.QualityProbes;
 import org.lass.learning.QualityTarget;
+import org.lass.model.RefineClassifier;
+import org.lass.sampling.PhaseStats;
+import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderStats;
 import org.lass.scene.SceneSettings;
-import org.lass.learning.InRenderLearning;
 import org.lass.training.LoadedData;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
@@ -81,7 +82,7 @@ final class FrameResult {
         QualityMatch.Match quality = frame.quality();
         PhaseStats full = session.fullDepthPhase();
         PhaseStats adaptive = session.adaptivePhase();
-        LearnBudget.Estimate budget = session.budget();
+        LearnBudget.Estimate budget = LearnPlan.budgetOf(session);
         double pixels = (double) s.imageWidth * s.imageHeight;
         RenderResult.Budget probe = budget == null ? null : new RenderResult.Budget(budget.probed(),
             budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),

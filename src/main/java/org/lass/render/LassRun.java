@@ -7,10 +7,13 @@ import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
+import org.lass.image.ImageBuffer;
+import org.lass.learning.LearnPlan;
+import org.lass.learning.QualityTarget;
+import org.lass.learning.WaveControl;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
-import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
@@ -19,8 +22,6 @@ import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
-import org.lass.learning.QualityTarget;
-import org.lass.sampling.WaveControl;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.scene.CapturingDisplay;
@@ -367,7 +368,7 @@ final class LassRun {
     /** Whether a learning render's buckets render with Sunflow's rule: the probe or the match fell back. */
     boolean rendersWithRule() {
         return (learning != null && learning.ruleFallback())
-            || (session.budget() != null && session.budget().fallsBack());
+            || (LearnPlan.budgetOf(session) != null && LearnPlan.budgetOf(session).fallsBack());
     }
 
     /** The sample grid the sampler lays out (after {@link #prepare}). */

@@ -5,9 +5,9 @@ import java.io.PrintStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 
+import org.lass.learning.LearnBuckets;
 import org.lass.model.ModelFile;
 import org.lass.sampling.LassSampler;
-import org.lass.sampling.LearnBuckets;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;

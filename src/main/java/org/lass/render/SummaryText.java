@@ -2,8 +2,8 @@ package org.lass.render;
 
 import java.util.Locale;
 
+import org.lass.learning.LearnBudget;
 import org.lass.metrics.ErrorReport;
-import org.lass.sampling.LearnBudget;
 import org.lass.scene.RenderSummary;
 
 /**

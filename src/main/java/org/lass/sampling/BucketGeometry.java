@@ -7,7 +7,7 @@ package org.lass.sampling;
  * <p>The node window is the part of the grid whose nodes are decided and whose every point is
  * known: nodes whose top-left corner (x, y) has {@code windowX0 <= x < windowX1} and
  * {@code windowY0 <= y < windowY1}, so their corners run up to {@code windowX1, windowY1}. A
- * rendered bucket's window is its whole grid; a learning patch ({@link LearnPatches}) keeps a
+ * rendered bucket's window is its whole grid; a learning patch ({@code learning.LearnPatches}) keeps a
  * margin of coarse samples around its window, so the context features of its nodes are those the
  * bucket they lie in would compute.
  */

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.function.Function;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.sunflow.PluginRegistry;
@@ -13,8 +14,8 @@ import org.sunflow.core.ImageSampler;
 import org.sunflow.core.Options;
 import org.sunflow.core.Scene;
 import org.sunflow.core.bucket.BucketOrderFactory;
-import org.sunflow.system.UI;
 import org.sunflow.system.UI.Module;
+import org.sunflow.system.UI;
 
 /**
  * lass's image sampler, registered in Sunflow's plugin table as {@value #NAME}: buckets in
@@ -27,9 +28,9 @@ import org.sunflow.system.UI.Module;
  * and {@code lass.threshold}.
  *
  * <p>It reads the settings and picks the session; the buckets render in phases on the render
- * threads ({@link BucketPhases}): one phase of every bucket, or a learning render's patches and
- * learning first ({@link LearningPhase}), and for a render to a quality the buckets in waves
- * ({@link WavePhase}).
+ * threads ({@link BucketPhases}): one phase of every bucket, or the phases of the session's
+ * {@link RenderPlan} (a learning render's patches and learning first, then the buckets, for a
+ * render to a quality in waves: {@code learning.LearningPhase}).
  */
 public final class LassSampler implements ImageSampler {
     public static final String NAME = "lass";
@@ -65,10 +66,9 @@ public final class LassSampler implements ImageSampler {
         UI.printInfo(Module.BCKT, "  * Subpixel jitter:    %s", settings.useJitter ? "on" : "off");
         UI.printInfo(Module.BCKT, "  * Refine policy:      %s", session.policyName());
         UI.printInfo(Module.BCKT, "  * Pixel filter:       %s", settings.filterName);
-        LearnPlan plan = session.learnPlan();
+        RenderPlan plan = session.learnPlan();
         if (plan != null) {
-            UI.printInfo(Module.BCKT, "  * Learning:           %d patches of %dx%d pixels at full depth first",
-                plan.patches(), LearnPatches.SIDE, LearnPatches.SIDE);
+            UI.printInfo(Module.BCKT, "  * Learning:           %s", plan.describe());
         }
         return true;
     }
@@ -96,13 +96,13 @@ public final class LassSampler implements ImageSampler {
         BucketPhases phases = new BucketPhases(s, scene, session, bucketCoords, display, samplesPerPixel, total,
             threadCount);
         Throwable failure;
-        LearnPlan plan = session.learnPlan();
+        RenderPlan plan = session.learnPlan();
         if (plan == null) {
             PatchSamples traced = null;
-            int[] reuse = session.reusedPatches();
+            Function<SamplerSettings, List<Patch>> reuse = session.reusedPatches();
             if (reuse != null) {
                 traced = new PatchSamples();
-                List<Patch> mine = patchesInSelectedBuckets(reuse[0], reuse[1]);
+                List<Patch> mine = inSelectedBuckets(reuse.apply(settings));
                 BucketPhases.PhaseResult patches = phases.tracePatches(mine, 0, mine.size(), (q, g, grid) -> { },
                     traced, null);
                 if (patches.failure() != null) {
@@ -111,7 +111,7 @@ public final class LassSampler implements ImageSampler {
             }
             failure = phases.runPhase(phases.allBuckets(), session.policyFactory(), traced).failure();
         } else {
-            failure = LearningPhase.render(plan, phases);
+            failure = plan.render(phases);
         }
         UI.taskStop();
         session.finished(System.nanoTime() - start);
@@ -122,23 +122,23 @@ public final class LassSampler implements ImageSampler {
     }
 
     /**
-     * The waves of a render to a quality, each wave's buckets by position ({@code bx + by *
-     * bucketsX}, in the wave's order): what a distributed render's driver hands its tasks, wave by
-     * wave ({@link WavePhase#waveBuckets}).
+     * The buckets of an image in Sunflow's bucket order for these settings, as {@code x, y} pairs of
+     * bucket coordinates: the order a render's buckets, and a quality render's waves, follow.
      */
-    public static int[][] waveBuckets(SamplerSettings s) {
-        return WavePhase.waveBuckets(s);
+    public static int[] bucketOrder(SamplerSettings s) {
+        int bucketsX = (s.imageWidth + s.bucketSize - 1) / s.bucketSize;
+        int bucketsY = (s.imageHeight + s.bucketSize - 1) / s.bucketSize;
+        return BucketOrderFactory.create(s.bucketOrder).getBucketSequence(bucketsX, bucketsY);
     }
 
-    /** The first {@code traced} of a learning render's {@code requested} patches that lie in this render's buckets. */
-    private List<Patch> patchesInSelectedBuckets(int requested, int traced) {
-        List<Patch> all = LearnPatches.spreadOrder(LearnPatches.choose(settings, requested));
+    /** The patches of {@code all} (in their order) that lie in this render's buckets. */
+    private List<Patch> inSelectedBuckets(List<Patch> all) {
         Set<Long> buckets = new HashSet<>();
         for (int b = 0; b + 1 < bucketCoords.length; b += 2) {
             buckets.add(PatchSamples.key(bucketCoords[b], bucketCoords[b + 1]));
         }
         List<Patch> mine = new ArrayList<>();
-        for (Patch p : all.subList(0, Math.min(traced, all.size()))) {
+        for (Patch p : all) {
             if (buckets.contains(PatchSamples.key(p.bucketX(), p.bucketY()))) {
                 mine.add(p);
             }

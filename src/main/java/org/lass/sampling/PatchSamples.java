@@ -7,7 +7,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import org.lass.grid.SampleGrid;
 
 /**
- * The samples a render that learns traced in its patches ({@link LearnPatches}), kept for the
+ * The samples a render that learns traced in its patches ({@code learning.LearnPatches}), kept for the
  * buckets the patches lie in: those buckets take them instead of tracing them again, and end with
  * every patch sample in their grid, so a patch's pixels are at full depth in the image and no ray
  * of the learning phase is traced twice.

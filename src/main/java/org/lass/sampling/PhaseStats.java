@@ -1,7 +1,7 @@
 package org.lass.sampling;
 
 /**
- * What one phase of a learning render ({@link LearnPlan}) cost.
+ * What one phase of a learning render ({@link RenderPlan}) cost.
  *
  * @param buckets buckets rendered in the phase
  * @param pixels image pixels those buckets cover

@@ -28,11 +28,10 @@ public final class RenderSession {
     private volatile int[] samplesPerPixel;
     private volatile long renderNanos;
     private volatile int threads;
-    private volatile LearnPlan learnPlan;
+    private volatile RenderPlan learnPlan;
     private volatile QualityProbes probes;
     private volatile PhaseStats fullDepthPhase;
-    private volatile LearnBudget.Estimate budget;
-    private volatile int[] reusePatches;
+    private volatile java.util.function.Function<SamplerSettings, List<Patch>> reusePatches;
     private volatile PhaseStats adaptivePhase;
     private volatile long learnNanos;
     private volatile boolean[] bucketMask;
@@ -118,10 +117,10 @@ public final class RenderSession {
     }
 
     /**
-     * Renders in two phases: the plan's share of buckets with this session's policy (full depth)
-     * and the plan's observer, then its learner, then the rest with the learned policy.
+     * Renders in the plan's phases instead of one (a render that learns: its patches at full depth,
+     * its learning, then the rest with the learned policy).
      */
-    public RenderSession learnFirst(LearnPlan plan) {
+    public RenderSession learnFirst(RenderPlan plan) {
         this.learnPlan = plan;
         return this;
     }
@@ -176,11 +175,15 @@ public final class RenderSession {
     }
 
     /** The learning plan, or null for a one-phase render. */
-    public LearnPlan learnPlan() {
+    public RenderPlan learnPlan() {
         return learnPlan;
     }
 
-    void learned(PhaseStats fullDepth, long learnNanos, PhaseStats adaptive) {
+    /**
+     * What a plan's phases did ({@link RenderPlan#render}): the full-depth patches, the learning's
+     * wall time between them, the buckets after it (null when it did not get there).
+     */
+    public void learned(PhaseStats fullDepth, long learnNanos, PhaseStats adaptive) {
         this.fullDepthPhase = fullDepth;
         this.learnNanos = learnNanos;
         this.adaptivePhase = adaptive;
@@ -188,27 +191,18 @@ public final class RenderSession {
 
     /**
      * Renders a learning render's buckets without its learning (a task of {@code lass spark
-     * --learn}): the first {@code traced} of its {@code requested} patches ({@link LearnPatches})
-     * that lie in the selected buckets are traced first, and the buckets take their samples, as the
-     * local render's do.
+     * --learn}): the patches {@code traced} gives for the render's settings (the local render's
+     * first ones, {@code learning.LearnPatches#traced}) that lie in the selected buckets are traced
+     * first, and the buckets take their samples, as the local render's do.
      */
-    public RenderSession reusePatches(int requested, int traced) {
-        this.reusePatches = new int[] {requested, traced};
+    public RenderSession reusePatches(java.util.function.Function<SamplerSettings, List<Patch>> traced) {
+        this.reusePatches = java.util.Objects.requireNonNull(traced, "traced");
         return this;
     }
 
-    /** {@link #reusePatches}' counts, or null. */
-    int[] reusedPatches() {
+    /** {@link #reusePatches}' patches, or null. */
+    java.util.function.Function<SamplerSettings, List<Patch>> reusedPatches() {
         return reusePatches;
-    }
-
-    void budget(LearnBudget.Estimate estimate) {
-        this.budget = estimate;
-    }
-
-    /** What a learning render's probe decided ({@link LearnBudget}), or null. */
-    public LearnBudget.Estimate budget() {
-        return budget;
     }
 
     /** A learning render's first phase (full-depth patches), or null. */

@@ -6,10 +6,10 @@ import java.util.List;
 
 import org.apache.spark.api.java.JavaSparkContext;
 import org.apache.spark.broadcast.Broadcast;
+import org.lass.learning.QualityTarget;
 import org.lass.render.BucketRender;
 import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
-import org.lass.learning.QualityTarget;
 import org.lass.sampling.WavePolicy;
 
 /**

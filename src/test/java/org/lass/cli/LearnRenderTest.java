@@ -15,9 +15,9 @@ import java.util.zip.ZipFile;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.learning.LearnPatches;
 import org.lass.model.ModelFile;
 import org.lass.render.RenderResult;
-import org.lass.sampling.LearnPatches;
 import org.lass.sampling.Patch;
 import org.lass.sampling.SamplerSettings;
 import org.lass.testkit.CliRun;
@@ -132,7 +132,7 @@ class LearnRenderTest {
         assertTrue(probed.budget().fallsBack() && !probed.budget().given(), r.out());
         // The probe stops after its first patches when they plainly cannot pay, else after all of them.
         int probe = probed.patches().count();
-        assertTrue(probe == org.lass.sampling.LearnBudget.EARLY_PROBE || probe == org.lass.sampling.LearnBudget.PROBE,
+        assertTrue(probe == org.lass.learning.LearnBudget.EARLY_PROBE || probe == org.lass.learning.LearnBudget.PROBE,
             r.out());
         assertNull(probed.training(), r.out());
         Path contrast = folder.resolve("contrast.png");

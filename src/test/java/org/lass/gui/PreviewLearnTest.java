@@ -15,8 +15,8 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.image.ImageIo;
+import org.lass.learning.LearnBuckets;
 import org.lass.render.RenderResult;
-import org.lass.sampling.LearnBuckets;
 import org.lass.testkit.CliRun;
 
 /**
@@ -68,10 +68,10 @@ class PreviewLearnTest {
         assertNotNull(learning, run.out());
         assertEquals(8, learning.patches().side(), run.out());
         int probe = learning.patches().count();
-        assertTrue(probe == org.lass.sampling.LearnBudget.EARLY_PROBE || probe == org.lass.sampling.LearnBudget.PROBE,
+        assertTrue(probe == org.lass.learning.LearnBudget.EARLY_PROBE || probe == org.lass.learning.LearnBudget.PROBE,
                 run.out());
         assertEquals(RenderResult.Outcome.RULE_BY_PROBE, learning.outcome(), run.out());
-        int requested = org.lass.sampling.LearnPatches.defaultCount(W, H);
+        int requested = org.lass.learning.LearnPatches.defaultCount(W, H);
         // Phase 1 counts its patches, then the summary says the rule renders.
         assertEquals("phase 1: full-depth patches 0/" + requested, phases.get(0), phases.toString());
         assertTrue(phases.contains("phase 1: full-depth patches " + probe + "/" + requested), phases.toString());
@@ -111,10 +111,10 @@ class PreviewLearnTest {
         options.addInteger("aa.max", 2);
         options.addString("filter", "box");
         org.lass.sampling.SamplerSettings s = new org.lass.sampling.SamplerSettings(options, W, H);
-        List<org.lass.sampling.Patch> patches = org.lass.sampling.LearnPatches.spreadOrder(
-                org.lass.sampling.LearnPatches.choose(s, org.lass.sampling.LearnPatches.defaultCount(W, H)));
+        List<org.lass.sampling.Patch> patches = org.lass.learning.LearnPatches.spreadOrder(
+                org.lass.learning.LearnPatches.choose(s, org.lass.learning.LearnPatches.defaultCount(W, H)));
         // (the whole probe: a pixel near a patch the probe may have stopped before is skipped too)
-        for (org.lass.sampling.Patch p : patches.subList(0, org.lass.sampling.LearnBudget.PROBE)) {
+        for (org.lass.sampling.Patch p : patches.subList(0, org.lass.learning.LearnBudget.PROBE)) {
             if (p.distance(x, y) <= 3) {
                 return true;
             }

@@ -15,23 +15,23 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
+import org.lass.image.ImageBuffer;
+import org.lass.learning.TrainingObserver;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
-import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
-import org.lass.learning.TrainingObserver;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
+import org.lass.testkit.CliRun;
+import org.lass.testkit.SessionRender;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
-import org.lass.testkit.CliRun;
-import org.lass.testkit.SessionRender;
 
 /**
  * The scene whose shader returns NaN and +infinity: non-finite samples are counted and reported,

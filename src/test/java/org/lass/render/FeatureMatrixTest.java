@@ -25,7 +25,7 @@ import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.lass.sampling.LearnPatches;
+import org.lass.learning.LearnPatches;
 import org.lass.sampling.Patch;
 import org.lass.sampling.Policies;
 import org.lass.sampling.SamplerSettings;

@@ -23,6 +23,7 @@ import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
+import org.lass.learning.TrainingObserver;
 import org.lass.model.RefineClassifier;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
@@ -31,7 +32,6 @@ import org.lass.scene.Renderer;
 import org.lass.scene.SceneLoader;
 import org.lass.testkit.ProjectDir;
 import org.lass.testkit.SessionRender;
-import org.lass.learning.TrainingObserver;
 
 /**
  * The context order (coarse grid first, a refined node's five new points before its children)

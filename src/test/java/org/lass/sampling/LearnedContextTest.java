@@ -14,9 +14,10 @@ import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
+import org.lass.image.ImageBuffer;
+import org.lass.learning.TrainingObserver;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
-import org.lass.image.ImageBuffer;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
@@ -24,14 +25,13 @@ import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.SceneLoader;
+import org.lass.testkit.ProjectDir;
+import org.lass.testkit.SessionRender;
 import org.lass.training.ArffStreamWriter;
 import org.lass.training.Balance;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
-import org.lass.testkit.ProjectDir;
-import org.lass.testkit.SessionRender;
-import org.lass.learning.TrainingObserver;
 
 /**
  * Context models end to end on a small render of gumbo_teapot: trained from the training pass,

@@ -14,8 +14,8 @@ import org.lass.features.LabelKind;
 import org.lass.features.NodeLabel;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
-import org.sunflow.SunflowAPI;
 import org.lass.learning.TrainingObserver;
+import org.sunflow.SunflowAPI;
 
 /** Sample counts, the oracle's contract, replays and training streams on a small scene. */
 class PolicyBehaviourTest {

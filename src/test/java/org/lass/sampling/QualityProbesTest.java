@@ -10,6 +10,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.lass.image.ImageBuffer;
 import org.lass.learning.QualityMatchTest;
+import org.lass.learning.WaveControl;
 
 /**
  * The probes measure the image's error against full depth as the two images are written (8-bit

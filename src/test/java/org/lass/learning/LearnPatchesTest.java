@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -20,6 +20,14 @@ import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.ContrastPolicy;
+import org.lass.sampling.FullDepthStore;
+import org.lass.sampling.FullPolicy;
+import org.lass.sampling.Patch;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.RenderSession;
+import org.lass.sampling.SamplerSettings;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
@@ -273,8 +281,8 @@ class LearnPatchesTest {
             LearnPatches.spreadOrder(LearnPatches.choose(grid[0], planned)), cap);
         assertTrue(all.size() >= cap, all.size() + " patches to grow into");
         assertEquals(traced, seen.size(), "the patches traced");
-        assertEquals(traced, session.budget().patches());
-        assertEquals(planned, session.budget().bought(), "what the allowance bought");
+        assertEquals(traced, plan.budget().patches());
+        assertEquals(planned, plan.budget().bought(), "what the allowance bought");
         for (int k = 0; k < traced; k++) {
             assertEquals(all.get(k).geometry(), seen.get(k).geometry(), "patch " + k + " in the grown order");
         }

@@ -1,5 +1,7 @@
-package org.lass.sampling;
+package org.lass.learning;
 
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.SamplerSettings;
 /**
  * The step between the two phases of a render that learns ({@link LearnPlan}): called once on
  * the rendering thread after the last full-depth patch, it turns what the plan's observer kept

@@ -1,8 +1,14 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.List;
 import org.lass.features.LabelRule;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.ContrastPolicy;
+import org.lass.sampling.GridReplay;
+import org.lass.sampling.OraclePolicy;
+import org.lass.sampling.RefinePolicy;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * Prices a render's learning against Sunflow's rule before paying for it. The first

@@ -1,5 +1,6 @@
-package org.lass.sampling;
+package org.lass.learning;
 
+import org.lass.sampling.SamplerSettings;
 /**
  * A share F of a grid's cells on a rank-1 lattice, so they spread over the whole grid (every row
  * and column, no band): the cells that hold a {@code --learn} render's patches ({@link

@@ -1,8 +1,11 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.Patch;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * Where a render that learns ({@link LearnPlan}) traces full depth: small square patches of
@@ -67,6 +70,16 @@ public final class LearnPatches {
             }
         }
         return all;
+    }
+
+    /**
+     * The first {@code traced} of a learning's {@code requested} patches in spread order: those a
+     * render that learned traced, which a render of its buckets without the learning traces again
+     * ({@code RenderSession.reusePatches}).
+     */
+    public static List<Patch> traced(SamplerSettings s, int requested, int traced) {
+        List<Patch> all = spreadOrder(choose(s, requested));
+        return all.subList(0, Math.min(traced, all.size()));
     }
 
     /** The default number of patches for an image: {@link #DEFAULT_SHARE} of its pixels, within the bounds (about). */

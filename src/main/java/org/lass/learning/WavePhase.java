@@ -1,6 +1,12 @@
-package org.lass.sampling;
+package org.lass.learning;
 
-import org.sunflow.core.bucket.BucketOrderFactory;
+import org.lass.sampling.BucketPhases;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.PatchSamples;
+import org.lass.sampling.PhaseStats;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.RenderSession;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * The buckets of a render to a quality in {@link WaveControl#WAVES} waves of a spread order, each
@@ -8,7 +14,7 @@ import org.sunflow.core.bucket.BucketOrderFactory;
  * summed in bucket order, so the policies, and the image, do not depend on the threads; {@link
  * #waveBuckets} cuts the same waves by position for a distributed render's driver.
  */
-final class WavePhase {
+public final class WavePhase {
     private WavePhase() {
     }
 
@@ -49,10 +55,9 @@ final class WavePhase {
      * position ({@code bx + by * bucketsX}, in the wave's order): what a distributed render's driver
      * hands its tasks, wave by wave.
      */
-    static int[][] waveBuckets(SamplerSettings s) {
+    public static int[][] waveBuckets(SamplerSettings s) {
         int bucketsX = (s.imageWidth + s.bucketSize - 1) / s.bucketSize;
-        int bucketsY = (s.imageHeight + s.bucketSize - 1) / s.bucketSize;
-        int[] coords = BucketOrderFactory.create(s.bucketOrder).getBucketSequence(bucketsX, bucketsY);
+        int[] coords = LassSampler.bucketOrder(s);
         int[][] waves = WaveControl.waves(coords.length / 2);
         int[][] positions = new int[waves.length][];
         for (int w = 0; w < waves.length; w++) {

@@ -1,5 +1,8 @@
-package org.lass.sampling;
+package org.lass.learning;
 
+import org.lass.sampling.QualityProbes;
+import org.lass.sampling.SamplerSettings;
+import org.lass.sampling.WavePolicy;
 /**
  * Sets the policy of a render's buckets wave by wave from what the buckets already rendered
  * measured of their own error ({@link QualityProbes}): the buckets come in {@link #WAVES} waves,

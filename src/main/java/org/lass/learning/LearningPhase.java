@@ -1,10 +1,18 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.lass.grid.SampleGrid;
-import org.sunflow.system.UI;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.BucketPhases;
+import org.lass.sampling.Patch;
+import org.lass.sampling.PatchSamples;
+import org.lass.sampling.Policies;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.RenderSession;
+import org.lass.sampling.SamplerSettings;
 import org.sunflow.system.UI.Module;
+import org.sunflow.system.UI;
 
 /**
  * The phases of a {@link LearnPlan}: the probe's patches at full depth on the render threads
@@ -58,7 +66,7 @@ final class LearningPhase {
             if (!plan.budgeted()) {
                 budget = budget.given(planned);
             }
-            session.budget(budget);
+            plan.budget(budget);
             if (full.failure() == null && !budget.fallsBack() && budget.patches() > probe) {
                 // A share of the rest first: a model of those that plainly cannot win stops the learning there.
                 int check = plan.trains() ? Math.max(probe, (int) Math.round(budget.patches() * EARLY_SHARE)) : probe;
@@ -73,7 +81,7 @@ final class LearningPhase {
                             plan.learner().aimPatches(s, budget));
                         if (aimed > budget.patches()) {
                             budget = budget.grownTo(aimed);
-                            session.budget(budget);
+                            plan.budget(budget);
                         }
                         checkNanos = System.nanoTime() - c0;
                     } catch (Exception | LinkageError e) {

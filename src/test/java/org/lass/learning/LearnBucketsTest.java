@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -7,6 +7,8 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.lass.sampling.Patch;
+import org.lass.sampling.SamplerSettings;
 import org.sunflow.core.Options;
 
 /**
