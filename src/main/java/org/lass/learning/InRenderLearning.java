@@ -46,13 +46,6 @@ public final class InRenderLearning implements Learner {
         }
     }
 
-    /**
-     * A model of the first patches loses plainly when it needs this many times the rule's samples
-     * at the rule's error on the held-out ones so far: the final match decides anything closer.
-     */
-    static final double EARLY_LOSS = 1.25;
-    /** The early match's confidence: its point estimate (a bound over few patches is wide). */
-    static final double EARLY_CONFIDENCE = 0.5;
     private final Plan plan;
     private final InstanceSample sample;
     private final TrainingObserver nodes;
@@ -78,21 +71,9 @@ public final class InRenderLearning implements Learner {
     private int matchedBuckets;
     private volatile boolean uninformative;
     /** The model of the first patches, when it could not win ({@link #cannotWin}); else null. */
-    private volatile Early early;
-
-    /** A model of the first patches that lost plainly: its training, the back end it was matched with, the match. */
-    private record Early(Trainer.FixedTraining training, RefineClassifier backend, QualityMatch.Match match) {
-    }
-
-    /**
-     * What the match's bound cost the model of the first patches: the samples of its cutoff at
-     * {@link RenderDefaults#MATCH_CONFIDENCE} beyond those of its point estimate's, as a share of
-     * the rule's on the held-out patches so far, and their number; null before the early check.
-     */
-    private volatile AimCost aimCost;
-
-    private record AimCost(double share, int heldOut) {
-    }
+    private volatile EarlyCheck.Early early;
+    /** What the match's bound cost the model of the first patches; null before the early check. */
+    private volatile PatchAim aimCost;
 
     /**
      * @param plan the model's metadata (feature set, label, threshold, level scale, target, depths,
@@ -171,7 +152,7 @@ public final class InRenderLearning implements Learner {
     /**
      * After a share of the patches: a model of those, matched on the held-out ones so far at the
      * point estimate (not the bound: few patches make a bound wide), that reaches the rule's error
-     * at no cutoff, or only with {@link #EARLY_LOSS} times its samples, cannot win, and {@link
+     * at no cutoff, or only with {@link EarlyCheck#EARLY_LOSS} times its samples, cannot win, and {@link
      * #learn} then hands the buckets to the rule without training again. Only for a render that
      * trains and matches the rule.
      */
@@ -181,60 +162,28 @@ public final class InRenderLearning implements Learner {
             return false;
         }
         setSlack(settings);
-        ModelInfo info = plan.info();
         phases.accept("checking a model of the full-depth patches so far against Sunflow's rule");
-        Trainer.FixedTraining trained = Trainer.trainFixed(sample, plan.classifier(), plan.balance(), info);
-        if (trained.constant()) {
-            return false;
+        EarlyCheck.Result r = EarlyCheck.run(sample, plan.classifier(), plan.balance(), plan.info(), plan.rule(), match,
+            spread, slack, settings);
+        if (r.matched()) {
+            matchNanos = r.matchNanos();
         }
-        long matchStart = System.nanoTime();
-        ModelFile file = trained.model();
-        // Weka's own tree, not compiled: the match queries each held-out node once, a few thousand of them.
-        RefineClassifier queried = file.backend(false);
-        QualityMatch.Match[] both = match.matches(Policies.factory("contrast", plan.rule()), new LearnedModel(
-            file.schema(), queried, file.labels().levelScale(), spread, info.labels().threshold()), slack,
-            new double[] {EARLY_CONFIDENCE, RenderDefaults.MATCH_CONFIDENCE}, settings);
-        QualityMatch.Match m = both[0];
-        matchNanos = System.nanoTime() - matchStart;
-        boolean lost = m.reference().squaredError() > 0
-            && (!m.reached() || m.cost().samples() >= EARLY_LOSS * m.reference().samples());
-        if (lost) {
-            early = new Early(trained, queried, m);
-        } else if (m.reference().squaredError() > 0 && m.reached()) {
-            aimCost = new AimCost(Math.max(0, both[1].cost().samples() - m.cost().samples())
-                / (double) Math.max(1, m.reference().samples()), match.buckets());
+        early = r.early();
+        if (!r.lost() && r.aim() != null) {
+            aimCost = r.aim();
         }
-        return lost;
+        return r.lost();
     }
 
     /**
      * The patches in all at which the match's bound and the patches cost least together, from what
-     * the bound cost at the early check ({@link #aimPatches(double, int, double, double)}); 0 before
-     * that check, or when it had no figure (the rule made no error on the held-out patches).
+     * the bound cost at the early check ({@link PatchAim}); 0 before that check, or when it had no
+     * figure (the rule made no error on the held-out patches).
      */
     @Override
     public int aimPatches(SamplerSettings settings, LearnBudget.Estimate budget) {
-        AimCost a = aimCost;
-        return a == null ? 0 : aimPatches(a.share(), a.heldOut(), budget.costPerPatch(), budget.imageRuleSamples());
-    }
-
-    /**
-     * The patches in all that make the learning's two costs least: the match's bound, {@code share}
-     * of the rule's samples at {@code heldOut} held-out patches, narrows as one over the root of
-     * their number (a bootstrap's spread), so n held out cost share * sqrt(heldOut / n) of the
-     * render; each held-out patch and its training twin cost 2 * costPerPatch samples beyond the
-     * rule, of the rule's imageRuleSamples. The sum is least at n = (A / 2c)^(2/3), with A = share *
-     * sqrt(heldOut) and c = 2 * costPerPatch / imageRuleSamples; 2n patches in all, or 0 without
-     * the figures.
-     */
-    static int aimPatches(double share, int heldOut, double costPerPatch, double imageRuleSamples) {
-        if (!(share > 0) || heldOut < 1 || !(costPerPatch > 0) || !(imageRuleSamples > 0)) {
-            return 0;
-        }
-        double a = share * Math.sqrt(heldOut);
-        double c = 2 * costPerPatch / imageRuleSamples;
-        double n = Math.pow(a / (2 * c), 2.0 / 3);
-        return (int) Math.min(1 << 20, 2 * Math.ceil(n));
+        PatchAim a = aimCost;
+        return a == null ? 0 : a.patches(budget);
     }
 
     private PolicyFactory choose(SamplerSettings settings) throws Exception {
@@ -358,85 +307,18 @@ public final class InRenderLearning implements Learner {
         }
     }
 
-    /** The training, or null before it ended. */
-    public Trainer.FixedTraining training() {
-        return training;
-    }
-
-    /** The learned model with the cutoff (and spread) it renders with, or null before training ended. */
-    public ModelFile model() {
-        return model;
-    }
-
-    public RefineClassifier backend() {
-        return backend;
-    }
-
-    /** The quality match, or null (a fixed cutoff, a constant model, or before training ended). */
-    public QualityMatch.Match quality() {
-        return quality;
+    /** What the learning has produced so far, as one snapshot. */
+    public LearningOutcome outcome() {
+        return new LearningOutcome(training, model, backend, quality, target, ruleFallback, cutoff, slack,
+            matchedBuckets, uninformative, early != null,
+            early != null ? EarlyCheck.EARLY_CONFIDENCE : RenderDefaults.MATCH_CONFIDENCE, heldOut, compileNanos,
+            matchNanos);
     }
 
     /** The wave control of a render to a quality, or null. */
     @Override
     public WaveControl waves() {
         return aim;
-    }
-
-    /** What a quality target chose, or null (no target, or before training ended). */
-    public QualityTarget.Choice target() {
-        return target;
-    }
-
-    /** Whether the adaptive buckets render with the contrast rule: the model was not cheaper at its quality. */
-    public boolean ruleFallback() {
-        return ruleFallback;
-    }
-
-    /** The cutoff of the adaptive buckets: fixed, matched, or the default before training. */
-    public double cutoff() {
-        return cutoff;
-    }
-
-    /** The error the buckets may have over the rule's on the match patches. */
-    public double slack() {
-        return slack;
-    }
-
-    /** The patch grids the quality match kept (each about 200 kB at aa 0 2). */
-    public int matchBuckets() {
-        return matchedBuckets;
-    }
-
-    /**
-     * Whether the match buckets could not set the cutoff: the rule made no error on them, so the
-     * model keeps the default cutoff.
-     */
-    public boolean uninformative() {
-        return uninformative;
-    }
-
-    /** Whether a model of the first patches lost plainly and stopped the learning there ({@link #cannotWin}). */
-    public boolean lostEarly() {
-        return early != null;
-    }
-
-    /** The confidence of the match reported: the point estimate's for a model of the first patches. */
-    public double matchConfidence() {
-        return early != null ? EARLY_CONFIDENCE : RenderDefaults.MATCH_CONFIDENCE;
-    }
-
-    /** Whether the quality match ran on buckets the model was not trained on. */
-    public boolean heldOut() {
-        return heldOut;
-    }
-
-    public long compileNanos() {
-        return compileNanos;
-    }
-
-    public long matchNanos() {
-        return matchNanos;
     }
 
     /** What the waves of a render to a quality chose, in order, or null. */

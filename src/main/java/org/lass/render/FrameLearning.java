@@ -4,6 +4,7 @@ import org.lass.features.LabelRule;
 import org.lass.learning.InRenderLearning;
 import org.lass.learning.LearnBudget;
 import org.lass.learning.LearnPatches;
+import org.lass.learning.LearningOutcome;
 import org.lass.learning.LearnPlan;
 import org.lass.learning.Learner;
 import org.lass.learning.QualityMatch;
@@ -119,12 +120,13 @@ final class FrameLearning {
                 @Override
                 public PolicyFactory learn(SamplerSettings grid) throws Exception {
                     PolicyFactory adaptive = learning.learn(grid);
-                    learned = learning.training();
-                    model = learning.model();
-                    backend = learning.backend();
-                    cutoff = learning.cutoff();
-                    quality = learning.quality();
-                    ruleFallback = learning.ruleFallback();
+                    LearningOutcome outcome = learning.outcome();
+                    learned = outcome.training();
+                    model = outcome.model();
+                    backend = outcome.backend();
+                    cutoff = outcome.cutoff();
+                    quality = outcome.quality();
+                    ruleFallback = outcome.ruleFallback();
                     onLearned.run();
                     return adaptive;
                 }

@@ -6,6 +6,7 @@ import org.lass.learning.InRenderLearning;
 import org.lass.learning.LearnBudget;
 import org.lass.learning.LearnPatches;
 import org.lass.learning.LearnPlan;
+import org.lass.learning.LearningOutcome;
 import org.lass.learning.QualityMatch;
 import org.lass.learning.QualityTarget;
 import org.lass.model.RefineClassifier;
@@ -77,7 +78,7 @@ final class FrameResult {
 
     /** The split of a {@code --learn} render: full-depth patches, training, the buckets. */
     private static RenderResult.Learning learning(RenderSession session, FrameLearning frame, SamplerSettings s) {
-        InRenderLearning learning = frame.inRender();
+        LearningOutcome learning = frame.inRender().outcome();
         Trainer.FixedTraining learned = frame.learned();
         QualityMatch.Match quality = frame.quality();
         PhaseStats full = session.fullDepthPhase();
@@ -118,7 +119,7 @@ final class FrameResult {
         RenderResult.Outcome outcome = budget != null && budget.fallsBack() ? RenderResult.Outcome.RULE_BY_PROBE
             : frame.ruleFallback() ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
         return new RenderResult.Learning(outcome, s.contrast, probe, patches, training, match, uninformative,
-            learning.matchBuckets(), cost, buckets, quality(session, learning));
+            learning.matchBuckets(), cost, buckets, quality(session, frame.inRender()));
     }
 
     /**
@@ -126,7 +127,7 @@ final class FrameResult {
      * of {@code lass spark --quality}, the probes its tasks sent back); null otherwise.
      */
     static RenderResult.Quality quality(RenderSession session, InRenderLearning learning) {
-        QualityTarget.Choice c = learning.target();
+        QualityTarget.Choice c = learning.outcome().target();
         QualityProbes probes = session.probes();
         QualityProbes.Totals t = probes == null ? null : probes.totals();
         if (c == null || t == null || t.buckets() == 0) {

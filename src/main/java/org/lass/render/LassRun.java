@@ -362,7 +362,7 @@ final class LassRun {
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */
     ModelFile learnedModel() {
-        return learning == null ? null : learning.inRender().model();
+        return learning == null ? null : learning.inRender().outcome().model();
     }
 
     /** Whether a learning render's buckets render with Sunflow's rule: the probe or the match fell back. */
@@ -383,7 +383,7 @@ final class LassRun {
 
     /** What a render to a quality chose after its learning, or null. */
     QualityTarget.Choice qualityTarget() {
-        return learning == null ? null : learning.inRender().target();
+        return learning == null ? null : learning.inRender().outcome().target();
     }
 
     /** The patches a learning render asks for. */
