@@ -11,8 +11,8 @@ import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.sunflow.system.UI.Module;
 import org.sunflow.system.UI;
+import org.sunflow.system.UI.Module;
 
 /**
  * The phases of a {@link LearnPlan}: the probe's patches at full depth on the render threads

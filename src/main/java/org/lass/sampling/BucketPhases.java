@@ -7,8 +7,8 @@ import java.util.concurrent.atomic.AtomicInteger;
 import org.lass.grid.SampleGrid;
 import org.sunflow.core.Display;
 import org.sunflow.core.Scene;
-import org.sunflow.system.UI.Module;
 import org.sunflow.system.UI;
+import org.sunflow.system.UI.Module;
 
 /**
  * One render's buckets on the render threads, phase by phase: a phase is a set of buckets (indices

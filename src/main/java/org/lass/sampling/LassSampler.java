@@ -14,8 +14,8 @@ import org.sunflow.core.ImageSampler;
 import org.sunflow.core.Options;
 import org.sunflow.core.Scene;
 import org.sunflow.core.bucket.BucketOrderFactory;
-import org.sunflow.system.UI.Module;
 import org.sunflow.system.UI;
+import org.sunflow.system.UI.Module;
 
 /**
  * lass's image sampler, registered in Sunflow's plugin table as {@value #NAME}: buckets in
