@@ -4,10 +4,11 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 
+import org.lass.learning.LearnPatches;
+import org.lass.learning.QualityTarget;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.Policies;
 import org.lass.sampling.QualityProbes;
-import org.lass.sampling.QualityTarget;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.WavePolicy;
 import org.lass.scene.LoadedScene;
@@ -60,7 +61,7 @@ final class BucketTask {
             training = new TrainingSettings(training.classifier(), training.folds(), training.seed(), training.balance(),
                 training.maxInstances(), training.selectJ48(), null, training.features());
             boolean model = stage == BucketRender.Stage.LEARNED ? modelFile != null
-                : wave.kind() == QualityTarget.Kind.LEARNED;
+                : wave.kind() == WavePolicy.Kind.LEARNED;
             if (model && modelFile == null) {
                 throw new IllegalArgumentException("a wave of the model needs the driver's model file");
             }
@@ -94,11 +95,11 @@ final class BucketTask {
             RenderSession session = lass.session();
             session.onlyBuckets(bucketsX, bucketsY, mask);
             if (stage != BucketRender.Stage.RENDER && tracedPatches > 0) {
-                session.reusePatches(requestedPatches, tracedPatches);
+                session.reusePatches(s -> LearnPatches.traced(s, requestedPatches, tracedPatches));
             }
             if (stage == BucketRender.Stage.WAVE) {
-                if (wave.kind() != QualityTarget.Kind.LEARNED) {
-                    session.renderWith(wave.kind() == QualityTarget.Kind.RULE ? WavePolicy.rule(wave.setting())
+                if (wave.kind() != WavePolicy.Kind.LEARNED) {
+                    session.renderWith(wave.kind() == WavePolicy.Kind.RULE ? WavePolicy.rule(wave.setting())
                         : WavePolicy.full());
                 }
                 session.probing(QualityProbes.forImage(lass.grid()));

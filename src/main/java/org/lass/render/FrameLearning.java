@@ -1,22 +1,23 @@
 package org.lass.render;
 
 import org.lass.features.LabelRule;
+import org.lass.learning.InRenderLearning;
+import org.lass.learning.LearnBudget;
+import org.lass.learning.LearnPatches;
+import org.lass.learning.LearningOutcome;
+import org.lass.learning.LearnPlan;
+import org.lass.learning.Learner;
+import org.lass.learning.QualityMatch;
+import org.lass.learning.WaveControl;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.FullPolicy;
-import org.lass.sampling.LearnBudget;
-import org.lass.sampling.LearnPatches;
-import org.lass.sampling.LearnPlan;
-import org.lass.sampling.Learner;
 import org.lass.sampling.PolicyFactory;
-import org.lass.sampling.QualityMatch;
 import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.sampling.WaveControl;
 import org.lass.scene.SceneSettings;
-import org.lass.training.InRenderLearning;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
 
@@ -119,12 +120,13 @@ final class FrameLearning {
                 @Override
                 public PolicyFactory learn(SamplerSettings grid) throws Exception {
                     PolicyFactory adaptive = learning.learn(grid);
-                    learned = learning.training();
-                    model = learning.model();
-                    backend = learning.backend();
-                    cutoff = learning.cutoff();
-                    quality = learning.quality();
-                    ruleFallback = learning.ruleFallback();
+                    LearningOutcome outcome = learning.outcome();
+                    learned = outcome.training();
+                    model = outcome.model();
+                    backend = outcome.backend();
+                    cutoff = outcome.cutoff();
+                    quality = outcome.quality();
+                    ruleFallback = outcome.ruleFallback();
                     onLearned.run();
                     return adaptive;
                 }

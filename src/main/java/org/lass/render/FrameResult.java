@@ -2,20 +2,22 @@ package org.lass.render;
 
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
+import org.lass.learning.InRenderLearning;
+import org.lass.learning.LearnBudget;
+import org.lass.learning.LearnPatches;
+import org.lass.learning.LearnPlan;
+import org.lass.learning.LearningOutcome;
+import org.lass.learning.QualityMatch;
+import org.lass.learning.QualityTarget;
 import org.lass.model.RefineClassifier;
-import org.lass.sampling.LearnBudget;
-import org.lass.sampling.LearnPatches;
 import org.lass.sampling.PhaseStats;
-import org.lass.sampling.QualityMatch;
 import org.lass.sampling.QualityProbes;
-import org.lass.sampling.QualityTarget;
 import org.lass.sampling.RenderCounters;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderStats;
 import org.lass.scene.SceneSettings;
-import org.lass.training.InRenderLearning;
 import org.lass.training.LoadedData;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
@@ -76,12 +78,12 @@ final class FrameResult {
 
     /** The split of a {@code --learn} render: full-depth patches, training, the buckets. */
     private static RenderResult.Learning learning(RenderSession session, FrameLearning frame, SamplerSettings s) {
-        InRenderLearning learning = frame.inRender();
+        LearningOutcome learning = frame.inRender().outcome();
         Trainer.FixedTraining learned = frame.learned();
         QualityMatch.Match quality = frame.quality();
         PhaseStats full = session.fullDepthPhase();
         PhaseStats adaptive = session.adaptivePhase();
-        LearnBudget.Estimate budget = session.budget();
+        LearnBudget.Estimate budget = LearnPlan.budgetOf(session);
         double pixels = (double) s.imageWidth * s.imageHeight;
         RenderResult.Budget probe = budget == null ? null : new RenderResult.Budget(budget.probed(),
             budget.ruleSamples() / (double) Math.max(1, budget.fullSamples()),
@@ -117,7 +119,7 @@ final class FrameResult {
         RenderResult.Outcome outcome = budget != null && budget.fallsBack() ? RenderResult.Outcome.RULE_BY_PROBE
             : frame.ruleFallback() ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
         return new RenderResult.Learning(outcome, s.contrast, probe, patches, training, match, uninformative,
-            learning.matchBuckets(), cost, buckets, quality(session, learning));
+            learning.matchBuckets(), cost, buckets, quality(session, frame.inRender()));
     }
 
     /**
@@ -125,7 +127,7 @@ final class FrameResult {
      * of {@code lass spark --quality}, the probes its tasks sent back); null otherwise.
      */
     static RenderResult.Quality quality(RenderSession session, InRenderLearning learning) {
-        QualityTarget.Choice c = learning.target();
+        QualityTarget.Choice c = learning.outcome().target();
         QualityProbes probes = session.probes();
         QualityProbes.Totals t = probes == null ? null : probes.totals();
         if (c == null || t == null || t.buckets() == 0) {

@@ -7,10 +7,13 @@ import org.lass.features.FeatureSchema;
 import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
+import org.lass.image.ImageBuffer;
+import org.lass.learning.LearnPlan;
+import org.lass.learning.QualityTarget;
+import org.lass.learning.WaveControl;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.metrics.Heatmap;
-import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.ModelTarget;
@@ -19,8 +22,6 @@ import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
-import org.lass.sampling.QualityTarget;
-import org.lass.sampling.WaveControl;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.scene.CapturingDisplay;
@@ -361,13 +362,13 @@ final class LassRun {
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */
     ModelFile learnedModel() {
-        return learning == null ? null : learning.inRender().model();
+        return learning == null ? null : learning.inRender().outcome().model();
     }
 
     /** Whether a learning render's buckets render with Sunflow's rule: the probe or the match fell back. */
     boolean rendersWithRule() {
         return (learning != null && learning.ruleFallback())
-            || (session.budget() != null && session.budget().fallsBack());
+            || (LearnPlan.budgetOf(session) != null && LearnPlan.budgetOf(session).fallsBack());
     }
 
     /** The sample grid the sampler lays out (after {@link #prepare}). */
@@ -382,7 +383,7 @@ final class LassRun {
 
     /** What a render to a quality chose after its learning, or null. */
     QualityTarget.Choice qualityTarget() {
-        return learning == null ? null : learning.inRender().target();
+        return learning == null ? null : learning.inRender().outcome().target();
     }
 
     /** The patches a learning render asks for. */

@@ -23,6 +23,7 @@ import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
+import org.lass.learning.TrainingObserver;
 import org.lass.model.RefineClassifier;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;

@@ -1,10 +1,15 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeMap;
 import java.util.function.DoubleFunction;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.BucketObserver;
+import org.lass.sampling.GridReplay;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * Sets a learned policy's quality from the buckets a render traced at full depth: it keeps (a
@@ -109,12 +114,13 @@ public final class QualityMatch implements BucketObserver {
         List<Recorded> buckets = recordedBuckets();
         double[] errors = new double[buckets.size()];
         long[] samples = new long[buckets.size()];
-        ThreadLocal<BucketRefiner> refiners = ThreadLocal.withInitial(() ->
-            new BucketRefiner(settings, null, policies.create(settings), new int[0], null));
+        ThreadLocal<GridReplay> replays = ThreadLocal.withInitial(() ->
+            new GridReplay(settings, policies.create(settings)));
         ReplayThreads.run(threads, buckets.size(), b -> {
-            BucketRefiner refiner = refiners.get();
-            errors[b] = refiner.replayError(buckets.get(b).grid(), buckets.get(b).geometry(), buckets.get(b).fullPixels());
-            samples[b] = refiner.replaySamples();
+            GridReplay.Replayed r = replays.get().replay(buckets.get(b).grid(), buckets.get(b).geometry(),
+                buckets.get(b).fullPixels());
+            errors[b] = r.squaredError();
+            samples[b] = r.samples();
         });
         double error = 0;
         long taken = 0;

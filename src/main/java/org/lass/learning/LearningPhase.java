@@ -1,8 +1,16 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.BucketPhases;
+import org.lass.sampling.Patch;
+import org.lass.sampling.PatchSamples;
+import org.lass.sampling.Policies;
+import org.lass.sampling.PolicyFactory;
+import org.lass.sampling.RenderSession;
+import org.lass.sampling.SamplerSettings;
 import org.sunflow.system.UI;
 import org.sunflow.system.UI.Module;
 
@@ -30,7 +38,7 @@ final class LearningPhase {
         SamplerSettings s = phases.settings();
         RenderSession session = phases.session();
         // The planned patches in spread order, then those the match's aim may grow them to.
-        List<LearnPatches.Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
+        List<Patch> patches = LearnPatches.spreadOrder(LearnPatches.choose(s, plan.patches()));
         int planned = patches.size();
         if (plan.aimedCap() > plan.patches()) {
             patches = LearnPatches.grownOrder(s, patches, plan.aimedCap());
@@ -58,7 +66,7 @@ final class LearningPhase {
             if (!plan.budgeted()) {
                 budget = budget.given(planned);
             }
-            session.budget(budget);
+            plan.budget(budget);
             if (full.failure() == null && !budget.fallsBack() && budget.patches() > probe) {
                 // A share of the rest first: a model of those that plainly cannot win stops the learning there.
                 int check = plan.trains() ? Math.max(probe, (int) Math.round(budget.patches() * EARLY_SHARE)) : probe;
@@ -73,7 +81,7 @@ final class LearningPhase {
                             plan.learner().aimPatches(s, budget));
                         if (aimed > budget.patches()) {
                             budget = budget.grownTo(aimed);
-                            session.budget(budget);
+                            plan.budget(budget);
                         }
                         checkNanos = System.nanoTime() - c0;
                     } catch (Exception | LinkageError e) {
@@ -116,7 +124,7 @@ final class LearningPhase {
         return adaptive.failure();
     }
 
-    private static List<BucketGeometry> geometries(List<LearnPatches.Patch> patches, int n) {
+    private static List<BucketGeometry> geometries(List<Patch> patches, int n) {
         List<BucketGeometry> geometries = new ArrayList<>();
         for (int p = 0; p < n; p++) {
             geometries.add(patches.get(p).geometry());

@@ -1,8 +1,11 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.lass.grid.SampleGrid;
+import org.lass.sampling.BucketGeometry;
+import org.lass.sampling.Patch;
+import org.lass.sampling.SamplerSettings;
 
 /**
  * Where a render that learns ({@link LearnPlan}) traces full depth: small square patches of
@@ -26,26 +29,6 @@ public final class LearnPatches {
     public static final int MIN_PATCHES = 32;
     /** Most patches by default: 48 to train on (about 20,000 nodes at aa 0 2) and 48 to match on. */
     public static final int MAX_PATCHES = 96;
-
-    /**
-     * One patch: its geometry (pixels, grid, window) and where its grid sits in its bucket's.
-     *
-     * @param originX the patch grid's point (0, 0) in absolute subpixel coordinates
-     * @param offsetX the patch grid's point (0, 0) in its bucket's grid
-     */
-    public record Patch(int bucketX, int bucketY, BucketGeometry geometry, int originX, int originY, int offsetX,
-                        int offsetY) {
-        public long pixels() {
-            return (long) geometry.width() * geometry.height();
-        }
-
-        /** Pixels from pixel (x, y) to the patch, along the farther axis: 0 inside it. */
-        public int distance(int x, int y) {
-            int dx = Math.max(Math.max(geometry.x0() - x, x - (geometry.x0() + geometry.width() - 1)), 0);
-            int dy = Math.max(Math.max(geometry.y0() - y, y - (geometry.y0() + geometry.height() - 1)), 0);
-            return Math.max(dx, dy);
-        }
-    }
 
     private LearnPatches() {
     }
@@ -87,6 +70,16 @@ public final class LearnPatches {
             }
         }
         return all;
+    }
+
+    /**
+     * The first {@code traced} of a learning's {@code requested} patches in spread order: those a
+     * render that learned traced, which a render of its buckets without the learning traces again
+     * ({@code RenderSession.reusePatches}).
+     */
+    public static List<Patch> traced(SamplerSettings s, int requested, int traced) {
+        List<Patch> all = spreadOrder(choose(s, requested));
+        return all.subList(0, Math.min(traced, all.size()));
     }
 
     /** The default number of patches for an image: {@link #DEFAULT_SHARE} of its pixels, within the bounds (about). */

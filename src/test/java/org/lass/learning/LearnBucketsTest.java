@@ -1,4 +1,4 @@
-package org.lass.sampling;
+package org.lass.learning;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -7,6 +7,8 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.lass.sampling.Patch;
+import org.lass.sampling.SamplerSettings;
 import org.sunflow.core.Options;
 
 /**
@@ -55,12 +57,12 @@ class LearnBucketsTest {
         options.addInteger("aa.max", 2);
         options.addString("filter", "gaussian");
         SamplerSettings s = new SamplerSettings(options, 16384, 16384);
-        List<LearnPatches.Patch> patches = LearnPatches.choose(s, LearnPatches.MAX_PATCHES);
+        List<Patch> patches = LearnPatches.choose(s, LearnPatches.MAX_PATCHES);
         assertTrue(Math.abs(patches.size() - LearnPatches.MAX_PATCHES) <= 0.15 * LearnPatches.MAX_PATCHES,
             patches.size() + " patches");
         // Spread: they reach every quarter of the image.
         boolean[] quarters = new boolean[4];
-        for (LearnPatches.Patch p : patches) {
+        for (Patch p : patches) {
             quarters[(p.geometry().x0() < 8192 ? 0 : 1) + (p.geometry().y0() < 8192 ? 0 : 2)] = true;
         }
         for (boolean q : quarters) {
