@@ -13,6 +13,8 @@ final class PixelProbe {
     private final QualityProbes probes;
     private final GridTracer tracer;
     private final SampleGrid probeScratch = new SampleGrid(1, 1, 0, 0);
+    /** Coverage from which a pixel counts as fully covered (its written colour is its colour). */
+    static final double FULL_COVER = 0.999;
     private final int[] windowPoint;
     private final float[] windowWeight;
     private SampleGrid grid;
@@ -45,6 +47,7 @@ final class PixelProbe {
         int[] points = new int[side * side];
         float[] first = new float[4];
         double[] slope = new double[3];
+        double[] leftOut = new double[3];
         double[] lastError = new double[3];
         int[] picked = new int[Math.max(2, probes.pointsPerPixel())];
         float[][] errs = new float[Math.max(2, probes.pointsPerPixel())][4];
@@ -152,13 +155,26 @@ final class PixelProbe {
                     lastError[0] = share * lr / m;
                     lastError[1] = share * lg / m;
                     lastError[2] = share * lb / m;
+                    // Where the pixel is fully covered, each term's display slope is the secant at the
+                    // pixel's error as the other draws estimate it: a slope from the same draws falls
+                    // when they find a bright point (the encoding is concave) and read the error low
+                    // (0.17-0.32 dB with every pixel drawn, docs/lab-notebook.md). Against empty space
+                    // the written error is far from linear in the points', and the same draws' secant,
+                    // clipped at white, is the one that stays bounded.
+                    boolean leaveOut = cover >= FULL_COVER;
                     double self = 0;
                     double cross = 0;
                     for (int k = 0; k < m; k++) {
-                        self += weightOf(weights, picked[k], filled) * dot(errs[k], errs[k], slope);
+                        if (leaveOut) {
+                            leftOutSecants(v, share, lr, lg, lb, errs[k], null, m - 1, leftOut);
+                        }
+                        self += weightOf(weights, picked[k], filled) * dot(errs[k], errs[k], leaveOut ? leftOut : slope);
                         for (int j = k + 1; j < m; j++) {
                             if (picked[j] != picked[k]) {
-                                cross += dot(errs[k], errs[j], slope);
+                                if (leaveOut) {
+                                    leftOutSecants(v, share, lr, lg, lb, errs[k], errs[j], m - 2, leftOut);
+                                }
+                                cross += dot(errs[k], errs[j], leaveOut ? leftOut : slope);
                             }
                         }
                     }
@@ -337,6 +353,23 @@ final class PixelProbe {
             sum += f * (1 - f) / (255.0 * 255.0);
         }
         return sum;
+    }
+
+    /**
+     * {@link #secants} at the pixel's error as the draws but {@code a} and {@code b} (or null)
+     * estimate it: the sums {@code lr, lg, lb} less them, over the {@code rest} draws left (the
+     * slope at v when none is).
+     */
+    private static void leftOutSecants(double[] v, double share, double lr, double lg, double lb, float[] a, float[] b,
+                                       int rest, double[] out) {
+        if (rest <= 0) {
+            secants(v, 0, 0, 0, out);
+            return;
+        }
+        double r = lr - a[0] - (b == null ? 0 : b[0]);
+        double g = lg - a[1] - (b == null ? 0 : b[1]);
+        double bl = lb - a[2] - (b == null ? 0 : b[2]);
+        secants(v, share * r / rest, share * g / rest, share * bl / rest, out);
     }
 
     /**
