@@ -195,10 +195,7 @@ final class LassRun {
             }
         } else {
             Policies policy = v.builtIn == null ? Policies.CONTRAST : v.builtIn;
-            session = new RenderSession(policy.id(), policy.factory(rule));
-            if (policy == Policies.CONTRAST) {
-                session.withSunflowCoverage();
-            }
+            session = RenderSession.builtIn(policy, rule);
             if (policy == Policies.ORACLE && scene.usesOrderDependentCache()) {
                 inexactOracle = true;
                 err.println("warning: " + scene.file() + " uses an order-dependent shading cache (irradiance cache):"

@@ -8,7 +8,6 @@ import java.util.function.Function;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.sunflow.PluginRegistry;
-import org.sunflow.core.BucketOrder;
 import org.sunflow.core.Display;
 import org.sunflow.core.ImageSampler;
 import org.sunflow.core.Options;
@@ -53,10 +52,9 @@ public final class LassSampler implements ImageSampler {
         String sessionId = options.getString(RenderSession.OPTION, null);
         this.session = sessionId != null ? RenderSession.lookup(sessionId) : sessionFromOptions(options);
         this.settings = new SamplerSettings(options, width, height, session.sunflowCoverage());
-        BucketOrder order = BucketOrderFactory.create(settings.bucketOrder);
         int bucketsX = (width + settings.bucketSize - 1) / settings.bucketSize;
         int bucketsY = (height + settings.bucketSize - 1) / settings.bucketSize;
-        bucketCoords = session.selectBuckets(order.getBucketSequence(bucketsX, bucketsY), bucketsX, bucketsY);
+        bucketCoords = session.selectBuckets(bucketOrder(settings), bucketsX, bucketsY);
         UI.printInfo(Module.BCKT, "lass sampler settings:");
         UI.printInfo(Module.BCKT, "  * Resolution:         %dx%d", width, height);
         UI.printInfo(Module.BCKT, "  * Buckets:            %dx%d of %d, %s", bucketsX, bucketsY, settings.bucketSize,
@@ -78,8 +76,7 @@ public final class LassSampler implements ImageSampler {
         LabelKind label = LabelKind.parse(options.getString("lass.label", "mean"));
         double threshold = options.getFloat("lass.threshold", 0.1f);
         double levelScale = options.getFloat("lass.levelscale", (float) LabelRule.DEFAULT_LEVEL_SCALE);
-        RenderSession session = new RenderSession(policy.id(), policy.factory(new LabelRule(label, threshold, levelScale)));
-        return policy == Policies.CONTRAST ? session.withSunflowCoverage() : session;
+        return RenderSession.builtIn(policy, new LabelRule(label, threshold, levelScale));
     }
 
     @Override

@@ -253,31 +253,38 @@ final class PixelProbe {
                 weight[k] = meanRisk > 0 ? QualityProbes.FLOOR + (1 - QualityProbes.FLOOR) * risk[k] / meanRisk : 1;
             }
         }
-        // The scale c whose chances min(1, c w) add up to the rate's draws: a chance cannot pass 1,
-        // so the draws it loses there go to the others (all pixels at a rate of 1).
-        double wanted = probes.rate() * atRisk;
-        double lo = 0;
-        double hi = probes.rate() / QualityProbes.FLOOR;
+        double scale = scaleFor(weight, probes.rate(), atRisk);
         double[] chance = new double[bw * bh];
-        if (wanted >= atRisk) {
-            lo = hi = Double.POSITIVE_INFINITY;
-        } else {
-            while (chanceSum(weight, hi) < wanted) {
-                hi *= 2;
-            }
-            for (int k = 0; k < 50; k++) {
-                double mid = (lo + hi) / 2;
-                if (chanceSum(weight, mid) < wanted) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-        }
         for (int k = 0; k < chance.length; k++) {
-            chance[k] = weight[k] > 0 ? Math.min(1, hi * weight[k]) : 0;
+            chance[k] = weight[k] > 0 ? Math.min(1, scale * weight[k]) : 0;
         }
         return chance;
+    }
+
+    /**
+     * The scale c whose chances min(1, c w) add up to {@code rate} times the {@code atRisk}
+     * weighted pixels: a chance cannot pass 1, so the draws it loses there go to the others
+     * (infinite, every pixel drawn, at a rate of 1).
+     */
+    private static double scaleFor(double[] weight, double rate, int atRisk) {
+        double wanted = rate * atRisk;
+        if (wanted >= atRisk) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double lo = 0;
+        double hi = rate / QualityProbes.FLOOR;
+        while (chanceSum(weight, hi) < wanted) {
+            hi *= 2;
+        }
+        for (int k = 0; k < 50; k++) {
+            double mid = (lo + hi) / 2;
+            if (chanceSum(weight, mid) < wanted) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return hi;
     }
 
     /**

@@ -5,6 +5,7 @@ import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicLong;
+import org.lass.features.LabelRule;
 
 /**
  * What lass's sampler needs beyond Sunflow's options (the policy, observers) and what it hands
@@ -43,6 +44,15 @@ public final class RenderSession {
         this.id = "session-" + NEXT_ID.getAndIncrement();
         this.policyName = policyName;
         this.policyFactory = policyFactory;
+    }
+
+    /**
+     * A session of a built-in policy under its own name; the contrast policy's renders with
+     * Sunflow's coverage ({@link #withSunflowCoverage}), as its promise is Sunflow's bytes.
+     */
+    public static RenderSession builtIn(Policies policy, LabelRule rule) {
+        RenderSession session = new RenderSession(policy.id(), policy.factory(rule));
+        return policy == Policies.CONTRAST ? session.withSunflowCoverage() : session;
     }
 
     /**
