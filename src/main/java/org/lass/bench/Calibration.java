@@ -12,11 +12,11 @@ import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
-import org.lass.sampling.ContrastPolicy;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.OraclePolicy;
+import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneLoader;
@@ -55,7 +55,7 @@ public final class Calibration {
             ImageBuffer reference = Run.lass(scene, grid, new RenderSession("full", s -> new FullPolicy())
                 .addObserver(store)).image();
             points.add(point(name, "Sunflow contrast 0.1", Run.lass(scene, grid,
-                new RenderSession("contrast", s -> new ContrastPolicy()).replayFrom(store)), reference));
+                RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store)), reference));
             points.add(point(name, "lass learned, J48 T 0.02, cutoff 0.5", Run.lass(scene, grid,
                 new RenderSession("learned", LearnedPolicy.factory(model.schema(), model.backend(true), 0.5))
                     .replayFrom(store)), reference));

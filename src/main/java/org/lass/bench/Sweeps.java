@@ -14,9 +14,9 @@ import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.model.RefineClassifier;
-import org.lass.sampling.ContrastPolicy;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.OraclePolicy;
+import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.LoadedScene;
 import org.lass.training.Balance;
@@ -151,7 +151,7 @@ final class Sweeps {
 
     /** Contrast replays share the recorded pass: their images equal the stock renders (a check, noted). */
     void checkContrastReplay(Map<String, String> notes) throws IOException {
-        Run replayedContrast = Run.lass(scene, grid, new RenderSession("contrast", s -> new ContrastPolicy())
+        Run replayedContrast = Run.lass(scene, grid, RenderSession.builtIn(Policies.CONTRAST, null)
             .replayFrom(store));
         measure.heatmap("sunflow-contrast-0.1", replayedContrast);
         notes.put("lass contrast replay vs stock contrast 0.1 (PSNR, must be inf)",
