@@ -27,16 +27,20 @@ final class BenchReport {
         AtomicFile.writeString(config.out.resolve("README.md"), markdown(config, rows, notes), "bench report");
     }
 
+    private static String threads(Integer threads) {
+        return threads == null || threads == 0 ? "all" : threads.toString();
+    }
+
     static String markdown(BenchRunner.Config c, List<BenchRow> rows, Map<String, String> notes) {
         StringBuilder md = new StringBuilder();
         md.append("# Speed against error: ").append(c.scene.getFileName()).append("\n\n");
         md.append(String.format(Locale.ROOT, "Scene `%s` at %dx%d, `aa %d %d`, filter `%s`, %s threads. "
-                + "Reference: lass's full-depth render (equal to Sunflow's `aa %d %d`). Errors over display-referred RGB; "
-                + "visible = pixels whose summed absolute RGB error exceeds 0.1. Wall times are medians of %d alternated "
+                + "Reference: lass's full-depth render (equal to Sunflow's `aa %d %d`). Errors over display-referred RGB "
+                + "of the colours as written (divided by coverage, as Sunflow's writers store them); visible = pixels whose summed absolute RGB error exceeds 0.1. Wall times are medians of %d alternated "
                 + "renders in this one run; \"replayed\" rows have sample counts and errors from the recorded full-depth "
                 + "pass (exact) and no wall time.%n%n",
-            c.scene, c.width, c.height, c.aaMin, c.aaMax, c.filter, c.threads == 0 ? "all" : c.threads, c.aaMax, c.aaMax,
-            c.repeats));
+            c.scene, c.width(), c.height(), c.aaMin(), c.aaMax(), c.image.filter(), threads(c.image.threads()),
+            c.aaMax(), c.aaMax(), c.repeats));
         md.append("![speed against error](speed-vs-error.png)\n\n");
         for (Map.Entry<String, String> n : notes.entrySet()) {
             md.append("- ").append(n.getKey()).append(": ").append(n.getValue()).append('\n');

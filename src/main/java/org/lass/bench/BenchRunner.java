@@ -12,9 +12,14 @@ import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.model.ModelTarget;
+import org.lass.render.Checks;
+import org.lass.render.ImageSettings;
+import org.lass.render.TrainingSettings;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneLoader;
 import org.lass.training.Balance;
+import org.lass.training.RenderDefaults;
+import org.lass.training.TrainerOptions;
 import org.lass.training.TrainingResult;
 
 /**
@@ -34,12 +39,18 @@ public final class BenchRunner {
     public static final class Config {
         public Path scene;
         public Path out;
-        public int width = 800;
-        public int height = 450;
-        public int aaMin = 0;
-        public int aaMax = 2;
-        public String filter = "gaussian";
-        public int threads = 0;
+        /**
+         * The image every render shares: size, anti-aliasing depths (aa MAX MAX is the reference),
+         * filter and threads; each render sets its sampler, contrast and depths on top ({@link Run}).
+         */
+        public ImageSettings image = ImageSettings.SCENE.withResolution(800, 450).withAntiAliasing(0, 2)
+            .withFilter("gaussian").withThreads(0);
+        /**
+         * Folds, seed, instance limit and J48 selection of every model's training; each model brings
+         * its own classifier and balance ({@link ModelSpec}), so those two are not read here.
+         */
+        public TrainingSettings training = new TrainingSettings(null, 3, RenderDefaults.SEED, RenderDefaults.BALANCE,
+            100_000, true, null, null);
         public int repeats = 3;
         public float[] contrasts = {0.4f, 0.2f, 0.1f, 0.05f, 0.025f, 0.0125f};
         /** Cutoffs on P(refine) swept for class models. */
@@ -52,20 +63,45 @@ public final class BenchRunner {
         public double classThreshold = 0.05;
         /** The models to train and sweep (see {@link #fullMatrix} and {@link #quickMatrix}). */
         public List<ModelSpec> models = fullMatrix(LabelRule.DEFAULT_LEVEL_SCALE, 0.05);
-        public int trainMaxInstances = 100_000;
-        public int trainFolds = 3;
-        public long seed = 1;
+
+        int width() {
+            return image.width();
+        }
+
+        int height() {
+            return image.height();
+        }
+
+        int aaMin() {
+            return image.aaMin();
+        }
+
+        int aaMax() {
+            return image.aaMax();
+        }
+
+        /** The trainer's settings of {@code spec}: its classifier and balance, the bench's folds, seed and limit. */
+        TrainerOptions trainerOptions(ModelSpec spec) {
+            return Checks.trainerOptions(spec.classifier(), training.folds(), training.seed(),
+                training.maxInstances(), spec.balance(), training.selectJ48(), RenderDefaults.CUTOFF,
+                spec.variant().target());
+        }
 
         void validate() {
             if (scene == null || out == null) {
                 throw new IllegalArgumentException("bench needs a scene and an output folder");
             }
-            if (width < 1 || height < 1) {
-                throw new IllegalArgumentException("resolution must be positive, got " + width + "x" + height);
+            if (image.width() == null || image.aaMin() == null || image.filter() == null
+                || training.maxInstances() == null) {
+                throw new IllegalArgumentException("bench needs a resolution, -aa MIN MAX, a filter and an instance"
+                    + " limit");
             }
-            if (aaMax < 1 || aaMin > aaMax) {
+            if (width() < 1 || height() < 1) {
+                throw new IllegalArgumentException("resolution must be positive, got " + width() + "x" + height());
+            }
+            if (aaMax() < 1 || aaMin() > aaMax()) {
                 throw new IllegalArgumentException("bench needs -aa MIN MAX with MAX >= 1 and MIN <= MAX, got "
-                    + aaMin + " " + aaMax);
+                    + aaMin() + " " + aaMax());
             }
             if (repeats < 1) {
                 throw new IllegalArgumentException("repeats must be at least 1");
@@ -131,23 +167,22 @@ public final class BenchRunner {
         Files.createDirectories(config.out);
         Path work = config.out.resolve("work");
         Files.createDirectories(work);
+        // Loaded once for its hash and shading cache; every render loads it again as its job says.
         LoadedScene scene = SceneLoader.load(config.scene);
-        Run.Grid grid = new Run.Grid(config.width, config.height, config.aaMin, config.aaMax, config.filter,
-            config.threads);
-        if ("box".equals(config.filter)) {
+        if ("box".equals(config.image.filter())) {
             log.println("warning: with the box filter Sunflow uses one grid sample per pixel, so every policy gives the"
                 + " same image (see docs/architecture.md)");
         }
         Map<String, String> notes = new LinkedHashMap<>();
-        FullDepthPass pass = FullDepthPass.render(config, scene, grid, work, log, notes);
+        FullDepthPass pass = FullDepthPass.render(config, scene, work, log, notes);
         Measure measure = new Measure(config, pass, log);
-        Sweeps sweeps = new Sweeps(config, scene, grid, pass.store(), measure, log);
+        Sweeps sweeps = new Sweeps(config, pass.store(), measure, log);
         rows = sweeps.rows();
         BenchRow contrast = sweeps.stock();
         Map<String, TrainingResult> trained = sweeps.train(work);
         sweeps.learned(trained, contrast);
         sweeps.oracle();
-        new HeadToHead(config, scene, grid, measure, log).compare(rows, trained, contrast, notes);
+        new HeadToHead(config, measure, log).compare(rows, trained, contrast, notes);
         sweeps.checkContrastReplay(notes);
         BenchReport.write(config, rows, notes);
         return rows;

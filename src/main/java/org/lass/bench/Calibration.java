@@ -8,18 +8,18 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
+import org.lass.render.ImageSettings;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.OraclePolicy;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
-import org.lass.scene.LoadedScene;
-import org.lass.scene.SceneLoader;
 
 /**
  * The paper's other promise, calibration: does one fixed setting give the same quality on every
@@ -47,20 +47,22 @@ public final class Calibration {
             }
             String name = spec.scene().getFileName().toString();
             log.println("[calibration] " + name + " at " + spec.width() + "x" + spec.height());
-            LoadedScene scene = SceneLoader.load(spec.scene());
             ModelFile model = ModelFile.load(spec.model());
-            Run.Grid grid = new Run.Grid(spec.width(), spec.height(), 0, 2, "gaussian", 0);
+            ImageSettings image = ImageSettings.SCENE.withResolution(spec.width(), spec.height()).withAntiAliasing(0, 2)
+                .withFilter("gaussian").withThreads(0);
             model.checkFits(0, 2, null, null, null);
             FullDepthStore store = new FullDepthStore();
-            ImageBuffer reference = Run.lass(scene, grid, new RenderSession("full", s -> new FullPolicy())
-                .addObserver(store)).image();
-            points.add(point(name, "Sunflow contrast 0.1", Run.lass(scene, grid,
-                RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store)), reference));
-            points.add(point(name, "lass learned, J48 T 0.02, cutoff 0.5", Run.lass(scene, grid,
+            Path file = spec.scene();
+            ImageBuffer reference = Run.lass(file, image, new RenderSession("full", s -> new FullPolicy())
+                .addObserver(store), log).image();
+            points.add(point(name, "Sunflow contrast 0.1", Run.lass(file, image,
+                RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store), log), reference));
+            points.add(point(name, "lass learned, J48 T 0.02, cutoff 0.5", Run.lass(file, image,
                 new RenderSession("learned", LearnedPolicy.factory(model.schema(), model.backend(true), 0.5))
-                    .replayFrom(store)), reference));
-            points.add(point(name, "oracle, T 0.02", Run.lass(scene, grid,
-                new RenderSession("oracle", s -> new OraclePolicy(new org.lass.features.LabelRule(LabelKind.MEAN, 0.02, org.lass.features.LabelRule.PAPER_LEVEL_SCALE))).replayFrom(store)), reference));
+                    .replayFrom(store), log), reference));
+            LabelRule rule = new LabelRule(LabelKind.MEAN, 0.02, LabelRule.PAPER_LEVEL_SCALE);
+            points.add(point(name, "oracle, T 0.02", Run.oracle(file, image, rule,
+                new RenderSession("oracle", s -> new OraclePolicy(rule)).replayFrom(store), log), reference));
         }
         return points;
     }

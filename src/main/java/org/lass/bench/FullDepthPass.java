@@ -30,10 +30,10 @@ import org.lass.training.ArffStreamWriter;
 record FullDepthPass(ImageBuffer reference, FullDepthStore store, boolean orderDependentCache) {
 
     /** Renders the pass; notes its time (and a replay warning) in {@code notes}. */
-    static FullDepthPass render(BenchRunner.Config config, LoadedScene scene, Run.Grid grid, Path work, PrintStream log,
+    static FullDepthPass render(BenchRunner.Config config, LoadedScene scene, Path work, PrintStream log,
                                 Map<String, String> notes) throws IOException {
-        int depth = config.aaMax;
-        BenchText.progress(log, "full-depth pass at aa " + config.aaMin + " " + depth
+        int depth = config.aaMax();
+        BenchText.progress(log, "full-depth pass at aa " + config.aaMin() + " " + depth
             + ", recording samples and training sets");
         FullDepthStore store = new FullDepthStore();
         RenderSession full = new RenderSession("full", s -> new FullPolicy()).addObserver(store);
@@ -47,7 +47,7 @@ record FullDepthPass(ImageBuffer reference, FullDepthStore store, boolean orderD
                 continue;
             }
             ModelInfo info = ModelInfo.builder().featureSet(v.featureSet()).labelKind(v.label())
-                .aaDepths(config.aaMin, depth).threshold(v.threshold()).levelScale(v.levelScale()).target(v.target())
+                .aaDepths(config.aaMin(), depth).threshold(v.threshold()).levelScale(v.levelScale()).target(v.target())
                 .trainingScene(config.scene.toString(), scene.contentHash()).build();
             ArffStreamWriter w = new ArffStreamWriter(work.resolve(v.id() + ".arff.gz"), FeatureSchema.of(v.featureSet()),
                 info, v.target());
@@ -68,7 +68,7 @@ record FullDepthPass(ImageBuffer reference, FullDepthStore store, boolean orderD
         Run fullRun;
         long dumpStart = System.nanoTime();
         try {
-            fullRun = Run.lass(scene, grid, full);
+            fullRun = Run.lass(config.scene, config.image, full, log);
             for (ArffStreamWriter w : writers.values()) {
                 w.close();
             }

@@ -8,7 +8,6 @@ import java.util.Locale;
 import java.util.Map;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.RenderSession;
-import org.lass.scene.LoadedScene;
 import org.lass.training.TrainingResult;
 
 /**
@@ -18,15 +17,11 @@ import org.lass.training.TrainingResult;
  */
 final class HeadToHead {
     private final BenchRunner.Config config;
-    private final LoadedScene scene;
-    private final Run.Grid grid;
     private final Measure measure;
     private final PrintStream log;
 
-    HeadToHead(BenchRunner.Config config, LoadedScene scene, Run.Grid grid, Measure measure, PrintStream log) {
+    HeadToHead(BenchRunner.Config config, Measure measure, PrintStream log) {
         this.config = config;
-        this.scene = scene;
-        this.grid = grid;
         this.measure = measure;
         this.log = log;
     }
@@ -57,9 +52,10 @@ final class HeadToHead {
         Run learnedRun = null;
         Run stockRun = null;
         for (int i = 0; i < n; i++) {
-            stockRun = Run.stock(scene, grid, config.aaMin, config.aaMax, 0.1f);
+            stockRun = Run.stock(config.scene, config.image, config.aaMin(), config.aaMax(), Run.CONTRAST, log);
             stockSeconds[i] = stockRun.wallSeconds();
-            learnedRun = Run.lass(scene, grid, new RenderSession("learned", spec.policy(backend, cut)));
+            learnedRun = Run.lass(config.scene, config.image, new RenderSession("learned", spec.policy(backend, cut)),
+                log);
             learnedSeconds[i] = learnedRun.wallSeconds();
         }
         Arrays.sort(learnedSeconds);
@@ -70,7 +66,7 @@ final class HeadToHead {
             best.trainingSeconds(), best.modelSize());
         rows.add(new BenchRow(lr.method(), lr.settings(), true, lr.primarySamplesPerPixel(), lr.totalRays(), l,
             lr.trainingSeconds(), lr.policyShare(), lr.rmse(), lr.psnr(), lr.visibleErrorPixels(), lr.modelSize()));
-        BenchRow sr = measure.row("sunflow-contrast", "aa " + config.aaMin + " " + config.aaMax
+        BenchRow sr = measure.row("sunflow-contrast", "aa " + config.aaMin() + " " + config.aaMax()
             + ", contrast 0.1 (head to head)", stockRun, true, Double.NaN, "");
         rows.add(new BenchRow(sr.method(), sr.settings(), true, sr.primarySamplesPerPixel(), sr.totalRays(), c,
             Double.NaN, Double.NaN, sr.rmse(), sr.psnr(), sr.visibleErrorPixels(), ""));

@@ -65,7 +65,7 @@ final class Measure {
     BenchRow row(String method, String settings, Run r, boolean rendered, double trainSeconds, String size) {
         ErrorReport e = ErrorMetrics.compare(r.image(), pass.reference());
         return new BenchRow(method, settings, rendered, r.primarySamplesPerPixel(),
-            rendered ? r.stats().totalRays() : Double.NaN, rendered ? r.wallSeconds() : Double.NaN, trainSeconds,
+            rendered ? r.totalRays() : Double.NaN, rendered ? r.wallSeconds() : Double.NaN, trainSeconds,
             rendered ? r.policyShare() : Double.NaN, e.rmse(), e.psnr(), e.visibleErrorPixels(), size, Double.NaN,
             !rendered && pass.orderDependentCache());
     }
@@ -76,8 +76,8 @@ final class Measure {
         if (spp == null) {
             return;
         }
-        int max = 1 << (2 * config.aaMax);
-        Heatmap.of(spp, config.width, config.height, "primary samples / pixel, " + name).withRange(0, max + 4)
+        int max = 1 << (2 * config.aaMax());
+        Heatmap.of(spp, config.width(), config.height(), "primary samples / pixel, " + name).withRange(0, max + 4)
             .writePng(config.out.resolve("heatmaps").resolve(name + ".png"));
     }
 }

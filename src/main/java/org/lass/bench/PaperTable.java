@@ -12,6 +12,7 @@ import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.learning.TrainingObserver;
 import org.lass.model.ModelInfo;
+import org.lass.render.ImageSettings;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.RenderSession;
 import org.lass.scene.LoadedScene;
@@ -41,6 +42,7 @@ public final class PaperTable {
     public static List<Entry> run(Path scenePath, int width, int height, String filter, int folds, int maxInstances,
                                   Path work, PrintStream log) throws IOException {
         Files.createDirectories(work);
+        // Loaded once for its hash (the ARFF headers'); each render loads it as its job says.
         LoadedScene scene = SceneLoader.load(scenePath);
         List<Entry> entries = new ArrayList<>();
         double[] thresholds = {0.1, 0.02};
@@ -58,7 +60,8 @@ public final class PaperTable {
                 full.addObserver(new TrainingObserver(schema, new org.lass.features.LabelRule(LabelKind.MEAN, t, org.lass.features.LabelRule.PAPER_LEVEL_SCALE), w::write));
             }
             try {
-                Run.lass(scene, new Run.Grid(width, height, 0, depth, filter, 0), full);
+                Run.lass(scenePath, ImageSettings.SCENE.withResolution(width, height).withAntiAliasing(0, depth)
+                    .withFilter(filter).withThreads(0), full, log);
                 for (ArffStreamWriter w : writers) {
                     w.close();
                 }

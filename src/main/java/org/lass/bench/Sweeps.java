@@ -18,7 +18,6 @@ import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.OraclePolicy;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
-import org.lass.scene.LoadedScene;
 import org.lass.training.Balance;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
@@ -32,18 +31,13 @@ import org.lass.training.TrainingResult;
  */
 final class Sweeps {
     private final BenchRunner.Config config;
-    private final LoadedScene scene;
-    private final Run.Grid grid;
     private final FullDepthStore store;
     private final Measure measure;
     private final PrintStream log;
     private final List<BenchRow> rows = new ArrayList<>();
 
-    Sweeps(BenchRunner.Config config, LoadedScene scene, Run.Grid grid, FullDepthStore store, Measure measure,
-           PrintStream log) {
+    Sweeps(BenchRunner.Config config, FullDepthStore store, Measure measure, PrintStream log) {
         this.config = config;
-        this.scene = scene;
-        this.grid = grid;
         this.store = store;
         this.measure = measure;
         this.log = log;
@@ -56,16 +50,16 @@ final class Sweeps {
 
     /** Real renders of Sunflow's points, repeated: uniform depths and the contrast sweep. Returns contrast 0.1's row. */
     BenchRow stock() throws IOException {
-        int depth = config.aaMax;
+        int depth = config.aaMax();
         BenchText.progress(log, "timed renders: uniform aa d d, Sunflow's contrast sweep");
-        for (int d = Math.max(0, config.aaMin); d <= depth; d++) {
+        for (int d = Math.max(0, config.aaMin()); d <= depth; d++) {
             int dd = d;
-            rows.add(measure.timed("uniform", "aa " + d + " " + d, () -> Run.stock(scene, grid, dd, dd, 0.1f), null, "",
+            rows.add(measure.timed("uniform", "aa " + d + " " + d, () -> stock(dd, dd, Run.CONTRAST), null, "",
                 Double.NaN));
         }
         for (float c : config.contrasts) {
-            rows.add(measure.timed("sunflow-contrast", String.format(Locale.ROOT, "aa %d %d, contrast %s", config.aaMin,
-                depth, BenchText.trim(c)), () -> Run.stock(scene, grid, config.aaMin, depth, c),
+            rows.add(measure.timed("sunflow-contrast", String.format(Locale.ROOT, "aa %d %d, contrast %s",
+                config.aaMin(), depth, BenchText.trim(c)), () -> stock(config.aaMin(), depth, c),
                 "contrast-" + BenchText.trim(c), "", Double.NaN));
         }
         return rows.stream().filter(BenchRow::isSunflowDefault).findFirst().orElseThrow();
@@ -78,12 +72,7 @@ final class Sweeps {
         Map<String, TrainingResult> trained = new LinkedHashMap<>();
         for (ModelSpec spec : config.models) {
             BenchText.progress(log, "training " + spec.id());
-            TrainerOptions opts = new TrainerOptions();
-            opts.classifier = spec.classifier();
-            opts.balance = spec.balance();
-            opts.maxInstances = config.trainMaxInstances;
-            opts.folds = config.trainFolds;
-            opts.seed = config.seed;
+            TrainerOptions opts = config.trainerOptions(spec);
             TrainingResult r = Trainer.trainFromArff(work.resolve(spec.variant().id() + ".arff.gz"),
                 models.resolve(spec.id() + ".model"), opts, null);
             trained.put(spec.id(), r);
@@ -108,7 +97,7 @@ final class Sweeps {
                 + (score ? " score thresholds" : " cutoffs"));
             List<BenchRow> replayed = new ArrayList<>();
             for (double cut : sweep) {
-                Run r = Run.lass(scene, grid, new RenderSession("learned", spec.policy(backend, cut)).replayFrom(store));
+                Run r = lass(new RenderSession("learned", spec.policy(backend, cut)).replayFrom(store));
                 BenchRow row = measure.row(method, (score ? "threshold " : "cutoff ") + BenchText.trim(cut), r, false,
                     trainSeconds, size);
                 rows.add(row);
@@ -120,8 +109,8 @@ final class Sweeps {
                 BenchText.progress(log, "rendering " + method + " at " + cheapest.settings()
                     + ", paired with Sunflow's contrast 0.1, for its wall time");
                 // Paired with a stock render right before it, so the ratio is measured side by side.
-                double stockSeconds = Run.stock(scene, grid, config.aaMin, config.aaMax, 0.1f).wallSeconds();
-                Run r = Run.lass(scene, grid, new RenderSession("learned", spec.policy(backend, cut)));
+                double stockSeconds = stock(config.aaMin(), config.aaMax(), Run.CONTRAST).wallSeconds();
+                Run r = lass(new RenderSession("learned", spec.policy(backend, cut)));
                 BenchRow t = measure.row(method, cheapest.settings() + " (timed)", r, true, trainSeconds, size);
                 rows.add(new BenchRow(t.method(), t.settings(), true, t.primarySamplesPerPixel(), t.totalRays(),
                     t.wallSeconds(), t.trainingSeconds(), t.policyShare(), t.rmse(), t.psnr(), t.visibleErrorPixels(),
@@ -139,7 +128,8 @@ final class Sweeps {
         for (double scale : new double[] {LabelRule.PAPER_LEVEL_SCALE, config.levelScale}) {
             for (double t : config.scoreThresholds) {
                 LabelRule rule = new LabelRule(LabelKind.MEAN, t, scale);
-                Run r = Run.lass(scene, grid, new RenderSession("oracle", s -> new OraclePolicy(rule)).replayFrom(store));
+                Run r = Run.oracle(config.scene, config.image, rule,
+                    new RenderSession("oracle", s -> new OraclePolicy(rule)).replayFrom(store), log);
                 rows.add(measure.row("oracle mean f" + BenchText.trim(scale), "T " + BenchText.trim(t), r, false,
                     Double.NaN, ""));
                 if (t == 0.05) {
@@ -151,11 +141,18 @@ final class Sweeps {
 
     /** Contrast replays share the recorded pass: their images equal the stock renders (a check, noted). */
     void checkContrastReplay(Map<String, String> notes) throws IOException {
-        Run replayedContrast = Run.lass(scene, grid, RenderSession.builtIn(Policies.CONTRAST, null)
-            .replayFrom(store));
+        Run replayedContrast = lass(RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store));
         measure.heatmap("sunflow-contrast-0.1", replayedContrast);
         notes.put("lass contrast replay vs stock contrast 0.1 (PSNR, must be inf)",
             ErrorMetrics.compare(replayedContrast.image(), measure.stockContrastImage()).psnrText());
+    }
+
+    private Run stock(int aaMin, int aaMax, float contrast) {
+        return Run.stock(config.scene, config.image, aaMin, aaMax, contrast, log);
+    }
+
+    private Run lass(RenderSession session) {
+        return Run.lass(config.scene, config.image, session, log);
     }
 
     private static BenchRow cheapestReaching(List<BenchRow> candidates, double psnr) {

@@ -9,7 +9,9 @@ import org.lass.io.AtomicFile;
 import org.lass.bench.BenchRunner;
 import org.lass.bench.Calibration;
 import org.lass.bench.PaperTable;
+import org.lass.render.ImageSettings;
 import org.lass.render.Io;
+import org.lass.render.TrainingSettings;
 import org.lass.render.UsageException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -169,15 +171,12 @@ public final class BenchCommand implements Callable<Integer> {
         BenchRunner.Config c = new BenchRunner.Config();
         c.scene = scene;
         c.out = folder;
-        c.width = resolution[0];
-        c.height = resolution[1];
-        c.aaMin = aa[0];
-        c.aaMax = aa[1];
-        c.filter = filter;
-        c.threads = threads;
+        c.image = ImageSettings.SCENE.withResolution(resolution[0], resolution[1]).withAntiAliasing(aa[0], aa[1])
+            .withFilter(filter).withThreads(threads);
+        TrainingSettings t = c.training;
+        c.training = new TrainingSettings(t.classifier(), folds, t.seed(), t.balance(), maxInstances, t.selectJ48(),
+            t.target(), t.features());
         c.repeats = repeats;
-        c.trainFolds = folds;
-        c.trainMaxInstances = maxInstances;
         if (quick) {
             c.models = BenchRunner.quickMatrix(c.levelScale, c.classThreshold);
         }

@@ -4,9 +4,10 @@ import java.io.Serializable;
 import java.nio.file.Path;
 
 import org.lass.sampling.Policies;
+import org.lass.sampling.RenderSession;
 
 /**
- * How a render decides where to refine: one of six, so a combination that makes no sense (a cutoff
+ * How a render decides where to refine: one of seven, so a combination that makes no sense (a cutoff
  * for Sunflow's sampler, a match without a model) cannot be written down. Values are checked when
  * the job runs, with the command line's messages.
  */
@@ -98,6 +99,20 @@ public sealed interface PolicyChoice extends Serializable {
     /** Render at full depth, train and write {@code model} ({@code --train}); {@code cutoff} sets the report's headline figures. */
     record Train(Path model, Double cutoff) implements PolicyChoice {
         private static final long serialVersionUID = 1L;
+    }
+
+    /**
+     * A session the caller made, rendered as it is: its policy, observers and replay store (the
+     * bench's recording pass, its replays and the models it sweeps). In-process only: it renders one
+     * frame, writes nothing and does not travel to Spark's tasks; the job's labels name an oracle
+     * session's rule in the result ({@link PreparedRender}).
+     */
+    record Prepared(RenderSession session) implements PolicyChoice {
+        private static final long serialVersionUID = 1L;
+
+        public Prepared {
+            java.util.Objects.requireNonNull(session, "session");
+        }
     }
 
     /**

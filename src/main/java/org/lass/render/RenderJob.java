@@ -15,7 +15,7 @@ import org.sunflow.core.Display;
 /**
  * One render as lass's front ends ask for it, typed: the scene, the image settings, the policy, the
  * label and training settings, and what to write. Every front end (the command line, the demo,
- * the studies, Spark's driver and tasks) builds one of these and calls {@link #run}; defaults are
+ * the studies, the bench, Spark's driver and tasks) builds one of these and calls {@link #run}; defaults are
  * {@code training.RenderDefaults}'s, values are checked once when the job runs ({@link JobValues}, and
  * the records' constructors for what a record alone can tell), with the command line's messages.
  *
@@ -88,7 +88,7 @@ public record RenderJob(Path scene, Frames frames, ImageSettings image, PolicyCh
      * @return the results, one per frame in order (empty with {@code -buildonly})
      */
     public List<RenderResult> run(PrintStream out, PrintStream err) {
-        return new JobRunner(this, new Io(out, err), null).run(r -> { }, true).stream().map(Rendered::render).toList();
+        return render(new Io(out, err), null, r -> { }, true).stream().map(Rendered::render).toList();
     }
 
     /**
@@ -98,6 +98,14 @@ public record RenderJob(Path scene, Frames frames, ImageSettings image, PolicyCh
      * @param keep whether to return the frames too (false: only {@code done} sees them, bounded memory)
      */
     public List<Rendered> render(Io io, Viewer viewer, Consumer<Rendered> done, boolean keep) {
+        if (policy instanceof PolicyChoice.Prepared prepared) {
+            if (viewer != null) {
+                throw new UsageException("a prepared session renders without a viewer");
+            }
+            Rendered frame = PreparedRender.render(this, prepared.session(), io);
+            done.accept(frame);
+            return keep ? List.of(frame) : List.of();
+        }
         return new JobRunner(this, io, viewer).run(done, keep);
     }
 

@@ -21,6 +21,11 @@ public record Rendered(LoadedScene scene, CapturingDisplay image, RenderStats st
         return render.reference() == null ? null : render.reference().error();
     }
 
+    /** Primary samples per pixel, row by row from the top, of lass's sampler; null for Sunflow's own. */
+    public int[] samplesPerPixel() {
+        return session == null ? null : session.samplesPerPixel();
+    }
+
     /** The summary lines, formatted from {@link #render}. */
     public RenderSummary summary() {
         return SummaryText.of(render);

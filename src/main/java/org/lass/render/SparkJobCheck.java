@@ -23,6 +23,9 @@ final class SparkJobCheck {
             || "ipr".equals(r.sampler()) || r.showAntiAliasing()) {
             throw new UsageException("lass spark does not take " + UNSUPPORTED + " (render locally for those)");
         }
+        if (job.policy() instanceof PolicyChoice.Prepared) {
+            throw new UsageException("lass spark renders a job's own policy: a prepared session stays in its process");
+        }
         if (o.store() != null) {
             throw new UsageException("lass spark does not take --store yet: learn locally with lass render --learn"
                 + " --store DIR, or render on Spark with --adaptive DIR/KEY.model --match");

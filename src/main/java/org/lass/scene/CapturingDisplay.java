@@ -137,6 +137,28 @@ public final class CapturingDisplay implements Display {
     }
 
     /**
+     * The pixels' colours as Sunflow's writers store them, before encoding and rounding: linear
+     * radiance divided by coverage (alpha), so a pixel partly against empty space has its objects'
+     * colour at full strength; no coverage gives black, or white for light with none (infinity).
+     * What lass's errors measure (the sampler's written colour); the coverage stays the alpha.
+     */
+    public synchronized ImageBuffer toWrittenLinearImage() {
+        ImageBuffer b = ImageBuffer.linear(width, height);
+        for (int y = 0, p = 0; y < height; y++) {
+            for (int x = 0; x < width; x++, p++) {
+                float a = alpha[p];
+                b.setRgb(x, y, written(rgb[3 * p], a), written(rgb[3 * p + 1], a), written(rgb[3 * p + 2], a));
+                b.setAlpha(x, y, a);
+            }
+        }
+        return b;
+    }
+
+    private static float written(float value, float coverage) {
+        return coverage > 0f ? value / coverage : value > 0f ? Float.POSITIVE_INFINITY : 0f;
+    }
+
+    /**
      * The pixels as Sunflow's PNG writer stores them (colour divided by alpha, sRGB, 8 bits), for
      * comparing with an 8-bit reference image.
      */

@@ -1,0 +1,64 @@
+package org.lass.render;
+
+import org.lass.features.LabelRule;
+import org.lass.sampling.LassSampler;
+import org.lass.sampling.RenderSession;
+import org.lass.scene.CapturingDisplay;
+import org.lass.scene.LoadedScene;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.RenderStats;
+import org.lass.scene.Renderer;
+import org.lass.scene.SceneLoader;
+import org.lass.scene.SunflowLog;
+
+/**
+ * Renders a job whose policy is a session the caller prepared ({@link PolicyChoice.Prepared}): the
+ * scene with the job's image settings, lass's sampler with that session, and the result described
+ * as {@link LassRun} describes a built-in policy's ({@link FrameResult}). One frame, nothing written.
+ */
+final class PreparedRender {
+    private PreparedRender() {
+    }
+
+    /** The one frame of {@code job}, rendered with {@code session}. */
+    static Rendered render(RenderJob job, RenderSession session, Io io) {
+        refuseWhatItCannotDo(job);
+        ImageSettings image = job.image();
+        SunflowLog.install().verbosity(image.verbosity()).stream(io.err())
+            .progress(image.progress() || System.console() != null);
+        LabelRule rule = job.labelRule();
+        RenderOptions options = image.toRenderOptions().validate();
+        LoadedScene scene = SceneLoader.load(job.scene(), SceneLoader.DEFAULT_FRAME);
+        scene.apply(options);
+        LassSampler.register();
+        session.register();
+        try {
+            scene.apply(new RenderOptions().sampler(LassSampler.NAME).parameter(RenderSession.OPTION, session.id()));
+            CapturingDisplay display = new CapturingDisplay();
+            RenderStats stats = Renderer.render(scene, display);
+            boolean inexactOracle = session.policyName().equals("oracle") && scene.usesOrderDependentCache();
+            RenderResult.Session described = FrameResult.session(session, null, null, Double.NaN, rule.kind(),
+                rule.threshold(), rule, inexactOracle);
+            RenderResult result = FrameResult.of(scene, stats, described, null, RenderResult.Files.NONE);
+            return new Rendered(scene, display, stats, session, result, null);
+        } finally {
+            session.unregister();
+        }
+    }
+
+    private static void refuseWhatItCannotDo(RenderJob job) {
+        if (job.frames() != null) {
+            throw new UsageException("a prepared session renders one frame, not -anim");
+        }
+        if (!job.outputs().equals(Outputs.NONE)) {
+            throw new UsageException("a prepared session writes nothing: read the image from the result");
+        }
+        ImageSettings image = job.image();
+        if (image.buildOnly()) {
+            throw new UsageException("a prepared session renders: leave -buildonly out");
+        }
+        if (image.sampler() != null && !image.sampler().equals(LassSampler.NAME)) {
+            throw new UsageException("a prepared session renders with lass's sampler, not -sampler " + image.sampler());
+        }
+    }
+}
