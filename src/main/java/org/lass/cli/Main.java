@@ -4,8 +4,10 @@ import java.io.PrintStream;
 import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Consumer;
 
 import org.lass.render.Io;
+import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
 
 import org.lass.render.UsageException;
@@ -77,8 +79,7 @@ public final class Main {
             args[0] = command;
             System.arraycopy(commandArgs, 0, args, 1, commandArgs.length);
             // Only the command named runs, so both may hand their results to the same list.
-            code = commandLine(io, new RenderCommand(io).onPrinted(results::add),
-                new org.lass.spark.SparkCommand(io, RenderCommand::sparkJob).onPrinted(results::add)).execute(args);
+            code = commandLine(io, new RenderCommand(io).onPrinted(results::add), results::add).execute(args);
         } catch (VirtualMachineError e) {
             code = fatal(e, err);
         }
@@ -122,17 +123,18 @@ public final class Main {
     }
 
     private static CommandLine commandLine(Io io, RenderCommand render) {
-        return commandLine(io, render, new org.lass.spark.SparkCommand(io, RenderCommand::sparkJob));
+        return commandLine(io, render, null);
     }
 
-    private static CommandLine commandLine(Io io, RenderCommand render, org.lass.spark.SparkCommand spark) {
+    /** The command tree; {@code sparkPrinted} (null: none) sees every result {@code lass spark} prints. */
+    private static CommandLine commandLine(Io io, RenderCommand render, Consumer<RenderResult> sparkPrinted) {
         CommandLine root = new CommandLine(new LassCommand());
         root.addSubcommand("render", render);
         root.addSubcommand("demo", new DemoCommand(io));
         root.addSubcommand("bench", new BenchCommand(io));
         root.addSubcommand("preview", new org.lass.gui.PreviewCommand(io.err()));
         root.addSubcommand("train", new TrainCommand(io));
-        root.addSubcommand("spark", org.lass.spark.SparkCommand.commandLine(spark));
+        root.addSubcommand("spark", sparkCommandLine(io, sparkPrinted));
         root.setPosixClusteredShortOptionsAllowed(false);
         root.setOut(new PrintWriter(io.out(), true));
         root.setErr(new PrintWriter(io.err(), true));
@@ -154,6 +156,35 @@ public final class Main {
             return e instanceof RenderOptionException || e instanceof UsageException ? EXIT_USAGE : EXIT_FAILURE;
         });
         return root;
+    }
+
+    /**
+     * {@code lass spark}'s command line: its own flags and lass render's, parsed together once; the
+     * render flags become the job when the command runs.
+     */
+    private static CommandLine sparkCommandLine(Io io, Consumer<RenderResult> printed) {
+        RenderCommand.SparkFlags flags = new RenderCommand.SparkFlags();
+        org.lass.spark.SparkCommand spark = new org.lass.spark.SparkCommand(io, flags::job);
+        if (printed != null) {
+            spark.onPrinted(printed);
+        }
+        return org.lass.spark.SparkCommand.commandLine(spark, flags.render, flags.lass);
+    }
+
+    /**
+     * {@code SCENE [render flags]} of {@code lass spark} as the job they ask for, parsed as the command
+     * parses them; a bad flag is a {@link UsageException} naming it. For callers that hold flags as text.
+     */
+    public static RenderJob sparkJob(List<String> args) {
+        RenderCommand.SparkFlags flags = new RenderCommand.SparkFlags();
+        CommandLine commandLine = new CommandLine(flags);
+        commandLine.setPosixClusteredShortOptionsAllowed(false);
+        try {
+            commandLine.parseArgs(args.toArray(String[]::new));
+        } catch (CommandLine.ParameterException e) {
+            throw new UsageException(e.getMessage());
+        }
+        return flags.job();
     }
 
     /** An out-of-memory or stack-overflow error in the exception's causes, or null. */

@@ -17,7 +17,6 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderStats;
 import org.sunflow.core.Display;
 
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -81,7 +80,10 @@ public final class RenderCommand implements Callable<Integer> {
         return job().renderOne(io);
     }
 
-    /** The render flags of {@code lass spark}, as {@code lass render} parses them. */
+    /**
+     * The render flags of {@code lass spark}, as {@code lass render} parses them: mixins of the spark
+     * command's line ({@link Main}), read once it is parsed.
+     */
     @Command(name = "lass spark")
     static final class SparkFlags {
         @Mixin
@@ -89,23 +91,23 @@ public final class RenderCommand implements Callable<Integer> {
 
         @Mixin
         LassFlags lass = new LassFlags();
+
+        /** The job these flags ask for; a flag a distributed render cannot take is a {@link UsageException}. */
+        RenderJob job() {
+            if (lass.preview) {
+                throw new UsageException("lass spark does not take --train, --heatmap, --reference, --preview,"
+                    + " -buildonly, -ipr, -showaa (render locally for those)");
+            }
+            return lass.toJob(render);
+        }
     }
 
-    /** {@code SCENE [render flags]} of {@code lass spark} as a job; bad flags are a {@link UsageException} naming the flag. */
+    /**
+     * {@code SCENE [render flags]} of {@code lass spark} as a job ({@link Main#sparkJob}, where they are
+     * parsed), for callers that hold the flags as text.
+     */
     public static RenderJob sparkJob(List<String> args) {
-        SparkFlags flags = new SparkFlags();
-        CommandLine commandLine = new CommandLine(flags);
-        commandLine.setPosixClusteredShortOptionsAllowed(false);
-        try {
-            commandLine.parseArgs(args.toArray(String[]::new));
-        } catch (CommandLine.ParameterException e) {
-            throw new UsageException(e.getMessage());
-        }
-        if (flags.lass.preview) {
-            throw new UsageException("lass spark does not take --train, --heatmap, --reference, --preview, -buildonly,"
-                + " -ipr, -showaa (render locally for those)");
-        }
-        return flags.lass.toJob(flags.render);
+        return Main.sparkJob(args);
     }
 
     /** {@code --preview}: the render in a live window. */

@@ -55,23 +55,24 @@ final class ReuseStudy {
     static final double[] SCENE_CUTOFFS = {0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8};
 
     /**
-     * The shipped scenes of the general model and the size of their full-depth ARFF (320x180, or the
-     * scene's own size when smaller: null); the same list as scripts/general-model.sh. Left out:
+     * A shipped scene of the general model and the size of its full-depth ARFF ({@code width} and
+     * {@code height} null: the scene's own, which is smaller than 320x180).
+     */
+    record GeneralScene(String scene, Integer width, Integer height) {
+    }
+
+    /**
+     * The shipped scenes of the general model; the same list as scripts/general-model.sh. Left out:
      * include files, gumbo_teapot's other views and the turntable (its set again), test variants.
      */
-    static final String[][] GENERAL_SCENES = {
-        {"scenes/edges.sc", null, null},
-        {"scenes/glass.sc", null, null},
-        {"scenes/textured_plane.sc", null, null},
-        {"scenes/spheres.java", null, null},
-        {"scenes/gumbo_teapot.sc", "320", "180"},
-        {"scenes/interior.sc", "320", "180"},
-        {"scenes/still_life.sc", "320", "180"},
-    };
-
-    /** The flags of a general model's ARFF render (render --learn's labels; the per-scene model is a by-product). */
-    static final String[] GENERAL_ARFF_FLAGS = {"--features", "context", "--threshold", "0.05", "--label", "mean",
-        "--level-scale", "2", "--classifier", "reptree", "--balance", "weight", "--max-instances", "20000", "--folds", "2"};
+    static final List<GeneralScene> GENERAL_SCENES = List.of(
+        new GeneralScene("scenes/edges.sc", null, null),
+        new GeneralScene("scenes/glass.sc", null, null),
+        new GeneralScene("scenes/textured_plane.sc", null, null),
+        new GeneralScene("scenes/spheres.java", null, null),
+        new GeneralScene("scenes/gumbo_teapot.sc", 320, 180),
+        new GeneralScene("scenes/interior.sc", 320, 180),
+        new GeneralScene("scenes/still_life.sc", 320, 180));
 
     /** A measured point: samples per pixel and PSNR against the target's full-depth render. */
     record Point(double samples, double psnr) {
@@ -139,7 +140,7 @@ final class ReuseStudy {
     /** Leave one out: each bench scene with a general model of all the other shipped scenes. */
     private List<Row> scenes(Path gumboOwn) throws IOException {
         List<Path> arffs = new ArrayList<>();
-        for (String[] s : GENERAL_SCENES) {
+        for (GeneralScene s : GENERAL_SCENES) {
             arffs.add(generalArff(s));
         }
         List<Row> rows = new ArrayList<>();
@@ -151,10 +152,11 @@ final class ReuseStudy {
         for (Target t : targets) {
             List<Path> others = new ArrayList<>();
             List<String> names = new ArrayList<>();
-            for (int i = 0; i < GENERAL_SCENES.length; i++) {
-                if (!GENERAL_SCENES[i][0].equals(t.scene())) {
+            for (int i = 0; i < GENERAL_SCENES.size(); i++) {
+                String scene = GENERAL_SCENES.get(i).scene();
+                if (!scene.equals(t.scene())) {
                     others.add(arffs.get(i));
-                    names.add(Path.of(GENERAL_SCENES[i][0]).getFileName().toString());
+                    names.add(Path.of(scene).getFileName().toString());
                 }
             }
             Path model = work.resolve("general-without-" + t.label() + ".model");
@@ -172,36 +174,34 @@ final class ReuseStudy {
         return rows;
     }
 
-    /** A scene's full-depth ARFF for the general model, rendered unless the work folder holds it for the same files. */
-    private Path generalArff(String[] spec) throws IOException {
-        Path scene = home.resolve(spec[0]);
+    /**
+     * A scene's full-depth ARFF for the general model, rendered unless the work folder holds it for
+     * the same job and files: the stamp is the job's settings (its records' values) and the files' hash.
+     */
+    private Path generalArff(GeneralScene spec) throws IOException {
+        Path scene = home.resolve(spec.scene());
         String name = scene.getFileName().toString().replaceFirst("\\.[^.]*$", "");
-        Path arff = work.resolve("general").resolve(name + ".arff.gz");
-        Path stamp = work.resolve("general").resolve(name + ".stamp");
-        List<String> args = new ArrayList<>(List.of(scene.toString()));
-        if (spec[1] != null) {
-            args.addAll(List.of("-resolution", spec[1], spec[2]));
-        }
-        args.addAll(List.of("-aa", "0", "2", "-threads", Integer.toString(threads), "-v", "0", "--train",
-            work.resolve("general").resolve(name + ".model").toString(), "--arff", arff.toString()));
-        args.addAll(Arrays.asList(GENERAL_ARFF_FLAGS));
-        String key = String.join(" ", args.subList(1, args.size())) + "\n" + filesHash(scene);
-        if (Files.isRegularFile(arff) && Files.isRegularFile(stamp) && Files.readString(stamp).equals(key)) {
-            return arff;
-        }
-        Files.createDirectories(arff.getParent());
-        io.err().println("[reuse] full-depth ARFF of " + spec[0]);
-        // The job GENERAL_ARFF_FLAGS name (the key above keeps their text, so earlier stamps stay valid).
+        Path folder = work.resolve("general");
+        Path arff = folder.resolve(name + ".arff.gz");
+        Path stamp = folder.resolve(name + ".stamp");
+        // render --learn's labels and features; the per-scene model is a by-product.
         ImageSettings image = ImageSettings.SCENE.withAntiAliasing(0, 2).withThreads(threads).withVerbosity(0);
-        if (spec[1] != null) {
-            image = image.withResolution(Integer.parseInt(spec[1]), Integer.parseInt(spec[2]));
+        if (spec.width() != null) {
+            image = image.withResolution(spec.width(), spec.height());
         }
         RenderJob job = RenderJob.of(scene).withImage(image)
-            .withPolicy(new PolicyChoice.Train(work.resolve("general").resolve(name + ".model"), null))
+            .withPolicy(new PolicyChoice.Train(folder.resolve(name + ".model"), null))
             .withLabels(new LabelSettings(LabelKind.MEAN, 0.05, 2.0))
             .withTraining(new TrainingSettings("reptree", 2, RenderDefaults.SEED, Balance.WEIGHT, 20_000, false, null,
                 FeatureSet.CONTEXT))
             .withOutputs(new Outputs(null, null, null, null, arff));
+        String key = String.join("\n", job.image().toString(), job.policy().toString(), job.labels().toString(),
+            job.training().toString(), job.outputs().toString(), filesHash(scene));
+        if (Files.isRegularFile(arff) && Files.isRegularFile(stamp) && Files.readString(stamp).equals(key)) {
+            return arff;
+        }
+        Files.createDirectories(folder);
+        io.err().println("[reuse] full-depth ARFF of " + spec.scene());
         PrintStream nowhere = new PrintStream(PrintStream.nullOutputStream());
         job.renderOne(new Io(nowhere, nowhere));
         org.lass.io.AtomicFile.writeString(stamp, key, "ARFF stamp");

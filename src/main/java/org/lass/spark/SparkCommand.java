@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.function.Consumer;
-import java.util.function.Function;
+import java.util.function.Supplier;
 
 import org.lass.render.Io;
 import org.lass.render.RenderJob;
@@ -15,27 +15,24 @@ import org.lass.render.UsageException;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 
 /**
  * {@code lass spark SCENE [render flags] [--master URL] [--tiles N] -o FILE}: renders a frame on
  * Apache Spark, whole buckets per task, and writes the same image a local {@code lass render}
- * with the same flags writes. This class touches no Spark type, so {@code lass} starts without
- * Spark on the class path; {@link SparkRender} does the work once Spark is there.
+ * with the same flags writes. The render flags are lass render's, parsed with this command's in one
+ * parse (the front end adds them as mixins, {@link #commandLine}) and translated by it into the job.
+ * This class touches no Spark type, so {@code lass} starts without Spark on the class path;
+ * {@link SparkRender} does the work once Spark is there.
  */
 @Command(name = "spark", mixinStandardHelpOptions = true, separator = " ", sortOptions = false,
         description = {"Render a scene on Apache Spark: tasks of whole buckets, each executor loads the scene (its"
             + " folder is shipped with the job) and renders its buckets with lass's sampler; the driver assembles and"
             + " writes the image, equal byte for byte to lass render with the same flags.",
-            "SCENE and the render flags are those of 'lass render' (see lass render --help); without a policy flag"
-                + " the policy is contrast, which equals Sunflow's bucket sampler."})
+            "SCENE and the render flags are those of 'lass render' (-o FILE is required); without a policy flag the"
+                + " policy is contrast, which equals Sunflow's bucket sampler."})
 public final class SparkCommand implements Callable<Integer> {
     /** Executors wait at most this long by default. */
     static final int DEFAULT_TIMEOUT = 60;
-
-    @Parameters(paramLabel = "SCENE [render flags]", arity = "0..*",
-            description = "The scene file and lass render's flags (-o FILE is required).")
-    List<String> renderArgs = new ArrayList<>();
 
     @Option(names = "--master", paramLabel = "URL",
             description = "Spark master: local[N], local[*], spark://HOST:PORT, yarn, k8s://... Default: spark.master"
@@ -68,14 +65,14 @@ public final class SparkCommand implements Callable<Integer> {
     private Consumer<RenderResult> printed;
 
     private final Io io;
-    /** The front end's translation of {@link #renderArgs} into a job (lass render's flags). */
-    private final Function<List<String>, RenderJob> parser;
+    /** The front end's translation of the render flags parsed with this command into a job (null: {@link #run}'s). */
+    private final Supplier<RenderJob> renderFlags;
     /** The job, when a caller gives it typed instead of as render flags. */
     private RenderJob job;
 
-    public SparkCommand(Io io, Function<List<String>, RenderJob> parser) {
+    public SparkCommand(Io io, Supplier<RenderJob> renderFlags) {
         this.io = io;
-        this.parser = parser;
+        this.renderFlags = renderFlags;
     }
 
     /**
@@ -86,7 +83,6 @@ public final class SparkCommand implements Callable<Integer> {
         SparkCommand command = new SparkCommand(io, null);
         command.job = job;
         command.master = master;
-        command.renderArgs = List.of(job.scene().toString());
         List<RenderResult> results = new ArrayList<>();
         command.onPrinted(results::add).call();
         return List.copyOf(results);
@@ -100,29 +96,23 @@ public final class SparkCommand implements Callable<Integer> {
 
     /** The job to render: the given one, or the render flags translated. */
     RenderJob job() {
-        return job != null ? job : parser.apply(renderArgs);
+        return job != null ? job : renderFlags.get();
     }
 
     /**
-     * The command line of this command: render flags it does not know pass through, in order, to the
-     * scene's list, and {@code parser} turns that list into the job.
+     * The command line of {@code command} with the front end's render flags ({@code renderFlags}:
+     * picocli mixins, the objects {@code command}'s translation reads) parsed beside its own.
      */
-    public static picocli.CommandLine commandLine(Io io, Function<List<String>, RenderJob> parser) {
-        return commandLine(new SparkCommand(io, parser));
-    }
-
-    /** As {@link #commandLine(Io, Function)}, of a command made by the caller (one that keeps its results). */
-    public static picocli.CommandLine commandLine(SparkCommand command) {
+    public static picocli.CommandLine commandLine(SparkCommand command, Object... renderFlags) {
         picocli.CommandLine commandLine = new picocli.CommandLine(command);
-        commandLine.setUnmatchedOptionsArePositionalParams(true);
+        for (Object flags : renderFlags) {
+            commandLine.addMixin(flags.getClass().getSimpleName(), flags);
+        }
         return commandLine;
     }
 
     @Override
     public Integer call() {
-        if (renderArgs.isEmpty()) {
-            throw new UsageException("lass spark needs a SCENE (and -o FILE)");
-        }
         if (tiles != null && tiles < 1) {
             throw new UsageException("--tiles must be at least 1, got " + tiles);
         }
