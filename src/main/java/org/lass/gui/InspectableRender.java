@@ -13,7 +13,6 @@ import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.SamplerSettings;
-import org.lass.scene.LoadedScene;
 
 /**
  * A finished preview render as the inspector replays it: its scene, grid, and the policy (with its
@@ -21,7 +20,7 @@ import org.lass.scene.LoadedScene;
  * ran to its end; read through {@link PreviewRenderer#inspectable}.
  */
 final class InspectableRender implements PixelInspector.Source {
-    private final LoadedScene scene;
+    private final Rendered frame;
     private final SamplerSettings settings;
     private final String name;
     private final PolicyFactory factory;
@@ -29,9 +28,9 @@ final class InspectableRender implements PixelInspector.Source {
     private final FeatureSchema schema;
     private final LabelRule rule;
 
-    private InspectableRender(LoadedScene scene, SamplerSettings settings, String name, PolicyFactory factory,
+    private InspectableRender(Rendered frame, SamplerSettings settings, String name, PolicyFactory factory,
             RefineClassifier classifier, FeatureSchema schema, LabelRule rule) {
-        this.scene = scene;
+        this.frame = frame;
         this.settings = settings;
         this.name = name;
         this.factory = factory;
@@ -57,7 +56,7 @@ final class InspectableRender implements PixelInspector.Source {
                     || learn.learnedFactory() == null) {
                 String why = learning != null && learning.outcome() == RenderResult.Outcome.RULE_BY_MATCH
                         ? "the model was not cheaper" : "learning would not pay for itself";
-                return new InspectableRender(rendered.scene(), settings, "Sunflow's contrast rule (" + why + ")",
+                return new InspectableRender(rendered, settings, "Sunflow's contrast rule (" + why + ")",
                         learn.learnedFactory() != null ? learn.learnedFactory() : Policies.CONTRAST.factory(rule),
                         null, null, rule);
             }
@@ -65,7 +64,7 @@ final class InspectableRender implements PixelInspector.Source {
                     : p instanceof org.lass.render.PolicyChoice.Match m ? ModelFile.load(m.model()) : null;
             String name = choice.isLearn() ? "learned in the render (cutoff " + lass.cutoff()
                     + "; its learning patches end at full depth)" : choice.describe() + " (cutoff " + lass.cutoff() + ")";
-            return new InspectableRender(rendered.scene(), settings, name, learn.learnedFactory(),
+            return new InspectableRender(rendered, settings, name, learn.learnedFactory(),
                     model == null ? null : model.backend(true), model == null ? null : model.schema(), rule);
         }
         if (p instanceof org.lass.render.PolicyChoice.Learned l) {
@@ -73,18 +72,18 @@ final class InspectableRender implements PixelInspector.Source {
             RefineClassifier backend = model.backend(true);
             PolicyFactory factory = LearnedPolicy.factory(model.schema(), backend, lass.cutoff(),
                     model.labels().levelScale(), model.labels().cutoffSpread());
-            return new InspectableRender(rendered.scene(), settings, choice.describe() + " (cutoff " + lass.cutoff()
+            return new InspectableRender(rendered, settings, choice.describe() + " (cutoff " + lass.cutoff()
                     + ")", factory, backend, model.schema(), rule);
         }
         Policies builtIn = p instanceof org.lass.render.PolicyChoice.BuiltIn b ? b.policy() : Policies.CONTRAST;
         String name = builtIn == Policies.ORACLE ? "oracle (" + rule.kind().id() + " label, T " + rule.threshold()
                 + ")" : choice.describe();
-        return new InspectableRender(rendered.scene(), settings, name, builtIn.factory(rule), null, null, rule);
+        return new InspectableRender(rendered, settings, name, builtIn.factory(rule), null, null, rule);
     }
 
     @Override
-    public LoadedScene scene() {
-        return scene;
+    public Rendered frame() {
+        return frame;
     }
 
     @Override

@@ -13,27 +13,24 @@ import org.lass.features.NodeLabel;
 import org.lass.grid.Node;
 import org.lass.grid.SampleGrid;
 import org.lass.model.RefineClassifier;
+import org.lass.render.Rendered;
 import org.lass.sampling.BucketGeometry;
 import org.lass.sampling.FullPolicy;
 import org.lass.sampling.PolicyFactory;
 import org.lass.sampling.RefinePolicy;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
-import org.lass.scene.LoadedScene;
-import org.lass.scene.RenderOptions;
-import org.lass.scene.Renderer;
-import org.sunflow.core.Display;
-import org.sunflow.image.Color;
 
 /**
  * The pixel inspector: which nodes of the refinement tree cover a pixel, with each node's level,
  * corner colours, features, the model's output, the decision and the oracle's label. The render
- * kept no nodes, so the inspector replays the pixel's bucket alone with the same scene, settings
- * and policy ({@link RenderSession#onlyBuckets}): a sample depends on its grid point only, so the
- * replayed nodes are the render's (the report carries the replay's sample count of the pixel, to
- * compare with the render's). Decisions are recorded as the policy makes them, and features are
- * computed at that moment from what the refiner had traced. The oracle's label comes from a
- * second replay of the bucket at full depth. Runs Sunflow: call it on the renderer's thread.
+ * kept no nodes, so the inspector renders the pixel's bucket again, alone, with the same scene,
+ * settings and policy ({@link Rendered#renderAgain}, {@link RenderSession#onlyBuckets}): a sample
+ * depends on its grid point only, so the replayed nodes are the render's (the report carries the
+ * replay's sample count of the pixel, to compare with the render's). Decisions are recorded as the
+ * policy makes them, and features are computed at that moment from what the refiner had traced. The
+ * oracle's label comes from a second replay of the bucket at full depth. Runs Sunflow: call it on
+ * the renderer's thread.
  */
 public final class PixelInspector {
     private PixelInspector() {
@@ -106,9 +103,10 @@ public final class PixelInspector {
         }
     }
 
-    /** What a render leaves for the inspector: its scene, settings and policy per bucket. */
+    /** What a render leaves for the inspector: the frame it rendered, its settings and policy per bucket. */
     public interface Source {
-        LoadedScene scene();
+        /** The rendered frame, whose scene the inspector renders again ({@link Rendered#renderAgain}). */
+        Rendered frame();
 
         SamplerSettings settings();
 
@@ -142,8 +140,8 @@ public final class PixelInspector {
         List<Recorded> decisions = new ArrayList<>();
         PolicyFactory base = source.policy(bx, by);
         PolicyFactory recording = settings -> new Recording(base.create(settings), schema, classifier, decisions);
-        Capture replay = replay(source.scene(), recording, s, bx, by);
-        Capture full = replay(source.scene(), settings -> new FullPolicy(), s, bx, by);
+        Capture replay = replay(source.frame(), recording, s, bx, by);
+        Capture full = replay(source.frame(), settings -> new FullPolicy(), s, bx, by);
 
         BucketGeometry g = replay.geometry;
         int sps = s.subpixelsPerPixel;
@@ -177,24 +175,18 @@ public final class PixelInspector {
         return new PixelReport(x, y, bx, by, source.policyName(bx, by), samples * s.samplesPerPoint, nodes);
     }
 
-    /** Renders bucket (bx, by) alone with {@code policy}; returns its grid. */
-    private static Capture replay(LoadedScene scene, PolicyFactory policy, SamplerSettings s, int bx, int by) {
+    /** Renders bucket (bx, by) of {@code frame}'s scene again, alone, with {@code policy}; returns its grid. */
+    private static Capture replay(Rendered frame, PolicyFactory policy, SamplerSettings s, int bx, int by) {
         Capture capture = new Capture();
         int bucketsX = (s.imageWidth + s.bucketSize - 1) / s.bucketSize;
         int bucketsY = (s.imageHeight + s.bucketSize - 1) / s.bucketSize;
         boolean[] only = new boolean[bucketsX * bucketsY];
         only[bx + by * bucketsX] = true;
-        RenderSession session = new RenderSession("inspector", policy).onlyBuckets(bucketsX, bucketsY, only)
+        frame.renderAgain(new RenderSession("inspector", policy).onlyBuckets(bucketsX, bucketsY, only)
                 .addObserver((sequence, geometry, grid) -> {
                     capture.geometry = geometry;
                     capture.grid = grid;
-                }).register();
-        try {
-            scene.apply(new RenderOptions().parameter(RenderSession.OPTION, session.id()));
-            Renderer.render(scene, new NoDisplay());
-        } finally {
-            session.unregister();
-        }
+                }));
         if (capture.grid == null) {
             throw new IllegalStateException("the replay of bucket (" + bx + ", " + by + ") rendered nothing");
         }
@@ -256,29 +248,6 @@ public final class PixelInspector {
                 out.add(new Recorded(node.x, node.y, node.step, node.level, corners, features, output, refined));
             }
             return refined;
-        }
-    }
-
-    /** The replay's pixels are not shown. */
-    private static final class NoDisplay implements Display {
-        @Override
-        public void imageBegin(int w, int h, int bucketSize) {
-        }
-
-        @Override
-        public void imagePrepare(int x, int y, int w, int h, int id) {
-        }
-
-        @Override
-        public void imageUpdate(int x, int y, int w, int h, Color[] data, float[] alpha) {
-        }
-
-        @Override
-        public void imageFill(int x, int y, int w, int h, Color c, float alpha) {
-        }
-
-        @Override
-        public void imageEnd() {
         }
     }
 }

@@ -14,7 +14,8 @@ import org.lass.scene.SunflowLog;
 /**
  * Renders a job whose policy is a session the caller prepared ({@link PolicyChoice.Prepared}): the
  * scene with the job's image settings, lass's sampler with that session, and the result described
- * as {@link LassRun} describes a built-in policy's ({@link FrameResult}). One frame, nothing written.
+ * as {@link LassRun} describes a built-in policy's ({@link FrameResult}). One frame, nothing written;
+ * or a frame rendered before, again with another session ({@link Rendered#renderAgain}).
  */
 final class PreparedRender {
     private PreparedRender() {
@@ -30,6 +31,18 @@ final class PreparedRender {
         RenderOptions options = image.toRenderOptions().validate();
         LoadedScene scene = SceneLoader.load(job.scene(), SceneLoader.DEFAULT_FRAME);
         scene.apply(options);
+        return render(scene, session, rule);
+    }
+
+    /**
+     * {@code frame}'s scene rendered again, as it is set up, with {@code session} (an oracle session
+     * described with the default labels): the replay of some buckets of a render that happened.
+     */
+    static Rendered again(Rendered frame, RenderSession session) {
+        return render(frame.scene(), session, RenderJob.of(frame.scene().file()).labelRule());
+    }
+
+    private static Rendered render(LoadedScene scene, RenderSession session, LabelRule rule) {
         LassSampler.register();
         session.register();
         try {

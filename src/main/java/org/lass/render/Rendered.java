@@ -31,6 +31,16 @@ public record Rendered(LoadedScene scene, CapturingDisplay image, RenderStats st
         return SummaryText.of(render);
     }
 
+    /**
+     * This frame's scene rendered again, as it was set up, with a session the caller prepared (the
+     * pixel inspector's replay of one bucket, {@link RenderSession#onlyBuckets}): lass's sampler, the
+     * same loaded scene (not the file again, which may have changed), nothing written. Runs Sunflow on
+     * the calling thread; one render of a scene at a time.
+     */
+    public Rendered renderAgain(RenderSession replay) {
+        return PreparedRender.again(this, replay);
+    }
+
     Rendered withRender(RenderResult r) {
         return new Rendered(scene, image, stats, session, r, learnedModel);
     }
