@@ -47,7 +47,7 @@ public final class LassFlags {
     @Mixin
     TrainingFlags training = new TrainingFlags();
 
-    @Option(names = "--target", paramLabel = "WHAT", converter = Converters.Target.class,
+    @Option(names = "--target", paramLabel = "WHAT", converter = Converters.TargetName.class,
         description = "With --train or --learn: what the model predicts, class (refine yes/no) or score (the label score, a "
             + "regression; refine when it exceeds a threshold). Default: class.")
     ModelTarget target;

@@ -55,8 +55,8 @@ public final class Converters {
         }
     }
 
-    public static final class Target extends Named<ModelTarget> {
-        public Target() {
+    public static final class TargetName extends Named<ModelTarget> {
+        public TargetName() {
             super(ModelTarget::parse);
         }
     }

@@ -42,7 +42,7 @@ final class FrameResult {
     }
 
     /** The session's figures with a training render's dump figures. */
-    static RenderResult.Session withDump(RenderResult.Session s, RenderResult.TrainingDump dump) {
+    static RenderResult.Session withDump(RenderResult.Session s, RenderResult.DumpedInstances dump) {
         return new RenderResult.Session(s.policy(), s.model(), s.cutoff(), s.oracleRule(), s.gridSamplesPerPixel(),
             s.learning(), s.levels(), s.minDepth(), s.maxDepth(), s.policyShare(), s.oracleLookAheadSamples(),
             s.inexactOracle(), s.nonFiniteSamples(), dump, s.stored());

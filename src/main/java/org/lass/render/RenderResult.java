@@ -98,7 +98,7 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
     public record Session(String policy, String model, double cutoff, OracleRule oracleRule, double gridSamplesPerPixel,
                           Learning learning, List<Level> levels, int minDepth, int maxDepth, double policyShare,
                           long oracleLookAheadSamples, boolean inexactOracle, long nonFiniteSamples,
-                          TrainingDump trainingDump, Stored stored) {
+                          DumpedInstances trainingDump, Stored stored) {
         public Session {
             Objects.requireNonNull(policy, "policy");
             levels = List.copyOf(levels);
@@ -137,8 +137,11 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
     public record Level(int level, long refined, long visited) {
     }
 
-    /** The ARFF instances a {@code --train} render wrote. */
-    public record TrainingDump(long instances, long refine, long nonFiniteCorners) {
+    /**
+     * How many ARFF instances a {@code --train} render wrote (the counts only; the writer and the
+     * training after the render are {@code render.TrainingDump}'s).
+     */
+    public record DumpedInstances(long instances, long refine, long nonFiniteCorners) {
     }
 
     /** How a learning render's buckets were rendered. */

@@ -54,7 +54,7 @@ public final class SummaryText {
         if (files.heatmap() != null) {
             summary.add("heatmap", files.heatmap());
         }
-        RenderResult.TrainingDump dump = result.lass() == null ? null : result.lass().trainingDump();
+        RenderResult.DumpedInstances dump = result.lass() == null ? null : result.lass().trainingDump();
         if (dump != null) {
             summary.add("training instances", String.format(Locale.ROOT, "%d (%d refine, %d non-finite corners mapped)",
                 dump.instances(), dump.refine(), dump.nonFiniteCorners()));

@@ -24,7 +24,8 @@ import org.lass.training.TrainingResult;
 /**
  * The training part of a {@code --train} render: one instance per node streamed into an ARFF
  * while the render runs ({@link #observer}), then training from it, its report with the render's
- * dump figures, and the temporary ARFF removed.
+ * dump figures, and the temporary ARFF removed. What the result shows of it is only the counts,
+ * {@link RenderResult.DumpedInstances} ({@link #figures}).
  */
 final class TrainingDump {
     private final Path model;
@@ -65,8 +66,8 @@ final class TrainingDump {
     }
 
     /** The instances written so far, as the result shows them. */
-    RenderResult.TrainingDump figures() {
-        return new RenderResult.TrainingDump(trainingObserver.instances(), trainingObserver.positives(),
+    RenderResult.DumpedInstances figures() {
+        return new RenderResult.DumpedInstances(trainingObserver.instances(), trainingObserver.positives(),
             trainingObserver.nonFiniteCorners());
     }
 
