@@ -24,36 +24,38 @@ import picocli.CommandLine.Parameters;
     description = "Speed against error: Sunflow's uniform and contrast sampling, lass's learned policy and the oracle, "
         + "side by side in one run.")
 public final class BenchCommand implements Callable<Integer> {
+    /** The bench's defaults are its runner's ({@link BenchRunner.Config}): the flags start from them and print them. */
+    private static final BenchRunner.Config DEFAULTS = new BenchRunner.Config();
+
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENE", description = "Scene to measure (.sc, .sca, .scb, .java).")
     Path scene;
 
-    @Option(names = "-aa", arity = "2", paramLabel = "D",
-        description = "Anti-aliasing depths MIN MAX; aa MAX MAX is the reference. Default: 0 2.")
-    int[] aa = {0, 2};
+    @Option(names = "-aa", arity = "2", paramLabel = "MIN MAX", hideParamSyntax = true,
+        description = "Anti-aliasing depths; aa MAX MAX is the reference. Default: ${DEFAULT-VALUE}.")
+    int[] aa = {DEFAULTS.aaMin, DEFAULTS.aaMax};
 
-    @Option(names = "-resolution", arity = "2", paramLabel = "N",
-        description = "Image width and height. Default: 800 450.")
-    int[] resolution = {800, 450};
+    @Option(names = "-resolution", arity = "2", paramLabel = "W H", hideParamSyntax = true,
+        description = "Image width and height. Default: ${DEFAULT-VALUE}.")
+    int[] resolution = {DEFAULTS.width, DEFAULTS.height};
 
-    @Option(names = "-filter", defaultValue = "gaussian", description = "Pixel filter. Default: ${DEFAULT-VALUE}.")
-    String filter;
+    @Option(names = "-filter", description = "Pixel filter. Default: ${DEFAULT-VALUE}.")
+    String filter = DEFAULTS.filter;
 
-    @Option(names = "-threads", defaultValue = "0", description = "Render threads, 0 for one per core. Default: ${DEFAULT-VALUE}.")
-    int threads;
+    @Option(names = "-threads", description = "Render threads, 0 for one per core. Default: ${DEFAULT-VALUE}.")
+    int threads = DEFAULTS.threads;
 
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder. Default: out/bench/<scene name>.")
     Path out;
 
-    @Option(names = "--repeats", defaultValue = "3",
-        description = "Timed renders per main point (median quoted). Default: ${DEFAULT-VALUE}.")
-    int repeats;
+    @Option(names = "--repeats", description = "Timed renders per main point (median quoted). Default: ${DEFAULT-VALUE}.")
+    int repeats = DEFAULTS.repeats;
 
-    @Option(names = "--folds", defaultValue = "3", description = "Cross-validation folds when training. Default: ${DEFAULT-VALUE}.")
-    int folds;
+    @Option(names = "--folds", description = "Cross-validation folds when training. Default: ${DEFAULT-VALUE}.")
+    int folds = DEFAULTS.trainFolds;
 
-    @Option(names = "--max-instances", defaultValue = "100000",
+    @Option(names = "--max-instances",
         description = "Instances the trainer keeps (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
-    int maxInstances;
+    int maxInstances = DEFAULTS.trainMaxInstances;
 
     @Option(names = "--quick", description = "The best of each kind only: J48 on class labels and REPTree on the label "
         + "score, context features (default: every feature set x model kind x weighting).")
@@ -77,7 +79,7 @@ public final class BenchCommand implements Callable<Integer> {
     boolean micro;
 
     @Option(names = "--spark", description = "Plain render against lass spark on local[1] and local[2], side by side"
-        + " (default scene: scenes/gumbo_teapot.sc at 800x450), medians of --repeats rounds.")
+        + " (default scene: scenes/gumbo_teapot.sc at -resolution), medians of --repeats rounds.")
     boolean spark;
 
     @Option(names = "--model", paramLabel = "MODEL", description = "With --micro: a lass J48 model to query (default: a synthetic tree).")

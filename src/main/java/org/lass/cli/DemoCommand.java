@@ -17,14 +17,15 @@ import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
 import org.lass.render.Rendered;
 import org.lass.sampling.Policies;
+import org.lass.scene.SunflowDefaults;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /**
  * {@code lass demo}: the user's question answered on the gumbo-and-teapot scene at a modest
  * resolution: is a learned render, training included, cheaper than Sunflow's own adaptive render
- * at the same quality? A full-depth render (the reference), a {@code --learn} render (a share of
- * buckets at full depth, training, the rest learned) and Sunflow's contrast 0.1 render, each
+ * at the same quality? A full-depth render (the reference), a {@code --learn} render (small
+ * patches at full depth, training, the rest learned) and Sunflow's contrast 0.1 render, each
  * compared with the reference; a table of time, samples per pixel and PSNR, and the images, in
  * {@code out/demo/}. Paths are
  * relative to the lass folder (system property {@code lass.home}, set by the launcher).
@@ -38,18 +39,29 @@ public final class DemoCommand implements Callable<Integer> {
     /** Other cameras of the demo scene's set, rendered with the model the demo learned. */
     static final String[] VIEWS = {"side", "high"};
     static final String GENERAL_MODEL = "models/general-context-reptree-t0.05.model";
+    /**
+     * The demo's image: its size (a flag), its anti-aliasing depths, and the contrast of Sunflow's
+     * own render (Sunflow's default).
+     */
+    static final int WIDTH = 400;
+    static final int HEIGHT = 225;
+    static final int AA_MIN = 0;
+    static final int AA_MAX = 2;
+    static final float CONTRAST = SunflowDefaults.CONTRAST;
+    /** The demo's log: quiet, its own lines tell the steps. */
+    static final int VERBOSITY = 0;
 
-    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "0",
-            description = "Sunflow log verbosity 0..4. Default: ${DEFAULT-VALUE}.")
+    @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "" + VERBOSITY,
+            description = "Sunflow log verbosity 0.." + ImageSettings.MAX_VERBOSITY + ". Default: ${DEFAULT-VALUE}.")
     int verbosity;
 
-    @Option(names = "-threads", paramLabel = "N", defaultValue = "0",
+    @Option(names = "-threads", paramLabel = "N", defaultValue = "" + SunflowDefaults.THREADS,
             description = "Render threads, 0 for one per core. Default: ${DEFAULT-VALUE}.")
     int threads;
 
     @Option(names = "-resolution", arity = "2", paramLabel = "N",
-            description = "Image width and height. Default: 400 225.")
-    int[] resolution = {400, 225};
+            description = "Image width and height. Default: " + WIDTH + " " + HEIGHT + ".")
+    int[] resolution = {WIDTH, HEIGHT};
 
     private final Io io;
 
@@ -74,15 +86,16 @@ public final class DemoCommand implements Callable<Integer> {
         Path reference = out.resolve("reference.png");
         Path model = out.resolve("gumbo_teapot-learned.model");
         Files.deleteIfExists(model); // an earlier run's model is not this run's
-        ImageSettings image = ImageSettings.SCENE.withResolution(resolution[0], resolution[1]).withAntiAliasing(0, 2)
+        ImageSettings image = ImageSettings.SCENE.withResolution(resolution[0], resolution[1]).withAntiAliasing(AA_MIN, AA_MAX)
             .withThreads(threads).withVerbosity(verbosity);
-        // Sunflow's own adaptive sampler at contrast 0.1, through its bucket sampler.
-        ImageSettings stock = image.withSampler("bucket").withContrast(0.1f);
+        // Sunflow's own adaptive sampler at its default contrast, through its bucket sampler.
+        ImageSettings stock = image.withSampler(SunflowDefaults.SAMPLER).withContrast(CONTRAST);
+        String contrast = "contrast " + CONTRAST;
         PolicyChoice full = new PolicyChoice.BuiltIn(Policies.FULL);
         List<Line> lines = new ArrayList<>();
 
         io.err().println("[demo] 1/5 full-depth render (the reference the others are measured against) ...");
-        lines.add(line("full depth (aa 2 2, reference)", render(job(scene, image, full, new Outputs(reference, null, null,
+        lines.add(line("full depth (aa " + AA_MAX + " " + AA_MAX + ", reference)", render(job(scene, image, full, new Outputs(reference, null, null,
             null, null)))));
 
         io.err().println("[demo] 2/5 lass --learn: full-depth patches, the probe, training and the match, the buckets ...");
@@ -91,8 +104,8 @@ public final class DemoCommand implements Callable<Integer> {
         Line learnedLine = line("lass --learn (training included)", learned);
         lines.add(learnedLine);
 
-        io.err().println("[demo] 3/5 Sunflow's own adaptive sampler (contrast 0.1) ...");
-        Line stockLine = line("Sunflow bucket, contrast 0.1", render(job(scene, stock, new PolicyChoice.Stock(),
+        io.err().println("[demo] 3/5 Sunflow's own adaptive sampler (" + contrast + ") ...");
+        Line stockLine = line("Sunflow bucket, " + contrast, render(job(scene, stock, new PolicyChoice.Stock(),
             new Outputs(out.resolve("sunflow-contrast.png"), null, reference, null, null))));
         lines.add(stockLine);
 
@@ -114,22 +127,22 @@ public final class DemoCommand implements Callable<Integer> {
             Line reused = line(view + " view: lass --adaptive --match", render(job(viewScene, image,
                 new PolicyChoice.Match(reusedModel, null, null), new Outputs(out.resolve("view-" + view + "-learned.png"),
                 null, viewReference, null, null))));
-            Line stockView = line(view + " view: Sunflow contrast 0.1", render(job(viewScene, stock,
+            Line stockView = line(view + " view: Sunflow " + contrast, render(job(viewScene, stock,
                 new PolicyChoice.Stock(), new Outputs(out.resolve("view-" + view + "-sunflow-contrast.png"), null,
                 viewReference, null, null))));
             reuse.add(new Line[] {reused, stockView});
         }
 
         StringBuilder table = new StringBuilder();
-        table.append(String.format(Locale.ROOT, "lass demo: %s at %dx%d, aa 0 2, %s%n%n", SCENE, resolution[0],
-            resolution[1], "PSNR against the full-depth render"));
+        table.append(String.format(Locale.ROOT, "lass demo: %s at %dx%d, aa %d %d, %s%n%n", SCENE, resolution[0],
+            resolution[1], AA_MIN, AA_MAX, "PSNR against the full-depth render"));
         table.append(String.format(Locale.ROOT, "%-38s %9s %12s %9s %14s%n", "method", "time s", "samples/px", "PSNR dB",
             "visible px"));
         for (Line l : lines) {
             table.append(String.format(Locale.ROOT, "%-38s %9.2f %12.3f %9s %14s%n", l.method(), l.seconds(), l.samples(),
                 l.psnr(), l.visible()));
         }
-        table.append(String.format(Locale.ROOT, "%n--learn against Sunflow's contrast 0.1: %.3fx the samples, %.3fx the time"
+        table.append(String.format(Locale.ROOT, "%n--learn against Sunflow's " + contrast + ": %.3fx the samples, %.3fx the time"
             + " (its probe, patches, training and match included), PSNR %s against %s dB.%n", learnedLine.samples()
             / stockLine.samples(), learnedLine.seconds() / stockLine.seconds(), learnedLine.psnr(), stockLine.psnr()));
         // The policy line and the learning's phases as the render's summary words them (one formatter).

@@ -9,6 +9,8 @@ import org.lass.flags.PolicyFlags;
 import org.lass.flags.QualityFlag;
 import org.lass.flags.ReferenceFlag;
 import org.lass.flags.TrainingFlags;
+import org.lass.learning.LearnBudget;
+import org.lass.learning.LearnPatches;
 import org.lass.model.ModelTarget;
 import org.lass.render.Backend;
 import org.lass.render.LabelSettings;
@@ -40,7 +42,8 @@ public final class LassFlags {
 
     @Option(names = "--level-scale", paramLabel = "F",
         description = "Label threshold's factor per level: a node at level k needs refinement when its score exceeds "
-            + "T*F^k (1: the paper's one threshold; 2: Sunflow's doubling per level). Default: 2.")
+            + "T*F^k (1: the paper's one threshold; 2: Sunflow's doubling per level). Default: " + RenderDefaults.LEVEL_SCALE
+            + ".")
     Double levelScale;
 
     /** --classifier, --arff, --folds, --seed, --balance, --max-instances, --select, shared with lass train. */
@@ -49,19 +52,21 @@ public final class LassFlags {
 
     @Option(names = "--target", paramLabel = "WHAT", converter = Converters.TargetName.class,
         description = "With --train or --learn: what the model predicts, class (refine yes/no) or score (the label score, a "
-            + "regression; refine when it exceeds a threshold). Default: class.")
+            + "regression; refine when it exceeds a threshold). Default: " + RenderDefaults.TARGET_NAME + ".")
     ModelTarget target;
 
     @Option(names = "--features", paramLabel = "SET", converter = Converters.Features.class,
         description = "With --train or --learn: paper (level and corner colours), extended (plus instance, shader, "
-            + "normals, contrast, alpha) or context (plus the neighbourhood). Default: context.")
+            + "normals, contrast, alpha) or context (plus the neighbourhood). Default: " + RenderDefaults.FEATURES_NAME + ".")
     FeatureSet features;
 
     @Option(names = "--learn-share", paramLabel = "F",
         description = "With --learn (or --adaptive --match): share of the image's pixels traced at full depth first, in "
-            + "8x8-pixel patches spread over the image, in (0, 1): half train, half set the cutoff. Default: up to 0.03 "
-            + "(32 to 96 patches), as many as a probe of 8 finds the learning pays for against Sunflow's rule, or none "
-            + "(the rule renders every bucket); with --learn, more (up to 512) where the match's bound would cost more "
+            + LearnPatches.SIDE + "x" + LearnPatches.SIDE + "-pixel patches spread over the image, in (0, 1): half train,"
+            + " half set the cutoff. Default: up to " + LearnPatches.DEFAULT_SHARE + " (" + LearnPatches.MIN_PATCHES + " to "
+            + LearnPatches.MAX_PATCHES + " patches), as many as a probe of " + LearnBudget.PROBE + " finds the learning pays"
+            + " for against Sunflow's rule, or none (the rule renders every bucket); with --learn, more (up to "
+            + LearnPatches.MAX_AIMED_PATCHES + ") where the match's bound would cost more "
             + "than the patches that narrow it, as on large images.")
     Double learnShare;
 

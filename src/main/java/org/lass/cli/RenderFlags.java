@@ -7,6 +7,7 @@ import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
+import org.lass.scene.SunflowDefaults;
 
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -33,7 +34,8 @@ public final class RenderFlags {
     ImageFlags image = new ImageFlags();
 
     @Option(names = "-sampler", paramLabel = "NAME",
-            description = "Image sampler (bucket, ipr, fast, multipass...). " + SCENE_DEFAULT + " (Sunflow: bucket).")
+            description = "Image sampler (bucket, ipr, fast, multipass...). " + SCENE_DEFAULT + " (Sunflow: "
+                    + SunflowDefaults.SAMPLER + ").")
     String sampler;
 
     @Option(names = "-ipr", description = "Progressive rendering: the same as -sampler ipr. Default: ${DEFAULT-VALUE}.")
@@ -41,21 +43,23 @@ public final class RenderFlags {
 
     @Option(names = "-filter", paramLabel = "NAME",
             description = "Pixel filter (box, gaussian, mitchell, triangle, catmull-rom, blackman-harris, sinc, lanczos,"
-                    + " bspline). " + SCENE_DEFAULT + " (Sunflow: box).")
+                    + " bspline). " + SCENE_DEFAULT + " (Sunflow: " + SunflowDefaults.FILTER + ").")
     String filter;
 
     @Option(names = "-contrast", paramLabel = "C",
-            description = "Contrast threshold of adaptive refinement (aa.contrast). " + SCENE_DEFAULT + " (Sunflow: 0.1).")
+            description = "Contrast threshold of adaptive refinement (aa.contrast). " + SCENE_DEFAULT + " (Sunflow: "
+                    + SunflowDefaults.CONTRAST + ").")
     Float contrast;
 
     @Option(names = "-samples", paramLabel = "N",
             description = "Samples per subpixel for depth of field, motion blur and area effects (aa.samples). "
-                    + SCENE_DEFAULT + " (Sunflow: 1).")
+                    + SCENE_DEFAULT + " (Sunflow: " + SunflowDefaults.SAMPLES + ").")
     Integer samples;
 
     @Option(names = "-bucket", arity = "2", paramLabel = "N ORDER", hideParamSyntax = true,
             description = "Bucket size in pixels and bucket order (hilbert, spiral, column, row, diagonal, random;"
-                    + " prefix 'inverse' to reverse). " + SCENE_DEFAULT + " (Sunflow: 32 hilbert).")
+                    + " prefix 'inverse' to reverse). " + SCENE_DEFAULT + " (Sunflow: " + SunflowDefaults.BUCKET_SIZE
+                    + " " + SunflowDefaults.BUCKET_ORDER + ").")
     String[] bucket;
 
     @Option(names = "-nogui", description = "Accepted for Sunflow compatibility and ignored: a render opens no window unless --preview is given. Default: ${DEFAULT-VALUE}.")

@@ -1,6 +1,8 @@
 package org.lass.flags;
 
 import org.lass.render.ImageSettings;
+import org.lass.scene.RenderOptions;
+import org.lass.scene.SunflowDefaults;
 
 import picocli.CommandLine.Option;
 
@@ -16,16 +18,19 @@ public final class ImageFlags {
     public static final String SCENE_DEFAULT = "Default: the scene's value";
 
     @Option(names = "-aa", arity = "2", paramLabel = "MIN MAX", hideParamSyntax = true,
-        description = "Anti-aliasing depths: MIN coarsest, MAX finest (-4..5; 2^D subpixels per pixel side). "
-            + SCENE_DEFAULT + " (Sunflow: 0 0).")
+        description = "Anti-aliasing depths: MIN coarsest, MAX finest (" + RenderOptions.MIN_AA_DEPTH + ".."
+            + RenderOptions.MAX_AA_DEPTH + "; 2^D subpixels per pixel side). " + SCENE_DEFAULT + " (Sunflow: "
+            + SunflowDefaults.AA_MIN + " " + SunflowDefaults.AA_MAX + ").")
     public int[] antiAliasing;
 
     @Option(names = "-resolution", arity = "2", paramLabel = "W H", hideParamSyntax = true,
-        description = "Image width and height in pixels (1..16384). " + SCENE_DEFAULT + " (Sunflow: 640 480).")
+        description = "Image width and height in pixels (1.." + RenderOptions.MAX_RESOLUTION + "). " + SCENE_DEFAULT
+            + " (Sunflow: " + SunflowDefaults.WIDTH + " " + SunflowDefaults.HEIGHT + ").")
     public int[] resolution;
 
     @Option(names = "-threads", paramLabel = "N",
-        description = "Render threads, 0 for one per core. " + SCENE_DEFAULT + " (Sunflow: 0).")
+        description = "Render threads, 0 for one per core. " + SCENE_DEFAULT + " (Sunflow: " + SunflowDefaults.THREADS
+            + ").")
     public Integer threads;
 
     @Option(names = "-v", paramLabel = "LEVEL", defaultValue = "" + ImageSettings.DEFAULT_VERBOSITY,

@@ -18,11 +18,11 @@ public final class LabelFlags {
 
     @Option(names = "--label", paramLabel = "KIND", converter = Converters.Label.class,
         description = "Label: mean (the paper's: change of the node's mean colour) or mse (mean squared change "
-            + "of its fill). Default: mean.")
+            + "of its fill). Default: " + RenderDefaults.LABEL_NAME + ".")
     public LabelKind label;
 
-    /** The label kind asked for, else {@code mean}. */
+    /** The label kind asked for, else the default ({@link RenderDefaults#LABEL}). */
     public LabelKind labelOrDefault() {
-        return label == null ? LabelKind.MEAN : label;
+        return label == null ? RenderDefaults.LABEL : label;
     }
 }

@@ -2,6 +2,8 @@ package org.lass.flags;
 
 import java.nio.file.Path;
 
+import org.lass.learning.LearnPatches;
+
 import picocli.CommandLine.Option;
 
 /**
@@ -28,7 +30,8 @@ public final class PolicyFlags {
     public Path adaptive;
 
     @Option(names = "--learn",
-        description = "Learn inside the render: 8x8-pixel patches spread over the image at full depth, a"
+        description = "Learn inside the render: " + LearnPatches.SIDE + "x" + LearnPatches.SIDE + "-pixel patches spread"
+            + " over the image at full depth, a"
             + " fixed-parameter model trained on their nodes in memory, then every bucket with it (the preview"
             + " shows the two phases with render's defaults).")
     public boolean learn;

@@ -3,7 +3,10 @@ package org.lass.flags;
 import java.nio.file.Path;
 
 import org.lass.training.Balance;
+import org.lass.training.ClassifierSpec;
 import org.lass.training.RenderDefaults;
+import org.lass.training.Trainer;
+import org.lass.training.TrainerOptions;
 
 import picocli.CommandLine.Option;
 
@@ -16,11 +19,14 @@ import picocli.CommandLine.Option;
  * message for every command.
  */
 public final class TrainingFlags {
+    /** The fixed J48 options of {@code --train} and {@code lass train} without {@code --select}, as the help names them. */
+    static final String FIXED_J48 = "-C " + Trainer.FIXED_CONFIDENCE + " -M " + Trainer.FIXED_MIN_LEAF;
+
     @Option(names = "--classifier", paramLabel = "SPEC",
         description = "With --train, --learn or lass train: j48, nb, reptree, rf, boost (class or score), m5p (score), or"
             + " 'weka.classifiers.CLASS OPTIONS'. Default: " + RenderDefaults.TRAIN_CLASSIFIER + " with --train and lass"
-            + " train (fixed -C 0.25 -M 25 unless --select), " + RenderDefaults.LEARN_CLASSIFIER + " (-M 20) with"
-            + " --learn.")
+            + " train (fixed " + FIXED_J48 + " unless --select), " + RenderDefaults.LEARN_CLASSIFIER + " ("
+            + ClassifierSpec.REPTREE_DEFAULTS + ") with --learn.")
     public String classifier;
 
     @Option(names = "--arff", paramLabel = "FILE",
@@ -52,8 +58,8 @@ public final class TrainingFlags {
     public Integer maxInstances;
 
     @Option(names = "--select", description = "With --train or lass train and a plain j48: choose pruning confidence and"
-        + " leaf size by cross-validation (the smallest tree within 0.2 F1 points of the best) instead of the fixed"
-        + " -C 0.25 -M 25; the report has the cross-validated figures.")
+        + " leaf size by cross-validation (the smallest tree within " + 100 * TrainerOptions.DEFAULT_F1_TOLERANCE
+        + " F1 points of the best) instead of the fixed " + FIXED_J48 + "; the report has the cross-validated figures.")
     public boolean select;
 
     @Option(names = "--no-select", hidden = true, description = "The default (fixed J48 parameters); kept for scripts.")

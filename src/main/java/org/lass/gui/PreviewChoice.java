@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.Objects;
 
 import org.lass.learning.LearnPatches;
+import org.lass.training.RenderDefaults;
 import org.lass.render.Backend;
 import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
@@ -130,7 +131,8 @@ public record PreviewChoice(org.lass.render.PolicyChoice policy, String sampler,
             return "learned " + fileName(m.model()) + ", cutoff matched in the render" + quality;
         }
         if (p instanceof org.lass.render.PolicyChoice.Learn) {
-            return "learn (full-depth 8x8 patches on up to " + LearnPatches.DEFAULT_SHARE + " of the pixels, REPTree, "
+            return "learn (full-depth " + LearnPatches.SIDE + "x" + LearnPatches.SIDE + " patches on up to "
+                + LearnPatches.DEFAULT_SHARE + " of the pixels, " + RenderDefaults.LEARN_CLASSIFIER + ", "
                 + (quality.isEmpty() ? "cutoff matched to contrast)" : "rendered" + quality + ")");
         }
         if (p instanceof org.lass.render.PolicyChoice.Train t) {

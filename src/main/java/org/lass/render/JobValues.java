@@ -39,7 +39,7 @@ final class JobValues {
     final LabelKind label;
     final double threshold;
     final LabelRule rule;
-    /** The feature set asked for (context when learning; null: a given model's own). */
+    /** The feature set asked for ({@link RenderDefaults#FEATURES} when learning; null: a given model's own). */
     final FeatureSet featureSet;
     /** The cutoff before a model or the match sets its own. */
     final double cutoff;
@@ -95,14 +95,14 @@ final class JobValues {
             throw new UsageException("-sampler " + job.image().sampler() + " conflicts with lass's flags, which use the "
                 + LassSampler.NAME + " sampler");
         }
-        LabelKind label = labels.label() == null ? LabelKind.MEAN : labels.label();
+        LabelKind label = labels.label() == null ? RenderDefaults.LABEL : labels.label();
         double threshold = labels.threshold() != null ? labels.threshold() : learnMode ? RenderDefaults.LEARN_THRESHOLD
             : RenderDefaults.THRESHOLD;
         Checks.requireThreshold(threshold);
-        double scale = labels.levelScale() == null ? LabelRule.DEFAULT_LEVEL_SCALE : labels.levelScale();
+        double scale = labels.levelScale() == null ? RenderDefaults.LEVEL_SCALE : labels.levelScale();
         LabelRule rule = Checks.parse(() -> new LabelRule(label, threshold, scale));
         FeatureSet featureSet = training.features();
-        ModelTarget target = ModelTarget.CLASS;
+        ModelTarget target = RenderDefaults.TARGET;
         TrainerOptions trainerOptions = null;
         Checks.requireCutoff(givenCutoff);
         if (givenCutoff != null && givenModel == null && trainModel == null && !learnMode) {
@@ -125,12 +125,12 @@ final class JobValues {
             if (out.arff() != null) {
                 Checks.requireWritableTarget(out.arff(), "--arff");
             }
-            target = t.target() == null ? ModelTarget.CLASS : t.target();
+            target = t.target() == null ? RenderDefaults.TARGET : t.target();
             trainerOptions = Checks.trainerOptions(t.classifier() != null ? t.classifier() : RenderDefaults.TRAIN_CLASSIFIER,
                 t.folds(), t.seed(), t.maxInstances() == null ? RenderDefaults.TRAIN_MAX_INSTANCES : t.maxInstances(),
                 t.balance(), t.selectJ48(), cutoff, target);
         } else if (learnMode) {
-            target = t.target() == null ? ModelTarget.CLASS : t.target();
+            target = t.target() == null ? RenderDefaults.TARGET : t.target();
             if (target == ModelTarget.CLASS) {
                 Checks.requireProbabilityCutoff(cutoff);
             }
@@ -141,7 +141,7 @@ final class JobValues {
             trainerOptions = Checks.trainerOptions(t.classifier() != null ? t.classifier() : RenderDefaults.LEARN_CLASSIFIER,
                 t.folds(), t.seed(), t.maxInstances() == null ? RenderDefaults.LEARN_MAX_INSTANCES : t.maxInstances(),
                 t.balance(), false, RenderDefaults.CUTOFF, target);
-            featureSet = featureSet == null ? FeatureSet.CONTEXT : featureSet;
+            featureSet = featureSet == null ? RenderDefaults.FEATURES : featureSet;
             if (out.savedModel() != null) {
                 Checks.requireWritableTarget(out.savedModel(), "--save-model");
             }
@@ -188,7 +188,7 @@ final class JobValues {
         if (trainModel == null && !learnMode) {
             return;
         }
-        FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
+        FeatureSet fs = featureSet == null ? RenderDefaults.FEATURES : featureSet;
         long rowBytes = (FeatureSchema.of(fs).size() + 1) * 8L;
         double nodes = pixels * budget.nodesPerPixel();
         double bucketNodes = budget.bucketPixels() * budget.nodesPerPixel();

@@ -6,8 +6,11 @@ import org.lass.features.LabelKind;
 
 /**
  * How nodes are labelled (the oracle's rule, a training render's labels, and what a given model
- * must have been trained with): null keeps the default ({@code training.RenderDefaults}: mean,
- * T 0.1 or 0.05 when learning in the render, level scale 2) or, for a model, its own.
+ * must have been trained with): null keeps the default ({@code training.RenderDefaults}'s
+ * {@code LABEL}, {@code THRESHOLD} or {@code LEARN_THRESHOLD} when learning in the render, and
+ * {@code LEVEL_SCALE}) or, for a model, its own. What a job asks for, not the rule it renders
+ * with: {@code features.LabelRule} is that, complete and checked ({@link RenderJob#labelRule});
+ * {@code model.ModelLabelSettings} is what a model file says it was trained with.
  *
  * @param label mean colour change or mean squared change of the fill
  * @param threshold label threshold T (summed RGB change), finite and at least 0

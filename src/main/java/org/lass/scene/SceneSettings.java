@@ -25,9 +25,11 @@ import org.sunflow.core.Options;
 public record SceneSettings(int width, int height, int aaMin, int aaMax, int samples, float contrast,
         boolean jitter, String filter, String sampler, int bucketSize, String bucketOrder, int threads) {
 
-    /** Sunflow's defaults when neither the scene nor an override sets a value. */
-    public static final SceneSettings SUNFLOW_DEFAULTS =
-            new SceneSettings(640, 480, 0, 0, 1, 0.1f, false, "box", "bucket", 32, "hilbert", 0);
+    /** Sunflow's defaults when neither the scene nor an override sets a value ({@link SunflowDefaults}). */
+    public static final SceneSettings SUNFLOW_DEFAULTS = new SceneSettings(SunflowDefaults.WIDTH, SunflowDefaults.HEIGHT,
+            SunflowDefaults.AA_MIN, SunflowDefaults.AA_MAX, SunflowDefaults.SAMPLES, SunflowDefaults.CONTRAST,
+            SunflowDefaults.JITTER, SunflowDefaults.FILTER, SunflowDefaults.SAMPLER, SunflowDefaults.BUCKET_SIZE,
+            SunflowDefaults.BUCKET_ORDER, SunflowDefaults.THREADS);
 
     /** Reads the settings from the scene's options object (Sunflow keeps it private). */
     public static SceneSettings read(SunflowAPI api) {

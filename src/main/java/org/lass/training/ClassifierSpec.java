@@ -20,8 +20,11 @@ import weka.core.Utils;
  * plain {@code j48} (whose size the trainer may choose).
  */
 public record ClassifierSpec(Classifier template, boolean plainJ48, String text) {
-    /** Options of the short names when none are given: fixed, fast settings (no grid search). */
-    static final String REPTREE_DEFAULTS = "-M 20";
+    /**
+     * Options of the short names when none are given: fixed, fast settings (no grid search).
+     * {@code reptree}'s is public: {@code --classifier}'s help prints it ({@code --learn}'s classifier).
+     */
+    public static final String REPTREE_DEFAULTS = "-M 20";
     static final String FOREST_DEFAULTS = "-I 10 -depth 8 -M 20 -num-slots 1";
     static final String M5P_DEFAULTS = "-M 20";
     static final String BOOST_SCORE_DEFAULTS = "-S 0.5 -I 20 -W " + REPTree.class.getName() + " -- -M 20 -L 6";

@@ -1,6 +1,9 @@
 package org.lass.training;
 
 import org.lass.features.FeatureSet;
+import org.lass.features.LabelKind;
+import org.lass.features.LabelRule;
+import org.lass.model.ModelTarget;
 
 /**
  * The one source of lass's render defaults: the label threshold and cutoff of a plain render, the
@@ -8,7 +11,14 @@ import org.lass.features.FeatureSet;
  * inside itself ({@code render --learn} and {@code preview --learn}), so the window, the trainer and
  * the command line cannot drift apart (docs/design.md). It sits in {@code training} because the
  * trainer's own settings ({@link TrainerOptions}) read it; {@code render.RenderJob} fills its
- * unset values from here.
+ * unset values from here, and the flags' help texts print these constants. A value a flag's
+ * annotation must name has its name here too ({@code _NAME}: an annotation takes only constants),
+ * parsed once into the typed value beside it.
+ *
+ * <p>Not here: Sunflow's own defaults ({@code scene.SunflowDefaults}), the learn share
+ * ({@code learning.LearnPatches.DEFAULT_SHARE}, a package above this one), the log's verbosity
+ * ({@code render.ImageSettings.DEFAULT_VERBOSITY}) and the settings of {@code lass demo} and
+ * {@code lass bench}, which are theirs.
  */
 public final class RenderDefaults {
     /** Label threshold T of the oracle and of {@code --train}'s labels (Sunflow's own contrast threshold). */
@@ -38,7 +48,18 @@ public final class RenderDefaults {
     /** The class balance of every training, by name (a flag's default must be a constant). */
     public static final String BALANCE_NAME = "weight";
     public static final Balance BALANCE = Balance.parse(BALANCE_NAME);
-    public static final FeatureSet FEATURES = FeatureSet.CONTEXT;
+    /** The feature set of a training or learning render, by name. */
+    public static final String FEATURES_NAME = "context";
+    public static final FeatureSet FEATURES = FeatureSet.parse(FEATURES_NAME);
+    /** The label of the oracle and of every training, by name: the paper's change of the node's mean colour. */
+    public static final String LABEL_NAME = "mean";
+    public static final LabelKind LABEL = LabelKind.parse(LABEL_NAME);
+    /** The label threshold's factor per level (Sunflow's doubling per level). */
+    public static final double LEVEL_SCALE = LabelRule.DEFAULT_LEVEL_SCALE;
+    /** What a trained model predicts, by name: the class (refine or not). */
+    public static final String TARGET_NAME = "class";
+    public static final ModelTarget TARGET = ModelTarget.parse(TARGET_NAME);
+    /** Seed of subsampling and cross-validation. */
     public static final long SEED = 1;
     /** Cross-validation folds of {@code --train}'s report. */
     public static final int FOLDS = 10;

@@ -4,7 +4,14 @@ import java.util.Arrays;
 
 /**
  * Settings of {@link Trainer}, with defaults. Set the public fields, then call {@link #validate()}
- * (the trainer calls it too).
+ * (the trainer calls it too). The defaults a user can set from the command line are
+ * {@link RenderDefaults}'s; the ones only the trainer knows (the report's cutoffs, the J48 selection
+ * grid, the threads) are kept here, once.
+ *
+ * <p>One type per concern: this is the trainer's own, complete and mutable settings; a render's
+ * (null for "the mode's default") are {@code render.TrainingSettings}, and the flags
+ * ({@code flags.TrainingFlags}) fill those; {@code render.Checks#trainerOptions} makes one of these
+ * from them with the command line's messages.
  */
 public final class TrainerOptions {
     /**
@@ -27,19 +34,21 @@ public final class TrainerOptions {
      */
     public boolean crossValidate = true;
     /** Cross-validation folds (at least 2). */
-    public int folds = 10;
+    public int folds = RenderDefaults.FOLDS;
     /** Seed for subsampling and cross-validation; same seed, same figures. */
-    public long seed = 1;
+    public long seed = RenderDefaults.SEED;
     /** Largest number of instances kept in memory; above it all positives and a seeded random subset of negatives are kept. */
     public int maxInstances = RenderDefaults.TRAIN_MAX_INSTANCES;
     /** Class balance for training: none, weight, cost or error (evaluation always uses the true class proportions). */
-    public Balance balance = Balance.WEIGHT;
+    public Balance balance = RenderDefaults.BALANCE;
     /** Cutoffs on P(refine) at which the report gives precision and recall of the refine class. */
     public double[] cutoffs = {0.1, 0.2, 0.3, 0.5, 0.7};
     /** The cutoff of the headline figures (accuracy, kappa, precision, recall, F1, confusion matrix): refine when P(refine) >= cutoff. */
     public double cutoff = RenderDefaults.CUTOFF;
+    /** The J48 selection's default {@link #f1Tolerance}. */
+    public static final double DEFAULT_F1_TOLERANCE = 0.002;
     /** J48 selection: a tree's refine-class F1 may be this much below the best and still be chosen (0.002 = 0.2 points). */
-    public double f1Tolerance = 0.002;
+    public double f1Tolerance = DEFAULT_F1_TOLERANCE;
     /** J48 selection grid: pruning confidences (J48 -C, each in (0, 0.5]). */
     public double[] gridConfidence = {0.05, 0.1, 0.25, 0.5};
     /** J48 selection grid: minimum instances per leaf (J48 -M, each at least 1). */
