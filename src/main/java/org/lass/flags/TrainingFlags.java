@@ -16,7 +16,8 @@ import picocli.CommandLine.Option;
  * {@code --learn}) and {@code lass train}; values a mode sets differently ({@code --classifier},
  * {@code --max-instances}) are null when unset, the others carry {@link RenderDefaults}'s default.
  * Values are checked where they are used ({@link org.lass.render.Checks#trainerOptions}), with one
- * message for every command.
+ * message for every command. The command line's face of a job's {@code render.TrainingSettings},
+ * which {@code render.JobValues} completes into the trainer's {@code training.TrainerOptions}.
  */
 public final class TrainingFlags {
     /** The fixed J48 options of {@code --train} and {@code lass train} without {@code --select}, as the help names them. */

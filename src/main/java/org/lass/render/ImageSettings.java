@@ -9,6 +9,16 @@ import org.lass.scene.RenderOptions;
  * The image a render makes, as Sunflow's command line sets it: every value null (or false) keeps
  * the scene's own. The render's log and progress settings travel here too.
  *
+ * <p>One of four image types, each with its own role (a chain, not copies): this is what a job
+ * <em>asks</em>, typed, immutable and serializable (it travels to Spark tasks);
+ * {@link RenderOptions} is the same overrides as Sunflow's option map takes them, written into the
+ * scene ({@link #toRenderOptions}; it sits in {@code scene}, below this package, so the loader and
+ * the inspector can set options without a job, and it takes the extra Sunflow keys lass's sampler
+ * reads); {@code scene.SceneSettings} is what the scene <em>will render with</em>, read back
+ * from Sunflow's options after the scene's own {@code image} block and these overrides, with
+ * Sunflow's defaults ({@code scene.SunflowDefaults}) where neither sets a value; and
+ * {@code sampling.SamplerSettings} is the sample grid those options make, with Sunflow's clamping.
+ *
  * @param width image width in pixels, with {@code height} (both or neither)
  * @param aaMin coarsest anti-aliasing depth, with {@code aaMax} (both or neither)
  * @param threads render threads, 0 for one per core

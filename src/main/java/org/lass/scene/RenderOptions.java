@@ -11,6 +11,12 @@ import org.sunflow.SunflowAPI;
  * Overrides of a scene's render settings, as Sunflow's command line makes them. A {@code null}
  * field keeps the scene's own value. {@link #validate()} checks every value once and throws a
  * {@link RenderOptionException} naming the bad one; {@link #applyTo(SunflowAPI)} sets them.
+ *
+ * <p>The writer of Sunflow's option map, not a second settings record: a job's image settings
+ * ({@code render.ImageSettings}, in a package above this one) become one of these to reach the
+ * scene, and code below {@code render} (the loader's tests, the pixel inspector, lass's sampler
+ * keys through {@link #parameter}) sets options with it directly. What the scene then renders with
+ * is {@link SceneSettings}.
  */
 public final class RenderOptions {
     /** Largest accepted image side in pixels. */

@@ -9,6 +9,11 @@ import org.sunflow.core.Options;
  * The render settings a scene will be rendered with: its own {@code image} block merged with the
  * overrides, with Sunflow's defaults where neither sets a value.
  *
+ * <p>Read back, never asked for: the overrides are {@link RenderOptions} (from a job's
+ * {@code render.ImageSettings}); this is what Sunflow's options hold after they and the scene's
+ * block are applied, raw, for the summary, the result and the memory estimate. The sample grid the
+ * sampler lays out of the same options, with Sunflow's clamping, is {@code sampling.SamplerSettings}.
+ *
  * @param width image width in pixels
  * @param height image height in pixels
  * @param aaMin coarsest anti-aliasing depth
