@@ -49,7 +49,7 @@ import org.lass.scene.RenderStats;
  * Exit code 0 on success; on failure a one-line message and a non-zero exit.
  */
 public final class PreviewScreenshotMain {
-    private static final long RENDER_TIMEOUT_MILLIS = 120_000;
+    private static final long RENDER_TIMEOUT_MILLIS = 600_000;
     private static final long SETTLE_MILLIS = 300;
 
     private PreviewScreenshotMain() {

@@ -2,17 +2,13 @@ package org.lass.gui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assertions.fail;
 
 import java.awt.image.BufferedImage;
-import java.io.File;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
 
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Assumptions;
@@ -27,53 +23,21 @@ import org.lass.image.ImageIo;
  * ({@link PreviewScreenshotMain}), renders a small scene, screenshots the image area with
  * {@code java.awt.Robot} in the image view and in the samples heatmap view, closes the window
  * and must then end by itself (no thread left behind). Uses {@code DISPLAY} when set, else starts
- * its own Xvfb, else skips. Installing Xvfb is not a test's job: {@code ./lass test} (and so
+ * its own Xvfb, else skips ({@link TestDisplay}). The documentation's pictures are the same tour on
+ * the demo scene, written by {@link PreviewScreenshots}. Installing Xvfb is not a test's job: {@code ./lass test} (and so
  * {@code .ci/run}) installs it when it can, and lists a skipped test with its reason.
  */
 class PreviewWindowTest {
     private static final long CHILD_TIMEOUT_SECONDS = 60;
 
-    private static Process xvfb;
-    private static String display;
-    /** Why there is no X server to test on, or null. */
-    private static String unavailable;
+    private static TestDisplay screen;
 
     @TempDir
     Path folder;
 
     @BeforeAll
     static void findOrStartDisplay() throws Exception {
-        String existing = System.getenv("DISPLAY");
-        if (existing != null && !existing.isBlank()) {
-            display = existing;
-            return;
-        }
-        Path binary = findXvfb();
-        if (binary == null) {
-            unavailable = "no DISPLAY and no Xvfb in PATH or /usr/bin (./lass test installs xvfb when apt-get can)";
-            return;
-        }
-        for (int number = 91; number < 160 && xvfb == null; number++) {
-            if (Files.exists(Path.of("/tmp/.X11-unix/X" + number)) || Files.exists(Path.of("/tmp/.X" + number + "-lock"))) {
-                continue;
-            }
-            Process p = new ProcessBuilder(binary.toString(), ":" + number, "-screen", "0", "1280x1024x24",
-                    "-nolisten", "tcp").redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
-            Path socket = Path.of("/tmp/.X11-unix/X" + number);
-            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
-            while (p.isAlive() && !Files.exists(socket) && System.nanoTime() < deadline) {
-                Thread.sleep(20);
-            }
-            if (p.isAlive() && Files.exists(socket)) {
-                xvfb = p;
-                display = ":" + number;
-            } else {
-                p.destroyForcibly().waitFor(5, TimeUnit.SECONDS);
-            }
-        }
-        if (xvfb == null) {
-            unavailable = "Xvfb " + binary + " would not start on any display :91..:159";
-        }
+        screen = TestDisplay.find();
     }
 
     /**
@@ -82,31 +46,14 @@ class PreviewWindowTest {
      */
     @BeforeEach
     void needsADisplay() {
-        Assumptions.assumeTrue(unavailable == null, unavailable);
-    }
-
-    private static Path findXvfb() {
-        String path = System.getenv("PATH");
-        if (path != null) {
-            for (String dir : path.split(File.pathSeparator)) {
-                Path candidate = Path.of(dir, "Xvfb");
-                if (Files.isExecutable(candidate)) {
-                    return candidate;
-                }
-            }
-        }
-        Path usual = Path.of("/usr/bin/Xvfb");
-        return Files.isExecutable(usual) ? usual : null;
+        Assumptions.assumeTrue(screen.unavailable == null, screen.unavailable);
     }
 
     @AfterAll
     static void stopXvfb() throws InterruptedException {
-        if (xvfb != null) {
-            xvfb.destroy();
-            if (!xvfb.waitFor(5, TimeUnit.SECONDS)) {
-                xvfb.destroyForcibly().waitFor(5, TimeUnit.SECONDS);
-            }
-            xvfb = null;
+        if (screen != null) {
+            screen.close();
+            screen = null;
         }
     }
 
@@ -123,23 +70,8 @@ class PreviewWindowTest {
 
     /** With {@code asLauncher}, Java starts headless as the lass launcher starts it; the preview must turn that off. */
     private String runChildWith(Path scene, Path out, List<String> extra, boolean asLauncher) throws Exception {
-        Path log = folder.resolve("child-" + out.getFileName() + ".log");
-        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        List<String> command = new ArrayList<>(List.of(java, "-Xmx512m", "-Djava.awt.headless=" + asLauncher,
-                "-cp", System.getProperty("java.class.path"), PreviewScreenshotMain.class.getName(),
-                scene.toString(), out.toString()));
-        command.addAll(extra);
-        ProcessBuilder builder = new ProcessBuilder(command);
-        builder.environment().put("DISPLAY", display);
-        builder.redirectErrorStream(true).redirectOutput(log.toFile());
-        Process child = builder.start();
-        if (!child.waitFor(CHILD_TIMEOUT_SECONDS, TimeUnit.SECONDS)) {
-            child.destroyForcibly().waitFor(5, TimeUnit.SECONDS);
-            fail("the preview JVM did not end within " + CHILD_TIMEOUT_SECONDS + " s after closing its window"
-                    + " (a thread left running?); output:\n" + read(log));
-        }
-        assertEquals(0, child.exitValue(), "preview JVM failed; output:\n" + read(log));
-        return read(log);
+        return screen.runScreenshotMain(scene, out, extra, asLauncher, folder.resolve("child-" + out.getFileName() + ".log"),
+                CHILD_TIMEOUT_SECONDS);
     }
 
     /** The image area shows the display buffer at 1:1, and the heatmap view what the model drew. */
@@ -265,7 +197,7 @@ class PreviewWindowTest {
         }
     }
 
-    private static double[] zoomOf(Path out, String name) throws IOException {
+    static double[] zoomOf(Path out, String name) throws IOException {
         String[] parts = Files.readString(out.resolve(name + ".zoom")).trim().split(" ");
         double[] v = new double[parts.length];
         for (int i = 0; i < parts.length; i++) {
@@ -282,7 +214,7 @@ class PreviewWindowTest {
      * The screenshot NAME.png against {@code picture} drawn with the zoom in NAME.zoom: screen
      * pixel (sx, sy) shows picture pixel floor((s + 0.5 - offset) / scale), else the background.
      */
-    private static void checkZoomed(Path out, String name, BufferedImage picture) throws IOException {
+    static void checkZoomed(Path out, String name, BufferedImage picture) throws IOException {
         double[] z = zoomOf(out, name);
         BufferedImage shot = ImageIo.readImage(out.resolve(name + ".png"));
         assertEquals((int) z[3], shot.getWidth(), name);
@@ -328,9 +260,5 @@ class PreviewWindowTest {
             }
             return new Difference(sum / (3.0 * w * h * 255), (double) within / ((long) w * h));
         }
-    }
-
-    private static String read(Path log) throws IOException {
-        return Files.exists(log) ? Files.readString(log, StandardCharsets.UTF_8) : "(no output)";
     }
 }
