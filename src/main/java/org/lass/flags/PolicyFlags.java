@@ -16,7 +16,7 @@ public final class PolicyFlags {
     @Option(names = "--policy", paramLabel = "NAME", converter = Converters.Policy.class,
         description = "Render with lass's sampler and this refine policy: full, contrast or oracle; the preview also "
             + "takes ipr (Sunflow's progressive sampler, render's -ipr). Default: Sunflow's own sampler (or -sampler);"
-            + " contrast in the preview.")
+            + " " + PolicyName.PREVIEW_DEFAULT_NAME + " in the preview.")
     public PolicyName policy;
 
     @Option(names = "--train", paramLabel = "MODEL",

@@ -19,6 +19,10 @@ public record PolicyName(String id, Policies builtIn, String renderFlag) {
     public static final PolicyName IPR = new PolicyName("ipr", null, "-ipr");
     /** The preview's {@code --policy} spelling of {@code --learn}. */
     public static final PolicyName LEARN = new PolicyName("learn", null, "--learn");
+    /** The preview's policy when none is given, by name (for {@code --policy}'s help). */
+    public static final String PREVIEW_DEFAULT_NAME = "contrast";
+    /** The preview's policy when none is given: Sunflow's contrast rule, through lass's sampler. */
+    public static final Policies PREVIEW_DEFAULT = Policies.parse(PREVIEW_DEFAULT_NAME);
 
     /** The name {@code text} stands for (case-insensitive). */
     public static PolicyName parse(String text) {

@@ -80,9 +80,9 @@ public record PreviewChoice(org.lass.render.PolicyChoice policy, String sampler,
             Objects.requireNonNull(target, "target"));
     }
 
-    /** The default: Sunflow's contrast rule. */
+    /** The default ({@link org.lass.flags.PolicyName#PREVIEW_DEFAULT}): Sunflow's contrast rule. */
     public static PreviewChoice defaults() {
-        return builtIn(Policies.CONTRAST);
+        return builtIn(org.lass.flags.PolicyName.PREVIEW_DEFAULT);
     }
 
     /** Whether this is {@code --learn}. */

@@ -24,7 +24,6 @@ import org.lass.render.LabelSettings;
 import org.lass.render.TrainingSettings;
 import org.lass.render.UsageException;
 import org.lass.scene.SunflowLog;
-import org.lass.sampling.Policies;
 
 import picocli.CommandLine;
 import picocli.CommandLine.ArgGroup;
@@ -159,7 +158,7 @@ public final class PreviewCommand implements Callable<Integer> {
         } else if (name == PolicyName.IPR) {
             choice = PreviewChoice.ipr();
         } else {
-            choice = PreviewChoice.builtIn(name == null ? Policies.CONTRAST : name.builtIn());
+            choice = name == null ? PreviewChoice.defaults() : PreviewChoice.builtIn(name.builtIn());
         }
         if (quality != null) {
             choice = choice.withQuality(quality);

@@ -48,7 +48,16 @@ class PreviewScreenshots {
     @Test
     void writeTheDocumentationScreenshots() throws Exception {
         Path target = ProjectDir.resolve(System.getProperty("lass.screenshots", "target/preview-screenshots"));
-        Path work = Files.createDirectories(ProjectDir.resolve("target/preview-screenshots-work"));
+        Path work = ProjectDir.resolve("target/preview-screenshots-work");
+        if (Files.isDirectory(work)) {
+            // An earlier run's shots must not stand in for this run's.
+            try (var old = Files.list(work)) {
+                for (Path f : old.toList()) {
+                    Files.delete(f);
+                }
+            }
+        }
+        Files.createDirectories(work);
         Path scene = ProjectDir.resolve(SCENE);
         String output;
         try (TestDisplay screen = TestDisplay.find()) {
