@@ -87,7 +87,7 @@ public final class CompareModel {
     }
 
     /** Sets the view of both sides; a view one side lacks (error without reference) is refused. */
-    public void setView(PreviewViews.View view) {
+    public void setView(PreviewViews.ViewKind view) {
         if (!a.views().available().contains(view) || !b.views().available().contains(view)) {
             throw new IllegalArgumentException("both renders need the " + view + " view (the error view needs a"
                     + " reference of their size)");
@@ -138,8 +138,8 @@ public final class CompareModel {
 
     /** Puts the samples and error views of both sides on one legend range (the union of their data). */
     private void shareRange() {
-        PreviewViews.View view = a.views().current();
-        if (view != PreviewViews.View.SAMPLES && view != PreviewViews.View.ERROR || view != b.views().current()) {
+        PreviewViews.ViewKind view = a.views().current();
+        if (view != PreviewViews.ViewKind.SAMPLES && view != PreviewViews.ViewKind.ERROR || view != b.views().current()) {
             a.views().shareRange(Double.NaN, Double.NaN);
             b.views().shareRange(Double.NaN, Double.NaN);
             return;

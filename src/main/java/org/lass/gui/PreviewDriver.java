@@ -67,7 +67,7 @@ public interface PreviewDriver {
     // ---- the view -------------------------------------------------------------------------
 
     /** Switches the view (as the view selector does). */
-    void setView(PreviewViews.View view);
+    void setView(PreviewViews.ViewKind view);
 
     /** Fits the image into the image area (as Fit does). */
     void zoomFit();

@@ -17,8 +17,11 @@ import org.lass.image.ImageBuffer;
  * non-finite there and show grey.
  */
 public final class PreviewViews {
-    /** What the image area shows. */
-    public enum View {
+    /**
+     * What the image area shows: a kind of view (not {@code render.RenderJob.View}, a render's live
+     * view, which the window is).
+     */
+    public enum ViewKind {
         IMAGE("Image"),
         SAMPLES("Samples per pixel"),
         LEVELS("Deepest refine level"),
@@ -26,7 +29,7 @@ public final class PreviewViews {
 
         private final String label;
 
-        View(String label) {
+        ViewKind(String label) {
             this.label = label;
         }
 
@@ -53,14 +56,14 @@ public final class PreviewViews {
         this.status = status;
     }
 
-    public View current() {
+    public ViewKind current() {
         synchronized (model) {
             return views.view();
         }
     }
 
     /** The views that have data now: image and samples always, error only with a fitting reference. */
-    public List<View> available() {
+    public List<ViewKind> available() {
         synchronized (model) {
             return views.available();
         }
@@ -71,7 +74,7 @@ public final class PreviewViews {
      *
      * @throws IllegalArgumentException for the error view without a reference that fits
      */
-    public void show(View next) {
+    public void show(ViewKind next) {
         model.change(() -> views.view(next));
     }
 
@@ -86,7 +89,7 @@ public final class PreviewViews {
     }
 
     /** The per-pixel numbers of a view, as {@link #values()}. */
-    public float[] valuesOf(View which) {
+    public float[] valuesOf(ViewKind which) {
         synchronized (model) {
             return views.valuesOf(which, frame);
         }

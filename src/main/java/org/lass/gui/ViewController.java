@@ -38,7 +38,7 @@ final class ViewController {
     private final Runnable refresh;
     private final PixelInspection inspection;
     private final ImagePanel imagePanel;
-    private final JComboBox<PreviewViews.View> viewBox = new JComboBox<>();
+    private final JComboBox<PreviewViews.ViewKind> viewBox = new JComboBox<>();
     private final JTextArea inspectorArea = new JTextArea(6, 60);
     private boolean updatingViews;
 
@@ -76,7 +76,7 @@ final class ViewController {
         return imagePanel;
     }
 
-    JComboBox<PreviewViews.View> viewBox() {
+    JComboBox<PreviewViews.ViewKind> viewBox() {
         return viewBox;
     }
 
@@ -95,7 +95,7 @@ final class ViewController {
 
             @Override
             public List<int[]> marks() {
-                if (comparing.getAsBoolean() || model.views().current() != PreviewViews.View.IMAGE) {
+                if (comparing.getAsBoolean() || model.views().current() != PreviewViews.ViewKind.IMAGE) {
                     return List.of();
                 }
                 return model.progress().bucketsInProgress();
@@ -210,7 +210,7 @@ final class ViewController {
     // ---- views ----------------------------------------------------------------------------
 
     /** Switches the view (as the view selector does). */
-    void setView(PreviewViews.View view) {
+    void setView(PreviewViews.ViewKind view) {
         onEdt(() -> {
             if (comparing.getAsBoolean()) {
                 compare.setView(view);
@@ -223,11 +223,11 @@ final class ViewController {
 
     /** Offers the views that have data (of both renders when comparing) and repaints. Swing thread. */
     void refreshView() {
-        List<PreviewViews.View> views = new ArrayList<>(model.views().available());
+        List<PreviewViews.ViewKind> views = new ArrayList<>(model.views().available());
         if (comparing.getAsBoolean()) {
             views.retainAll(modelB.views().available());
         }
-        DefaultComboBoxModel<PreviewViews.View> choices = (DefaultComboBoxModel<PreviewViews.View>) viewBox.getModel();
+        DefaultComboBoxModel<PreviewViews.ViewKind> choices = (DefaultComboBoxModel<PreviewViews.ViewKind>) viewBox.getModel();
         boolean same = choices.getSize() == views.size();
         for (int i = 0; same && i < views.size(); i++) {
             same = choices.getElementAt(i) == views.get(i);
@@ -236,7 +236,7 @@ final class ViewController {
         try {
             if (!same) {
                 choices.removeAllElements();
-                for (PreviewViews.View v : views) {
+                for (PreviewViews.ViewKind v : views) {
                     choices.addElement(v);
                 }
             }
@@ -251,7 +251,7 @@ final class ViewController {
         if (updatingViews) {
             return;
         }
-        PreviewViews.View chosen = (PreviewViews.View) viewBox.getSelectedItem();
+        PreviewViews.ViewKind chosen = (PreviewViews.ViewKind) viewBox.getSelectedItem();
         if (chosen != null && chosen != model.views().current()) {
             try {
                 if (comparing.getAsBoolean()) {

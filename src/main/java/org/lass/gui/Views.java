@@ -18,7 +18,7 @@ import org.lass.sampling.RenderCounters;
  * the model's lock.
  */
 final class Views {
-    private PreviewViews.View view = PreviewViews.View.IMAGE;
+    private PreviewViews.ViewKind view = PreviewViews.ViewKind.IMAGE;
     private ImageBuffer reference;
     private String referenceName;
     private String referenceProblem = "no reference image";
@@ -27,16 +27,16 @@ final class Views {
     private double sharedMax = Double.NaN;
 
     private long cachedVersion = -1;
-    private PreviewViews.View cachedView;
+    private PreviewViews.ViewKind cachedView;
     private BufferedImage cachedImage;
     private Heatmap cachedHeatmap;
 
-    PreviewViews.View view() {
+    PreviewViews.ViewKind view() {
         return view;
     }
 
-    void view(PreviewViews.View next) {
-        if (next == PreviewViews.View.ERROR && referenceProblem != null) {
+    void view(PreviewViews.ViewKind next) {
+        if (next == PreviewViews.ViewKind.ERROR && referenceProblem != null) {
             throw new IllegalArgumentException("the error view needs a reference image: " + referenceProblem);
         }
         view = next;
@@ -65,8 +65,8 @@ final class Views {
             referenceProblem = "reference " + referenceName + " is " + reference.width() + "x" + reference.height()
                     + ", the render is " + frame.width() + "x" + frame.height();
         }
-        if (view == PreviewViews.View.ERROR && referenceProblem != null) {
-            view = PreviewViews.View.IMAGE;
+        if (view == PreviewViews.ViewKind.ERROR && referenceProblem != null) {
+            view = PreviewViews.ViewKind.IMAGE;
         }
     }
 
@@ -88,18 +88,18 @@ final class Views {
         return reference != null && referenceProblem == null;
     }
 
-    List<PreviewViews.View> available() {
-        List<PreviewViews.View> views = new ArrayList<>(
-                List.of(PreviewViews.View.IMAGE, PreviewViews.View.SAMPLES, PreviewViews.View.LEVELS));
+    List<PreviewViews.ViewKind> available() {
+        List<PreviewViews.ViewKind> views = new ArrayList<>(
+                List.of(PreviewViews.ViewKind.IMAGE, PreviewViews.ViewKind.SAMPLES, PreviewViews.ViewKind.LEVELS));
         if (referenceFits()) {
-            views.add(PreviewViews.View.ERROR);
+            views.add(PreviewViews.ViewKind.ERROR);
         }
         return views;
     }
 
     /** The per-pixel numbers of a view (NaN where not rendered or unknown); null for the image view. */
-    float[] valuesOf(PreviewViews.View which, FrameBuffer frame) {
-        if (!frame.hasImage() || which == PreviewViews.View.IMAGE) {
+    float[] valuesOf(PreviewViews.ViewKind which, FrameBuffer frame) {
+        if (!frame.hasImage() || which == PreviewViews.ViewKind.IMAGE) {
             return null;
         }
         float[] values = new float[frame.width() * frame.height()];
@@ -163,19 +163,19 @@ final class Views {
             cachedImage = null;
             return;
         }
-        if (view == PreviewViews.View.IMAGE) {
+        if (view == PreviewViews.ViewKind.IMAGE) {
             cachedImage = copy(frame.display());
             return;
         }
         cachedHeatmap = buildHeatmap(view, valuesOf(view, frame), frame);
-        if (view != PreviewViews.View.LEVELS && Double.isFinite(sharedMin) && Double.isFinite(sharedMax)
+        if (view != PreviewViews.ViewKind.LEVELS && Double.isFinite(sharedMin) && Double.isFinite(sharedMax)
                 && sharedMin < sharedMax) {
             cachedHeatmap = cachedHeatmap.withRange(sharedMin, sharedMax);
         }
         cachedImage = cachedHeatmap.render();
     }
 
-    private static Heatmap buildHeatmap(PreviewViews.View which, float[] values, FrameBuffer frame) {
+    private static Heatmap buildHeatmap(PreviewViews.ViewKind which, float[] values, FrameBuffer frame) {
         int width = frame.width();
         int height = frame.height();
         switch (which) {

@@ -100,7 +100,7 @@ final class WindowDriver implements PreviewDriver {
     }
 
     @Override
-    public void setView(PreviewViews.View next) {
+    public void setView(PreviewViews.ViewKind next) {
         view.setView(next);
     }
 

@@ -57,7 +57,7 @@ class CompareModelTest {
     @Test
     void sideBySidePutsAThenBWithAGap() {
         compare.setMode(CompareModel.Mode.SIDE_BY_SIDE);
-        compare.setView(PreviewViews.View.IMAGE);
+        compare.setView(PreviewViews.ViewKind.IMAGE);
         BufferedImage picture = compare.image();
         assertEquals(2 * W + CompareModel.GAP, picture.getWidth());
         assertEquals(H, picture.getHeight());
@@ -73,7 +73,7 @@ class CompareModelTest {
     @Test
     void wipeShowsALeftOfTheDividerAndBRightOfItInEveryView() {
         compare.setMode(CompareModel.Mode.WIPE);
-        for (PreviewViews.View view : List.of(PreviewViews.View.IMAGE, PreviewViews.View.SAMPLES)) {
+        for (PreviewViews.ViewKind view : List.of(PreviewViews.ViewKind.IMAGE, PreviewViews.ViewKind.SAMPLES)) {
             compare.setView(view);
             compare.setWipe(0.25);
             BufferedImage picture = compare.image();
@@ -90,8 +90,8 @@ class CompareModelTest {
             }
         }
         // In the samples view the full side holds 16 samples in every pixel, the contrast side fewer somewhere.
-        float[] full = compare.b().views().valuesOf(PreviewViews.View.SAMPLES);
-        float[] contrast = compare.a().views().valuesOf(PreviewViews.View.SAMPLES);
+        float[] full = compare.b().views().valuesOf(PreviewViews.ViewKind.SAMPLES);
+        float[] contrast = compare.a().views().valuesOf(PreviewViews.ViewKind.SAMPLES);
         for (float v : full) {
             assertEquals(16f, v);
         }
@@ -101,14 +101,14 @@ class CompareModelTest {
         }
         assertEquals(1f, least);
         // Both sides' legends span the union of their data, so a colour means one count on both.
-        compare.setView(PreviewViews.View.SAMPLES);
+        compare.setView(PreviewViews.ViewKind.SAMPLES);
         compare.image();
         assertEquals(1.0, compare.a().views().legendMin());
         assertEquals(1.0, compare.b().views().legendMin());
         assertEquals(16.0, compare.a().views().legendMax());
         assertEquals(16.0, compare.b().views().legendMax());
         assertThrows(IllegalArgumentException.class, () -> compare.setWipe(1.5));
-        compare.setView(PreviewViews.View.IMAGE);
+        compare.setView(PreviewViews.ViewKind.IMAGE);
     }
 
     @Test
@@ -137,7 +137,7 @@ class CompareModelTest {
         assertTrue(text.contains(String.format(java.util.Locale.ROOT, "B/A samples %.3fx", ratio)), text);
         assertTrue(ratio > 1, "full takes more samples than contrast: " + ratio);
         // The error view is now available on both sides.
-        compare.setView(PreviewViews.View.ERROR);
-        compare.setView(PreviewViews.View.IMAGE);
+        compare.setView(PreviewViews.ViewKind.ERROR);
+        compare.setView(PreviewViews.ViewKind.IMAGE);
     }
 }

@@ -81,7 +81,7 @@ class PreviewLearnTest {
         assertTrue(last.contains("learning would not pay for itself") && last.contains("buckets "
                 + LearnBuckets.bucketsAlong(W, 32) * LearnBuckets.bucketsAlong(H, 32)), last);
         // The samples view has a count for every pixel.
-        model.views().show(PreviewViews.View.SAMPLES);
+        model.views().show(PreviewViews.ViewKind.SAMPLES);
         for (float v : model.views().values()) {
             assertFalse(Float.isNaN(v));
         }

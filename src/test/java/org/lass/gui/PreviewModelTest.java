@@ -119,7 +119,7 @@ class PreviewModelTest {
         }
         model.setSamples(samples, new SampleLevels(0, 2, 1));
         sendBucket(0, 0);
-        model.views().show(PreviewViews.View.SAMPLES);
+        model.views().show(PreviewViews.ViewKind.SAMPLES);
         float[] values = model.views().values();
         // Pixels 0, 1 (row 0) and 5, 6 (row 1) are rendered.
         assertEquals(1f, values[0]);
@@ -173,7 +173,7 @@ class PreviewModelTest {
         }
         model.setSamples(samples, new SampleLevels(0, 2, 1));
         sendAll();
-        model.views().show(PreviewViews.View.LEVELS);
+        model.views().show(PreviewViews.ViewKind.LEVELS);
         float[] values = model.views().values();
         for (int p = 0; p < samples.length; p++) {
             assertEquals(new SampleLevels(0, 2, 1).deepestLevel(samples[p]), values[p], 0);
@@ -195,13 +195,13 @@ class PreviewModelTest {
     @Test
     void errorViewNeedsAReferenceOfTheSameSizeAndGivesPsnr() {
         model.imageBegin(W, H, BUCKET);
-        assertFalse(model.views().available().contains(PreviewViews.View.ERROR));
-        assertThrows(IllegalArgumentException.class, () -> model.views().show(PreviewViews.View.ERROR));
+        assertFalse(model.views().available().contains(PreviewViews.ViewKind.ERROR));
+        assertThrows(IllegalArgumentException.class, () -> model.views().show(PreviewViews.ViewKind.ERROR));
 
         model.setReference(ImageBuffer.displayReferred(W + 1, H), "wrong.png");
         assertNotNull(model.views().referenceProblem());
         assertTrue(model.views().referenceProblem().contains("6x3"), model.views().referenceProblem());
-        assertFalse(model.views().available().contains(PreviewViews.View.ERROR));
+        assertFalse(model.views().available().contains(PreviewViews.ViewKind.ERROR));
 
         ImageBuffer reference = ImageBuffer.displayReferred(W, H);
         for (int y = 0; y < H; y++) {
@@ -211,7 +211,7 @@ class PreviewModelTest {
         }
         model.setReference(reference, "ref.png");
         assertNull(model.views().referenceProblem());
-        model.views().show(PreviewViews.View.ERROR);
+        model.views().show(PreviewViews.ViewKind.ERROR);
         sendBucket(0, 0);
         float[] partial = model.views().values();
         assertTrue(Float.isNaN(partial[W * H - 1]));
@@ -235,7 +235,7 @@ class PreviewModelTest {
 
         // A render of another size leaves the error view.
         model.imageBegin(W, H + 1, BUCKET);
-        assertEquals(PreviewViews.View.IMAGE, model.views().current());
+        assertEquals(PreviewViews.ViewKind.IMAGE, model.views().current());
         assertNotNull(model.views().referenceProblem());
     }
 

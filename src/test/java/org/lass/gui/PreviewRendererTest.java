@@ -43,11 +43,11 @@ class PreviewRendererTest {
         assertEquals(24, model.height());
         assertEquals(model.progress().totalBuckets(), model.progress().bucketsDone());
         assertEquals(2, model.progress().totalBuckets(), "40x24 in Sunflow's default 32-pixel buckets");
-        model.views().show(PreviewViews.View.SAMPLES);
+        model.views().show(PreviewViews.ViewKind.SAMPLES);
         for (float v : model.views().values()) {
             assertEquals(4f, v, "full refinement at depth 1 puts 4 grid samples in every pixel");
         }
-        model.views().show(PreviewViews.View.LEVELS);
+        model.views().show(PreviewViews.ViewKind.LEVELS);
         for (float v : model.views().values()) {
             assertEquals(1f, v);
         }
@@ -64,7 +64,7 @@ class PreviewRendererTest {
         renderer.start(request(scene, "contrast", 48, 32, 0, 2, 1));
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
-        model.views().show(PreviewViews.View.LEVELS);
+        model.views().show(PreviewViews.ViewKind.LEVELS);
         float[] levels = model.views().values();
         int[] perLevel = new int[3];
         for (float v : levels) {
@@ -164,7 +164,7 @@ class PreviewRendererTest {
         assertTrue(renderer.awaitIdle(60_000));
         assertEquals(PreviewModel.RenderState.DONE, model.state(), model.statusText());
         assertTrue(model.statusText().contains("./lass render SCENE --train models/spheres.model"), model.statusText());
-        model.views().show(PreviewViews.View.SAMPLES);
+        model.views().show(PreviewViews.ViewKind.SAMPLES);
         for (float v : model.views().values()) {
             assertEquals(4f, v);
         }

@@ -74,7 +74,7 @@ public final class PreviewScreenshotMain {
         String comparePolicy = "full";
         String[] edit = null;
         int[] inspect = {0, 0};
-        PreviewViews.View view = PreviewViews.View.SAMPLES;
+        PreviewViews.ViewKind view = PreviewViews.ViewKind.SAMPLES;
         Path referencePath = null;
         boolean attached = false;
         boolean tour = false;
@@ -93,7 +93,7 @@ public final class PreviewScreenshotMain {
                 case "--attached" -> attached = true;
                 case "--tour" -> tour = true;
                 case "--inspect-b" -> inspectB = true;
-                case "--view" -> view = PreviewViews.View.valueOf(value(args, ++i).toUpperCase(Locale.ROOT));
+                case "--view" -> view = PreviewViews.ViewKind.valueOf(value(args, ++i).toUpperCase(Locale.ROOT));
                 default -> positional.add(args[i]);
             }
         }
@@ -152,7 +152,7 @@ public final class PreviewScreenshotMain {
     }
 
     /** The image view at 1:1, then a heatmap view. */
-    private static void views(PreviewDriver window, Robot robot, Path out, PreviewViews.View view) throws Exception {
+    private static void views(PreviewDriver window, Robot robot, Path out, PreviewViews.ViewKind view) throws Exception {
         awaitDone(window, window.model());
         PreviewModel model = window.model();
         window.zoomActual();
@@ -221,7 +221,7 @@ public final class PreviewScreenshotMain {
         settle(robot);
         shoot(window, robot, out, "tour-compare");
         System.out.println("compare: " + window.compare().statusText());
-        window.setView(PreviewViews.View.SAMPLES);
+        window.setView(PreviewViews.ViewKind.SAMPLES);
         window.setCompareMode(CompareModel.Mode.WIPE);
         window.zoomFit();
         settle(robot);
@@ -229,7 +229,7 @@ public final class PreviewScreenshotMain {
         ImageIo.writePng(window.model().views().image(), out.resolve("tour-wipe-a.png"));
         ImageIo.writePng(window.modelB().views().image(), out.resolve("tour-wipe-b.png"));
         ImageIo.writePng(capture(robot, window.windowOnScreen()), out.resolve("doc-compare.png"));
-        window.setView(PreviewViews.View.IMAGE);
+        window.setView(PreviewViews.ViewKind.IMAGE);
 
         PreviewModel inspected = inspectB ? window.modelB() : model;
         if (inspectB) {
