@@ -9,6 +9,11 @@ import org.sunflow.core.Options;
  * The render settings a scene will be rendered with: its own {@code image} block merged with the
  * overrides, with Sunflow's defaults where neither sets a value.
  *
+ * <p>Read back, never asked for: the overrides are {@link RenderOptions} (from a job's
+ * {@code render.ImageSettings}); this is what Sunflow's options hold after they and the scene's
+ * block are applied, raw, for the summary, the result and the memory estimate. The sample grid the
+ * sampler lays out of the same options, with Sunflow's clamping, is {@code sampling.SamplerSettings}.
+ *
  * @param width image width in pixels
  * @param height image height in pixels
  * @param aaMin coarsest anti-aliasing depth
@@ -25,9 +30,11 @@ import org.sunflow.core.Options;
 public record SceneSettings(int width, int height, int aaMin, int aaMax, int samples, float contrast,
         boolean jitter, String filter, String sampler, int bucketSize, String bucketOrder, int threads) {
 
-    /** Sunflow's defaults when neither the scene nor an override sets a value. */
-    public static final SceneSettings SUNFLOW_DEFAULTS =
-            new SceneSettings(640, 480, 0, 0, 1, 0.1f, false, "box", "bucket", 32, "hilbert", 0);
+    /** Sunflow's defaults when neither the scene nor an override sets a value ({@link SunflowDefaults}). */
+    public static final SceneSettings SUNFLOW_DEFAULTS = new SceneSettings(SunflowDefaults.WIDTH, SunflowDefaults.HEIGHT,
+            SunflowDefaults.AA_MIN, SunflowDefaults.AA_MAX, SunflowDefaults.SAMPLES, SunflowDefaults.CONTRAST,
+            SunflowDefaults.JITTER, SunflowDefaults.FILTER, SunflowDefaults.SAMPLER, SunflowDefaults.BUCKET_SIZE,
+            SunflowDefaults.BUCKET_ORDER, SunflowDefaults.THREADS);
 
     /** Reads the settings from the scene's options object (Sunflow keeps it private). */
     public static SceneSettings read(SunflowAPI api) {
