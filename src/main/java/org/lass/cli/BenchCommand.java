@@ -34,17 +34,17 @@ public final class BenchCommand implements Callable<Integer> {
 
     @Option(names = "-aa", arity = "2", paramLabel = "MIN MAX", hideParamSyntax = true,
         description = "Anti-aliasing depths; aa MAX MAX is the reference. Default: ${DEFAULT-VALUE}.")
-    int[] aa = {DEFAULTS.aaMin, DEFAULTS.aaMax};
+    int[] aa = {DEFAULTS.image.aaMin(), DEFAULTS.image.aaMax()};
 
     @Option(names = "-resolution", arity = "2", paramLabel = "W H", hideParamSyntax = true,
         description = "Image width and height. Default: ${DEFAULT-VALUE}.")
-    int[] resolution = {DEFAULTS.width, DEFAULTS.height};
+    int[] resolution = {DEFAULTS.image.width(), DEFAULTS.image.height()};
 
     @Option(names = "-filter", description = "Pixel filter. Default: ${DEFAULT-VALUE}.")
-    String filter = DEFAULTS.filter;
+    String filter = DEFAULTS.image.filter();
 
     @Option(names = "-threads", description = "Render threads, 0 for one per core. Default: ${DEFAULT-VALUE}.")
-    int threads = DEFAULTS.threads;
+    int threads = DEFAULTS.image.threads();
 
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder. Default: out/bench/<scene name>.")
     Path out;
@@ -53,11 +53,11 @@ public final class BenchCommand implements Callable<Integer> {
     int repeats = DEFAULTS.repeats;
 
     @Option(names = "--folds", description = "Cross-validation folds when training. Default: ${DEFAULT-VALUE}.")
-    int folds = DEFAULTS.trainFolds;
+    int folds = DEFAULTS.training.folds();
 
     @Option(names = "--max-instances",
         description = "Instances the trainer keeps (all positives, weighted negatives). Default: ${DEFAULT-VALUE}.")
-    int maxInstances = DEFAULTS.trainMaxInstances;
+    int maxInstances = DEFAULTS.training.maxInstances();
 
     @Option(names = "--quick", description = "The best of each kind only: J48 on class labels and REPTree on the label "
         + "score, context features (default: every feature set x model kind x weighting).")
