@@ -178,13 +178,19 @@
     <resources>
       <resource>
         <directory>src/main/resources</directory>
-        <excludes><exclude>org/lass/spark/add-opens.txt</exclude></excludes>
+        <excludes>
+          <exclude>org/lass/spark/add-opens.txt</exclude>
+          <exclude>org/lass/cli/version.properties</exclude>
+        </excludes>
       </resource>
       <resource>
-        <!-- Only this file is filtered: it receives ${spark.opens}. -->
+        <!-- Only these are filtered: they receive ${spark.opens} and ${project.version}. -->
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
-        <includes><include>org/lass/spark/add-opens.txt</include></includes>
+        <includes>
+          <include>org/lass/spark/add-opens.txt</include>
+          <include>org/lass/cli/version.properties</include>
+        </includes>
       </resource>
     </resources>
     <plugins>

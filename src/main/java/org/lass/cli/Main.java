@@ -216,7 +216,7 @@ public final class Main {
     }
 
     /** The root command: prints its usage when called without a subcommand. */
-    @Command(name = "lass", mixinStandardHelpOptions = true, version = "lass 0.1.0",
+    @Command(name = "lass", mixinStandardHelpOptions = true, versionProvider = Version.class,
             description = "Learned adaptive supersampling for the Sunflow ray tracer.",
             footer = "Run 'lass COMMAND --help' for a command's flags.")
     static final class LassCommand implements Runnable {
@@ -226,6 +226,21 @@ public final class Main {
         @Override
         public void run() {
             spec.commandLine().usage(spec.commandLine().getOut());
+        }
+    }
+
+    /** The version the build wrote from the pom ({@code version.properties}, filtered by Maven). */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() throws java.io.IOException {
+            java.util.Properties p = new java.util.Properties();
+            try (java.io.InputStream in = Main.class.getResourceAsStream("version.properties")) {
+                if (in == null) {
+                    throw new java.io.IOException("the build wrote no version.properties: rebuild with ./lass");
+                }
+                p.load(in);
+            }
+            return new String[] {"lass " + p.getProperty("version")};
         }
     }
 }
