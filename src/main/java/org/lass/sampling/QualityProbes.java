@@ -23,6 +23,9 @@ import java.util.TreeMap;
  */
 public final class QualityProbes {
     private final double rate;
+    /** The renders' salt of the pixels' keys. */
+    static final long SALT = 0x6C617373L;
+    private final long salt;
     private final TreeMap<Long, long[]> counts = new TreeMap<>();
     private final TreeMap<Long, double[]> errors = new TreeMap<>();
 
@@ -57,6 +60,14 @@ public final class QualityProbes {
      *     (the pixel's error exactly, at a dear price: for tests)
      */
     public QualityProbes(double rate, int pointsPerPixel) {
+        this(rate, pointsPerPixel, SALT);
+    }
+
+    /**
+     * Probes whose draws are keyed by {@code salt}: another salt draws other pixels and points of the
+     * same image, for measuring the estimate's spread over its draws (every render uses {@link #SALT}).
+     */
+    QualityProbes(double rate, int pointsPerPixel, long salt) {
         if (!(rate > 0 && rate <= 1)) {
             throw new IllegalArgumentException("a probe rate must be in (0, 1], got " + rate);
         }
@@ -65,6 +76,7 @@ public final class QualityProbes {
         }
         this.rate = rate;
         this.pointsPerPixel = pointsPerPixel;
+        this.salt = salt;
     }
 
     public int pointsPerPixel() {
@@ -85,7 +97,7 @@ public final class QualityProbes {
 
     /** Pixel (x, y)'s key: its draw ({@link #uniform(long)} below its chance) and its points are drawn from it. */
     long key(int x, int y) {
-        return mix(((long) x << 32) ^ (y & 0xffffffffL) ^ 0x6C617373L);
+        return mix(((long) x << 32) ^ (y & 0xffffffffL) ^ salt);
     }
 
     /** The uniform number in [0, 1) a pixel's key draws it with. */
