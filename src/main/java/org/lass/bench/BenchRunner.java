@@ -9,7 +9,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.lass.features.FeatureSet;
-import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.model.ModelTarget;
 import org.lass.render.Checks;
@@ -118,26 +117,26 @@ public final class BenchRunner {
     public static List<ModelSpec> fullMatrix(double levelScale, double classThreshold) {
         List<ModelSpec> m = new ArrayList<>();
         for (FeatureSet fs : FeatureSet.values()) {
-            Variant cls = new Variant(fs, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
-            Variant score = new Variant(fs, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
+            Variant cls = new Variant(fs, RenderDefaults.LABEL, classThreshold, levelScale, ModelTarget.CLASS);
+            Variant score = new Variant(fs, RenderDefaults.LABEL, classThreshold, levelScale, ModelTarget.SCORE);
             m.add(new ModelSpec(J48, Balance.WEIGHT, cls));
             m.add(new ModelSpec("reptree", Balance.NONE, score));
             m.add(new ModelSpec("reptree", Balance.ERROR, score));
         }
-        Variant cls = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
-        Variant score = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
+        Variant cls = new Variant(RenderDefaults.FEATURES, RenderDefaults.LABEL, classThreshold, levelScale, ModelTarget.CLASS);
+        Variant score = new Variant(RenderDefaults.FEATURES, RenderDefaults.LABEL, classThreshold, levelScale, ModelTarget.SCORE);
         m.add(new ModelSpec(J48, Balance.NONE, cls));
         m.add(new ModelSpec("rf", Balance.NONE, score));
         m.add(new ModelSpec("boost", Balance.NONE, score));
         m.add(new ModelSpec(J48, Balance.WEIGHT,
-            new Variant(FeatureSet.PAPER, LabelKind.MEAN, 0.1, LabelRule.PAPER_LEVEL_SCALE, ModelTarget.CLASS)));
+            new Variant(FeatureSet.PAPER, RenderDefaults.LABEL, 0.1, LabelRule.PAPER_LEVEL_SCALE, ModelTarget.CLASS)));
         return m;
     }
 
     /** The best of each kind: J48 on class labels and REPTree on the score, context features. */
     public static List<ModelSpec> quickMatrix(double levelScale, double classThreshold) {
-        Variant cls = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.CLASS);
-        Variant score = new Variant(FeatureSet.CONTEXT, LabelKind.MEAN, classThreshold, levelScale, ModelTarget.SCORE);
+        Variant cls = new Variant(RenderDefaults.FEATURES, RenderDefaults.LABEL, classThreshold, levelScale, ModelTarget.CLASS);
+        Variant score = new Variant(RenderDefaults.FEATURES, RenderDefaults.LABEL, classThreshold, levelScale, ModelTarget.SCORE);
         return List.of(new ModelSpec(J48, Balance.WEIGHT, cls), new ModelSpec("reptree", Balance.NONE, score));
     }
 

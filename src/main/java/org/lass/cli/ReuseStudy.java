@@ -14,8 +14,6 @@ import java.util.function.DoubleBinaryOperator;
 import java.util.function.ToDoubleFunction;
 
 import org.lass.io.Sha256;
-import org.lass.features.FeatureSet;
-import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorReport;
 import org.lass.render.Checks;
 import org.lass.render.ImageSettings;
@@ -28,7 +26,6 @@ import org.lass.render.Rendered;
 import org.lass.render.TrainingSettings;
 import org.lass.sampling.Policies;
 import org.lass.training.ArffSample;
-import org.lass.training.Balance;
 import org.lass.training.RenderDefaults;
 import org.lass.training.Trainer;
 import org.lass.training.TrainerOptions;
@@ -53,6 +50,8 @@ final class ReuseStudy {
     static final double[] CONTRASTS = {0.07, 0.1, 0.14};
     /** The scene rows go lower: a model of other scenes may need a low cutoff to reach the target's quality. */
     static final double[] SCENE_CUTOFFS = {0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8};
+    /** Cross-validation folds of the general ARFFs' by-product models: their report is not read, only the ARFF. */
+    private static final int QUICK_FOLDS = 2;
 
     /**
      * A shipped scene of the general model and the size of its full-depth ARFF ({@code width} and
@@ -162,8 +161,8 @@ final class ReuseStudy {
             Path model = work.resolve("general-without-" + t.label() + ".model");
             io.err().println("[reuse] general model without " + t.label() + " <- " + names.size() + " ARFFs");
             // lass train's defaults, with REPTree weighted by node count (scripts/general-model.sh's recipe).
-            TrainerOptions opts = Checks.trainerOptions("reptree", RenderDefaults.FOLDS, RenderDefaults.SEED,
-                RenderDefaults.TRAIN_MAX_INSTANCES, Balance.WEIGHT, false, RenderDefaults.CUTOFF,
+            TrainerOptions opts = Checks.trainerOptions(RenderDefaults.LEARN_CLASSIFIER, RenderDefaults.FOLDS, RenderDefaults.SEED,
+                RenderDefaults.TRAIN_MAX_INSTANCES, RenderDefaults.BALANCE, false, RenderDefaults.CUTOFF,
                 ArffSample.targetOf(others.get(0)));
             Trainer.trainFromArffs(others, model, opts, null);
             Path own = t.width() == width && t.height() == height && t.scene().equals("scenes/gumbo_teapot.sc") ? gumboOwn
@@ -191,9 +190,9 @@ final class ReuseStudy {
         }
         RenderJob job = RenderJob.of(scene).withImage(image)
             .withPolicy(new PolicyChoice.Train(folder.resolve(name + ".model"), null))
-            .withLabels(new LabelSettings(LabelKind.MEAN, 0.05, 2.0))
-            .withTraining(new TrainingSettings("reptree", 2, RenderDefaults.SEED, Balance.WEIGHT, 20_000, false, null,
-                FeatureSet.CONTEXT))
+            .withLabels(new LabelSettings(RenderDefaults.LABEL, RenderDefaults.LEARN_THRESHOLD, RenderDefaults.LEVEL_SCALE))
+            .withTraining(new TrainingSettings(RenderDefaults.LEARN_CLASSIFIER, QUICK_FOLDS, RenderDefaults.SEED,
+                RenderDefaults.BALANCE, RenderDefaults.LEARN_MAX_INSTANCES, false, null, RenderDefaults.FEATURES))
             .withOutputs(new Outputs(null, null, null, null, arff));
         String key = String.join("\n", job.image().toString(), job.policy().toString(), job.labels().toString(),
             job.training().toString(), job.outputs().toString(), filesHash(scene));
