@@ -15,7 +15,6 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.RenderResult;
-import org.lass.testkit.CliRun;
 
 /**
  * {@code render -anim START END}: one image per frame under Sunflow's names, each frame the image

@@ -16,7 +16,6 @@ import java.util.concurrent.TimeUnit;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.testkit.CliRun;
 
 /**
  * Several renders in one JVM at once, as Spark runs tasks in one executor: each image equals the

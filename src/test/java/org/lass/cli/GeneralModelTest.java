@@ -19,7 +19,6 @@ import org.lass.io.JsonText;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.Provenance;
-import org.lass.testkit.CliRun;
 
 /**
  * {@code train} with several ARFFs (one model of several scenes, an even split of the instances,

@@ -20,7 +20,6 @@ import org.lass.model.ModelFile;
 import org.lass.render.RenderResult;
 import org.lass.sampling.Patch;
 import org.lass.sampling.SamplerSettings;
-import org.lass.testkit.CliRun;
 
 /**
  * {@code render --learn} through the command line: its full-depth patches are a {@code full}

@@ -19,15 +19,36 @@ import org.lass.render.Io;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 
-import picocli.CommandLine;
-import org.lass.testkit.CliRun;
-import org.lass.testkit.ProjectDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.lass.io.JsonText;
+import org.lass.render.ImageSettings;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
+import org.lass.render.ResultJson;
 import org.lass.render.SummaryText;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.testkit.ProjectDir;
 
+import picocli.CommandLine;
+
+/**
+ * The command line itself: flags parsed into a job that renders what the same typed job renders,
+ * one-line errors with their exit codes, what {@code lass render} prints (the summary of its result,
+ * or {@code --json}: one line a frame) and the help. The tests of rendering build typed jobs
+ * ({@code testkit.JobRun}); this class and the bad-input checks beside it drive argv.
+ */
 class MainTest {
     static final Path PROJECT = ProjectDir.path();
     static final String EDGES = PROJECT.resolve("scenes/edges.sc").toString();
+    static final Path MODEL = PROJECT.resolve("models/edges-j48-t0.1.model");
+    static final String[] SMALL = {"-resolution", "96", "64", "-aa", "0", "2", "-filter", "gaussian", "-threads", "2",
+        "-v", "0"};
+    static final ImageSettings SMALL_IMAGE = Jobs.image(96, 64, 0, 2).withFilter("gaussian").withThreads(2);
 
     @TempDir
     Path folder;
@@ -270,5 +291,50 @@ class MainTest {
         assertTrue(render.out().contains("Default: 2"), "verbosity default shown");
         assertTrue(render.out().contains("Default: false"), "boolean defaults shown");
         assertTrue(render.out().contains("Sunflow: 0 0"), "aa default named");
+    }
+
+    static Stream<Arguments> jobs() {
+        return Stream.of(
+            Arguments.of(new PolicyChoice.Stock(), new String[] {}),
+            Arguments.of(new PolicyChoice.BuiltIn(Policies.CONTRAST), new String[] {"--policy", "contrast"}),
+            Arguments.of(new PolicyChoice.Learned(MODEL, 0.3, null), new String[] {"--adaptive", MODEL.toString(),
+                "--cutoff", "0.3"}),
+            Arguments.of(new PolicyChoice.Learn(null, 0.2, null), new String[] {"--learn", "--learn-share", "0.2"}));
+    }
+
+    /** The front end's one translation: flags render what the typed job that means the same renders. */
+    @ParameterizedTest
+    @MethodSource("jobs")
+    void flagsRenderWhatTheirTypedJobRenders(PolicyChoice policy, String[] flags) throws Exception {
+        Path typed = folder.resolve("typed.png");
+        Path cli = folder.resolve("cli.png");
+        JobRun fromJob = JobRun.of(RenderJob.of(Path.of(EDGES)).withImage(SMALL_IMAGE).withPolicy(policy)
+            .withOutputs(Jobs.writing(typed)));
+        CliRun fromFlags = run(concat(concat(concat(new String[] {"render", EDGES}, SMALL), flags), "-o", cli.toString()))
+            .ok();
+        assertEquals(1, fromJob.results().size());
+        assertArrayEquals(Files.readAllBytes(cli), Files.readAllBytes(typed));
+        RenderResult a = fromJob.result();
+        RenderResult b = fromFlags.result();
+        assertEquals(b.samples(), a.samples());
+        assertEquals(b.sampler(), a.sampler());
+        assertEquals(b.lass() == null ? null : b.lass().policy(), a.lass() == null ? null : a.lass().policy());
+    }
+
+    /** {@code --json}: standard output is the JSON alone, one object on one line a frame, each its frame's result. */
+    @Test
+    void jsonPrintsOneLineAFrameAndNothingElse() {
+        CliRun one = run(concat(new String[] {"render", EDGES, "--json"}, SMALL)).ok();
+        assertEquals(List.of(ResultJson.write(one.result())), one.out().lines().toList());
+        String turntable = PROJECT.resolve("scenes/turntable.java").toString();
+        CliRun frames = run("render", turntable, "-resolution", "32", "24", "-aa", "0", "1", "-v", "0", "-anim", "2",
+            "3", "--json").ok();
+        List<String> lines = frames.out().lines().toList();
+        assertEquals(2, lines.size(), frames.out());
+        assertEquals(2, frames.results().size());
+        for (int i = 0; i < 2; i++) {
+            assertEquals(ResultJson.write(frames.results().get(i)), lines.get(i));
+            assertEquals(new RenderResult.Frame(2 + i, 2, 3), JsonText.read(lines.get(i), RenderResult.class).frame());
+        }
     }
 }

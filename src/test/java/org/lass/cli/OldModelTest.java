@@ -10,7 +10,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.features.FeatureSet;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
-import org.lass.testkit.CliRun;
 
 /**
  * A model file written by lass 0.1 before its JSON went through Jackson (made with

@@ -8,7 +8,6 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.testkit.CliRun;
 
 /**
  * A model learned at half the size renders the full size: fewer samples than full depth, a PSNR

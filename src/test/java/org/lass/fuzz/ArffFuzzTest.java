@@ -26,7 +26,7 @@ import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
 import org.lass.model.ModelFile;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * Mutations of lass ARFFs (a class and a score ARFF written by a tiny training render, plain and

@@ -34,7 +34,7 @@ import net.jqwik.api.lifecycle.PropertyExecutionResult;
 import net.jqwik.api.lifecycle.PropertyExecutor;
 import net.jqwik.api.lifecycle.PropertyLifecycleContext;
 import org.lass.cli.Main;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.testkit.ProjectDir;
 
 /**

@@ -27,7 +27,7 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * Mutations of every shipped model ({@code models/} and the stored test model), as whole files and

@@ -25,7 +25,7 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * Mutations of the stored reference images ({@code src/test/resources/reference/}) as bytes and as

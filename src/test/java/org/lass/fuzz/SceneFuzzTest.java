@@ -22,7 +22,7 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * Mutations of every shipped scene ({@code scenes/}, {@code scenes/hard/} and the test resource

@@ -21,7 +21,7 @@ import org.lass.testkit.ProjectDir;
 import org.lass.training.RenderDefaults;
 
 import picocli.CommandLine;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /** {@code lass preview} flags: checked before any window opens, one-line errors, exit codes. */
 class PreviewCommandTest {

@@ -22,7 +22,7 @@ import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
 import org.lass.sampling.Policies;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.testkit.ProjectDir;
 
 /**

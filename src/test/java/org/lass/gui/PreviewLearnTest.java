@@ -17,7 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.image.ImageIo;
 import org.lass.learning.LearnBuckets;
 import org.lass.render.RenderResult;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * {@code preview --learn} against {@code render --learn}: the same scene and thread count give

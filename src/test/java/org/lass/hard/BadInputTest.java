@@ -19,7 +19,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * The one table of bad input, through the command line as a user meets it: each case gives one

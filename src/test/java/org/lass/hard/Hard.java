@@ -13,7 +13,7 @@ import org.lass.image.ImageBuffer;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneLoader;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.testkit.ProjectDir;
 
 /** The hard scenes and what their tests share: in-process CLI runs, PNG pixels, summary figures. */

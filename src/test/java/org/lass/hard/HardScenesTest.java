@@ -33,7 +33,7 @@ import org.lass.scene.RenderOptions;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.testkit.SessionRender;
 
 /**

@@ -18,7 +18,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * Degenerate images and settings at their limits: tiny and odd resolutions, the lowest and highest

@@ -27,7 +27,7 @@ import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.testkit.SessionRender;
 import weka.core.Instance;
 import weka.core.Instances;

@@ -13,7 +13,7 @@ import org.lass.model.CompiledTreesBackend;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /** {@code render --train --target score}, then {@code train} on the score ARFF, which reads its target from the header. */
 class ScoreTrainingCliTest {

@@ -2,7 +2,6 @@ package org.lass.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -18,7 +17,10 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.io.Sha256;
-import org.lass.testkit.CliRun;
+import org.lass.sampling.Policies;
+import org.lass.spark.SparkCommand;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
 
 /**
@@ -35,22 +37,26 @@ class GoldenRenderTest {
         "spheres.java", "still_life.sc", "textured_plane.sc", "turntable.java");
     static final String MODEL = "models/general-context-reptree-t0.05.model";
     /** Small, so that 13 scenes in 7 ways stay within a minute or two; --learn needs room for patches. */
-    static final List<String> SMALL = List.of("-resolution", "64", "36", "-aa", "0", "2", "-threads", "2", "-v", "0");
-    static final List<String> LEARN_SIZE = List.of("-resolution", "128", "72", "-aa", "0", "2", "-threads", "2", "-v",
-        "0");
+    static final ImageSettings SMALL = Jobs.image(64, 36, 0, 2).withThreads(2);
+    static final ImageSettings LEARN_SIZE = Jobs.image(128, 72, 0, 2).withThreads(2);
+
+    /** One way of rendering: the image settings and the policy. */
+    record Mode(ImageSettings image, PolicyChoice policy) {
+    }
 
     @TempDir
     Path folder;
 
-    /** Mode name to the flags after the scene. */
-    static Map<String, List<String>> modes() {
-        Map<String, List<String>> m = new LinkedHashMap<>();
-        m.put("sunflow", concat(SMALL, List.of("-sampler", "bucket")));
-        m.put("contrast", concat(SMALL, List.of("--policy", "contrast")));
-        m.put("full", concat(SMALL, List.of("--policy", "full")));
-        m.put("oracle", concat(SMALL, List.of("--policy", "oracle")));
-        m.put("adaptive", concat(SMALL, List.of("--adaptive", ProjectDir.resolve(MODEL).toString())));
-        m.put("learn", concat(LEARN_SIZE, List.of("--learn", "--learn-share", "0.2")));
+    /** Mode name to its settings. */
+    static Map<String, Mode> modes() {
+        Path model = ProjectDir.resolve(MODEL);
+        Map<String, Mode> m = new LinkedHashMap<>();
+        m.put("sunflow", new Mode(SMALL.withSampler("bucket"), new PolicyChoice.Stock()));
+        m.put("contrast", new Mode(SMALL, Jobs.policy(Policies.CONTRAST)));
+        m.put("full", new Mode(SMALL, Jobs.policy(Policies.FULL)));
+        m.put("oracle", new Mode(SMALL, Jobs.policy(Policies.ORACLE)));
+        m.put("adaptive", new Mode(SMALL, new PolicyChoice.Learned(model, null, null)));
+        m.put("learn", new Mode(LEARN_SIZE, new PolicyChoice.Learn(null, 0.2, null)));
         return m;
     }
 
@@ -58,14 +64,14 @@ class GoldenRenderTest {
     void everyShippedSceneRendersTheRecordedPixels() throws IOException {
         Map<String, String> now = new LinkedHashMap<>();
         for (String scene : SCENES) {
-            for (Map.Entry<String, List<String>> mode : modes().entrySet()) {
-                now.put(scene + " " + mode.getKey(), render("render", scene, mode.getKey(), mode.getValue()));
+            for (Map.Entry<String, Mode> mode : modes().entrySet()) {
+                now.put(scene + " " + mode.getKey(), render(false, scene, mode.getKey(), mode.getValue()));
             }
         }
         // Spark in local mode: one job per scene costs seconds, so three scenes of different kinds.
         for (String scene : List.of("gumbo_teapot.sc", "include_textured.sc", "spheres.java")) {
-            now.put(scene + " spark-adaptive", render("spark", scene, "spark-adaptive", concat(SMALL,
-                List.of("--adaptive", ProjectDir.resolve(MODEL).toString(), "--master", "local[2]"))));
+            now.put(scene + " spark-adaptive", render(true, scene, "spark-adaptive", new Mode(SMALL,
+                new PolicyChoice.Learned(ProjectDir.resolve(MODEL), null, null))));
         }
         if (Boolean.getBoolean("lass.updateGolden")) {
             StringBuilder text = new StringBuilder();
@@ -88,13 +94,13 @@ class GoldenRenderTest {
         assertTrue(changed.isEmpty(), changed.size() + " renders changed pixels:\n" + String.join("\n", changed));
     }
 
-    private String render(String command, String scene, String mode, List<String> flags) throws IOException {
+    /** Renders {@code scene} in {@code mode}, locally or on Spark in local mode; the hash of its image's pixels. */
+    private String render(boolean onSpark, String scene, String mode, Mode settings) throws IOException {
         Path out = folder.resolve(scene.replace('.', '_') + "." + mode + ".png");
-        List<String> args = new ArrayList<>(List.of(command, ProjectDir.resolve("scenes/" + scene).toString()));
-        args.addAll(flags);
-        args.addAll(List.of("-o", out.toString()));
-        CliRun run = CliRun.of(args.toArray(String[]::new));
-        assertEquals(0, run.code(), scene + " " + mode + ":\n" + run.err());
+        RenderJob job = Jobs.of(scene).withImage(settings.image()).withPolicy(settings.policy())
+            .withOutputs(Jobs.writing(out));
+        JobRun run = onSpark ? JobRun.capture(io -> SparkCommand.run(job, "local[2]", io)) : JobRun.of(job);
+        assertEquals(1, run.results().size(), scene + " " + mode + ":\n" + run.err());
         return pixelHash(out);
     }
 

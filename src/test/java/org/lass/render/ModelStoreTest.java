@@ -23,9 +23,12 @@ import javax.imageio.ImageIO;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.features.LabelKind;
 import org.lass.model.ModelFile;
 import org.lass.scene.SceneLoader;
-import org.lass.testkit.CliRun;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
 
 /**
@@ -39,32 +42,25 @@ class ModelStoreTest {
     static final Path SIDE = ProjectDir.resolve("scenes/gumbo_view_side.sc");
     static final Path TEXTURED = ProjectDir.resolve("scenes/include_textured.sc");
     /** Small renders whose learning is traced whole (a given share skips the probe's fallback). */
-    static final List<String> SMALL = List.of("-threads", "2", "-v", "0", "--learn-share", "0.3");
-    static final List<String> GUMBO_SIZE = List.of("-resolution", "96", "64");
+    static final double SHARE = 0.3;
+    static final ImageSettings SMALL = Jobs.quiet().withThreads(2).withAntiAliasing(0, 2);
+    static final ImageSettings GUMBO_SIZE = SMALL.withResolution(96, 64);
 
     @TempDir
     Path folder;
 
-    private static CliRun render(Path scene, List<String> size, Path store, Path image, String... more) {
-        List<String> args = new ArrayList<>(List.of("render", scene.toString()));
-        args.addAll(size);
-        args.addAll(SMALL);
-        if (!List.of(more).contains("-aa")) {
-            args.addAll(List.of("-aa", "0", "2"));
-        }
-        if (store != null) {
-            args.addAll(List.of("--learn", "--store", store.toString()));
-        }
-        if (image != null) {
-            args.addAll(List.of("-o", image.toString()));
-        }
-        args.addAll(List.of(more));
-        CliRun run = CliRun.of(args.toArray(String[]::new));
-        assertEquals(0, run.code(), run.err());
-        return run;
+    /** {@code --learn --learn-share 0.3 --store STORE} of {@code scene} at {@code image}'s settings. */
+    private static RenderJob learning(Path scene, ImageSettings image, Path store) {
+        return RenderJob.of(scene).withImage(image).withPolicy(new PolicyChoice.Learn(null, SHARE, null))
+            .withOutputs(Outputs.NONE.withStore(store));
     }
 
-    private static RenderResult.Stored stored(CliRun run) {
+    /** {@link #learning} of {@code scene} at its own size, depths 0 to 2. */
+    private static JobRun render(Path scene, Path store) {
+        return JobRun.of(learning(scene, SMALL, store));
+    }
+
+    private static RenderResult.Stored stored(JobRun run) {
         RenderResult.Stored stored = run.session().stored();
         assertNotNull(stored, "no store in the result");
         return stored;
@@ -73,14 +69,16 @@ class ModelStoreTest {
     @Test
     void aSecondRenderHitsTrainsNothingAndRendersWhatTheStoredModelsMatchRenders() throws Exception {
         Path store = folder.resolve("store");
-        RenderResult.Stored first = stored(render(TEAPOT, GUMBO_SIZE, store, folder.resolve("first.png")));
+        RenderResult.Stored first = stored(JobRun.of(learning(TEAPOT, GUMBO_SIZE, store)
+            .withOutputs(Outputs.NONE.withStore(store).withImage(folder.resolve("first.png")))));
         assertFalse(first.hit());
         assertTrue(first.written(), "the first render learned and wrote its model");
         assertTrue(Files.isRegularFile(Path.of(first.entry())));
         assertTrue(first.patches() > 0 && first.samples() > 0 && first.seconds() > 0);
 
         Path again = folder.resolve("again.png");
-        CliRun second = render(TEAPOT, GUMBO_SIZE, store, again);
+        JobRun second = JobRun.of(learning(TEAPOT, GUMBO_SIZE, store).withOutputs(Outputs.NONE.withStore(store)
+            .withImage(again)));
         RenderResult.Stored hit = stored(second);
         assertTrue(hit.hit());
         assertFalse(hit.written());
@@ -93,7 +91,8 @@ class ModelStoreTest {
         Path copy = folder.resolve("copy.model");
         Files.copy(Path.of(hit.entry()), copy);
         Path matched = folder.resolve("matched.png");
-        CliRun match = render(TEAPOT, GUMBO_SIZE, null, matched, "--adaptive", copy.toString(), "--match");
+        JobRun match = JobRun.of(RenderJob.of(TEAPOT).withImage(GUMBO_SIZE)
+            .withPolicy(new PolicyChoice.Match(copy, SHARE, null)).withOutputs(Jobs.writing(matched)));
         assertArrayEquals(Files.readAllBytes(matched), Files.readAllBytes(again));
         assertEquals(match.result().samples(), second.result().samples());
     }
@@ -104,9 +103,9 @@ class ModelStoreTest {
         assertEquals(SceneLoader.load(TEAPOT).set().hash(), SceneLoader.load(SIDE).set().hash());
         assertNotEquals(SceneLoader.load(TEXTURED).set().hash(), SceneLoader.load(TEAPOT).set().hash());
         Path store = folder.resolve("store");
-        RenderResult.Stored first = stored(render(TEAPOT, GUMBO_SIZE, store, null));
+        RenderResult.Stored first = stored(JobRun.of(learning(TEAPOT, GUMBO_SIZE, store)));
         assertTrue(first.written());
-        CliRun side = render(SIDE, List.of("-resolution", "80", "48"), store, null);
+        JobRun side = JobRun.of(learning(SIDE, SMALL.withResolution(80, 48), store));
         RenderResult.Stored hit = stored(side);
         assertTrue(hit.hit(), "another view at another size of the same set");
         assertEquals(TEAPOT.toString(), hit.learnedOn());
@@ -117,7 +116,7 @@ class ModelStoreTest {
     void aChangedIncludeTextureOrSettingMisses() throws Exception {
         Path scene = copyOfTexturedScene(folder.resolve("a"));
         Path store = folder.resolve("store");
-        RenderResult.Stored first = stored(render(scene, List.of(), store, null));
+        RenderResult.Stored first = stored(render(scene, store));
         assertFalse(first.hit());
         // A copy of the folder elsewhere is the same set: paths do not count, bytes do.
         assertEquals(SceneLoader.load(TEXTURED).set().hash(), SceneLoader.load(scene).set().hash());
@@ -130,21 +129,21 @@ class ModelStoreTest {
         BufferedImage image = ImageIO.read(checker.toFile());
         image.setRGB(3, 5, image.getRGB(3, 5) ^ 0x000001);
         ImageIO.write(image, "png", checker.toFile());
-        List<CliRun> misses = List.of(
-            render(include, List.of(), store, null),
-            render(texture, List.of(), store, null),
-            render(scene, List.of(), store, null, "-aa", "0", "1"),
-            render(scene, List.of(), store, null, "-samples", "2"),
-            render(scene, List.of(), store, null, "--label", "mse"));
+        List<JobRun> misses = List.of(
+            render(include, store),
+            render(texture, store),
+            JobRun.of(learning(scene, SMALL.withAntiAliasing(0, 1), store)),
+            JobRun.of(learning(scene, Jobs.withSamples(SMALL, 2), store)),
+            JobRun.of(learning(scene, SMALL, store).withLabels(new LabelSettings(LabelKind.MSE, null, null))));
         List<String> keys = new ArrayList<>(List.of(first.key()));
-        for (CliRun miss : misses) {
+        for (JobRun miss : misses) {
             RenderResult.Stored s = stored(miss);
             assertFalse(s.hit(), miss.err());
             assertFalse(keys.contains(s.key()), "a key of its own");
             keys.add(s.key());
         }
         // And the unchanged scene still hits its own entry.
-        assertTrue(stored(render(scene, List.of(), store, null)).hit());
+        assertTrue(stored(render(scene, store)).hit());
     }
 
     @Test
@@ -153,12 +152,12 @@ class ModelStoreTest {
         Path store = folder.resolve("store");
         ExecutorService pool = Executors.newFixedThreadPool(2);
         try {
-            List<Future<CliRun>> runs = new ArrayList<>();
+            List<Future<JobRun>> runs = new ArrayList<>();
             for (int i = 0; i < 2; i++) {
-                runs.add(pool.submit(() -> render(scene, List.of(), store, null)));
+                runs.add(pool.submit(() -> render(scene, store)));
             }
-            for (Future<CliRun> run : runs) {
-                assertEquals(0, run.get().code());
+            for (Future<JobRun> run : runs) {
+                assertEquals(1, run.get().results().size());
             }
         } finally {
             pool.shutdown();
@@ -171,16 +170,16 @@ class ModelStoreTest {
         assertTrue(names.get(0).endsWith(".json") && names.get(1).endsWith(".model"), names.toString());
         ModelFile model = ModelFile.load(store.resolve(names.get(1)));
         assertNotNull(model.backend(true));
-        assertTrue(stored(render(scene, List.of(), store, null)).hit());
+        assertTrue(stored(render(scene, store)).hit());
     }
 
     @Test
     void aCorruptEntryIsIgnoredWithOneLineAndReplaced() throws Exception {
         Path scene = copyOfTexturedScene(folder.resolve("a"));
         Path store = folder.resolve("store");
-        Path entry = Path.of(stored(render(scene, List.of(), store, null)).entry());
+        Path entry = Path.of(stored(render(scene, store)).entry());
         Files.write(entry, "not a model at all".getBytes(StandardCharsets.UTF_8));
-        CliRun again = render(scene, List.of(), store, null);
+        JobRun again = render(scene, store);
         RenderResult.Stored s = stored(again);
         assertFalse(s.hit());
         assertTrue(s.written());
@@ -189,23 +188,20 @@ class ModelStoreTest {
         assertEquals(1, lines.size(), again.err());
         assertTrue(lines.get(0).startsWith("lass: store: ignoring " + entry + ": "), lines.get(0));
         assertNotNull(ModelFile.load(entry).backend(true), "replaced by a whole model");
-        assertTrue(stored(render(scene, List.of(), store, null)).hit());
+        assertTrue(stored(render(scene, store)).hit());
     }
 
     @Test
     void storeIsRefusedBesidePoliciesThatLearnNothing() {
         Path store = folder.resolve("store");
-        String[][] cases = {
-            {"--policy", "contrast"},
-            {"--train", folder.resolve("m.model").toString()},
-            {"--adaptive", ProjectDir.resolve("models/edges-j48-t0.1.model").toString()},
-        };
-        for (String[] flags : cases) {
-            List<String> args = new ArrayList<>(List.of("render", TEXTURED.toString(), "--store", store.toString()));
-            args.addAll(List.of(flags));
-            CliRun run = CliRun.of(args.toArray(String[]::new));
-            assertEquals(2, run.code(), run.err());
-            assertTrue(run.errorLine().contains("--store"), run.err());
+        List<PolicyChoice> cases = List.of(
+            Jobs.policy(Policies.CONTRAST),
+            new PolicyChoice.Train(folder.resolve("m.model"), null),
+            new PolicyChoice.Learned(ProjectDir.resolve("models/edges-j48-t0.1.model"), null, null));
+        for (PolicyChoice policy : cases) {
+            String message = JobRun.usageError(RenderJob.of(TEXTURED).withPolicy(policy)
+                .withOutputs(Outputs.NONE.withStore(store)));
+            assertTrue(message.contains("--store"), message);
         }
         assertFalse(Files.exists(store));
     }

@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import java.util.List;
 
 import org.junit.jupiter.api.Test;
+import org.lass.metrics.ErrorReport;
+import org.lass.scene.RenderSummary;
 
 /**
  * The wording of the summary {@code lass render} and {@code lass spark} print: labels, their order
@@ -162,5 +164,41 @@ class SummaryTextTest {
         assertEquals("1.000 s: 15 full-depth patches, J48 -C 0.25 -M 2, not cheaper than Sunflow's rule at its quality:"
             + " the rule renders", SummaryText.of(result).value("  learning on the driver"));
         assertNull(SummaryText.of(result).value("output"), "no image, no output line");
+    }
+
+    /** A learning render at a fixed cutoff, with a reference, a saved model and an image. */
+    static RenderResult learned(ErrorReport error) {
+        RenderResult.Learning learning = new RenderResult.Learning(RenderResult.Outcome.LEARNED, 0.1f, null,
+            new RenderResult.Patches(24, 8, 0.25, 0.5, 18.5), new RenderResult.Training(0.75, 0.5, 0.25,
+                "J48 -C 0.25 -M 2", 1200, 1500, 90, null), null, false, 0, null,
+            new RenderResult.Buckets(12, 1.25, 3.5), null);
+        RenderResult.Session session = new RenderResult.Session("learned in the render", "compiled J48 (41 nodes)", 0.4,
+            null, 4.25, learning, List.of(), 0, 2, 0.02, 0, false, 0, null, null);
+        return new RenderResult(null, "scenes/glass.sc", 96, 64, "lass", 0, 2, "gaussian", STOCK_SAMPLES, 2_000_000_000L,
+            session, new RenderResult.Reference("full.png", error),
+            new RenderResult.Files("learned.png", null, "learned.model", null, null));
+    }
+
+    @Test
+    void aLearningRendersSummaryNamesItsPhasesErrorAndFiles() {
+        RenderSummary text = SummaryText.of(learned(new ErrorReport(0.0043, 47.32, 0.1234, 7, 6144, 0)));
+        assertEquals("learned in the render (compiled J48 (41 nodes), cutoff 0.4)", text.value("policy"));
+        assertEquals("4.250", text.value("grid samples/pixel"));
+        assertEquals("24 of 8x8 pixels (25.00% of the image), 0.50 s, 18.500 samples/pixel",
+            text.value("full-depth patches"));
+        assertEquals("0.75 s (0.50 s building, 0.25 s compiling), J48 -C 0.25 -M 2 on 1200 of 1500 instances (90 refine),"
+            + " no cross-validation", text.value("training"));
+        assertNull(text.value("quality match"), "a fixed cutoff: no match line");
+        assertEquals("12, 1.25 s, 3.500 samples/pixel", text.value("buckets"));
+        assertEquals("full.png", text.value("reference"));
+        assertEquals("0.004300", text.value("RMSE"));
+        assertEquals("47.32 dB", text.value("PSNR"));
+        assertEquals("0.1234 (summed RGB)", text.value("largest pixel error"));
+        assertEquals("7 pixels (summed RGB error > 0.1)", text.value("visible errors"));
+        assertEquals("learned.model", text.value("model"));
+        assertEquals("learned.png", text.value("output"));
+        // An image equal to its reference: PSNR "inf".
+        assertEquals("inf dB", SummaryText.of(learned(new ErrorReport(0, Double.POSITIVE_INFINITY, 0, 0, 6144, 0)))
+            .value("PSNR"));
     }
 }

@@ -17,7 +17,7 @@ import org.lass.io.JsonText;
 import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
 import org.lass.render.ResultJson;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.render.SummaryText;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;

@@ -18,7 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
 import org.lass.render.SummaryText;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 import org.lass.testkit.ProjectDir;
 
 /**

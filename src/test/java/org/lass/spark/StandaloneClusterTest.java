@@ -23,7 +23,7 @@ import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.SparkResult;
-import org.lass.testkit.CliRun;
+import org.lass.cli.CliRun;
 
 /**
  * A real standalone Spark cluster on this machine ({@link SparkCluster}: Spark's {@code Master} and

@@ -1,4 +1,4 @@
-package org.lass.testkit;
+package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -11,7 +11,6 @@ import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 import java.util.List;
 
-import org.lass.cli.Main;
 import org.lass.metrics.ErrorReport;
 import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
