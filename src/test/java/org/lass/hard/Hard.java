@@ -9,20 +9,34 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
+import org.lass.features.FeatureSet;
 import org.lass.image.ImageBuffer;
+import org.lass.render.ImageSettings;
+import org.lass.render.LabelSettings;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.render.TrainingSettings;
+import org.lass.sampling.Policies;
 import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.SceneLoader;
-import org.lass.cli.CliRun;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
+import org.lass.training.RenderDefaults;
 
-/** The hard scenes and what their tests share: in-process CLI runs, PNG pixels, summary figures. */
+/** The hard scenes and what their tests share: typed jobs run in this JVM, PNG pixels, images. */
 final class Hard {
     static final Path PROJECT = ProjectDir.path();
     static final Path SCENES = PROJECT.resolve("scenes/hard");
     static final Path BROKEN = PROJECT.resolve("src/test/resources/scenes");
     /** Label threshold of every oracle render and trained model of the hard suite. */
-    static final String THRESHOLD = "0.05";
+    static final double THRESHOLD = 0.05;
+    /** The scene's own image settings, Sunflow's log off. */
+    static final ImageSettings OWN = Jobs.quiet();
+    /** Sunflow's own bucket sampler, named ({@code -sampler bucket}). */
+    static final ImageSettings STOCK = OWN.withSampler("bucket");
 
     private Hard() {
     }
@@ -55,15 +69,39 @@ final class Hard {
         return SCENES.resolve(file);
     }
 
-    /** Exit code, standard output and standard error of one in-process run. */
-    static CliRun cli(String... args) {
-        return CliRun.of(args);
+    /** {@code scene} with its own settings and Sunflow's log off; Sunflow's own sampler, nothing written. */
+    static RenderJob job(Path scene) {
+        return RenderJob.of(scene).withImage(OWN);
     }
 
-    /** {@code lass render SCENE ARGS... -v 0}. */
-    static CliRun render(Path scene, String... args) {
-        return cli(Stream.concat(Stream.of("render", scene.toString()), Stream.concat(Stream.of(args), Stream.of("-v", "0")))
-            .toArray(String[]::new));
+    /** Renders {@code job} in this JVM (a failure is the exception the job throws). */
+    static JobRun render(RenderJob job) {
+        return JobRun.of(job);
+    }
+
+    /** The oracle at label threshold {@code t} ({@code --policy oracle --threshold T}). */
+    static RenderJob oracle(RenderJob job, double t) {
+        return job.withPolicy(Jobs.policy(Policies.ORACLE)).withLabels(LabelSettings.DEFAULT.withThreshold(t));
+    }
+
+    /** A model's learned policy at its own cutoff ({@code --adaptive MODEL}). */
+    static PolicyChoice learned(Path model) {
+        return new PolicyChoice.Learned(model, null, null);
+    }
+
+    /**
+     * A training render writing {@code model} ({@code --train MODEL --folds 3 --no-select}), with
+     * {@code features} (null: the default) and the ARFF kept at {@code arff} (null: not kept).
+     */
+    static RenderJob train(RenderJob job, Path model, FeatureSet features, Path arff) {
+        return job.withPolicy(new PolicyChoice.Train(model, null)).withTraining(new TrainingSettings(null, 3,
+            RenderDefaults.SEED, RenderDefaults.BALANCE, null, false, null, features))
+            .withOutputs(new Outputs(job.outputs().image(), null, null, null, arff));
+    }
+
+    /** The job writing its image to {@code png} ({@code -o PNG}), its other outputs kept. */
+    static RenderJob writing(RenderJob job, Path png) {
+        return job.withOutputs(job.outputs().withImage(png));
     }
 
     static int[] pixels(Path png) throws IOException {

@@ -3,7 +3,6 @@ package org.lass.hard;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -14,17 +13,19 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
 import org.lass.image.ImageBuffer;
 import org.lass.model.ModelFile;
+import org.lass.render.LabelSettings;
+import org.lass.render.RenderJob;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
 import org.lass.sampling.RenderSession;
@@ -33,7 +34,8 @@ import org.lass.scene.RenderOptions;
 import weka.core.Instance;
 import weka.core.Instances;
 import weka.core.converters.ArffLoader;
-import org.lass.cli.CliRun;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.SessionRender;
 
 /**
@@ -56,8 +58,8 @@ class HardScenesTest {
 
     @TempDir
     static Path shared;
-    /** Per scene: the CLI training run (full-depth image, ARFF and model written into {@link #shared}). */
-    static final Map<String, CliRun> TRAINING = new HashMap<>();
+    /** Per scene: the training render (full-depth image, ARFF and model written into {@link #shared}). */
+    static final Map<String, JobRun> TRAINING = new HashMap<>();
     static final StringBuilder MEASURED = new StringBuilder();
 
     @TempDir
@@ -79,14 +81,18 @@ class HardScenesTest {
         return shared.resolve(s.name() + "-full.png");
     }
 
-    /** One model per scene, trained once: extended features, T = 0.05, 3 folds, Weka's default pruning. */
-    @BeforeAll
-    static void trainModels() {
-        for (Hard.Scene s : SCENES) {
-            TRAINING.put(s.file(), Hard.render(s.path(), "--train", model(s).toString(), "--features", "extended",
-                "--threshold", Hard.THRESHOLD, "--folds", "3", "--no-select", "--arff", arff(s).toString(),
-                "-o", fullPng(s).toString()));
+    /**
+     * The scene's one model, trained on first use: extended features, T = 0.05, 3 folds, Weka's default
+     * pruning. A scene whose training fails fails the tests that need it, not the others.
+     */
+    static synchronized JobRun training(Hard.Scene s) {
+        JobRun run = TRAINING.get(s.file());
+        if (run == null) {
+            RenderJob job = Hard.job(s.path()).withLabels(LabelSettings.DEFAULT.withThreshold(Hard.THRESHOLD));
+            run = Hard.render(Hard.train(Hard.writing(job, fullPng(s)), model(s), FeatureSet.EXTENDED, arff(s)));
+            TRAINING.put(s.file(), run);
         }
+        return run;
     }
 
     @AfterAll
@@ -97,7 +103,7 @@ class HardScenesTest {
     @ParameterizedTest(name = "{0}")
     @MethodSource("scenes")
     void trainsWithFiniteInstances(Hard.Scene s) throws IOException {
-        CliRun training = TRAINING.get(s.file()).ok();
+        JobRun training = training(s);
         assertTrue(Files.size(model(s)) > 0);
         ArffLoader loader = new ArffLoader();
         loader.setFile(arff(s).toFile());
@@ -123,18 +129,20 @@ class HardScenesTest {
     void fullAndContrastEqualStock(Hard.Scene s) throws IOException {
         Path stock = folder.resolve("stock.png");
         Path full = folder.resolve("full.png");
-        Hard.render(s.path(), "-sampler", "bucket", "-aa", "2", "2", "-o", stock.toString()).ok();
-        CliRun lass = Hard.render(s.path(), "--policy", "full", "-aa", "0", "2", "-o", full.toString()).ok();
+        RenderJob job = Hard.job(s.path());
+        Hard.render(Hard.writing(job.withImage(Hard.STOCK.withAntiAliasing(2, 2)), stock));
+        JobRun lass = Hard.render(Hard.writing(job.withImage(Hard.OWN.withAntiAliasing(0, 2))
+            .withPolicy(Jobs.policy(Policies.FULL)), full));
         assertArrayEquals(Files.readAllBytes(stock), Files.readAllBytes(full), s + ": full differs from stock");
         // Sunflow's own adaptive refinement and lass's contrast policy: the same bytes.
         Path stockAdaptive = folder.resolve("stock02.png");
         Path contrast = folder.resolve("contrast.png");
-        Hard.render(s.path(), "-sampler", "bucket", "-o", stockAdaptive.toString()).ok();
-        Hard.render(s.path(), "--policy", "contrast", "-o", contrast.toString()).ok();
+        Hard.render(Hard.writing(job.withImage(Hard.STOCK), stockAdaptive));
+        Hard.render(Hard.writing(job.withPolicy(Jobs.policy(Policies.CONTRAST)), contrast));
         assertArrayEquals(Files.readAllBytes(stockAdaptive), Files.readAllBytes(contrast), s + ": contrast differs from stock");
         // The training render is a full render too.
         assertArrayEquals(Files.readAllBytes(stock), Files.readAllBytes(fullPng(s)), s + ": training image differs");
-        assertEquals(TRAINING.get(s.file()).session().gridSamplesPerPixel(),
+        assertEquals(training(s).session().gridSamplesPerPixel(),
             lass.session().gridSamplesPerPixel());
     }
 
@@ -142,19 +150,24 @@ class HardScenesTest {
     @ParameterizedTest(name = "{0}")
     @MethodSource("scenes")
     void sameBytesAcrossRunsAndThreads(Hard.Scene s) throws IOException {
-        String[][] variants = {{"-sampler", "bucket"}, {"--policy", "contrast"}, {"--policy", "oracle", "--threshold",
-            Hard.THRESHOLD}, {"--adaptive", model(s).toString()}};
-        for (String[] variant : variants) {
+        training(s);
+        RenderJob job = Hard.job(s.path());
+        Map<String, RenderJob> variants = new java.util.LinkedHashMap<>();
+        variants.put("stock", job.withImage(Hard.STOCK));
+        variants.put("contrast", job.withPolicy(Jobs.policy(Policies.CONTRAST)));
+        variants.put("oracle", Hard.oracle(job, Hard.THRESHOLD));
+        variants.put("adaptive", job.withPolicy(Hard.learned(model(s))));
+        for (Map.Entry<String, RenderJob> variant : variants.entrySet()) {
             byte[] first = null;
-            for (String threads : new String[] {"1", "2", "2"}) {
+            for (int threads : new int[] {1, 2, 2}) {
                 Path png = folder.resolve("t.png");
-                String[] args = concat(variant, "-threads", threads, "-o", png.toString());
-                Hard.render(s.path(), args).ok();
+                RenderJob v = variant.getValue();
+                Hard.render(Hard.writing(v.withImage(v.image().withThreads(threads)), png));
                 byte[] bytes = Files.readAllBytes(png);
                 if (first == null) {
                     first = bytes;
                 } else {
-                    assertArrayEquals(first, bytes, s + " " + String.join(" ", variant) + " with " + threads + " threads");
+                    assertArrayEquals(first, bytes, s + " " + variant.getKey() + " with " + threads + " threads");
                 }
             }
         }
@@ -163,11 +176,12 @@ class HardScenesTest {
     @ParameterizedTest(name = "{0}")
     @MethodSource("scenes")
     void oracleAndLearnedStayWithinMeasuredBounds(Hard.Scene s) throws IOException {
+        training(s);
         LoadedScene scene = Hard.load(s.path());
         ImageBuffer full = Hard.image(SessionRender.render(scene, new RenderSession("full",
             Policies.factory("full", new org.lass.features.LabelRule(LabelKind.MEAN, 0, 1.0))), new RenderOptions()));
         RenderSession oracleSession = new RenderSession("oracle",
-            Policies.factory("oracle", new org.lass.features.LabelRule(LabelKind.MEAN, Double.parseDouble(Hard.THRESHOLD), 1.0)));
+            Policies.factory("oracle", new org.lass.features.LabelRule(LabelKind.MEAN, Hard.THRESHOLD, 1.0)));
         ImageBuffer oracle = Hard.image(SessionRender.render(scene, oracleSession, new RenderOptions()));
         ModelFile modelFile = ModelFile.load(model(s));
         RenderSession learnedSession = new RenderSession("learned",
@@ -180,7 +194,7 @@ class HardScenesTest {
                 + " %4d visible %6.3f spp | full %6.3f spp | non-finite pixels full %d oracle %d learned %d%n",
             s.file(), oracleError.psnr(), oracleError.visibleErrorPixels(), oracleSession.primarySamplesPerPixel(),
             learnedError.psnr(), learnedError.visibleErrorPixels(), learnedSession.primarySamplesPerPixel(),
-            TRAINING.get(s.file()).session().gridSamplesPerPixel(), full.nonFinitePixelCount(),
+            training(s).session().gridSamplesPerPixel(), full.nonFinitePixelCount(),
             oracle.nonFinitePixelCount(), learned.nonFinitePixelCount()));
         assertTrue(oracleError.psnr() >= s.oracleMinPsnr(), s + " oracle " + oracleError.format());
         assertTrue(learnedError.psnr() >= s.learnedMinPsnr(), s + " learned " + learnedError.format());

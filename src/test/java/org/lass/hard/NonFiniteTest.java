@@ -27,7 +27,11 @@ import org.lass.scene.CapturingDisplay;
 import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.Renderer;
-import org.lass.cli.CliRun;
+import org.lass.features.FeatureSet;
+import org.lass.render.LabelSettings;
+import org.lass.render.RenderJob;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.SessionRender;
 import weka.core.Instance;
 import weka.core.Instances;
@@ -44,32 +48,32 @@ class NonFiniteTest {
 
     @TempDir
     static Path shared;
-    static CliRun training;
+    static JobRun training;
 
     @TempDir
     Path folder;
 
     @BeforeAll
     static void train() {
-        training = Hard.render(SCENE, "--train", shared.resolve("nf.model").toString(), "--features", "extended",
-            "--threshold", Hard.THRESHOLD, "--folds", "3", "--no-select", "--arff", shared.resolve("nf.arff").toString());
+        training = Hard.render(Hard.train(Hard.job(SCENE).withLabels(LabelSettings.DEFAULT.withThreshold(Hard.THRESHOLD)),
+            shared.resolve("nf.model"), FeatureSet.EXTENDED, shared.resolve("nf.arff")));
     }
 
     @Test
     void lassSamplerCountsAndReportsNonFiniteSamples() {
-        for (String policy : new String[] {"full", "contrast", "oracle"}) {
-            CliRun r = Hard.render(SCENE, "--policy", policy).ok();
-            assertTrue(r.session().nonFiniteSamples() > 0, policy + ":\n" + r.out());
+        for (Policies policy : new Policies[] {Policies.FULL, Policies.CONTRAST, Policies.ORACLE}) {
+            JobRun r = Hard.render(Hard.job(SCENE).withPolicy(Jobs.policy(policy)));
+            assertTrue(r.session().nonFiniteSamples() > 0, policy + ": " + r.session());
         }
-        CliRun clean = Hard.render(Hard.scene("hdr.sc"), "--policy", "full").ok();
-        assertEquals(0, clean.session().nonFiniteSamples(), clean.out());
+        JobRun clean = Hard.render(Hard.job(Hard.scene("hdr.sc")).withPolicy(Jobs.policy(Policies.FULL)));
+        assertEquals(0, clean.session().nonFiniteSamples(), clean.session().toString());
     }
 
     /** Sunflow warns once per non-finite sample; at the default verbosity lass shows a few copies only. */
     @Test
     void repeatedWarningsAreShownAFewTimes() {
-        CliRun r = Hard.cli("render", SCENE.toString(), "--policy", "full");
-        r.ok();
+        // The scene's own settings at Sunflow's default verbosity (warnings), as a render without -v shows them.
+        JobRun r = Hard.render(RenderJob.of(SCENE).withPolicy(Jobs.policy(Policies.FULL)));
         long nan = r.err().lines().filter(l -> l.contains("NaN shading sample")).count();
         long inf = r.err().lines().filter(l -> l.contains("Inf shading sample")).count();
         assertTrue(nan >= 1 && nan <= 3 && inf >= 1 && inf <= 3, r.err());
@@ -79,9 +83,8 @@ class NonFiniteTest {
 
     @Test
     void trainingMapsNonFiniteCornersToFiniteFeatures() throws IOException {
-        training.ok();
         long nonFiniteCorners = training.session().trainingDump().nonFiniteCorners();
-        assertTrue(nonFiniteCorners > 0, "non-finite corners must be counted:\n" + training.out());
+        assertTrue(nonFiniteCorners > 0, "non-finite corners must be counted:\n" + training.session().toString());
 
         // The same count from the observer itself, and every instance it hands on is finite.
         LoadedScene scene = Hard.load(SCENE);
@@ -102,7 +105,6 @@ class NonFiniteTest {
 
     @Test
     void arffAndModelSeeOnlyFiniteValues() throws IOException {
-        training.ok();
         ArffLoader loader = new ArffLoader();
         loader.setFile(shared.resolve("nf.arff").toFile());
         Instances data = loader.getDataSet();
@@ -141,7 +143,7 @@ class NonFiniteTest {
         assertTrue(image.nonFinitePixelCount() > 0);
 
         Path png = folder.resolve("nf.png");
-        Hard.render(SCENE, "--policy", "full", "-o", png.toString()).ok();
+        Hard.render(Hard.writing(Hard.job(SCENE).withPolicy(Jobs.policy(Policies.FULL)), png));
         int[] written = Hard.pixels(png);
         float[] rgb = full.rgbPixels();
         TreeMap<String, Integer> seen = new TreeMap<>();

@@ -18,7 +18,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.io.Sha256;
 import org.lass.sampling.Policies;
-import org.lass.spark.SparkCommand;
+import org.lass.spark.SparkRuns;
 import org.lass.testkit.JobRun;
 import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
@@ -99,7 +99,7 @@ class GoldenRenderTest {
         Path out = folder.resolve(scene.replace('.', '_') + "." + mode + ".png");
         RenderJob job = Jobs.of(scene).withImage(settings.image()).withPolicy(settings.policy())
             .withOutputs(Jobs.writing(out));
-        JobRun run = onSpark ? JobRun.capture(io -> SparkCommand.run(job, "local[2]", io)) : JobRun.of(job);
+        JobRun run = onSpark ? SparkRuns.run(job, "local[2]") : JobRun.of(job);
         assertEquals(1, run.results().size(), scene + " " + mode + ":\n" + run.err());
         return pixelHash(out);
     }

@@ -3,7 +3,6 @@ package org.lass.spark;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -26,7 +25,11 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.BucketRender;
-import org.lass.cli.Main;
+import org.lass.render.Io;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.sampling.Policies;
+import org.lass.testkit.Jobs;
 import org.lass.gui.PreviewChoice;
 import org.lass.gui.PreviewModel;
 import org.lass.gui.PreviewRenderer;
@@ -41,7 +44,8 @@ import org.lass.model.ModelFile;
  * through a learned model, {@code --learn}, the contrast rule and Sunflow's ipr sampler. After a
  * full GC, the heap in use, the live threads and the open file descriptors ({@code /proc/self/fd})
  * must stay within fixed bounds of their values after the first 20 renders. Then a long {@code -anim}
- * of 240 tiny frames through the command line in this JVM, sampled while it runs: its heap after GC
+ * of 240 tiny frames as a typed job in this JVM (each frame handed on and dropped, as the command
+ * line does), sampled while it runs: its heap after GC
  * must not grow with the frames. The figures go to {@code target/soak/} (CSV and a PNG plot).
  */
 @Timeout(value = 240, unit = TimeUnit.SECONDS)
@@ -88,17 +92,17 @@ class SoakTest {
             light { type point color { "sRGB nonlinear" 1 1 1 } power 100 p 1 -3 5 }
             """).toString();
         // A stored model of the same depth and features (the model's features are per node level, not per scene).
-        Path modelPath = Path.of(SparkRenderTest.MODEL);
+        Path modelPath = SparkRenderTest.MODEL;
         ModelFile model = ModelFile.load(modelPath);
-        List<String> common = List.of("-resolution", "32", "24", "-bucket", "16", "row", "-v", "0");
-        List<String> adaptiveArgs = concat(List.of(scene, "--adaptive", modelPath.toString()), common);
-        List<String> contrastArgs = concat(List.of(scene, "--policy", "contrast"), common);
-        BucketRender adaptiveRender = BucketRender.of(org.lass.cli.RenderCommand.sparkJob(adaptiveArgs));
+        RenderJob common = RenderJob.of(Path.of(scene)).withImage(Jobs.quiet().withResolution(32, 24).withBucket(16, "row"));
+        RenderJob adaptiveJob = common.withPolicy(new PolicyChoice.Learned(modelPath, null, null));
+        RenderJob contrastJob = common.withPolicy(Jobs.policy(Policies.CONTRAST));
+        BucketRender adaptiveRender = BucketRender.of(adaptiveJob);
         BucketRender.Plan plan = adaptiveRender.plan(new PrintStream(PrintStream.nullOutputStream()), 1);
         String dir = Path.of(scene).toAbsolutePath().getParent().toString();
         RenderTiles adaptive = new RenderTiles(adaptiveRender.taskJob(), null, null, scene, modelPath.toString(), dir, plan.bucketsX(),
             plan.bucketsY(), 0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
-        RenderTiles contrast = new RenderTiles(BucketRender.of(org.lass.cli.RenderCommand.sparkJob(contrastArgs)).taskJob(), null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
+        RenderTiles contrast = new RenderTiles(BucketRender.of(contrastJob).taskJob(), null, null, scene, null, dir, plan.bucketsX(), plan.bucketsY(),
             0, BucketRender.Stage.RENDER, 0, 1, 0, 0);
         TileTask all = TileTask.split(plan.buckets(), 1).get(0);
         List<PreviewChoice> previews = List.of(PreviewChoice.learned(modelPath, 0.5), PreviewChoice.learn(),
@@ -148,12 +152,17 @@ class SoakTest {
         int frames = 240;
         Path pattern = folder.resolve("f.#.png");
         List<Sample> samples = new ArrayList<>();
-        // The render's exit code, or what it threw, is kept by the task and checked on the test thread after the join
-        // (an assertion failing in the render thread would end only that thread, not the test).
-        FutureTask<Integer> animation = new FutureTask<>(() -> Main.run(new String[] {"render", SparkRenderTest.SCENE,
-            "-anim", "0", Integer.toString(frames - 1), "-resolution", "16", "12", "-aa", "0", "0", "-threads", "1", "-v", "0",
-            "-o", pattern.toString()}, new PrintStream(PrintStream.nullOutputStream()),
-            new PrintStream(PrintStream.nullOutputStream())));
+        // The frames rendered, or what the render threw, are kept by the task and checked on the test thread after the
+        // join (an assertion failing in the render thread would end only that thread, not the test). The frames go to
+        // a counter only, as the command line prints and drops them: nothing keeps them.
+        RenderJob job = RenderJob.of(SparkRenderTest.SCENE).withFrames(new RenderJob.Frames(0, frames - 1))
+            .withImage(Jobs.image(16, 12, 0, 0).withThreads(1)).withOutputs(Jobs.writing(pattern));
+        PrintStream nowhere = new PrintStream(PrintStream.nullOutputStream());
+        FutureTask<Integer> animation = new FutureTask<>(() -> {
+            int[] rendered = {0};
+            job.render(new Io(nowhere, nowhere), null, frame -> rendered[0]++, false);
+            return rendered[0];
+        });
         Thread render = new Thread(animation, "soak-animation");
         render.start();
         // A sample every 20 frames written (a warm JVM writes 240 tiny frames in a few seconds).
@@ -169,7 +178,7 @@ class SoakTest {
                 next = done + 20;
             }
         }
-        assertEquals(0, exitCode(animation), "exit code of the -anim render");
+        assertEquals(frames, framesRendered(animation), "frames the -anim render finished");
         assertEquals(frames, Files.list(folder).filter(p -> p.getFileName().toString().endsWith(".png")).count());
         write("anim", samples);
         List<Sample> early = samples.stream().filter(s -> s.renders() >= WARM_UP && s.renders() <= frames / 3).toList();
@@ -186,7 +195,7 @@ class SoakTest {
     }
 
     /** The finished task's value; what its thread threw is thrown again here, on the test thread. */
-    private static int exitCode(FutureTask<Integer> task) throws Exception {
+    private static int framesRendered(FutureTask<Integer> task) throws Exception {
         try {
             return task.get();
         } catch (ExecutionException e) {

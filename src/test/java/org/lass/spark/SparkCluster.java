@@ -64,10 +64,9 @@ final class SparkCluster implements AutoCloseable {
     }
 
     /** The flags a {@code lass spark} run on this cluster needs. */
-    String[] sparkFlags(int executorTimeout) {
-        return new String[] {"--master", url(), "--executor-timeout", Integer.toString(executorTimeout),
-            "--conf", "spark.jars=" + appJar, "--conf", "spark.driver.host=127.0.0.1",
-            "--conf", "spark.driver.bindAddress=127.0.0.1", "--conf", "spark.executor.memory=512m"};
+    SparkRuns.Settings settings(int executorTimeout) {
+        return SparkRuns.Settings.on(url()).withExecutorTimeout(executorTimeout).withConf("spark.jars=" + appJar,
+            "spark.driver.host=127.0.0.1", "spark.driver.bindAddress=127.0.0.1", "spark.executor.memory=512m");
     }
 
     /** The executor JVMs the worker started and that are running now. */

@@ -4,8 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -23,7 +23,11 @@ import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.SparkResult;
-import org.lass.cli.CliRun;
+import org.lass.render.ImageSettings;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.render.UsageException;
+import org.lass.testkit.JobRun;
 
 /**
  * A real standalone Spark cluster on this machine ({@link SparkCluster}: Spark's {@code Master} and
@@ -39,7 +43,7 @@ import org.lass.cli.CliRun;
 @Timeout(value = 240, unit = TimeUnit.SECONDS)
 class StandaloneClusterTest {
     /** Big enough that tasks are still running a moment after the first one starts. */
-    static final String[] FAULT_FLAGS = {"-filter", "mitchell", "-aa", "0", "2", "-resolution", "160", "120"};
+    static final ImageSettings FAULT_IMAGE = SparkFaultsTest.IMAGE;
 
     @TempDir
     static Path folder;
@@ -63,12 +67,10 @@ class StandaloneClusterTest {
     void aJobOnAStandaloneMasterAndWorkerEqualsALocalRender() throws Exception {
         Path local = folder.resolve("local.png");
         Path clusterImage = folder.resolve("cluster.png");
-        String[] flags = {"-filter", "mitchell", "-aa", "0", "1"};
-        CliRun r = SparkRenderTest.lass(SparkRenderTest.args("render", SparkRenderTest.SCENE, local, flags));
-        assertEquals(0, r.code(), r.err());
-        CliRun s = SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE, clusterImage,
-            flags, cluster.sparkFlags(90)));
-        assertEquals(0, s.code(), s.err() + cluster.log("master") + cluster.log("worker"));
+        ImageSettings image = SparkRenderTest.SMALL.withFilter("mitchell").withAntiAliasing(0, 1);
+        JobRun.of(job(image, local)).result();
+        JobRun s = SparkRuns.run(job(image, clusterImage), cluster.settings(90));
+        assertEquals(1, s.results().size(), s.err() + cluster.log("master") + cluster.log("worker"));
         assertArrayEquals(Files.readAllBytes(local), Files.readAllBytes(clusterImage), "cluster image differs");
         // The executor is the worker's JVM, not the driver.
         List<SparkResult.Executor> executors = s.spark().executors();
@@ -77,19 +79,22 @@ class StandaloneClusterTest {
         assertEquals(cluster.url(), s.spark().master(), s.out());
     }
 
+    private static RenderJob job(ImageSettings image, Path output) {
+        return SparkRenderTest.job(SparkRenderTest.SCENE, image, new PolicyChoice.Stock(), output);
+    }
+
     private Path faultReference() {
         Path local = folder.resolve("fault-local.png");
         if (!Files.exists(local)) {
-            CliRun r = SparkRenderTest.lass(SparkRenderTest.args("render", SparkRenderTest.SCENE, local,
-                FAULT_FLAGS));
-            assertEquals(0, r.code(), r.err());
+            JobRun.of(job(FAULT_IMAGE, local)).result();
         }
         return local;
     }
 
-    private CompletableFuture<CliRun> sparkJob(Path image, int executorTimeout) {
-        return CompletableFuture.supplyAsync(() -> SparkRenderTest.lass(SparkRenderTest.args("spark", SparkRenderTest.SCENE,
-            image, FAULT_FLAGS, concat(cluster.sparkFlags(executorTimeout), "--tiles", "8"))));
+    /** The fault job on the cluster in 8 tasks, started now; what it threw is the future's. */
+    private CompletableFuture<JobRun> sparkJob(Path image, int executorTimeout) {
+        return CompletableFuture.supplyAsync(() -> SparkRuns.run(job(FAULT_IMAGE, image),
+            cluster.settings(executorTimeout).withTiles(8)));
     }
 
     @Test
@@ -98,13 +103,13 @@ class StandaloneClusterTest {
         Path local = faultReference();
         Path image = folder.resolve("after-executor-kill.png");
         List<Path> logsBefore = cluster.executorLogs();
-        CompletableFuture<CliRun> job = sparkJob(image, 120);
+        CompletableFuture<JobRun> job = sparkJob(image, 120);
         cluster.awaitRunningTask(logsBefore, 120);
         List<ProcessHandle> executors = cluster.executors();
         assertEquals(1, executors.size(), "executor JVMs: " + executors);
         assertTrue(executors.get(0).destroyForcibly(), "kill -9 the executor");
-        CliRun s = job.get(180, TimeUnit.SECONDS);
-        assertEquals(0, s.code(), s.err() + cluster.log("worker"));
+        JobRun s = job.get(180, TimeUnit.SECONDS);
+        assertEquals(1, s.results().size(), s.err() + cluster.log("worker"));
         SparkResult spark = s.spark();
         System.out.printf("after kill -9 of the executor: %d failed attempts (first: %s), executors %s, render %.3f s%n",
             spark.failedAttempts(), spark.firstFailedAttempt() == null ? "none" : spark.firstFailedAttempt().text(),
@@ -125,17 +130,21 @@ class StandaloneClusterTest {
     void aKilledWorkerFailsTheJobInOneLineAndWritesNoImage() throws Exception {
         List<Path> logsBefore = cluster.executorLogs();
         Path lost = folder.resolve("lost.png");
-        CompletableFuture<CliRun> doomed = sparkJob(lost, 20);
+        CompletableFuture<JobRun> doomed = sparkJob(lost, 20);
         cluster.awaitRunningTask(logsBefore, 120);
         long t0 = System.nanoTime();
         assertTrue(cluster.worker.destroyForcibly().waitFor(30, TimeUnit.SECONDS), "kill -9 the worker");
-        CliRun f = doomed.get(120, TimeUnit.SECONDS);
+        java.util.concurrent.ExecutionException thrown = assertThrows(java.util.concurrent.ExecutionException.class,
+            () -> doomed.get(120, TimeUnit.SECONDS));
         double seconds = (System.nanoTime() - t0) / 1e9;
-        System.out.printf("after kill -9 of the worker: exit %d after %.1f s: %s", f.code(), seconds, f.err());
-        assertEquals(1, f.code(), f.out() + f.err());
-        assertEquals(1, f.err().strip().lines().count(), f.err());
-        assertTrue(f.err().matches("lass: error: no Spark executor left for the job \\(lost executor \\d+ \\([^\\n]+\\)\\)"
-            + " and none registered again within 20 s \\(see --executor-timeout\\); the frame is not written\\n"), f.err());
+        Throwable f = thrown.getCause();
+        System.out.printf("after kill -9 of the worker: failed after %.1f s: %s%n", seconds, f);
+        // A failure, not a usage error (exit 1 on the command line), whose message (one line there) names the lost
+        // executor and the timeout.
+        assertTrue(f instanceof RuntimeException && !(f instanceof UsageException), String.valueOf(f));
+        String message = f.getMessage().replaceAll("\\s*[\\r\\n]+\\s*", " ").trim();
+        assertTrue(message.matches("no Spark executor left for the job \\(lost executor \\d+ \\([^\\n]+\\)\\)"
+            + " and none registered again within 20 s \\(see --executor-timeout\\); the frame is not written"), message);
         assertTrue(seconds >= 20 && seconds < 80, "the failure took " + seconds + " s");
         assertFalse(Files.exists(lost), "an image was written");
         try (var files = Files.list(folder)) {

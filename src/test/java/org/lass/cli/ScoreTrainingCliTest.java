@@ -1,9 +1,8 @@
-package org.lass.hard;
+package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -13,9 +12,17 @@ import org.lass.model.CompiledTreesBackend;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
 import org.lass.model.RefineClassifier;
-import org.lass.cli.CliRun;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.TrainingSettings;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.training.RenderDefaults;
 
-/** {@code render --train --target score}, then {@code train} on the score ARFF, which reads its target from the header. */
+/**
+ * A training render with a score target, then {@code lass train} on its score ARFF, which reads its target
+ * from the header: the train command's report names the regression.
+ */
 class ScoreTrainingCliTest {
     @TempDir
     Path dir;
@@ -24,9 +31,10 @@ class ScoreTrainingCliTest {
     void scoreTargetFromRenderToTrain() throws Exception {
         Path arff = dir.resolve("s.arff");
         Path first = dir.resolve("s.model");
-        Hard.cli(concat(concat(new String[] {"render", BadInputTest.EDGES},
-            BadInputTest.SMALL), new String[] {"--train", first.toString(), "--target", "score", "--classifier", "reptree",
-            "--folds", "3", "-aa", "0", "2", "--arff", arff.toString()})).ok();
+        // The training render, typed (render --train MODEL --target score --classifier reptree --folds 3 --arff FILE).
+        JobRun.of(Jobs.of("edges.sc").withImage(Jobs.image(32, 24, 0, 2)).withPolicy(new PolicyChoice.Train(first, null))
+            .withTraining(new TrainingSettings("reptree", 3, RenderDefaults.SEED, RenderDefaults.BALANCE, null, false,
+                ModelTarget.SCORE, null)).withOutputs(new Outputs(null, null, null, null, arff))).result();
         assertTrue(Files.readString(arff).contains("@attribute label_score numeric"));
         ModelFile model = ModelFile.load(first);
         assertEquals(ModelTarget.SCORE, model.labels().target());
@@ -35,7 +43,7 @@ class ScoreTrainingCliTest {
         assertTrue(backend.predictsScore());
 
         Path second = dir.resolve("t.model");
-        CliRun r = Hard.cli("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
+        CliRun r = CliRun.of("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
             "error", "--folds", "3", "--report");
         r.ok();
         assertTrue(r.out().contains("regression of the label score"), r.out());

@@ -1,4 +1,4 @@
-package org.lass.hard;
+package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -19,7 +19,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.lass.cli.CliRun;
+import org.lass.testkit.ProjectDir;
 
 /**
  * The one table of bad input, through the command line as a user meets it: each case gives one
@@ -28,7 +28,13 @@ import org.lass.cli.CliRun;
  */
 @Timeout(value = 30, unit = TimeUnit.SECONDS)
 class BadInputTest {
-    static final String EDGES = Hard.PROJECT.resolve("scenes/edges.sc").toString();
+    static final Path PROJECT = ProjectDir.path();
+    /** Broken scenes kept for these cases. */
+    static final Path BROKEN = PROJECT.resolve("src/test/resources/scenes");
+    static final Path HARD_SCENES = PROJECT.resolve("scenes/hard");
+    /** A 256x256 texture of the hard scenes, read here as a reference of the wrong size. */
+    static final Path FINE_CHECKER = HARD_SCENES.resolve("textures/fine_checker.png");
+    static final String EDGES = PROJECT.resolve("scenes/edges.sc").toString();
     static final String[] SMALL = {"-resolution", "32", "24", "-v", "0"};
 
     /** Files the cases read: broken models and ARFFs, a paper-feature model, odd scene files. */
@@ -59,7 +65,7 @@ class BadInputTest {
     }
 
     static String broken(String name) {
-        return Hard.BROKEN.resolve(name).toString();
+        return BROKEN.resolve(name).toString();
     }
 
     private static String[] render(String scene, String... more) {
@@ -69,7 +75,7 @@ class BadInputTest {
 
     @BeforeAll
     static void writeFixtures() throws IOException {
-        CliRun training = Hard.cli(render(EDGES, "--train", fixture("paper.model").toString(), "--folds", "3",
+        CliRun training = CliRun.of(render(EDGES, "--train", fixture("paper.model").toString(), "--folds", "3",
             "--no-select", "-aa", "0", "2", "--arff", fixture("paper.arff").toString()));
         training.ok();
         byte[] model = Files.readAllBytes(fixture("paper.model"));
@@ -92,7 +98,7 @@ class BadInputTest {
         Files.writeString(fixture("empty.sc"), "");
         Files.writeString(fixture("scene.txt"), "image { resolution 32 24 }\n");
         Files.createDirectory(fixture("folder.png"));
-        Files.copy(Hard.PROJECT.resolve("scenes/hard/empty.sc"), fixture("noise.sc"));
+        Files.copy(PROJECT.resolve("scenes/hard/empty.sc"), fixture("noise.sc"));
         // Includes that never end, and textures that are not images (issue 15).
         Files.writeString(fixture("self.sc"), "% includes itself\ninclude \"self.sc\"\n");
         Files.writeString(fixture("cycle_a.sc"), "image { resolution 8 6 }\ninclude \"cycle_b.sc\"\n");
@@ -105,22 +111,22 @@ class BadInputTest {
         new java.util.Random(15).nextBytes(noise);
         Files.write(fixture("noise.png"), noise);
         Files.write(fixture("noise.hdr"), noise);
-        String scene = Files.readString(Hard.PROJECT.resolve("scenes/textured_plane.sc"));
+        String scene = Files.readString(PROJECT.resolve("scenes/textured_plane.sc"));
         Files.writeString(fixture("noise-texture.sc"), scene.replace("textures/checker.png", "noise.png"));
         Files.writeString(fixture("noise-light-map.sc"), "image { resolution 8 6 }\n"
             + "camera { type pinhole eye 0 -5 0 target 0 0 0 up 0 0 1 fov 45 aspect 1.3333 }\n"
             + "light {\n  type ibl\n  image \"noise.hdr\"\n  center 0 -1 0\n  up 0 0 1\n  lock true\n  samples 4\n}\n"
             + "shader { name s type diffuse diff 0.5 0.5 0.5 }\nobject { shader s type sphere name ball c 0 0 0 r 1 }\n");
-        Files.writeString(fixture("zero-resolution.sc"), Files.readString(Hard.PROJECT.resolve("scenes/edges.sc"))
+        Files.writeString(fixture("zero-resolution.sc"), Files.readString(PROJECT.resolve("scenes/edges.sc"))
             .replaceFirst("resolution \\d+ \\d+", "resolution 0 0"));
-        Files.writeString(fixture("huge-resolution.sc"), Files.readString(Hard.PROJECT.resolve("scenes/edges.sc"))
+        Files.writeString(fixture("huge-resolution.sc"), Files.readString(PROJECT.resolve("scenes/edges.sc"))
             .replaceFirst("resolution \\d+ \\d+", "resolution 100000 100000"));
         // Out of memory and out of stack: in build() and in a render thread.
         Files.writeString(fixture("oom.java"), "public void build() {\n    long[] all = new long[Integer.MAX_VALUE - 8];\n"
             + "    parameter(\"resolutionX\", all.length);\n}\n");
         Files.writeString(fixture("deep.java"), "int down(int n) {\n    return n == 0 ? 0 : 1 + down(n + 1);\n}\n\n"
             + "public void build() {\n    parameter(\"resolutionX\", down(1));\n}\n");
-        String nonFinite = Files.readString(Hard.SCENES.resolve("nonfinite.java"));
+        String nonFinite = Files.readString(HARD_SCENES.resolve("nonfinite.java"));
         int radiance = nonFinite.indexOf("public Color getRadiance(ShadingState state) {");
         Files.writeString(fixture("oom_shader.java"), nonFinite.substring(0, radiance)
             + "public Color getRadiance(ShadingState state) {\n        long[] all = new long[Integer.MAX_VALUE - 8];\n"
@@ -136,7 +142,7 @@ class BadInputTest {
         Files.writeString(fixture("first-block-open.sc"), "% cut short\nimage {\n  resolution 8 6\n");
         Files.writeString(fixture("block-open.sc"), header + "object {\n  shader s\n  transform { trans");
         Files.writeString(fixture("name-in-use.sc"), header + "shader { name s type diffuse diff 1 1 1 }\n");
-        byte[] png = Files.readAllBytes(FineCheckerTexture.file(Hard.PROJECT));
+        byte[] png = Files.readAllBytes(FINE_CHECKER);
         Files.write(fixture("huge-header.png"), withPngSize(png, 100_000, 100_000));
         Files.writeString(fixture("huge-texture.sc"), scene.replace("textures/checker.png", "huge-header.png"));
         byte[] arff = Files.readAllBytes(fixture("paper.arff"));
@@ -328,22 +334,28 @@ class BadInputTest {
             new Case("missing reference", 2, o -> render(EDGES, "--reference", o.resolve("none.png").toString()),
                 "not found"),
             new Case("reference of another size", 2, o -> render(EDGES, "--reference",
-                FineCheckerTexture.file(Hard.PROJECT).toString()), "256x256", "32x24"));
+                FINE_CHECKER.toString()), "256x256", "32x24"));
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("cases")
     void oneLineNonZeroExitNoFiles(Case c) throws IOException {
         String[] args = c.args().apply(out);
-        CliRun r = Hard.cli(args);
+        CliRun r = CliRun.of(args);
         String line = r.errorLine();
         assertEquals(c.code(), r.code(), String.join(" ", args) + "\n" + r.err());
         for (String fragment : c.fragments()) {
             assertTrue(line.contains(fragment), "'" + fragment + "' in: " + line);
         }
         assertEquals("", r.out(), "no summary on failure");
-        assertEquals(List.of(), Hard.filesIn(out), "nothing written");
-        assertTrue(Hard.filesIn(fixtures).stream().noneMatch(p -> p.getFileName().toString().startsWith(".")),
-            "no temporary file left: " + Hard.filesIn(fixtures));
+        assertEquals(List.of(), filesIn(out), "nothing written");
+        assertTrue(filesIn(fixtures).stream().noneMatch(p -> p.getFileName().toString().startsWith(".")),
+            "no temporary file left: " + filesIn(fixtures));
+    }
+
+    private static List<Path> filesIn(Path folder) throws IOException {
+        try (java.util.stream.Stream<Path> files = Files.list(folder)) {
+            return files.sorted().toList();
+        }
     }
 }
