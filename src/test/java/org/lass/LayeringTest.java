@@ -120,4 +120,27 @@ class LayeringTest {
         }
         assertEquals(List.of("cli"), found, "imports count; comments and strings do not");
     }
+
+    /**
+     * The tests' shared fixture sits below the front ends: {@code src/test/java/org/lass/testkit}
+     * names no front-end package (cli, spark, gui, bench), so the tests of render, sampling and
+     * training reach no higher than render.
+     */
+    @Test
+    void testkitUsesNoFrontEnd() throws IOException {
+        Path testkit = ProjectDir.resolve("src/test/java/org/lass/testkit");
+        List<String> found = new ArrayList<>();
+        try (Stream<Path> files = Files.list(testkit)) {
+            for (Path file : files.filter(p -> p.toString().endsWith(".java")).sorted().toList()) {
+                String code = STRINGS.matcher(COMMENTS.matcher(Files.readString(file)).replaceAll(" ")).replaceAll("\"\"");
+                Matcher m = REFERENCE.matcher(code);
+                while (m.find()) {
+                    if (Set.of("cli", "spark", "gui", "bench").contains(m.group(1))) {
+                        found.add(file.getFileName() + " -> " + m.group(1));
+                    }
+                }
+            }
+        }
+        assertEquals(List.of(), found, "testkit must not depend on a front end");
+    }
 }

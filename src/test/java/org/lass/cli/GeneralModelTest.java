@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -20,15 +19,25 @@ import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
 import org.lass.model.Provenance;
 
+import org.lass.features.FeatureSet;
+import org.lass.render.ImageSettings;
+import org.lass.render.LabelSettings;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.render.TrainingSettings;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.training.RenderDefaults;
+
 /**
- * {@code train} with several ARFFs (one model of several scenes, an even split of the instances,
+ * The {@code train} command (the ARFFs it reads are made by typed training renders) with several ARFFs (one model of several scenes, an even split of the instances,
  * mismatched data refused), {@code train --report}, and the shipped general model on a render.
  */
 class GeneralModelTest {
-    static final String GLASS = LassRenderTest.GLASS;
-    static final String[] TINY = {"-resolution", "32", "24", "-aa", "0", "2", "-v", "0"};
-    static final String[] LABELS = {"--features", "context", "--threshold", "0.05", "--classifier", "reptree",
-        "--folds", "2"};
+    static final String GLASS = MainTest.PROJECT.resolve("scenes/glass.sc").toString();
+    static final ImageSettings TINY = Jobs.image(32, 24, 0, 2);
 
     @TempDir
     static Path shared;
@@ -40,15 +49,18 @@ class GeneralModelTest {
 
     @BeforeAll
     static void renderArffs() {
-        edgesArff = arff(MainTest.EDGES, "edges", LABELS);
-        glassArff = arff(GLASS, "glass", LABELS);
+        edgesArff = arff(MainTest.EDGES, "edges", FeatureSet.CONTEXT, 0.05, "reptree");
+        glassArff = arff(GLASS, "glass", FeatureSet.CONTEXT, 0.05, "reptree");
     }
 
-    static Path arff(String scene, String name, String... labels) {
+    /** A training render's ARFF ({@code --train --arff}, 2 folds), typed: its features, label threshold and classifier. */
+    static Path arff(String scene, String name, FeatureSet features, double threshold, String classifier) {
         Path arff = shared.resolve(name + ".arff.gz");
-        CliRun r = MainTest.run(concat(concat(new String[] {"render", scene,
-            "--train", shared.resolve(name + ".model").toString(), "--arff", arff.toString()}, TINY), labels));
-        assertEquals(0, r.code(), r.err());
+        JobRun.of(RenderJob.of(Path.of(scene)).withImage(TINY)
+            .withPolicy(new PolicyChoice.Train(shared.resolve(name + ".model"), null))
+            .withLabels(LabelSettings.DEFAULT.withThreshold(threshold))
+            .withTraining(new TrainingSettings(classifier, 2, RenderDefaults.SEED, RenderDefaults.BALANCE, null, false,
+                null, features)).withOutputs(new Outputs(null, null, null, null, arff))).result();
         return arff;
     }
 
@@ -97,8 +109,7 @@ class GeneralModelTest {
 
     @Test
     void arffsWithOtherLabelsOrFeaturesAreRefusedNamingBothFiles() {
-        Path other = arff(GLASS, "glass-t0.1", "--features", "context", "--threshold", "0.1", "--classifier", "reptree",
-            "--folds", "2");
+        Path other = arff(GLASS, "glass-t0.1", FeatureSet.CONTEXT, 0.1, "reptree");
         CliRun r = MainTest.run("train", edgesArff.toString(), other.toString(), "-o",
             folder.resolve("x.model").toString());
         assertEquals(2, r.code(), r.err());
@@ -107,7 +118,7 @@ class GeneralModelTest {
             && r.err().contains("threshold: 0.1 against 0.05"), r.err());
         assertFalse(Files.exists(folder.resolve("x.model")));
 
-        Path extended = arff(GLASS, "glass-extended", "--features", "extended", "--threshold", "0.05", "--folds", "2");
+        Path extended = arff(GLASS, "glass-extended", FeatureSet.EXTENDED, 0.05, null);
         CliRun features = MainTest.run("train", edgesArff.toString(), extended.toString(), "-o",
             folder.resolve("y.model").toString());
         assertEquals(2, features.code(), features.err());
@@ -121,16 +132,17 @@ class GeneralModelTest {
         Path general = MainTest.PROJECT.resolve("models/general-context-reptree-t0.05.model");
         ModelInfo info = ModelFile.load(general).info();
         assertEquals(7, info.provenance().trainingScenes().size());
-        String gumbo = MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
-        String[] size = {"-resolution", "96", "54", "-aa", "0", "2", "-v", "0"};
+        RenderJob gumbo = Jobs.of("gumbo_teapot.sc").withImage(Jobs.image(96, 54, 0, 2));
         Path full = folder.resolve("full.png");
-        CliRun fullRun = MainTest.run(concat(new String[] {"render", gumbo, "--policy", "full", "-o",
-            full.toString()}, size));
-        assertEquals(0, fullRun.code(), fullRun.err());
-        CliRun adaptive = MainTest.run(concat(new String[] {"render", gumbo, "--adaptive",
-            general.toString(), "--reference", full.toString()}, size));
-        assertEquals(0, adaptive.code(), adaptive.err());
+        JobRun fullRun = JobRun.of(gumbo.withPolicy(Jobs.policy(Policies.FULL)).withOutputs(Jobs.writing(full)));
+        JobRun adaptive = JobRun.of(gumbo.withPolicy(new PolicyChoice.Learned(general, null, null))
+            .withOutputs(Outputs.NONE.withReference(full)));
         // Measured: 9.209 of 18.552 samples per pixel (0.50) at 44.22 dB.
-        LassRenderTest.assertFewerSamplesAtPsnr("GeneralModelTest", adaptive, fullRun, 0.6, 41);
+        double samples = adaptive.session().gridSamplesPerPixel();
+        double fullSamples = fullRun.session().gridSamplesPerPixel();
+        double psnr = adaptive.error().psnr();
+        System.out.println("GeneralModelTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
+        assertTrue(samples < 0.6 * fullSamples, samples + " vs " + fullSamples);
+        assertTrue(psnr > 41, "PSNR " + psnr);
     }
 }

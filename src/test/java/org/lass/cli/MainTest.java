@@ -23,6 +23,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.lass.io.JsonText;
+import org.lass.render.Backend;
 import org.lass.render.ImageSettings;
 import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
@@ -217,6 +218,15 @@ class MainTest {
         assertNoFilesIn(folder);
     }
 
+    /** --match is an --adaptive option and sets the cutoff itself. */
+    @Test
+    void matchNeedsAModelAndNoCutoff() {
+        String glass = PROJECT.resolve("scenes/glass.sc").toString();
+        assertOneLineError(run(concat(new String[] {"render", glass, "--match"}, SMALL)), 2, "--match needs --adaptive");
+        assertOneLineError(run(concat(new String[] {"render", glass, "--adaptive", MODEL.toString(), "--match", "--cutoff",
+            "0.5"}, SMALL)), 2, "give --match or --cutoff, not both");
+    }
+
     /** The preview's own names of --policy stand for render flags, and render says which. */
     @Test
     void thePreviewsPolicyNamesPointRenderToItsFlags() {
@@ -320,6 +330,25 @@ class MainTest {
         assertEquals(b.samples(), a.samples());
         assertEquals(b.sampler(), a.sampler());
         assertEquals(b.lass() == null ? null : b.lass().policy(), a.lass() == null ? null : a.lass().policy());
+    }
+
+    /** Render's flags translate into the typed job that means the same (the jobs the preview's tests render). */
+    @Test
+    void flagsTranslateIntoTheirTypedJob() {
+        Path gumbo = PROJECT.resolve("scenes/gumbo_teapot.sc");
+        Path model = PROJECT.resolve("models/gumbo_teapot-j48-t0.1.model");
+        String[] size = {"-resolution", "160", "90", "-aa", "0", "2", "-threads", "2", "-v", "0"};
+        ImageSettings image = Jobs.image(160, 90, 0, 2).withThreads(2);
+        List<PolicyChoice> policies = List.of(new PolicyChoice.BuiltIn(Policies.CONTRAST),
+            new PolicyChoice.BuiltIn(Policies.ORACLE), new PolicyChoice.Learned(model, null, Backend.AUTO),
+            new PolicyChoice.Learned(model, 0.3, Backend.AUTO));
+        List<String[]> flags = List.of(new String[] {"--policy", "contrast"}, new String[] {"--policy", "oracle"},
+            new String[] {"--adaptive", model.toString()}, new String[] {"--adaptive", model.toString(), "--cutoff", "0.3"});
+        for (int i = 0; i < policies.size(); i++) {
+            RenderJob job = RenderJob.of(gumbo).withImage(image).withPolicy(policies.get(i));
+            List<String> args = List.of(concat(concat(new String[] {gumbo.toString()}, size), flags.get(i)));
+            assertEquals(job, RenderCommand.sparkJob(args).withImage(job.image()), String.join(" ", flags.get(i)));
+        }
     }
 
     /** {@code --json}: standard output is the JSON alone, one object on one line a frame, each its frame's result. */

@@ -2,12 +2,18 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.ImageSettings;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /**
  * A model learned at half the size renders the full size: fewer samples than full depth, a PSNR
@@ -15,8 +21,8 @@ import org.junit.jupiter.api.io.TempDir;
  * curve readers interpolate as they say.
  */
 class ReuseTest {
-    static final String GUMBO = MainTest.PROJECT.resolve("scenes/gumbo_teapot.sc").toString();
-    static final String[] AA = {"-aa", "0", "2", "-filter", "gaussian", "-bucket", "16", "hilbert", "-v", "0"};
+    static final RenderJob GUMBO = Jobs.of("gumbo_teapot.sc");
+    static final ImageSettings AA = Jobs.quiet().withAntiAliasing(0, 2).withFilter("gaussian").withBucket(16, "hilbert");
 
     @TempDir
     Path folder;
@@ -24,19 +30,21 @@ class ReuseTest {
     @Test
     void aModelFromHalfTheSizeRendersTheFullSize() {
         Path model = folder.resolve("half.model");
-        CliRun learn = MainTest.run(concat(new String[] {"render", GUMBO, "-resolution", "64", "36",
-            "--learn", "--learn-share", "0.25", "--save-model", model.toString()}, AA));
-        assertEquals(0, learn.code(), learn.err());
+        JobRun.of(GUMBO.withImage(AA.withResolution(64, 36)).withPolicy(new PolicyChoice.Learn(null, 0.25, null))
+            .withOutputs(new Outputs(null, null, null, model, null))).result();
         Path full = folder.resolve("full.png");
-        CliRun fullRun = MainTest.run(concat(new String[] {"render", GUMBO, "-resolution", "128",
-            "72", "--policy", "full", "-o", full.toString()}, AA));
-        assertEquals(0, fullRun.code(), fullRun.err());
-        CliRun reused = MainTest.run(concat(new String[] {"render", GUMBO, "-resolution", "128",
-            "72", "--adaptive", model.toString(), "--reference", full.toString()}, AA));
-        assertEquals(0, reused.code(), reused.err());
+        JobRun fullRun = JobRun.of(GUMBO.withImage(AA.withResolution(128, 72)).withPolicy(Jobs.policy(Policies.FULL))
+            .withOutputs(Jobs.writing(full)));
+        JobRun reused = JobRun.of(GUMBO.withImage(AA.withResolution(128, 72))
+            .withPolicy(new PolicyChoice.Learned(model, null, null)).withOutputs(Outputs.NONE.withReference(full)));
         // Measured (cutoff matched on held-out buckets at 64x36): 7.368 of 21.102 samples per pixel (0.35) at
         // 40.45 dB.
-        LassRenderTest.assertFewerSamplesAtPsnr("ReuseTest", reused, fullRun, 0.5, 39);
+        double samples = reused.session().gridSamplesPerPixel();
+        double fullSamples = fullRun.session().gridSamplesPerPixel();
+        double psnr = reused.error().psnr();
+        System.out.println("ReuseTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
+        assertTrue(samples < 0.5 * fullSamples, samples + " vs " + fullSamples);
+        assertTrue(psnr > 39, "PSNR " + psnr);
     }
 
     @Test

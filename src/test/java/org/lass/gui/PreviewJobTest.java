@@ -6,8 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
@@ -22,31 +20,31 @@ import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
 import org.lass.sampling.Policies;
-import org.lass.cli.CliRun;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
 
 /**
  * A preview render is a {@link RenderJob}: the window's render of a job gives the pixels and the
  * typed figures (samples per pixel, rays, policy, cutoff, and for a quality render its target and
- * estimate) that {@code lass render} gives for the same job on the command line, headless.
+ * estimate) that a render of the same job gives, headless. That the preview's and render's flags
+ * make that job: {@code cli.MainTest} and {@link PreviewCommandTest}.
  */
 class PreviewJobTest {
     static final Path SCENE = ProjectDir.resolve("scenes/gumbo_teapot.sc");
     static final Path MODEL = ProjectDir.resolve("models/gumbo_teapot-j48-t0.1.model");
     static final int W = 160;
     static final int H = 90;
-    static final String[] SIZE = {"-resolution", "" + W, "" + H, "-aa", "0", "2", "-threads", "2", "-v", "0"};
 
     @TempDir
     Path folder;
 
     static Stream<Arguments> jobs() {
         return Stream.of(
-            Arguments.of(new PolicyChoice.BuiltIn(Policies.CONTRAST), new String[] {"--policy", "contrast"}),
-            Arguments.of(new PolicyChoice.BuiltIn(Policies.ORACLE), new String[] {"--policy", "oracle"}),
-            Arguments.of(new PolicyChoice.Learned(MODEL, null, Backend.AUTO), new String[] {"--adaptive", MODEL.toString()}),
-            Arguments.of(new PolicyChoice.Learned(MODEL, 0.3, Backend.AUTO), new String[] {"--adaptive", MODEL.toString(),
-                "--cutoff", "0.3"}));
+            Arguments.of(new PolicyChoice.BuiltIn(Policies.CONTRAST)),
+            Arguments.of(new PolicyChoice.BuiltIn(Policies.ORACLE)),
+            Arguments.of(new PolicyChoice.Learned(MODEL, null, Backend.AUTO)),
+            Arguments.of(new PolicyChoice.Learned(MODEL, 0.3, Backend.AUTO)));
     }
 
     private static RenderJob job(PolicyChoice policy) {
@@ -56,14 +54,12 @@ class PreviewJobTest {
 
     @ParameterizedTest
     @MethodSource("jobs")
-    void aPreviewOfAJobRendersWhatLassRenderRenders(PolicyChoice policy, String[] flags) throws Exception {
+    void aPreviewOfAJobRendersWhatTheJobRenders(PolicyChoice policy) throws Exception {
         RenderJob job = job(policy);
         PreviewRequest request = PreviewRequest.of(job);
         assertEquals(job, request.job(), "the preview renders the job itself");
-        assertEquals(job, org.lass.cli.RenderCommand.sparkJob(args(flags)).withImage(job.image()),
-            "and it is the job of render's flags");
 
-        CliRun cli = render(flags, "cli.png");
+        JobRun cli = render(job, "cli.png");
         Preview preview = preview(request);
         assertSamePixels(ImageIo.readImage(folder.resolve("cli.png")), preview.model.imageForSaving());
         RenderResult expected = cli.result();
@@ -82,10 +78,9 @@ class PreviewJobTest {
     /** The case: {@code --quality 40} in the preview has {@code render --quality 40}'s bytes and estimate. */
     @Test
     void aQualityRenderInThePreviewIsRenderQuality() throws Exception {
-        CliRun cli = render(new String[] {"--quality", "40"}, "quality.png");
-        PreviewCommand command = new PreviewCommand();
-        new picocli.CommandLine(command).parseArgs(args(new String[] {"--quality", "40"}).toArray(String[]::new));
-        PreviewRequest request = command.prepare().request();
+        RenderJob job = job(new PolicyChoice.Stock().withQuality(40.0));
+        JobRun cli = render(job, "quality.png");
+        PreviewRequest request = PreviewRequest.of(job);
         assertEquals(40.0, request.policy().policy().quality());
         Preview preview = preview(request);
         assertSamePixels(ImageIo.readImage(folder.resolve("quality.png")), preview.model.imageForSaving());
@@ -115,18 +110,9 @@ class PreviewJobTest {
         return new Preview(model, renderer, result);
     }
 
-    private CliRun render(String[] flags, String image) {
-        List<String> args = new ArrayList<>(List.of("render"));
-        args.addAll(args(flags));
-        args.addAll(List.of("-o", folder.resolve(image).toString()));
-        return CliRun.of(args.toArray(String[]::new)).ok();
-    }
-
-    private static List<String> args(String[] flags) {
-        List<String> args = new ArrayList<>(List.of(SCENE.toString()));
-        args.addAll(List.of(SIZE));
-        args.addAll(List.of(flags));
-        return args;
+    /** {@code job} rendered as {@code lass render} renders it, writing {@code image}. */
+    private JobRun render(RenderJob job, String image) {
+        return JobRun.of(job.withOutputs(Jobs.writing(folder.resolve(image))));
     }
 
     private static void assertSamePixels(BufferedImage expected, BufferedImage shown) {

@@ -17,7 +17,10 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.image.ImageIo;
 import org.lass.learning.LearnBuckets;
 import org.lass.render.RenderResult;
-import org.lass.cli.CliRun;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /**
  * {@code preview --learn} against {@code render --learn}: the same scene and thread count give
@@ -36,8 +39,8 @@ class PreviewLearnTest {
     void theWindowShowsBothPhasesWithRenderLearnsBytes() throws Exception {
         Path scene = GuiTestScenes.spheres(folder, W, H, 0, 2);
         Path cli = folder.resolve("cli.png");
-        CliRun run = CliRun.of("render", scene.toString(), "--learn", "-threads", "2", "-v", "0", "-o", cli.toString())
-            .ok();
+        JobRun run = JobRun.of(RenderJob.of(scene).withImage(Jobs.quiet().withThreads(2))
+            .withPolicy(new PolicyChoice.Learn(null, null, null)).withOutputs(Jobs.writing(cli)));
         RenderResult.Session session = run.session();
 
         PreviewModel model = new PreviewModel();

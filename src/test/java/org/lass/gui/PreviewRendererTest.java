@@ -12,8 +12,11 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.render.ImageSettings;
 import org.lass.render.LabelSettings;
+import org.lass.render.RenderJob;
 import org.lass.render.TrainingSettings;
 import org.lass.render.UsageException;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /** Real renders of a small scene into the preview model, headless: progress, views, cancel, restart. */
 class PreviewRendererTest {
@@ -182,10 +185,8 @@ class PreviewRendererTest {
         assertFalse(model.statusText().contains("buckets"), "a progressive render has no buckets: " + model.statusText());
         assertTrue(renderer.inspectable(model) == null, "Sunflow's sampler leaves no nodes to inspect");
         Path cli = folder.resolve("ipr.png");
-        int code = org.lass.cli.Main.run(new String[] {"render", scene.toString(), "-sampler", "ipr", "-threads", "1",
-            "-v", "0", "-o", cli.toString()}, new java.io.PrintStream(new java.io.ByteArrayOutputStream()),
-                new java.io.PrintStream(new java.io.ByteArrayOutputStream()));
-        assertEquals(0, code);
+        JobRun.of(RenderJob.of(scene).withImage(Jobs.quiet().withSampler("ipr").withThreads(1))
+            .withOutputs(Jobs.writing(cli))).result();
         java.awt.image.BufferedImage expected = org.lass.image.ImageIo.readImage(cli);
         java.awt.image.BufferedImage shown = model.imageForSaving();
         for (int y = 0; y < 30; y++) {

@@ -21,6 +21,10 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.image.ImageIo;
+import org.lass.render.RenderJob;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /**
  * The real window, on an X server: Surefire runs headless, so a child JVM opens the window
@@ -221,11 +225,8 @@ class PreviewWindowTest {
         Path edited = out.resolve("edited.sc");
         assertTrue(Files.readString(edited).contains("diff 0.15 0.8 0.2"));
         Path cli = folder.resolve("cli.png");
-        java.io.ByteArrayOutputStream err = new java.io.ByteArrayOutputStream();
-        int code = org.lass.cli.Main.run(new String[] {"render", edited.toString(), "--policy", "contrast", "-threads",
-            "2", "-v", "0", "-o", cli.toString()}, new java.io.PrintStream(new java.io.ByteArrayOutputStream()),
-                new java.io.PrintStream(err));
-        assertEquals(0, code, err.toString());
+        JobRun.of(RenderJob.of(edited).withImage(Jobs.quiet().withThreads(2))
+            .withPolicy(Jobs.policy(Policies.CONTRAST)).withOutputs(Jobs.writing(cli))).result();
         BufferedImage rendered = ImageIo.readImage(out.resolve("rendered.png"));
         assertEquals(0, Difference.of(ImageIo.readImage(cli), rendered).meanAbs, "the window rendered the edit");
         int centre = rendered.getRGB(31, 29);

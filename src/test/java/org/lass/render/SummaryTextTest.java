@@ -201,4 +201,19 @@ class SummaryTextTest {
         assertEquals("inf dB", SummaryText.of(learned(new ErrorReport(0, Double.POSITIVE_INFINITY, 0, 0, 6144, 0)))
             .value("PSNR"));
     }
+
+    @Test
+    void aModelOfTheFirstPatchesThatLostSaysTheOtherPatchesAreNotTraced() {
+        RenderResult.Match early = new RenderResult.Match(0.35, 0.1, 0.2, 9, true, 2e-4, 1e-4, false, 1.25, 0.5, 1.4,
+            true);
+        RenderResult.Learning learning = new RenderResult.Learning(RenderResult.Outcome.RULE_BY_MATCH, 0.1f, null,
+            new RenderResult.Patches(11, 8, 0.07, 0.3, 18.0), null, early, false, 5, null, null, null);
+        RenderResult.Session session = new RenderResult.Session("learned in the render", "compiled REPTree (9 nodes)",
+            0.35, null, 2.5, learning, List.of(), 0, 2, 0.01, 0, false, 0, null, null);
+        RenderResult result = new RenderResult(null, "scenes/flat_room.sc", 128, 72, "lass", 0, 2, "box", STOCK_SAMPLES,
+            1L, session, null, RenderResult.Files.NONE);
+        assertEquals("a model of the first 11 full-depth patches reaches at no cutoff the error of Sunflow's contrast"
+            + " 0.1: the buckets render with the rule, and the other patches are not traced (a saved model keeps cutoff"
+            + " 0.35)", SummaryText.of(result).value("note"));
+    }
 }

@@ -1,4 +1,4 @@
-package org.lass.cli;
+package org.lass.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Path;
@@ -17,33 +16,34 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.learning.LearnPatches;
 import org.lass.model.ModelFile;
-import org.lass.render.RenderResult;
 import org.lass.sampling.Patch;
+import org.lass.sampling.Policies;
 import org.lass.sampling.SamplerSettings;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /**
- * {@code render --learn} through the command line: its full-depth patches are a {@code full}
+ * {@code render --learn} as a typed job ({@link PolicyChoice.Learn}): its full-depth patches are a {@code full}
  * render's, its pixels away from them an {@code --adaptive} render's with the model it saved, the same
  * bytes with one and two threads, fewer samples than full depth at a bounded error, and a scene of
  * one class rendered with the constant model it implies.
  */
 class LearnRenderTest {
-    static final String GLASS = LassRenderTest.GLASS;
+    static final RenderJob GLASS = Jobs.of("glass.sc");
     static final int W = 96;
     static final int H = 64;
     static final int BUCKET = 16;
     static final double SHARE = 0.25;
-    static final String CUTOFF = "0.4";
-    static final String[] SMALL = {"-resolution", Integer.toString(W), Integer.toString(H), "-aa", "0", "2", "-filter",
-        "gaussian", "-bucket", Integer.toString(BUCKET), "hilbert", "-v", "0"};
+    static final double CUTOFF = 0.4;
+    static final ImageSettings SMALL = Jobs.image(W, H, 0, 2).withFilter("gaussian").withBucket(BUCKET, "hilbert");
 
     @TempDir
     static Path shared;
     static Path full;
-    static CliRun fullRun;
+    static JobRun fullRun;
     static Path learned;
     static Path model;
-    static CliRun learnRun;
+    static JobRun learnRun;
 
     @TempDir
     Path folder;
@@ -51,29 +51,33 @@ class LearnRenderTest {
     @BeforeAll
     static void renderFullAndLearned() {
         full = shared.resolve("full.png");
-        fullRun = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "full", "-o",
-            full.toString()}, SMALL));
-        assertEquals(0, fullRun.code(), fullRun.err());
+        fullRun = render(GLASS.withPolicy(Jobs.policy(Policies.FULL)), full);
         learned = shared.resolve("learned.png");
         model = shared.resolve("learned.model");
         // A fixed cutoff: on this small image the held-out quality match prefers the rule (tested below).
-        learnRun = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "--learn-share",
-            Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", model.toString(), "--reference", full.toString(),
-            "-threads", "2", "-o", learned.toString()}, SMALL));
-        assertEquals(0, learnRun.code(), learnRun.err());
+        learnRun = JobRun.of(GLASS.withImage(SMALL.withThreads(2)).withPolicy(new PolicyChoice.Learn(CUTOFF, SHARE, null))
+            .withOutputs(new Outputs(learned, null, full, model, null)));
+    }
+
+    /** {@code job} at {@link #SMALL}'s settings, writing {@code image}. */
+    static JobRun render(RenderJob job, Path image) {
+        return JobRun.of(job.withImage(SMALL).withOutputs(Jobs.writing(image)));
+    }
+
+    static int[] pixels(Path png) throws IOException {
+        java.awt.image.BufferedImage image = javax.imageio.ImageIO.read(png.toFile());
+        return image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
     }
 
     @Test
     void fullDepthPatchesAreFullAndTheRestIsTheSavedModelsAdaptiveRender() throws IOException {
         Path adaptive = folder.resolve("adaptive.png");
-        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
-            "-o", adaptive.toString()}, SMALL));
-        assertEquals(0, r.code(), r.err());
+        JobRun r = render(GLASS.withPolicy(new PolicyChoice.Learned(model, null, null)), adaptive);
         // The cutoff the render used travels with the model.
         assertEquals(RenderResult.Outcome.LEARNED, learnRun.session().learning().outcome());
-        assertEquals(Double.parseDouble(CUTOFF), learnRun.session().cutoff());
-        assertNotNull(r.session().model(), r.out());
-        assertEquals(Double.parseDouble(CUTOFF), r.session().cutoff());
+        assertEquals(CUTOFF, learnRun.session().cutoff());
+        assertNotNull(r.session().model(), r.result().toString());
+        assertEquals(CUTOFF, r.session().cutoff());
         int adaptiveDiffersFromFull = assertPatchesFullThenTheRest(learned, adaptive);
         // Otherwise the comparison could not tell the two phases apart.
         assertTrue(adaptiveDiffersFromFull > 0, "the learned policy skipped nothing");
@@ -83,11 +87,9 @@ class LearnRenderTest {
     void sameImageAndModelWithOneAndTwoThreads() throws IOException {
         Path image = folder.resolve("one-thread.png");
         Path oneThreadModel = folder.resolve("one-thread.model");
-        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "--learn-share",
-            Double.toString(SHARE), "--cutoff", CUTOFF, "--save-model", oneThreadModel.toString(), "-threads", "1", "-o",
-            image.toString()}, SMALL));
-        assertEquals(0, r.code(), r.err());
-        assertArrayEquals(LassRenderTest.pixels(learned), LassRenderTest.pixels(image));
+        JobRun r = JobRun.of(GLASS.withImage(SMALL.withThreads(1)).withPolicy(new PolicyChoice.Learn(CUTOFF, SHARE, null))
+            .withOutputs(new Outputs(image, null, null, oneThreadModel, null)));
+        assertArrayEquals(pixels(learned), pixels(image));
         // The same training but for its times: classifier and instances.
         RenderResult.Training two = learnRun.session().learning().training();
         RenderResult.Training one = r.session().learning().training();
@@ -101,7 +103,7 @@ class LearnRenderTest {
 
     @Test
     void fewerSamplesThanFullDepthAtABoundedError() {
-        String out = learnRun.out();
+        String out = learnRun.result().toString();
         double samples = learnRun.session().gridSamplesPerPixel();
         double fullSamples = fullRun.session().gridSamplesPerPixel();
         double psnr = learnRun.error().psnr();
@@ -123,21 +125,17 @@ class LearnRenderTest {
         // The default share on an image this small: the probe's possible saving (a few thousand samples) cannot pay
         // for training, so the render traces the probe alone and renders every bucket with the rule.
         Path ruled = folder.resolve("ruled.png");
-        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "-o",
-            ruled.toString()}, SMALL));
-        assertEquals(0, r.code(), r.err());
+        JobRun r = render(GLASS.withPolicy(new PolicyChoice.Learn(null, null, null)), ruled);
         RenderResult.Learning probed = r.session().learning();
-        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, probed.outcome(), r.out());
-        assertTrue(probed.budget().fallsBack() && !probed.budget().given(), r.out());
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, probed.outcome(), r.result().toString());
+        assertTrue(probed.budget().fallsBack() && !probed.budget().given(), r.result().toString());
         // The probe stops after its first patches when they plainly cannot pay, else after all of them.
         int probe = probed.patches().count();
         assertTrue(probe == org.lass.learning.LearnBudget.EARLY_PROBE || probe == org.lass.learning.LearnBudget.PROBE,
-            r.out());
-        assertNull(probed.training(), r.out());
+            r.result().toString());
+        assertNull(probed.training(), r.result().toString());
         Path contrast = folder.resolve("contrast.png");
-        CliRun c = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
-            contrast.toString()}, SMALL));
-        assertEquals(0, c.code(), c.err());
+        JobRun c = render(GLASS.withPolicy(Jobs.policy(Policies.CONTRAST)), contrast);
         assertPatchesFullThenTheRest(ruled, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W, H)))
             .subList(0, probe));
         // The probe's full-depth patches beyond the rule cost about 2 samples a pixel here, no more.
@@ -147,10 +145,8 @@ class LearnRenderTest {
         // A match without training falls back the same way; it costs less than training, so its probe may go on
         // longer: the rule's pixels beyond its own probe's patches.
         Path matched = folder.resolve("ruled-match.png");
-        CliRun m = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
-            "--match", "-o", matched.toString()}, SMALL));
-        assertEquals(0, m.code(), m.err());
-        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, m.session().learning().outcome(), m.out());
+        JobRun m = render(GLASS.withPolicy(new PolicyChoice.Match(model, null, null)), matched);
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, m.session().learning().outcome(), m.result().toString());
         int matchProbe = m.session().learning().patches().count();
         assertPatchesFullThenTheRest(matched, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W,
             H))).subList(0, matchProbe));
@@ -158,17 +154,13 @@ class LearnRenderTest {
 
     @Test
     void anImageWithNoRoomForAPatchRendersWithTheRule() throws IOException {
-        String[] tiny = {"-resolution", "12", "10", "-aa", "0", "2", "-v", "0"};
+        RenderJob tiny = GLASS.withImage(Jobs.image(12, 10, 0, 2));
         Path image = folder.resolve("tiny.png");
-        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--learn", "-o", image.toString()},
-            tiny));
-        assertEquals(0, r.code(), r.err());
-        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, r.session().learning().outcome(), r.out());
+        JobRun r = JobRun.of(tiny.withPolicy(new PolicyChoice.Learn(null, null, null)).withOutputs(Jobs.writing(image)));
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, r.session().learning().outcome(), r.result().toString());
         Path contrast = folder.resolve("tiny-contrast.png");
-        CliRun c = MainTest.run(concat(new String[] {"render", GLASS, "--policy", "contrast", "-o",
-            contrast.toString()}, tiny));
-        assertEquals(0, c.code(), c.err());
-        assertArrayEquals(LassRenderTest.pixels(contrast), LassRenderTest.pixels(image));
+        JobRun.of(tiny.withPolicy(Jobs.policy(Policies.CONTRAST)).withOutputs(Jobs.writing(contrast))).result();
+        assertArrayEquals(pixels(contrast), pixels(image));
     }
 
     @Test
@@ -177,26 +169,20 @@ class LearnRenderTest {
         // this render: those equal full depth, the pixels away from them --adaptive with the re-matched model.
         Path matched = folder.resolve("matched.png");
         Path rematched = folder.resolve("rematched.model");
-        CliRun r = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
-            "--match", "--learn-share", Double.toString(SHARE), "--save-model", rematched.toString(), "-o",
-            matched.toString()}, SMALL));
-        assertEquals(0, r.code(), r.err());
+        JobRun r = JobRun.of(GLASS.withImage(SMALL).withPolicy(new PolicyChoice.Match(model, SHARE, null))
+            .withOutputs(new Outputs(matched, null, null, rematched, null)));
         RenderResult.Learning matching = r.session().learning();
-        assertNotNull(matching.match(), r.out());
-        assertTrue(matching.match().heldOut(), r.out());
-        assertEquals(24, matching.matchPatches(), r.out());
-        assertNull(matching.training(), r.out());
+        assertNotNull(matching.match(), r.result().toString());
+        assertTrue(matching.match().heldOut(), r.result().toString());
+        assertEquals(24, matching.matchPatches(), r.result().toString());
+        assertNull(matching.training(), r.result().toString());
         Path again = folder.resolve("again.png");
-        CliRun a = MainTest.run(concat(new String[] {"render", GLASS, "--adaptive",
-            rematched.toString(), "-o", again.toString()}, SMALL));
-        assertEquals(0, a.code(), a.err());
-        assertEquals(matching.match().cutoff(), a.session().cutoff(), 1e-12, a.out() + "\n" + r.out());
-        assertNotNull(a.session().model(), a.out());
+        JobRun a = render(GLASS.withPolicy(new PolicyChoice.Learned(rematched, null, null)), again);
+        assertEquals(matching.match().cutoff(), a.session().cutoff(), 1e-12, a.result().toString() + "\n" + r.result().toString());
+        assertNotNull(a.session().model(), a.result().toString());
         assertPatchesFullThenTheRest(matched, again);
-        // --match is an --adaptive option and sets the cutoff itself.
-        assertEquals(2, MainTest.run(concat(new String[] {"render", GLASS, "--match"}, SMALL)).code());
-        assertEquals(2, MainTest.run(concat(new String[] {"render", GLASS, "--adaptive", model.toString(),
-            "--match", "--cutoff", "0.5"}, SMALL)).code());
+        // --match sets the cutoff itself: a match has no cutoff to give, and one learned policy takes a cutoff or a
+        // match, not both (--match without --adaptive, --match beside --cutoff: usage errors of the flags, MainTest).
     }
 
     /** The patches {@code --learn-share SHARE} traces in {@link #SMALL}'s image. */
@@ -228,9 +214,9 @@ class LearnRenderTest {
 
     private static int assertPatchesFullThenTheRest(Path image, Path rest, List<Patch> patches)
             throws IOException {
-        int[] mine = LassRenderTest.pixels(image);
-        int[] others = LassRenderTest.pixels(rest);
-        int[] fullPixels = LassRenderTest.pixels(full);
+        int[] mine = pixels(image);
+        int[] others = pixels(rest);
+        int[] fullPixels = pixels(full);
         int inPatches = 0;
         int away = 0;
         int differ = 0;
@@ -258,15 +244,13 @@ class LearnRenderTest {
 
     @Test
     void aSceneOfOneClassRendersWithTheNeverRefineModel() throws IOException {
-        String empty = MainTest.PROJECT.resolve("scenes/hard/empty.sc").toString();
         Path image = folder.resolve("empty.png");
         Path saved = folder.resolve("empty.model");
-        CliRun r = MainTest.run(concat(new String[] {"render", empty, "--learn", "--learn-share",
-            "0.5", "--save-model", saved.toString(), "-o", image.toString()}, SMALL));
-        assertEquals(0, r.code(), r.err());
-        assertTrue(r.session().learning().training().constantNote().contains("never refines"), r.out());
+        JobRun r = JobRun.of(Jobs.of("hard/empty.sc").withImage(SMALL).withPolicy(new PolicyChoice.Learn(null, 0.5, null))
+            .withOutputs(new Outputs(image, null, null, saved, null)));
+        assertTrue(r.session().learning().training().constantNote().contains("never refines"), r.result().toString());
         // The adaptive buckets take one sample per pixel corner and nothing more.
-        assertTrue(r.session().model().contains("constant"), r.out());
+        assertTrue(r.session().model().contains("constant"), r.result().toString());
         assertTrue(ModelFile.load(saved).classifier() instanceof org.lass.model.ConstantClassifier);
     }
 
@@ -284,28 +268,25 @@ class LearnRenderTest {
      */
     @Test
     void aModelThatPlainlyLosesOnTheFirstPatchesStopsTheLearningThere() throws IOException {
-        CliRun flat = learnAt128x72("flat_room");
-        assertEquals(0, flat.code(), flat.err());
+        JobRun flat = learnAt128x72("flat_room");
         RenderResult.Learning lost = flat.session().learning();
-        assertEquals(RenderResult.Outcome.RULE_BY_MATCH, lost.outcome(), flat.out());
-        assertTrue(lost.match().early(), flat.out());
-        assertTrue(!lost.match().reached() || lost.match().sampleRatio() >= 1.25, flat.out());
-        assertEquals(0.5, lost.match().confidence(), flat.out());
-        assertEquals(Math.round(lost.budget().patches() / 3.0), lost.patches().count(), flat.out());
-        assertNotNull(lost.training(), flat.out());
-        assertTrue(flat.out().contains("the other patches are not traced"), flat.out());
-        CliRun gumbo = learnAt128x72("gumbo_teapot");
-        assertEquals(0, gumbo.code(), gumbo.err());
+        assertEquals(RenderResult.Outcome.RULE_BY_MATCH, lost.outcome(), flat.result().toString());
+        assertTrue(lost.match().early(), flat.result().toString());
+        assertTrue(!lost.match().reached() || lost.match().sampleRatio() >= 1.25, flat.result().toString());
+        assertEquals(0.5, lost.match().confidence(), flat.result().toString());
+        assertEquals(Math.round(lost.budget().patches() / 3.0), lost.patches().count(), flat.result().toString());
+        assertNotNull(lost.training(), flat.result().toString());
+        // The summary's note that says so: SummaryTextTest.
+        JobRun gumbo = learnAt128x72("gumbo_teapot");
         RenderResult.Learning won = gumbo.session().learning();
-        assertEquals(RenderResult.Outcome.LEARNED, won.outcome(), gumbo.out());
-        assertTrue(!won.match().early(), gumbo.out());
-        assertEquals(won.budget().patches(), won.patches().count(), gumbo.out());
+        assertEquals(RenderResult.Outcome.LEARNED, won.outcome(), gumbo.result().toString());
+        assertTrue(!won.match().early(), gumbo.result().toString());
+        assertEquals(won.budget().patches(), won.patches().count(), gumbo.result().toString());
     }
 
     /** {@code render scenes/NAME.sc --learn} at 128x72 with a fifth of the pixels in patches, into the test's folder. */
-    private CliRun learnAt128x72(String name) {
-        return MainTest.run("render", MainTest.PROJECT.resolve("scenes/" + name + ".sc").toString(), "-o",
-            folder.resolve(name + ".png").toString(), "-resolution", "128", "72", "-aa", "0", "2", "-threads", "2",
-            "-v", "0", "--learn", "--learn-share", "0.2");
+    private JobRun learnAt128x72(String name) {
+        return JobRun.of(Jobs.of(name + ".sc").withImage(Jobs.image(128, 72, 0, 2).withThreads(2))
+            .withPolicy(new PolicyChoice.Learn(null, 0.2, null)).withOutputs(Jobs.writing(folder.resolve(name + ".png"))));
     }
 }

@@ -1,7 +1,9 @@
-package org.lass.cli;
+package org.lass.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -16,42 +18,45 @@ import java.util.concurrent.TimeUnit;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.testkit.ProjectDir;
 
 /**
  * Several renders in one JVM at once, as Spark runs tasks in one executor: each image equals the
  * same render made alone, byte for byte, and a broken scene loading beside a render fails alone.
  */
 class ConcurrentRendersTest {
-    static final String TEXTURED_INCLUDE = MainTest.PROJECT.resolve("scenes/include_textured.sc").toString();
-    static final String MODEL = MainTest.PROJECT.resolve("models/textured_plane-j48-t0.1.model").toString();
+    static final Path TEXTURED_INCLUDE = Jobs.scene("include_textured.sc");
+    static final Path MODEL = ProjectDir.resolve("models/textured_plane-j48-t0.1.model");
 
     @TempDir
     Path folder;
 
-    private String[][] renders(String tag) {
-        return new String[][] {
-            {"render", TEXTURED_INCLUDE, "--policy", "contrast", "-resolution", "96", "72", "-threads", "2", "-v", "0",
-                "-o", folder.resolve(tag + "-contrast.png").toString()},
-            {"render", MainTest.EDGES, "-aa", "0", "2", "-filter", "mitchell", "-resolution", "96", "72", "-threads", "2",
-                "-v", "0", "-o", folder.resolve(tag + "-stock.png").toString()},
-            {"render", TEXTURED_INCLUDE, "--adaptive", MODEL, "-resolution", "96", "72", "-threads", "1", "-v", "0",
-                "-o", folder.resolve(tag + "-adaptive.png").toString()},
-        };
+    private List<RenderJob> renders(String tag) {
+        ImageSettings size = Jobs.quiet().withResolution(96, 72);
+        return List.of(
+            RenderJob.of(TEXTURED_INCLUDE).withImage(size.withThreads(2)).withPolicy(Jobs.policy(Policies.CONTRAST))
+                .withOutputs(Jobs.writing(folder.resolve(tag + "-contrast.png"))),
+            Jobs.of("edges.sc").withImage(size.withAntiAliasing(0, 2).withFilter("mitchell").withThreads(2))
+                .withOutputs(Jobs.writing(folder.resolve(tag + "-stock.png"))),
+            RenderJob.of(TEXTURED_INCLUDE).withImage(size.withThreads(1)).withPolicy(new PolicyChoice.Learned(MODEL, null,
+                null)).withOutputs(Jobs.writing(folder.resolve(tag + "-adaptive.png"))));
     }
 
     @Test
     void concurrentRendersEqualTheirSingleRenders() throws Exception {
-        String[][] alone = renders("alone");
-        for (String[] args : alone) {
-            CliRun r = MainTest.run(args);
-            assertEquals(0, r.code(), r.err());
+        List<RenderJob> alone = renders("alone");
+        for (RenderJob job : alone) {
+            JobRun.of(job).result();
         }
-        String[][] together = renders("together");
-        List<CliRun> runs = runAtOnce(together);
-        for (int i = 0; i < together.length; i++) {
-            assertEquals(0, runs.get(i).code(), runs.get(i).err());
-            byte[] single = Files.readAllBytes(Path.of(alone[i][alone[i].length - 1]));
-            byte[] concurrent = Files.readAllBytes(Path.of(together[i][together[i].length - 1]));
+        List<RenderJob> together = renders("together");
+        List<JobRun> runs = runAtOnce(together);
+        for (int i = 0; i < together.size(); i++) {
+            assertEquals(1, runs.get(i).results().size(), runs.get(i).err());
+            byte[] single = Files.readAllBytes(alone.get(i).outputs().image());
+            byte[] concurrent = Files.readAllBytes(together.get(i).outputs().image());
             assertArrayEquals(single, concurrent, "render " + i + " differs when run beside the others");
         }
     }
@@ -63,32 +68,33 @@ class ConcurrentRendersTest {
         // one render's capture could see another's messages.
         Files.writeString(broken, "image { resolution 32 24 }\nshader { name s type nosuchtype }\n");
         Path good = folder.resolve("good.png");
-        String[] render = {"render", TEXTURED_INCLUDE, "--policy", "full", "-aa", "0", "2", "-resolution", "128", "96",
-            "-threads", "1", "-v", "0", "-o", good.toString()};
-        String[] load = {"render", broken.toString(), "-v", "0", "-o", folder.resolve("never.png").toString()};
+        RenderJob render = RenderJob.of(TEXTURED_INCLUDE).withImage(Jobs.image(128, 96, 0, 2).withThreads(1))
+            .withPolicy(Jobs.policy(Policies.FULL)).withOutputs(Jobs.writing(good));
+        RenderJob load = RenderJob.of(broken).withImage(Jobs.quiet()).withOutputs(Jobs.writing(folder.resolve("never.png")));
         ExecutorService pool = Executors.newFixedThreadPool(2);
         try {
-            Future<CliRun> goodRun = pool.submit(() -> {
+            Future<JobRun> goodRun = pool.submit(() -> {
                 for (int i = 0; i < 20; i++) {
-                    org.lass.scene.SceneLoader.load(Path.of(TEXTURED_INCLUDE));
+                    org.lass.scene.SceneLoader.load(TEXTURED_INCLUDE);
                 }
-                return MainTest.run(render);
+                return JobRun.of(render);
             });
             // Broken loads all through the good render: each reports its own error, the render none of them.
-            Future<List<CliRun>> brokenRuns = pool.submit(() -> {
-                List<CliRun> runs = new ArrayList<>();
-                while (!goodRun.isDone() && runs.size() < 400) {
-                    runs.add(MainTest.run(load));
+            Future<List<RuntimeException>> brokenRuns = pool.submit(() -> {
+                List<RuntimeException> failures = new ArrayList<>();
+                while (!goodRun.isDone() && failures.size() < 400) {
+                    failures.add(assertThrows(RuntimeException.class, () -> JobRun.of(load)));
                 }
-                return runs;
+                return failures;
             });
-            CliRun r = goodRun.get(120, TimeUnit.SECONDS);
-            assertEquals(0, r.code(), r.err());
-            List<CliRun> runs = brokenRuns.get(120, TimeUnit.SECONDS);
+            JobRun r = goodRun.get(120, TimeUnit.SECONDS);
+            assertEquals(1, r.results().size(), r.err());
+            List<RuntimeException> runs = brokenRuns.get(120, TimeUnit.SECONDS);
             assertTrue(runs.size() >= 2, "the broken loads did not overlap the render: " + runs.size());
-            for (CliRun b : runs) {
-                assertEquals(1, b.code(), b.err());
-                assertTrue(b.err().contains("Unrecognized shader type: nosuchtype"), b.err());
+            for (RuntimeException b : runs) {
+                // A failure of the scene (exit 1 on the command line), not a usage error.
+                assertFalse(b instanceof UsageException, b.toString());
+                assertTrue(String.valueOf(b.getMessage()).contains("Unrecognized shader type: nosuchtype"), b.toString());
             }
         } finally {
             pool.shutdownNow();
@@ -111,7 +117,7 @@ class ConcurrentRendersTest {
                 // Scenes load over and over for as long as the other thread prints (at least once).
                 Future<?> loads = pool.submit(() -> {
                     do {
-                        org.lass.scene.SceneLoader.load(Path.of(TEXTURED_INCLUDE));
+                        org.lass.scene.SceneLoader.load(TEXTURED_INCLUDE);
                         loadsDone.incrementAndGet();
                     } while (printing.get());
                 });
@@ -142,19 +148,19 @@ class ConcurrentRendersTest {
         assertEquals(lines - 1, last, "the last line");
     }
 
-    private static List<CliRun> runAtOnce(String[][] commands) throws Exception {
-        CyclicBarrier start = new CyclicBarrier(commands.length);
-        ExecutorService pool = Executors.newFixedThreadPool(commands.length);
+    private static List<JobRun> runAtOnce(List<RenderJob> jobs) throws Exception {
+        CyclicBarrier start = new CyclicBarrier(jobs.size());
+        ExecutorService pool = Executors.newFixedThreadPool(jobs.size());
         try {
-            List<Future<CliRun>> futures = new ArrayList<>();
-            for (String[] args : commands) {
+            List<Future<JobRun>> futures = new ArrayList<>();
+            for (RenderJob job : jobs) {
                 futures.add(pool.submit(() -> {
                     start.await();
-                    return MainTest.run(args);
+                    return JobRun.of(job);
                 }));
             }
-            List<CliRun> runs = new ArrayList<>();
-            for (Future<CliRun> f : futures) {
+            List<JobRun> runs = new ArrayList<>();
+            for (Future<JobRun> f : futures) {
                 runs.add(f.get(120, TimeUnit.SECONDS));
             }
             return runs;

@@ -1,4 +1,4 @@
-package org.lass.cli;
+package org.lass.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -10,6 +10,9 @@ import org.junit.jupiter.api.io.TempDir;
 import org.lass.features.FeatureSet;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelTarget;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.testkit.ProjectDir;
 
 /**
  * A model file written by lass 0.1 before its JSON went through Jackson (made with
@@ -18,7 +21,7 @@ import org.lass.model.ModelTarget;
  * same image.
  */
 class OldModelTest {
-    static final Path MODELS = MainTest.PROJECT.resolve("src/test/resources/models");
+    static final Path MODELS = ProjectDir.resolve("src/test/resources/models");
     static final Path MODEL = MODELS.resolve("glass-learned-0.1.lassmodel");
     static final Path IMAGE = MODELS.resolve("glass-learned-0.1.png");
 
@@ -34,9 +37,13 @@ class OldModelTest {
         assertEquals(2.0, model.labels().levelScale());
         assertEquals(Integer.valueOf(2), model.labels().aaMaxDepth());
         Path png = folder.resolve("now.png");
-        CliRun r = MainTest.run("render", LassRenderTest.GLASS, "-resolution", "48", "36", "-aa", "0", "2", "-filter", "gaussian", "-v", "0",
-            "--adaptive", MODEL.toString(), "-o", png.toString());
-        assertEquals(0, r.code(), r.err());
-        assertArrayEquals(LassRenderTest.pixels(IMAGE), LassRenderTest.pixels(png));
+        JobRun.of(Jobs.of("glass.sc").withImage(Jobs.image(48, 36, 0, 2).withFilter("gaussian"))
+            .withPolicy(new PolicyChoice.Learned(MODEL, null, null)).withOutputs(Jobs.writing(png))).result();
+        assertArrayEquals(pixels(IMAGE), pixels(png));
+    }
+
+    private static int[] pixels(Path png) throws IOException {
+        java.awt.image.BufferedImage image = javax.imageio.ImageIO.read(png.toFile());
+        return image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
     }
 }
