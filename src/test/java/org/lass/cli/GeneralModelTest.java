@@ -2,6 +2,7 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -15,9 +16,12 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.lass.io.JsonText;
+import org.lass.model.CompiledTreesBackend;
 import org.lass.model.ModelFile;
 import org.lass.model.ModelInfo;
+import org.lass.model.ModelTarget;
 import org.lass.model.Provenance;
+import org.lass.model.RefineClassifier;
 
 import org.lass.features.FeatureSet;
 import org.lass.render.ImageSettings;
@@ -32,8 +36,9 @@ import org.lass.testkit.Jobs;
 import org.lass.training.RenderDefaults;
 
 /**
- * The {@code train} command (the ARFFs it reads are made by typed training renders) with several ARFFs (one model of several scenes, an even split of the instances,
- * mismatched data refused), {@code train --report}, and the shipped general model on a render.
+ * The {@code train} command (the ARFFs it reads are made by typed training renders): with several ARFFs (one model of several scenes, an even split of the instances,
+ * mismatched data refused), {@code train --report}, a score target read from the ARFF, and the shipped
+ * general model on a render.
  */
 class GeneralModelTest {
     static final String GLASS = MainTest.PROJECT.resolve("scenes/glass.sc").toString();
@@ -144,5 +149,36 @@ class GeneralModelTest {
         System.out.println("GeneralModelTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
         assertTrue(samples < 0.6 * fullSamples, samples + " vs " + fullSamples);
         assertTrue(psnr > 41, "PSNR " + psnr);
+    }
+
+    /**
+     * A training render with a score target, then {@code lass train} on its score ARFF, which reads its
+     * target from the header: the train command's report names the regression.
+     */
+    @Test
+    void scoreTargetFromRenderToTrain() throws Exception {
+        Path arff = folder.resolve("s.arff");
+        Path first = folder.resolve("s.model");
+        // The training render, typed (render --train MODEL --target score --classifier reptree --folds 3 --arff FILE).
+        JobRun.of(Jobs.of("edges.sc").withImage(Jobs.image(32, 24, 0, 2)).withPolicy(new PolicyChoice.Train(first, null))
+            .withTraining(new TrainingSettings("reptree", 3, RenderDefaults.SEED, RenderDefaults.BALANCE, null, false,
+                ModelTarget.SCORE, null)).withOutputs(new Outputs(null, null, null, null, arff))).result();
+        assertTrue(Files.readString(arff).contains("@attribute label_score numeric"));
+        ModelFile model = ModelFile.load(first);
+        assertEquals(ModelTarget.SCORE, model.labels().target());
+        RefineClassifier backend = model.backend(true);
+        assertInstanceOf(CompiledTreesBackend.class, backend);
+        assertTrue(backend.predictsScore());
+
+        Path second = folder.resolve("t.model");
+        CliRun r = CliRun.of("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
+            "error", "--folds", "3", "--report");
+        r.ok();
+        assertTrue(r.out().contains("regression of the label score"), r.out());
+        ModelFile boosted = ModelFile.load(second);
+        assertEquals(ModelTarget.SCORE, boosted.target());
+        // AdditiveRegression stops before its 20 iterations once the residuals stop improving.
+        assertTrue(boosted.backend(true).describe().matches("compiled AdditiveRegression score \\(\\d+ trees, \\d+ nodes\\)"),
+            boosted.backend(true).describe());
     }
 }

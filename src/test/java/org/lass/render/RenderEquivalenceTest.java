@@ -1,12 +1,10 @@
-package org.lass.cli;
+package org.lass.render;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.awt.image.BufferedImage;
 import java.io.File;
-import java.io.PrintStream;
-import java.io.OutputStream;
 import java.nio.file.Path;
 
 import javax.imageio.ImageIO;
@@ -14,7 +12,6 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.render.Io;
 import org.lass.scene.SunflowLog;
 import org.sunflow.SunflowAPI;
 import org.sunflow.core.Display;
@@ -22,10 +19,11 @@ import org.sunflow.core.display.FileDisplay;
 import org.sunflow.core.parser.SCParser;
 import org.sunflow.image.Color;
 
-import picocli.CommandLine;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
 
-/** {@code lass render} gives exactly what Sunflow's own API gives with its bucket sampler. */
+/** A render of a typed job gives exactly what Sunflow's own API gives with its bucket sampler. */
 class RenderEquivalenceTest {
     static final Path SCENES = ProjectDir.path().resolve("scenes");
 
@@ -37,11 +35,8 @@ class RenderEquivalenceTest {
     void lassRenderEqualsSunflowsBucketSampler(String sceneName) throws Exception {
         Path scene = SCENES.resolve(sceneName);
         Path lassPng = folder.resolve("lass.png");
-        PrintStream nowhere = new PrintStream(OutputStream.nullOutputStream());
-        RenderCommand command = new RenderCommand(new Io(nowhere, nowhere));
-        new CommandLine(command).parseArgs(scene.toString(), "-resolution", "32", "24", "-aa", "0", "2",
-                "-sampler", "bucket", "-threads", "2", "-v", "0", "-o", lassPng.toString());
-        org.lass.render.Rendered lass = command.execute();
+        Rendered lass = JobRun.of(RenderJob.of(scene).withImage(Jobs.image(32, 24, 0, 2).withSampler("bucket")
+            .withThreads(2)).withOutputs(Jobs.writing(lassPng))).frame();
 
         // The same scene straight through Sunflow: its own parser, options and bucket sampler.
         Path directPng = folder.resolve("direct.png");
