@@ -81,6 +81,7 @@ class BadInputTest {
         byte[] model = Files.readAllBytes(fixture("paper.model"));
         Files.write(fixture("truncated.model"), java.util.Arrays.copyOf(model, model.length / 2));
         Files.write(fixture("corrupt.model"), new byte[] {'P', 'K', 3, 4, 9, 9, 9, 9});
+        withoutClassAttribute(fixture("paper.model"), fixture("noclass.model"));
         try (OutputStream file = Files.newOutputStream(fixture("empty-zip.model"));
              ZipOutputStream zip = new ZipOutputStream(file)) {
             zip.putNextEntry(new ZipEntry("readme.txt"));
@@ -258,6 +259,14 @@ class BadInputTest {
                 "-o", o.resolve("m.model").toString(), "--classifier", "nb"}, "nb", "label score"),
             new Case("error balance on a class ARFF (train)", 2, o -> new String[] {"train", fixture("paper.arff").toString(),
                 "-o", o.resolve("m.model").toString(), "--balance", "error"}, "--balance error"),
+            new Case("bad options of a known classifier", 2, o -> render(EDGES, "--train", o.resolve("m.model").toString(),
+                "--classifier", "j48 -Q banana"), "banana"),
+            new Case("--adaptive with --train", 2, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
+                "--train", o.resolve("m.model").toString()), "--adaptive", "--train"),
+            new Case("a lass policy with -sampler", 2, o -> render(EDGES, "--policy", "full", "-sampler", "bucket"),
+                "-sampler"),
+            new Case("model whose header has no class", 1, o -> render(EDGES, "--adaptive", fixture("noclass.model")
+                .toString()), "noclass.model"),
             new Case("unknown back end", 2, o -> render(EDGES, "--adaptive", fixture("paper.model").toString(),
                 "--backend", "gpu"), "gpu"),
             new Case("unknown output format", 2, o -> render(EDGES, "-o", o.resolve("x.gif").toString()), "x.gif", ".png"),
@@ -356,6 +365,25 @@ class BadInputTest {
     private static List<Path> filesIn(Path folder) throws IOException {
         try (java.util.stream.Stream<Path> files = Files.list(folder)) {
             return files.sorted().toList();
+        }
+    }
+
+    /** A copy of a model file whose stored header lacks the class attribute. */
+    static void withoutClassAttribute(Path model, Path target) throws IOException {
+        try (java.util.zip.ZipInputStream in = new java.util.zip.ZipInputStream(Files.newInputStream(model));
+             ZipOutputStream out = new ZipOutputStream(Files.newOutputStream(target))) {
+            for (ZipEntry e; (e = in.getNextEntry()) != null; ) {
+                byte[] bytes = in.readAllBytes();
+                if (e.getName().equals("header.arff")) {
+                    String text = new String(bytes, StandardCharsets.UTF_8);
+                    bytes = text.replaceAll("(?m)^@attribute refine .*$", "").getBytes(StandardCharsets.UTF_8);
+                    assertTrue(!text.equals(new String(bytes, StandardCharsets.UTF_8)),
+                        "header.arff has no class attribute line to remove");
+                }
+                out.putNextEntry(new ZipEntry(e.getName()));
+                out.write(bytes);
+                out.closeEntry();
+            }
         }
     }
 }

@@ -143,12 +143,7 @@ class GeneralModelTest {
         JobRun adaptive = JobRun.of(gumbo.withPolicy(new PolicyChoice.Learned(general, null, null))
             .withOutputs(Outputs.NONE.withReference(full)));
         // Measured: 9.209 of 18.552 samples per pixel (0.50) at 44.22 dB.
-        double samples = adaptive.session().gridSamplesPerPixel();
-        double fullSamples = fullRun.session().gridSamplesPerPixel();
-        double psnr = adaptive.error().psnr();
-        System.out.println("GeneralModelTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
-        assertTrue(samples < 0.6 * fullSamples, samples + " vs " + fullSamples);
-        assertTrue(psnr > 41, "PSNR " + psnr);
+        adaptive.assertFewerSamplesAtPsnr("GeneralModelTest", fullRun, 0.6, 41);
     }
 
     /**

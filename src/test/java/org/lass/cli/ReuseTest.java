@@ -39,12 +39,7 @@ class ReuseTest {
             .withPolicy(new PolicyChoice.Learned(model, null, null)).withOutputs(Outputs.NONE.withReference(full)));
         // Measured (cutoff matched on held-out buckets at 64x36): 7.368 of 21.102 samples per pixel (0.35) at
         // 40.45 dB.
-        double samples = reused.session().gridSamplesPerPixel();
-        double fullSamples = fullRun.session().gridSamplesPerPixel();
-        double psnr = reused.error().psnr();
-        System.out.println("ReuseTest measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
-        assertTrue(samples < 0.5 * fullSamples, samples + " vs " + fullSamples);
-        assertTrue(psnr > 39, "PSNR " + psnr);
+        reused.assertFewerSamplesAtPsnr("ReuseTest", fullRun, 0.5, 39);
     }
 
     @Test

@@ -3,6 +3,7 @@ package org.lass.testkit;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
@@ -89,6 +90,19 @@ public record JobRun(List<Rendered> frames, List<RenderResult> results, String o
         SparkResult spark = result().spark();
         assertNotNull(spark, "not a Spark render: " + result());
         return spark;
+    }
+
+    /**
+     * Asserts that this render took fewer than {@code maxShare} of {@code full}'s grid samples per
+     * pixel and reached more than {@code minPsnr} against its reference; prints what it measured.
+     */
+    public void assertFewerSamplesAtPsnr(String what, JobRun full, double maxShare, double minPsnr) {
+        double samples = session().gridSamplesPerPixel();
+        double fullSamples = full.session().gridSamplesPerPixel();
+        double psnr = error().psnr();
+        System.out.println(what + " measured: " + samples + " of " + fullSamples + " samples/px at " + psnr + " dB");
+        assertTrue(samples < maxShare * fullSamples, what + ": " + samples + " vs " + fullSamples + " samples/px");
+        assertTrue(psnr > minPsnr, what + ": PSNR " + psnr);
     }
 
     /** The non-blank lines of standard error. */
