@@ -2,7 +2,7 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
+import static org.lass.cli.Args.concat;
 
 import java.io.IOException;
 import java.io.OutputStream;

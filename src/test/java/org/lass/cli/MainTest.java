@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
+import static org.lass.cli.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;

@@ -2,7 +2,7 @@ package org.lass.cli;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.lass.testkit.Args.concat;
+import static org.lass.cli.Args.concat;
 
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;

@@ -1,10 +1,10 @@
-package org.lass.testkit;
+package org.lass.cli;
 
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
-/** Command lines for tests, put together from shared pieces (a scene, a size, a policy). */
+/** Command lines for the command line's tests, put together from shared pieces (a scene, a size, a policy). */
 public final class Args {
     private Args() {
     }
