@@ -47,7 +47,6 @@ class MainTest {
     static final Path PROJECT = ProjectDir.path();
     static final String EDGES = PROJECT.resolve("scenes/edges.sc").toString();
     static final Path MODEL = PROJECT.resolve("models/edges-j48-t0.1.model");
-    static final String SPARK_SCENE = PROJECT.resolve("scenes/include_textured.sc").toString();
     static final String[] SMALL = {"-resolution", "96", "64", "-aa", "0", "2", "-filter", "gaussian", "-threads", "2",
         "-v", "0"};
     static final ImageSettings SMALL_IMAGE = Jobs.image(96, 64, 0, 2).withFilter("gaussian").withThreads(2);
@@ -368,74 +367,4 @@ class MainTest {
         }
     }
 
-    /** {@code lass spark}'s bad input: one line, its exit code, no image (Spark in local mode). */
-    @Test
-    void sparkSceneErrorOnTheExecutorsIsOneLine() throws Exception {
-        // Builds on the driver, throws in the executors' tasks: a scene error that only a task can hit.
-        Path script = folder.resolve("executor_only.java");
-        Files.writeString(script, String.join("\n",
-            "public void build() {",
-            "    parameter(\"resolutionX\", 32);",
-            "    parameter(\"resolutionY\", 24);",
-            "    options(DEFAULT_OPTIONS);",
-            "    parameter(\"transform\", Matrix4.lookAt(new Point3(0, -5, 1), new Point3(0, 0, 0), new Vector3(0, 0, 1)));",
-            "    parameter(\"fov\", 45f);",
-            "    camera(\"camera\", \"pinhole\");",
-            "    parameter(\"camera\", \"camera\");",
-            "    options(DEFAULT_OPTIONS);",
-            "    if (org.apache.spark.TaskContext.get() != null) {",
-            "        throw new IllegalStateException(\"no lamp on this executor\");",
-            "    }",
-            "}", ""));
-        Path out = folder.resolve("never.png");
-        CliRun s = run("spark", script.toString(), "--master", "local[1]", "-o", out.toString());
-        assertEquals(1, s.code(), s.err());
-        assertTrue(s.err().contains("executor_only.java failed in build() at line 11"), s.err());
-        assertTrue(s.err().contains("no lamp on this executor"), s.err());
-        assertEquals(1, s.err().lines().filter(l -> l.startsWith("lass: error:")).count(), s.err());
-        assertFalse(s.err().contains("\tat "), s.err());
-        assertFalse(Files.exists(out));
-        assertNoTemporaryImages(folder);
-    }
-
-    @Test
-    void sparkBadInputEndsWithOneLineAndNoImage() throws Exception {
-        Path out = folder.resolve("never.png");
-        CliRun badMaster = run("spark", SPARK_SCENE, "--master", "nowhere://x", "-v", "0", "-o", out.toString());
-        assertEquals(2, badMaster.code(), badMaster.err());
-        assertTrue(badMaster.err().contains("unknown Spark master URL 'nowhere://x'"), badMaster.err());
-
-        int port;
-        try (java.net.ServerSocket socket = new java.net.ServerSocket(0)) {
-            port = socket.getLocalPort();
-        }
-        CliRun noExecutor = run("spark", SPARK_SCENE, "--master", "spark://127.0.0.1:" + port, "--executor-timeout", "3",
-            "--conf", "spark.driver.host=127.0.0.1", "-v", "0", "-o", out.toString());
-        assertEquals(1, noExecutor.code(), noExecutor.err());
-        assertTrue(noExecutor.err().contains("no Spark master at spark://127.0.0.1:" + port + " registered the job"
-            + " within 3 s"), noExecutor.err());
-
-        CliRun noOutput = run("spark", SPARK_SCENE, "--master", "local[1]");
-        assertEquals(2, noOutput.code(), noOutput.err());
-        assertTrue(noOutput.err().contains("needs -o FILE"), noOutput.err());
-
-        CliRun missing = run("spark", folder.resolve("missing.sc").toString(), "--master", "local[1]", "-o", out.toString());
-        assertEquals(1, missing.code(), missing.err());
-        assertTrue(missing.err().contains("scene file not found"), missing.err());
-
-        CliRun unsupported = run("spark", SPARK_SCENE, "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
-        assertEquals(2, unsupported.code(), unsupported.err());
-        for (CliRun r : List.of(badMaster, noExecutor, noOutput, missing, unsupported)) {
-            assertEquals(1, r.err().lines().filter(l -> l.startsWith("lass: error:")).count(), r.err());
-            assertFalse(r.err().contains("\tat "), r.err());
-        }
-        assertFalse(Files.exists(out));
-        assertNoTemporaryImages(folder);
-    }
-
-    private static void assertNoTemporaryImages(Path folder) throws IOException {
-        try (Stream<Path> files = Files.list(folder)) {
-            assertEquals(List.of(), files.filter(p -> p.getFileName().toString().contains(".tmp")).toList());
-        }
-    }
 }

@@ -14,6 +14,7 @@ import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.cli.CliRun;
 import org.lass.render.ImageSettings;
 import org.lass.render.Outputs;
 import org.lass.render.PolicyChoice;
@@ -31,8 +32,8 @@ import org.lass.testkit.ProjectDir;
  * {@code lass spark} on a real Spark in local mode: the image equals a local render byte for byte
  * (Sunflow's own sampler, lass's contrast, full and adaptive policies, filter borders across
  * buckets), on a scene with an include and a texture whose folder is shipped with the job. Typed
- * jobs, run locally ({@link JobRun}) and on Spark ({@link SparkRuns}); the command line's one-line
- * errors for bad Spark input: {@code cli.MainTest}.
+ * jobs, run locally ({@link JobRun}) and on Spark ({@link SparkRuns}); and, through the command
+ * line's fixture, bad input ends with one line, a non-zero exit and no image.
  */
 class SparkRenderTest {
     static final Path PROJECT = ProjectDir.path();
@@ -267,4 +268,80 @@ class SparkRenderTest {
         }
     }
 
+    /*
+     * The command line's one-line errors for bad Spark input, through the cli package's fixture. They
+     * stay here, where they were, and not in cli.MainTest: the no-master case leaves a
+     * SparkContext starting in the background that Spark stops about a minute later, and that stop
+     * clears Spark's process-wide SparkEnv under whatever Spark job runs then (seen: SparkFaultsTest
+     * failing with a NullPointerException from SparkEnv.get() when these ran a minute before it).
+     */
+    @Test
+    void aSceneErrorOnTheExecutorsIsOneLine() throws Exception {
+        // Builds on the driver, throws in the executors' tasks: a scene error that only a task can hit.
+        Path script = folder.resolve("executor_only.java");
+        Files.writeString(script, String.join("\n",
+            "public void build() {",
+            "    parameter(\"resolutionX\", 32);",
+            "    parameter(\"resolutionY\", 24);",
+            "    options(DEFAULT_OPTIONS);",
+            "    parameter(\"transform\", Matrix4.lookAt(new Point3(0, -5, 1), new Point3(0, 0, 0), new Vector3(0, 0, 1)));",
+            "    parameter(\"fov\", 45f);",
+            "    camera(\"camera\", \"pinhole\");",
+            "    parameter(\"camera\", \"camera\");",
+            "    options(DEFAULT_OPTIONS);",
+            "    if (org.apache.spark.TaskContext.get() != null) {",
+            "        throw new IllegalStateException(\"no lamp on this executor\");",
+            "    }",
+            "}", ""));
+        Path out = folder.resolve("never.png");
+        CliRun s = CliRun.of("spark", script.toString(), "--master", "local[1]", "-o", out.toString());
+        assertEquals(1, s.code(), s.err());
+        assertTrue(s.err().contains("executor_only.java failed in build() at line 11"), s.err());
+        assertTrue(s.err().contains("no lamp on this executor"), s.err());
+        assertEquals(1, s.err().lines().filter(l -> l.startsWith("lass: error:")).count(), s.err());
+        assertFalse(s.err().contains("\tat "), s.err());
+        assertFalse(Files.exists(out));
+        assertNoTemporaryImages();
+    }
+
+    @Test
+    void badInputEndsWithOneLineAndNoImage() throws Exception {
+        Path out = folder.resolve("never.png");
+        CliRun badMaster = CliRun.of("spark", SCENE.toString(), "--master", "nowhere://x", "-v", "0", "-o", out.toString());
+        assertEquals(2, badMaster.code(), badMaster.err());
+        assertTrue(badMaster.err().contains("unknown Spark master URL 'nowhere://x'"), badMaster.err());
+
+        int port;
+        try (java.net.ServerSocket socket = new java.net.ServerSocket(0)) {
+            port = socket.getLocalPort();
+        }
+        CliRun noExecutor = CliRun.of("spark", SCENE.toString(), "--master", "spark://127.0.0.1:" + port, "--executor-timeout", "3",
+            "--conf", "spark.driver.host=127.0.0.1", "-v", "0", "-o", out.toString());
+        assertEquals(1, noExecutor.code(), noExecutor.err());
+        assertTrue(noExecutor.err().contains("no Spark master at spark://127.0.0.1:" + port + " registered the job"
+            + " within 3 s"), noExecutor.err());
+
+        CliRun noOutput = CliRun.of("spark", SCENE.toString(), "--master", "local[1]");
+        assertEquals(2, noOutput.code(), noOutput.err());
+        assertTrue(noOutput.err().contains("needs -o FILE"), noOutput.err());
+
+        CliRun missing = CliRun.of("spark", folder.resolve("missing.sc").toString(), "--master", "local[1]", "-o", out.toString());
+        assertEquals(1, missing.code(), missing.err());
+        assertTrue(missing.err().contains("scene file not found"), missing.err());
+
+        CliRun unsupported = CliRun.of("spark", SCENE.toString(), "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
+        assertEquals(2, unsupported.code(), unsupported.err());
+        for (CliRun r : List.of(badMaster, noExecutor, noOutput, missing, unsupported)) {
+            assertEquals(1, r.err().lines().filter(l -> l.startsWith("lass: error:")).count(), r.err());
+            assertFalse(r.err().contains("\tat "), r.err());
+        }
+        assertFalse(Files.exists(out));
+        assertNoTemporaryImages();
+    }
+
+    private void assertNoTemporaryImages() throws Exception {
+        try (java.util.stream.Stream<Path> files = Files.list(folder)) {
+            assertEquals(List.of(), files.filter(p -> p.getFileName().toString().contains(".tmp")).toList());
+        }
+    }
 }
