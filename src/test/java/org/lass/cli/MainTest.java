@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.lass.testkit.Args.concat;
+import static org.lass.cli.Args.concat;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -19,15 +19,37 @@ import org.lass.render.Io;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
 
-import picocli.CommandLine;
-import org.lass.testkit.CliRun;
-import org.lass.testkit.ProjectDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.lass.io.JsonText;
+import org.lass.render.Backend;
+import org.lass.render.ImageSettings;
+import org.lass.render.PolicyChoice;
+import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
+import org.lass.render.ResultJson;
 import org.lass.render.SummaryText;
+import org.lass.sampling.Policies;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.testkit.ProjectDir;
 
+import picocli.CommandLine;
+
+/**
+ * The command line itself: flags parsed into a job that renders what the same typed job renders,
+ * one-line errors with their exit codes, what {@code lass render} prints (the summary of its result,
+ * or {@code --json}: one line a frame) and the help. The tests of rendering build typed jobs
+ * ({@code testkit.JobRun}); this class and the bad-input checks beside it drive argv.
+ */
 class MainTest {
     static final Path PROJECT = ProjectDir.path();
     static final String EDGES = PROJECT.resolve("scenes/edges.sc").toString();
+    static final Path MODEL = PROJECT.resolve("models/edges-j48-t0.1.model");
+    static final String[] SMALL = {"-resolution", "96", "64", "-aa", "0", "2", "-filter", "gaussian", "-threads", "2",
+        "-v", "0"};
+    static final ImageSettings SMALL_IMAGE = Jobs.image(96, 64, 0, 2).withFilter("gaussian").withThreads(2);
 
     @TempDir
     Path folder;
@@ -195,6 +217,15 @@ class MainTest {
         assertNoFilesIn(folder);
     }
 
+    /** --match is an --adaptive option and sets the cutoff itself. */
+    @Test
+    void matchNeedsAModelAndNoCutoff() {
+        String glass = PROJECT.resolve("scenes/glass.sc").toString();
+        assertOneLineError(run(concat(new String[] {"render", glass, "--match"}, SMALL)), 2, "--match needs --adaptive");
+        assertOneLineError(run(concat(new String[] {"render", glass, "--adaptive", MODEL.toString(), "--match", "--cutoff",
+            "0.5"}, SMALL)), 2, "give --match or --cutoff, not both");
+    }
+
     /** The preview's own names of --policy stand for render flags, and render says which. */
     @Test
     void thePreviewsPolicyNamesPointRenderToItsFlags() {
@@ -271,4 +302,69 @@ class MainTest {
         assertTrue(render.out().contains("Default: false"), "boolean defaults shown");
         assertTrue(render.out().contains("Sunflow: 0 0"), "aa default named");
     }
+
+    static Stream<Arguments> jobs() {
+        return Stream.of(
+            Arguments.of(new PolicyChoice.Stock(), new String[] {}),
+            Arguments.of(new PolicyChoice.BuiltIn(Policies.CONTRAST), new String[] {"--policy", "contrast"}),
+            Arguments.of(new PolicyChoice.Learned(MODEL, 0.3, null), new String[] {"--adaptive", MODEL.toString(),
+                "--cutoff", "0.3"}),
+            Arguments.of(new PolicyChoice.Learn(null, 0.2, null), new String[] {"--learn", "--learn-share", "0.2"}));
+    }
+
+    /** The front end's one translation: flags render what the typed job that means the same renders. */
+    @ParameterizedTest
+    @MethodSource("jobs")
+    void flagsRenderWhatTheirTypedJobRenders(PolicyChoice policy, String[] flags) throws Exception {
+        Path typed = folder.resolve("typed.png");
+        Path cli = folder.resolve("cli.png");
+        JobRun fromJob = JobRun.of(RenderJob.of(Path.of(EDGES)).withImage(SMALL_IMAGE).withPolicy(policy)
+            .withOutputs(Jobs.writing(typed)));
+        CliRun fromFlags = run(concat(concat(concat(new String[] {"render", EDGES}, SMALL), flags), "-o", cli.toString()))
+            .ok();
+        assertEquals(1, fromJob.results().size());
+        assertArrayEquals(Files.readAllBytes(cli), Files.readAllBytes(typed));
+        RenderResult a = fromJob.result();
+        RenderResult b = fromFlags.result();
+        assertEquals(b.samples(), a.samples());
+        assertEquals(b.sampler(), a.sampler());
+        assertEquals(b.lass() == null ? null : b.lass().policy(), a.lass() == null ? null : a.lass().policy());
+    }
+
+    /** Render's flags translate into the typed job that means the same (the jobs the preview's tests render). */
+    @Test
+    void flagsTranslateIntoTheirTypedJob() {
+        Path gumbo = PROJECT.resolve("scenes/gumbo_teapot.sc");
+        Path model = PROJECT.resolve("models/gumbo_teapot-j48-t0.1.model");
+        String[] size = {"-resolution", "160", "90", "-aa", "0", "2", "-threads", "2", "-v", "0"};
+        ImageSettings image = Jobs.image(160, 90, 0, 2).withThreads(2);
+        List<PolicyChoice> policies = List.of(new PolicyChoice.BuiltIn(Policies.CONTRAST),
+            new PolicyChoice.BuiltIn(Policies.ORACLE), new PolicyChoice.Learned(model, null, Backend.AUTO),
+            new PolicyChoice.Learned(model, 0.3, Backend.AUTO));
+        List<String[]> flags = List.of(new String[] {"--policy", "contrast"}, new String[] {"--policy", "oracle"},
+            new String[] {"--adaptive", model.toString()}, new String[] {"--adaptive", model.toString(), "--cutoff", "0.3"});
+        for (int i = 0; i < policies.size(); i++) {
+            RenderJob job = RenderJob.of(gumbo).withImage(image).withPolicy(policies.get(i));
+            List<String> args = List.of(concat(concat(new String[] {gumbo.toString()}, size), flags.get(i)));
+            assertEquals(job, RenderCommand.sparkJob(args).withImage(job.image()), String.join(" ", flags.get(i)));
+        }
+    }
+
+    /** {@code --json}: standard output is the JSON alone, one object on one line a frame, each its frame's result. */
+    @Test
+    void jsonPrintsOneLineAFrameAndNothingElse() {
+        CliRun one = run(concat(new String[] {"render", EDGES, "--json"}, SMALL)).ok();
+        assertEquals(List.of(ResultJson.write(one.result())), one.out().lines().toList());
+        String turntable = PROJECT.resolve("scenes/turntable.java").toString();
+        CliRun frames = run("render", turntable, "-resolution", "32", "24", "-aa", "0", "1", "-v", "0", "-anim", "2",
+            "3", "--json").ok();
+        List<String> lines = frames.out().lines().toList();
+        assertEquals(2, lines.size(), frames.out());
+        assertEquals(2, frames.results().size());
+        for (int i = 0; i < 2; i++) {
+            assertEquals(ResultJson.write(frames.results().get(i)), lines.get(i));
+            assertEquals(new RenderResult.Frame(2 + i, 2, 3), JsonText.read(lines.get(i), RenderResult.class).frame());
+        }
+    }
+
 }
