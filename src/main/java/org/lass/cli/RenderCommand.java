@@ -102,14 +102,6 @@ public final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    /**
-     * {@code SCENE [render flags]} of {@code lass spark} as a job ({@link Main#sparkJob}, where they are
-     * parsed), for callers that hold the flags as text.
-     */
-    public static RenderJob sparkJob(List<String> args) {
-        return Main.sparkJob(args);
-    }
-
     /** {@code --preview}: the render in a live window. */
     private static RenderJob.View preview(LoadedScene scene, RenderSession session, ImageBuffer reference,
                                           String referenceName) {

@@ -45,7 +45,7 @@ public final class SparkCommand implements Callable<Integer> {
 
     @Option(names = "--executor-timeout", paramLabel = "S", defaultValue = "" + DEFAULT_TIMEOUT,
             description = "Seconds to wait for a first executor on a cluster master. Default: ${DEFAULT-VALUE}.")
-    int executorTimeout;
+    int executorTimeout = DEFAULT_TIMEOUT;
 
     @Option(names = "--shared-fs",
             description = "Executors read the scene and model at the driver's paths (a shared file system) instead"

@@ -346,7 +346,7 @@ class MainTest {
         for (int i = 0; i < policies.size(); i++) {
             RenderJob job = RenderJob.of(gumbo).withImage(image).withPolicy(policies.get(i));
             List<String> args = List.of(concat(concat(new String[] {gumbo.toString()}, size), flags.get(i)));
-            assertEquals(job, RenderCommand.sparkJob(args).withImage(job.image()), String.join(" ", flags.get(i)));
+            assertEquals(job, Main.sparkJob(args).withImage(job.image()), String.join(" ", flags.get(i)));
         }
     }
 

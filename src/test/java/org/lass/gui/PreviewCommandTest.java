@@ -96,7 +96,7 @@ class PreviewCommandTest {
             args.add(flag.equals("MODEL") ? model : flag);
         }
         org.lass.render.RenderJob preview = parsed(args.toArray(String[]::new)).prepare().request().job();
-        org.lass.render.RenderJob render = org.lass.cli.RenderCommand.sparkJob(args);
+        org.lass.render.RenderJob render = org.lass.cli.Main.sparkJob(args);
         assertEquals(render.policy(), preview.policy(), flags);
         assertEquals(render.labels(), preview.labels(), flags);
         assertEquals(render.training(), preview.training(), flags);

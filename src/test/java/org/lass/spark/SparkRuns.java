@@ -65,8 +65,7 @@ public final class SparkRuns {
     /** {@code job} as {@code lass spark} renders it with {@code settings}; what it printed is captured. */
     public static JobRun run(RenderJob job, Settings settings) {
         return JobRun.capture(io -> {
-            SparkCommand command = new SparkCommand(io, renderArgs -> job);
-            command.renderArgs = List.of(job.scene().toString());
+            SparkCommand command = new SparkCommand(io, () -> job);
             command.master = settings.master();
             command.tiles = settings.tiles();
             command.executorTimeout = settings.executorTimeout();
