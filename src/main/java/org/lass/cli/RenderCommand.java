@@ -1,6 +1,5 @@
 package org.lass.cli;
 
-import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.function.Consumer;
 
