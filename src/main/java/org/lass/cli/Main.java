@@ -61,16 +61,16 @@ public final class Main {
      * {@code lass render ARGS} in-process, as {@link #run} runs it (same output, errors and exit
      * code), with the results it printed: one per frame, in order (none when it failed first).
      */
-    public static Rendered render(String[] renderArgs, PrintStream out, PrintStream err) {
+    public static CommandResults render(String[] renderArgs, PrintStream out, PrintStream err) {
         return keepingResults("render", renderArgs, out, err);
     }
 
     /** {@code lass spark ARGS} in-process, as {@link #render} runs {@code lass render}: the results it printed. */
-    public static Rendered spark(String[] sparkArgs, PrintStream out, PrintStream err) {
+    public static CommandResults spark(String[] sparkArgs, PrintStream out, PrintStream err) {
         return keepingResults("spark", sparkArgs, out, err);
     }
 
-    private static Rendered keepingResults(String command, String[] commandArgs, PrintStream out, PrintStream err) {
+    private static CommandResults keepingResults(String command, String[] commandArgs, PrintStream out, PrintStream err) {
         List<RenderResult> results = new ArrayList<>();
         Io io = new Io(out, err);
         int code;
@@ -85,11 +85,11 @@ public final class Main {
         }
         out.flush();
         err.flush();
-        return new Rendered(code, List.copyOf(results));
+        return new CommandResults(code, List.copyOf(results));
     }
 
     /** What {@link #render} and {@link #spark} return: the exit code and the results printed. */
-    public record Rendered(int code, List<RenderResult> results) {
+    public record CommandResults(int code, List<RenderResult> results) {
     }
 
     /**

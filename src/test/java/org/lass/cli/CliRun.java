@@ -43,7 +43,7 @@ public record CliRun(int code, String out, String err, List<RenderResult> result
         List<RenderResult> results = List.of();
         if (args.length > 0 && (args[0].equals("render") || args[0].equals("spark"))) {
             String[] commandArgs = Arrays.copyOfRange(args, 1, args.length);
-            Main.Rendered rendered = args[0].equals("render") ? Main.render(commandArgs, outStream, errStream)
+            Main.CommandResults rendered = args[0].equals("render") ? Main.render(commandArgs, outStream, errStream)
                 : Main.spark(commandArgs, outStream, errStream);
             code = rendered.code();
             results = rendered.results();
