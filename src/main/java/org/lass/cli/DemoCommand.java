@@ -17,7 +17,7 @@ import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
 import org.lass.render.Rendered;
 import org.lass.sampling.Policies;
-import org.lass.scene.SunflowDefaults;
+import org.lass.sampling.SunflowDefaults;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 

@@ -7,7 +7,7 @@ import org.lass.render.ImageSettings;
 import org.lass.render.UsageException;
 import org.lass.scene.QuickShader;
 import org.lass.scene.RenderOptions;
-import org.lass.scene.SunflowDefaults;
+import org.lass.sampling.SunflowDefaults;
 
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;

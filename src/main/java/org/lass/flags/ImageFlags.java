@@ -2,7 +2,7 @@ package org.lass.flags;
 
 import org.lass.render.ImageSettings;
 import org.lass.scene.RenderOptions;
-import org.lass.scene.SunflowDefaults;
+import org.lass.sampling.SunflowDefaults;
 
 import picocli.CommandLine.Option;
 

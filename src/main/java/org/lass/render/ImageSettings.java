@@ -16,7 +16,7 @@ import org.lass.scene.RenderOptions;
  * the inspector can set options without a job, and it takes the extra Sunflow keys lass's sampler
  * reads); {@code scene.SceneSettings} is what the scene <em>will render with</em>, read back
  * from Sunflow's options after the scene's own {@code image} block and these overrides, with
- * Sunflow's defaults ({@code scene.SunflowDefaults}) where neither sets a value; and
+ * Sunflow's defaults ({@code sampling.SunflowDefaults}) where neither sets a value; and
  * {@code sampling.SamplerSettings} is the sample grid those options make, with Sunflow's clamping.
  *
  * @param width image width in pixels, with {@code height} (both or neither)

@@ -54,13 +54,13 @@ public final class SamplerSettings {
         this.sunflowCoverage = sunflowCoverage;
         this.imageWidth = imageWidth;
         this.imageHeight = imageHeight;
-        bucketSize = clampBucketSize(options.getInt("bucket.size", 32));
-        bucketOrder = options.getString("bucket.order", "hilbert");
-        minDepth = clamp(options.getInt("aa.min", 0), -4, 5);
-        maxDepth = clamp(options.getInt("aa.max", 0), minDepth, 5);
-        samplesPerPoint = clamp(options.getInt("aa.samples", 1), 1, 256);
-        jitter = options.getBoolean("aa.jitter", false);
-        float c = options.getFloat("aa.contrast", 0.1f);
+        bucketSize = clampBucketSize(options.getInt("bucket.size", SunflowDefaults.BUCKET_SIZE));
+        bucketOrder = options.getString("bucket.order", SunflowDefaults.BUCKET_ORDER);
+        minDepth = clamp(options.getInt("aa.min", SunflowDefaults.AA_MIN), -4, 5);
+        maxDepth = clamp(options.getInt("aa.max", SunflowDefaults.AA_MAX), minDepth, 5);
+        samplesPerPoint = clamp(options.getInt("aa.samples", SunflowDefaults.SAMPLES), 1, 256);
+        jitter = options.getBoolean("aa.jitter", SunflowDefaults.JITTER);
+        float c = options.getFloat("aa.contrast", SunflowDefaults.CONTRAST);
         contrast = c < 0 ? 0 : (c > 1 ? 1 : c);
         subpixelsPerPixel = maxDepth > 0 ? 1 << maxDepth : 1;
         minStep = maxDepth >= 0 ? 1 : 1 << -maxDepth;
@@ -73,7 +73,7 @@ public final class SamplerSettings {
         }
         useJitter = jitter && maxDepth > 0;
         topThreshold = contrast * (float) Math.pow(2.0, minDepth);
-        filterName = options.getString("filter", "box");
+        filterName = options.getString("filter", SunflowDefaults.FILTER);
         filter = PluginRegistry.filterPlugins.createObject(filterName);
         if (filter == null) {
             throw new IllegalArgumentException("unknown filter '" + filterName + "'; known filters: "

@@ -2,6 +2,7 @@ package org.lass.scene;
 
 import java.lang.reflect.Method;
 
+import org.lass.sampling.SunflowDefaults;
 import org.sunflow.SunflowAPI;
 import org.sunflow.core.Options;
 

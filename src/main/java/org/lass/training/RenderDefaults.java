@@ -15,7 +15,7 @@ import org.lass.model.ModelTarget;
  * annotation must name has its name here too ({@code _NAME}: an annotation takes only constants),
  * parsed once into the typed value beside it.
  *
- * <p>Not here: Sunflow's own defaults ({@code scene.SunflowDefaults}), the learn share
+ * <p>Not here: Sunflow's own defaults ({@code sampling.SunflowDefaults}), the learn share
  * ({@code learning.LearnPatches.DEFAULT_SHARE}, a package above this one), the log's verbosity
  * ({@code render.ImageSettings.DEFAULT_VERBOSITY}) and the settings of {@code lass demo} and
  * {@code lass bench}, which are theirs.

@@ -1,4 +1,4 @@
-package org.lass.scene;
+package org.lass.sampling;
 
 /**
  * Sunflow's own defaults, the values its options take when neither the scene's {@code image} block
