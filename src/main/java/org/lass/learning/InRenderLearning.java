@@ -38,12 +38,6 @@ public final class InRenderLearning implements Learner {
     public record Plan(ModelInfo info, LabelRule rule, String classifier, Balance balance, int maxInstances, long seed,
                        boolean compiled, Double fixedCutoff, double defaultCutoff, int patches, int threads,
                        Double quality) {
-        /** A plan that matches the rule (no quality target). */
-        public Plan(ModelInfo info, LabelRule rule, String classifier, Balance balance, int maxInstances, long seed,
-                    boolean compiled, Double fixedCutoff, double defaultCutoff, int patches, int threads) {
-            this(info, rule, classifier, balance, maxInstances, seed, compiled, fixedCutoff, defaultCutoff, patches,
-                threads, null);
-        }
     }
 
     private final Plan plan;
@@ -70,6 +64,10 @@ public final class InRenderLearning implements Learner {
     private long matchNanos;
     private int matchedBuckets;
     private volatile boolean uninformative;
+    /** Whether the match's patches outlive the render, for an animation's later frames ({@link #keepPatches}). */
+    private volatile boolean keepPatches;
+    /** The model as a render to a quality searched it, or null. */
+    private volatile LearnedModel aimedModel;
     /** The model of the first patches, when it could not win ({@link #cannotWin}); else null. */
     private volatile EarlyCheck.Early early;
     /** What the match's bound cost the model of the first patches; null before the early check. */
@@ -131,6 +129,15 @@ public final class InRenderLearning implements Learner {
         slack = image / Math.max(1, image - routing.pixels());
     }
 
+    /**
+     * Keeps the match's patches after the render (the waves search a copy that shares them): an
+     * animation's later frames predict their error from them ({@link FrameCarry}) instead of tracing
+     * their own.
+     */
+    public void keepPatches() {
+        keepPatches = true;
+    }
+
     /** What the full-depth patches report to: the node sample and the quality match. */
     public BucketObserver observer() {
         return routing;
@@ -143,7 +150,7 @@ public final class InRenderLearning implements Learner {
     @Override
     public PolicyFactory learn(SamplerSettings settings) throws Exception {
         PolicyFactory chosen = choose(settings);
-        if (match != null && aim == null) {
+        if (match != null && aim == null && !keepPatches) {
             match.clear();
         }
         return chosen;
@@ -270,9 +277,10 @@ public final class InRenderLearning implements Learner {
     private void aimed(SamplerSettings settings, LearnedModel learnedModel, long matchStart) {
         target = QualityTarget.choose(match, learnedModel, plan.quality(), 1 / slack, QualityTarget.CONFIDENCE, settings);
         if (target.kind() != WavePolicy.Kind.FULL) {
-            aim = new QualityAim(match, plan.quality(), target.kind() == WavePolicy.Kind.LEARNED ? learnedModel : null,
+            aim = new QualityAim(keepPatches ? match.sharing() : match, plan.quality(), target.kind() == WavePolicy.Kind.LEARNED ? learnedModel : null,
                 target.family(), this::learnedPolicyAt, settings);
         }
+        aimedModel = learnedModel;
         matchNanos = System.nanoTime() - matchStart;
         matchedBuckets = match.buckets();
         if (target.kind() == WavePolicy.Kind.LEARNED) {
@@ -312,7 +320,7 @@ public final class InRenderLearning implements Learner {
         return new LearningOutcome(training, model, backend, quality, target, ruleFallback, cutoff, slack,
             matchedBuckets, uninformative, early != null,
             early != null ? EarlyCheck.EARLY_CONFIDENCE : RenderDefaults.MATCH_CONFIDENCE, heldOut, compileNanos,
-            matchNanos);
+            matchNanos, keepPatches ? match : null, aimedModel);
     }
 
     /** The wave control of a render to a quality, or null. */

@@ -25,10 +25,12 @@ import org.lass.training.Trainer;
  * @param matchConfidence the confidence of the match reported: the point estimate's for a model of the
  *     first patches
  * @param heldOut whether the quality match ran on buckets the model was not trained on
+ * @param keptMatch the match's patches, kept after the render for an animation's later frames, or null
+ * @param aimedModel the model as a render to a quality searched it (its cutoff range), or null
  */
 public record LearningOutcome(Trainer.FixedTraining training, ModelFile model, RefineClassifier backend,
                               QualityMatch.Match quality, QualityTarget.Choice target, boolean ruleFallback,
                               double cutoff, double slack, int matchBuckets, boolean uninformative,
                               boolean lostEarly, double matchConfidence, boolean heldOut, long compileNanos,
-                              long matchNanos) {
+                              long matchNanos, QualityMatch keptMatch, LearnedModel aimedModel) {
 }

@@ -284,6 +284,19 @@ public final class QualityMatch implements BucketObserver {
         return ModelReplay.of(model, grids, geometries, threads, s);
     }
 
+    /**
+     * A match over the same kept buckets (the grids shared, not copied) whose {@link #clear} drops
+     * only its own list: a render to a quality hands it to its waves, which drop theirs after the
+     * last, while an animation's later frames keep these for their own waves ({@link FrameCarry}).
+     */
+    QualityMatch sharing() {
+        QualityMatch copy = new QualityMatch(expected, maxBuckets, threads);
+        synchronized (recorded) {
+            copy.recorded.putAll(recorded);
+        }
+        return copy;
+    }
+
     /** Drops the kept grids. */
     public void clear() {
         synchronized (recorded) {

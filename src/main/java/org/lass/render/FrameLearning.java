@@ -148,6 +148,17 @@ final class FrameLearning {
             }, aimedCap);
     }
 
+    /**
+     * Keeps a render to a quality's held-out patches after the frame, for the later frames of
+     * {@code -anim} to predict their error from ({@code learning.FrameCarry}); without a target they
+     * render at this frame's cutoff and need none.
+     */
+    void keepPatchesForLaterFrames() {
+        if (v.quality != null) {
+            learning.keepPatches();
+        }
+    }
+
     /** The learning itself (its timings, match figures, waves and quality choice). */
     InRenderLearning inRender() {
         return learning;

@@ -2,6 +2,7 @@ package org.lass.render;
 
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
+import org.lass.learning.FrameCarry;
 import org.lass.learning.InRenderLearning;
 import org.lass.learning.LearnBudget;
 import org.lass.learning.LearnPatches;
@@ -9,6 +10,7 @@ import org.lass.learning.LearnPlan;
 import org.lass.learning.LearningOutcome;
 import org.lass.learning.QualityMatch;
 import org.lass.learning.QualityTarget;
+import org.lass.learning.ReusedAim;
 import org.lass.model.RefineClassifier;
 import org.lass.sampling.PhaseStats;
 import org.lass.sampling.QualityProbes;
@@ -53,6 +55,47 @@ final class FrameResult {
         return new RenderResult.Session(s.policy(), s.model(), s.cutoff(), s.oracleRule(), s.gridSamplesPerPixel(),
             s.learning(), s.levels(), s.minDepth(), s.maxDepth(), s.policyShare(), s.oracleLookAheadSamples(),
             s.inexactOracle(), s.nonFiniteSamples(), s.trainingDump(), stored);
+    }
+
+    /** The session's figures with {@code learning}'s. */
+    static RenderResult.Session withLearning(RenderResult.Session s, RenderResult.Learning learning) {
+        return new RenderResult.Session(s.policy(), s.model(), s.cutoff(), s.oracleRule(), s.gridSamplesPerPixel(),
+            learning, s.levels(), s.minDepth(), s.maxDepth(), s.policyShare(), s.oracleLookAheadSamples(),
+            s.inexactOracle(), s.nonFiniteSamples(), s.trainingDump(), s.stored());
+    }
+
+    /**
+     * A later frame of {@code -anim} that rendered with {@code carry} and traced no patch: its outcome,
+     * no patches, its buckets and, to a quality, its waves and what its probes measured.
+     */
+    static RenderResult.Learning carried(RenderSession session, FrameCarry carry, ReusedAim aim, double endRatio,
+                                         boolean misjudged) {
+        SamplerSettings s = session.settings();
+        PhaseStats adaptive = session.adaptivePhase();
+        RenderResult.Buckets buckets = adaptive == null ? null : new RenderResult.Buckets(adaptive.buckets(),
+            adaptive.seconds(), adaptive.samplesPerPixel(s));
+        RenderResult.Quality quality = null;
+        QualityProbes.Totals t = session.probes() == null ? null : session.probes().totals();
+        if (aim != null && t != null && t.buckets() > 0) {
+            QualityProbes.Estimate e = QualityProbes.estimate(t, QualityTarget.CONFIDENCE);
+            String waves = aim.log().replace("contrast x", "contrast " + SummaryText.trimmed(s.contrast) + " x");
+            quality = new RenderResult.Quality(carry.quality(), carry.ruleFallback() ? "Sunflow's rule" : "the model",
+                waves, e.psnr(), e.lowerPsnr(), e.upperPsnr(), e.confidence(), t.drawn(), t.traced(),
+                e.lowerPsnr() >= carry.quality(), aim.cheapest());
+        }
+        RenderResult.Outcome outcome = carry.ruleFallback() ? RenderResult.Outcome.RULE_BY_MATCH
+            : RenderResult.Outcome.LEARNED;
+        RenderResult.Reuse reuse = new RenderResult.Reuse(carry.frame(), false, 0,
+            aim == null ? Double.NaN : aim.startRatio(), endRatio, misjudged);
+        return new RenderResult.Learning(outcome, s.contrast, null, new RenderResult.Patches(0, LearnPatches.SIDE, 0, 0,
+            0), null, null, false, 0, null, buckets, quality, reuse);
+    }
+
+    /** A later frame's own learning figures when it re-matched the model of {@code fromFrame} on its own patches. */
+    static RenderResult.Learning rematched(RenderResult.Learning own, int fromFrame) {
+        RenderResult.Patches p = own.patches();
+        double samples = p == null ? 0 : p.samplesPerPixel() * p.imageShare();
+        return own.withReuse(new RenderResult.Reuse(fromFrame, true, samples, Double.NaN, Double.NaN, false));
     }
 
     /**

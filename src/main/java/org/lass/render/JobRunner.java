@@ -23,8 +23,10 @@ import org.lass.scene.TeeDisplay;
 import org.sunflow.core.Display;
 
 /**
- * Runs a {@link RenderJob}: one frame, or {@code -anim}'s frames in turn (with {@code --learn} the
- * first frame learns and the others render with its model), each through {@link LassRun}.
+ * Runs a {@link RenderJob}: one frame, or {@code -anim}'s frames in turn (with {@code --learn} or
+ * {@code --quality} the first frame learns and the others render with what it learned, tracing no
+ * full-depth patches of their own unless the frame before was misjudged: {@link LassRun#reusing}),
+ * each through {@link LassRun}.
  */
 final class JobRunner {
     private final RenderJob job;
@@ -82,14 +84,17 @@ final class JobRunner {
         // A reference with a # is one image per frame, numbered as the image's.
         Path referencePattern = job.outputs().reference();
         boolean perFrame = referencePattern != null && referencePattern.getFileName().toString().contains("#");
-        LassRun first = new LassRun(frameJob(referencePattern, perFrame, start)).servingFrames(end - start + 1);
+        LassRun first = new LassRun(frameJob(referencePattern, perFrame, start)).servingFrames(end - start + 1)
+            .atFrame(start);
         first.validate();
         List<Rendered> results = new ArrayList<>();
+        LassRun previous = first;
         try (StopNotice notice = StopNotice.install(io.err(), "")) {
             for (int frame = start; frame <= end; frame++) {
                 notice.set(stoppedAt(frame, start, end));
                 LassRun lass = frame == start ? first
-                    : LassRun.reusing(frameJob(referencePattern, perFrame, frame), first, start);
+                    : LassRun.reusing(frameJob(referencePattern, perFrame, frame), previous, frame);
+                previous = lass;
                 if (frame > start) {
                     lass.validate();
                 }

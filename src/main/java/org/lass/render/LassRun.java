@@ -8,8 +8,10 @@ import org.lass.features.FeatureSet;
 import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.image.ImageBuffer;
+import org.lass.learning.FrameCarry;
 import org.lass.learning.LearnPlan;
 import org.lass.learning.QualityTarget;
+import org.lass.learning.ReusedAim;
 import org.lass.learning.WaveControl;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
@@ -22,6 +24,7 @@ import org.lass.sampling.FullPolicy;
 import org.lass.sampling.LassSampler;
 import org.lass.sampling.LearnedPolicy;
 import org.lass.sampling.Policies;
+import org.lass.sampling.QualityProbes;
 import org.lass.sampling.RenderSession;
 import org.lass.sampling.SamplerSettings;
 import org.lass.scene.CapturingDisplay;
@@ -78,6 +81,27 @@ final class LassRun {
     private StoreKey storeKey;
     private ModelStore.Lookup storeLookup;
 
+    /** The frame this run renders ({@code -anim}; the scene's default frame otherwise). */
+    private int frame;
+    /**
+     * What an earlier frame of {@code -anim} handed on, when this frame renders with it and traces no
+     * full-depth patches; else null.
+     */
+    private FrameCarry carry;
+    /** The waves of a frame rendering with {@link #carry} to a quality, or null. */
+    private ReusedAim reusedAim;
+    /** What this frame hands the next (set by {@link #finish}), or null. */
+    private FrameCarry handOn;
+    /**
+     * The frame whose model this frame re-matched on patches of its own, because the frame before was
+     * misjudged; 0 when it did not.
+     */
+    private int rematchedFrom;
+    /** Whether this frame's probes show the carried patches misjudge it ({@link FrameCarry#misjudges}). */
+    private boolean misjudged;
+    /** The ratio of measured to predicted error this frame's waves ended with (NaN: none). */
+    private double endRatio = Double.NaN;
+
     LassRun(RenderJob job) {
         this.job = job;
     }
@@ -88,17 +112,33 @@ final class LassRun {
         return this;
     }
 
+    /** The frame this run renders. */
+    LassRun atFrame(int number) {
+        this.frame = number;
+        return this;
+    }
+
     /**
-     * A run for a later frame of {@code -anim}: with {@code --learn} and the model the first frame
-     * learned, it renders with that model as {@code --adaptive} would; otherwise as {@code job} says.
+     * A run for frame {@code number}, a later frame of {@code -anim} after {@code previous}: with
+     * {@code --learn} (or {@code --quality}) it renders with what an earlier frame learned and
+     * traces no full-depth patches ({@link FrameCarry}: at that frame's cutoff, or to the quality
+     * in waves its own probes aim); when the previous frame's probes showed the carried patches
+     * misjudge it, it matches the model's cutoff on patches of its own instead, and hands those on.
+     * Otherwise (the first frame learned nothing) it renders as {@code job} says.
      */
-    static LassRun reusing(RenderJob job, LassRun first, int fromFrame) {
-        LassRun run = new LassRun(job);
-        if (job.policy() instanceof PolicyChoice.Learn && first.learning != null
-            && (first.learning.learned() != null || first.storeHit())) {
-            run.reused = first.model;
-            run.reusedBackend = first.backend;
-            run.reusedFrom = "model of frame " + fromFrame;
+    static LassRun reusing(RenderJob job, LassRun previous, int number) {
+        LassRun run = new LassRun(job).atFrame(number);
+        FrameCarry carried = previous.handOn;
+        if (!(job.policy() instanceof PolicyChoice.Learn) || carried == null) {
+            return run;
+        }
+        if (previous.misjudged) {
+            run.reused = carried.model();
+            run.reusedBackend = carried.backend();
+            run.reusedFrom = "model of frame " + carried.frame();
+            run.rematchedFrom = carried.frame();
+        } else {
+            run.carry = carried;
         }
         return run;
     }
@@ -154,7 +194,7 @@ final class LassRun {
         // The grid as the sampler will read it (Sunflow's keys, defaults and clamping): the fit
         // check and the recorded depths use these values, not the scene's raw ones.
         grid = new SamplerSettings(SceneSettings.options(scene.api()), settings.width(), settings.height());
-        if (reused == null && v.store != null) {
+        if (reused == null && carry == null && v.store != null) {
             lookUpStore(scene, err);
         }
         if (v.trainModel != null) {
@@ -166,6 +206,8 @@ final class LassRun {
             featureSet = fs;
             dump = TrainingDump.open(v.trainModel, v.out.arff(), FeatureSchema.of(fs), trainingInfo(scene), target, rule);
             session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(dump.observer());
+        } else if (carry != null) {
+            prepareCarried();
         } else if (reused != null) {
             model = reused;
             model.checkFits(grid.minDepth, grid.maxDepth, featureSet, null, null);
@@ -245,7 +287,31 @@ final class LassRun {
         ModelInfo info = trainingInfo(scene).toBuilder().cutoff(target == ModelTarget.CLASS ? cutoff : null).build();
         learning = FrameLearning.learn(v, settings, info, rule, trainerOptions, cutoff, patches, framesServed,
             this::tookLearning);
+        if (framesServed > 1) {
+            learning.keepPatchesForLaterFrames();
+        }
         session = learning.session("learned in the render", grid);
+    }
+
+    /**
+     * A later frame of {@code -anim} with what an earlier one learned: the model (or the rule) at that
+     * frame's cutoff, or to the quality in waves its probes aim from that frame's patches; no patch.
+     */
+    private void prepareCarried() {
+        model = carry.model();
+        backend = carry.backend();
+        cutoff = carry.cutoff();
+        model.checkFits(grid.minDepth, grid.maxDepth, featureSet, null, null);
+        String from = "frame " + carry.frame();
+        String what = carry.ruleFallback() ? "Sunflow's contrast rule, as " + from + "'s match chose"
+            : "learned (model of " + from + ")";
+        if (v.quality == null) {
+            session = new RenderSession(what + (carry.ruleFallback() ? "" : ", cutoff of " + from), carry.policy(rule));
+        } else {
+            reusedAim = carry.aim(grid);
+            session = new RenderSession(what + ", aimed by this frame's probes", s -> new FullPolicy())
+                .learnFirst(FrameCarry.waves(reusedAim)).probing(QualityProbes.forImage(grid));
+        }
     }
 
     /** {@code --adaptive MODEL --match}: the model's cutoff matched on the patches ({@link FrameLearning}). */
@@ -253,6 +319,9 @@ final class LassRun {
         int patches = FrameLearning.patches("--match", v, grid, settings);
         learning = FrameLearning.match(v, settings, model, backend, rule, cutoff, patches, framesServed,
             this::tookLearning);
+        if (framesServed > 1 || rematchedFrom > 0) {
+            learning.keepPatchesForLaterFrames();
+        }
         session = learning.session(policyName, grid);
     }
 
@@ -286,6 +355,7 @@ final class LassRun {
     RenderResult finish(LoadedScene scene, CapturingDisplay display, RenderStats stats, PrintStream err)
         throws IOException {
         try {
+            handOver();
             RenderResult.Session described = session == null ? null : describeSession();
             RenderResult.Reference reference = null;
             if (referenceImage != null) {
@@ -330,6 +400,24 @@ final class LassRun {
         }
     }
 
+    /**
+     * After the render: what this frame hands the next of {@code -anim} (what it learned or matched,
+     * or what it was handed), and whether its probes show the carried patches misjudge it.
+     */
+    private void handOver() {
+        if (learning != null && (framesServed > 1 || rematchedFrom > 0)) {
+            handOn = FrameCarry.of(frame, learning.inRender(), v.quality);
+        } else {
+            handOn = carry;
+        }
+        if (reusedAim != null && session.probes() != null) {
+            QualityProbes.Totals totals = session.probes().totals();
+            endRatio = reusedAim.finish(totals);
+            misjudged = FrameCarry.misjudges(QualityProbes.estimate(totals, QualityTarget.CONFIDENCE), v.quality,
+                reusedAim.cheapest());
+        }
+    }
+
     /** What the model store gave or took ({@link ModelStore#result}): the model is stored only when this frame learned one. */
     private RenderResult.Stored stored(LoadedScene scene, RenderResult.Session described, PrintStream err) {
         boolean learned = learning != null && learning.learned() != null && model != null;
@@ -344,9 +432,16 @@ final class LassRun {
 
     /** The session's figures ({@link FrameResult}): with the learning's phases when this frame learned or matched. */
     private RenderResult.Session describeSession() {
-        boolean learnedHere = (v.learnMode && reused == null) || (learning != null && learning.matchOnly());
-        return FrameResult.session(session, learnedHere ? learning : null, backend, cutoff, label, threshold, rule,
-            inexactOracle);
+        boolean learnedHere = (v.learnMode && reused == null && carry == null) || (learning != null && learning.matchOnly());
+        RenderResult.Session s = FrameResult.session(session, learnedHere ? learning : null, backend, cutoff, label,
+            threshold, rule, inexactOracle);
+        if (carry != null) {
+            return FrameResult.withLearning(s, FrameResult.carried(session, carry, reusedAim, endRatio, misjudged));
+        }
+        if (rematchedFrom > 0 && s.learning() != null) {
+            return FrameResult.withLearning(s, FrameResult.rematched(s.learning(), rematchedFrom));
+        }
+        return s;
     }
 
     /**
@@ -354,7 +449,7 @@ final class LassRun {
      * of {@code lass spark --quality}, the probes its tasks sent back); null otherwise.
      */
     RenderResult.Quality describeQuality() {
-        return FrameResult.quality(session, learning.inRender());
+        return learning == null ? null : FrameResult.quality(session, learning.inRender());
     }
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */

@@ -165,13 +165,46 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param cost what the learning cost beyond the rule
      * @param buckets the buckets rendered after learning
      * @param quality a render to a PSNR's target and estimate, or null
+     * @param reuse a later frame of {@code -anim} that rendered with an earlier frame's learning, or null
      */
     public record Learning(Outcome outcome, float contrast, Budget budget, Patches patches, Training training,
                            Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets,
-                           Quality quality) {
+                           Quality quality, Reuse reuse) {
         public Learning {
             Objects.requireNonNull(outcome, "outcome");
         }
+
+        /** A frame's own learning (not a later frame's reuse). */
+        public Learning(Outcome outcome, float contrast, Budget budget, Patches patches, Training training,
+                        Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets,
+                        Quality quality) {
+            this(outcome, contrast, budget, patches, training, match, uninformative, matchPatches, cost, buckets,
+                quality, null);
+        }
+
+        /** The same figures with {@code frames}' reuse. */
+        public Learning withReuse(Reuse frames) {
+            return new Learning(outcome, contrast, budget, patches, training, match, uninformative, matchPatches, cost,
+                buckets, quality, frames);
+        }
+    }
+
+    /**
+     * A later frame of {@code -anim} that rendered with what an earlier frame learned: no training,
+     * and no full-depth patch unless the frame before it was misjudged.
+     *
+     * @param fromFrame the frame whose model (and, to a quality, whose held-out patches) it rendered with
+     * @param rematched whether it matched the model on full-depth patches of its own, because the
+     *     probes of the frame before showed the carried patches misjudge it
+     * @param patchSamplesPerPixel samples its full-depth patches traced, per image pixel: 0 unless rematched
+     * @param startRatio the ratio of measured to predicted error its first wave took (the frame
+     *     before's; NaN without waves of its own aim)
+     * @param endRatio that ratio over the whole frame, as its probes measured it (NaN: none)
+     * @param misjudged whether its probes show the carried patches misjudge it (the target outside the
+     *     estimate's interval by more than the interval's width): the next frame re-matches
+     */
+    public record Reuse(int fromFrame, boolean rematched, double patchSamplesPerPixel, double startRatio,
+                        double endRatio, boolean misjudged) {
     }
 
     /**

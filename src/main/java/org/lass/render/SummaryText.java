@@ -179,6 +179,9 @@ public final class SummaryText {
         if (l.quality() != null) {
             quality(l.quality(), summary);
         }
+        if (l.reuse() != null) {
+            reuse(l.reuse(), summary);
+        }
         RenderResult.Cost cost = l.cost();
         if (cost != null) {
             summary.add("learning cost", String.format(Locale.ROOT, "%.3f samples/pixel beyond the rule's in the patches"
@@ -190,6 +193,18 @@ public final class SummaryText {
             summary.add("buckets", String.format(Locale.ROOT, "%d, %.2f s, %.3f samples/pixel", buckets.count(),
                 buckets.seconds(), buckets.samplesPerPixel()));
         }
+    }
+
+    /** A later frame of {@code -anim} that rendered with an earlier frame's learning. */
+    private static void reuse(RenderResult.Reuse r, RenderSummary summary) {
+        String how = r.rematched() ? String.format(Locale.ROOT, "frame %d's model, its cutoff matched on this frame's"
+            + " own full-depth patches (%.3f samples/pixel): the frame before was misjudged", r.fromFrame(),
+            r.patchSamplesPerPixel()) : Double.isNaN(r.startRatio()) ? "frame " + r.fromFrame() + "'s model and cutoff,"
+            + " no full-depth patches" : String.format(Locale.ROOT, "frame %d's model and held-out patches, no"
+            + " full-depth patches: measured/predicted error %.3g at the first wave, %.3g over the frame%s", r.fromFrame(),
+            r.startRatio(), r.endRatio(), r.misjudged() ? "; misjudged (the target outside the estimate's interval by"
+            + " more than its width), so the next frame matches on patches of its own" : "");
+        summary.add("reused", how);
     }
 
     /** A render to a PSNR: its target and waves, and what its probes estimate of the image (local or on Spark). */

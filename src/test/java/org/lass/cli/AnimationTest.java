@@ -85,7 +85,7 @@ class AnimationTest {
     }
 
     @Test
-    void learnTrainsOnTheFirstFrameAndMatchesItsModelsCutoffOnEachOther() throws IOException {
+    void learnTrainsOnTheFirstFrameAndRendersTheOthersWithItsModelAndCutoff() throws IOException {
         Path model = folder.resolve("frame1.model");
         String[] learn = {"--learn", "--learn-share", "0.25", "--save-model", model.toString()};
         CliRun r = MainTest.run(concat(concat(new String[] {"render", TURNTABLE,
@@ -93,14 +93,13 @@ class AnimationTest {
         assertEquals(0, r.code(), r.err());
         assertEquals(2, r.results().size(), r.out());
         assertNotNull(r.results().get(0).lass().learning().patches(), r.out());
-        assertEquals("learned (model of frame 1), cutoff matched in this frame", r.results().get(1).lass().policy());
-        for (RenderResult frame : r.results()) {
-            assertNotNull(frame.lass().learning().match(), r.out());
-        }
-        // Frame 2 is frame 1's saved model with its cutoff matched on frame 2's own patches.
+        assertNotNull(r.results().get(0).lass().learning().match(), r.out());
+        assertEquals("learned (model of frame 1), cutoff of frame 1", r.results().get(1).lass().policy());
+        // No full-depth patch after the first frame (issue 32: a model is paid once).
+        assertEquals(0, r.results().get(1).lass().learning().patches().count(), r.out());
+        // Frame 2 is frame 1's saved model at the cutoff it saved.
         CliRun adaptive = MainTest.run(concat(new String[] {"render", TURNTABLE, "-anim", "2", "2",
-            "--adaptive", model.toString(), "--match", "--learn-share", "0.25", "-o",
-            folder.resolve("adaptive.#.png").toString()}, SMALL2));
+            "--adaptive", model.toString(), "-o", folder.resolve("adaptive.#.png").toString()}, SMALL2));
         assertEquals(0, adaptive.code(), adaptive.err());
         assertArrayEquals(LassRenderTest.pixels(folder.resolve("adaptive.0002.png")),
             LassRenderTest.pixels(folder.resolve("learn.0002.png")));
