@@ -10,6 +10,8 @@
 # PSNR against Sunflow's aa 2 2 of each frame, rendered once.
 # Usage: SCENE=turntable.java SIZE=400x225 FRAMES="1 8" TARGET=45 \
 #        VARIANTS=$'quality|./lass|--quality 45\nlearn|./lass|--learn' scripts/anim-equal-psnr.sh [REPEATS]
+# RULE_FROM=DIR takes the rule's sweep from an earlier run's WORK=DIR (same repeats) instead of rendering it
+# again: its samples and PSNR are exact, its times were measured then.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 repeats=${1:-3}
@@ -42,6 +44,10 @@ while IFS='|' read -r label bin flags; do
 done <<< "$variants"
 for ((i = 0; i < repeats; i++)); do
   for c in "${contrasts[@]}"; do
+    if [ -n "${RULE_FROM:-}" ]; then
+      cp "$RULE_FROM/rule.$c.$i" "$work/rule.$c.$i"
+      continue
+    fi
     ./lass render "scenes/$scene" -anim "$first" "$last" -resolution "$w" "$h" -aa 0 2 -sampler bucket -contrast "$c" \
       --reference "$ref" --json 2> /dev/null > "$work/rule.$c.json"
     frames "$work/rule.$c.json" > "$work/rule.$c.$i"
