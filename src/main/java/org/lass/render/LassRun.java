@@ -319,7 +319,8 @@ final class LassRun {
         int patches = FrameLearning.patches("--match", v, grid, settings);
         learning = FrameLearning.match(v, settings, model, backend, rule, cutoff, patches, framesServed,
             this::tookLearning);
-        if (framesServed > 1 || rematchedFrom > 0) {
+        // Only -anim's --learn and --quality hand a frame's patches on; --adaptive MODEL matches every frame.
+        if ((framesServed > 1 && job.policy() instanceof PolicyChoice.Learn) || rematchedFrom > 0) {
             learning.keepPatchesForLaterFrames();
         }
         session = learning.session(policyName, grid);
@@ -405,7 +406,7 @@ final class LassRun {
      * or what it was handed), and whether its probes show the carried patches misjudge it.
      */
     private void handOver() {
-        if (learning != null && (framesServed > 1 || rematchedFrom > 0)) {
+        if (learning != null && ((framesServed > 1 && job.policy() instanceof PolicyChoice.Learn) || rematchedFrom > 0)) {
             handOn = FrameCarry.of(frame, learning.inRender(), v.quality);
         } else {
             handOn = carry;
