@@ -21,7 +21,8 @@ import org.lass.sampling.WavePolicy;
  * predicted error the frame before it ended with.
  *
  * <p>A frame's probes show the patches misjudge it ({@link #misjudges}) when its estimate's
- * interval lies farther from the target than its own width: the next frame then matches the model
+ * interval lies farther from the target than its own width, or its measured error is more than four
+ * times (or under a quarter of) what the patches predicted: the next frame then matches the model
  * on full-depth patches of its own again, and hands those on.
  */
 public final class FrameCarry {
@@ -34,6 +35,7 @@ public final class FrameCarry {
     private final QualityMatch match;
     private final QualityTarget.Choice choice;
     private final LearnedModel aimedModel;
+    private final boolean needsReferences;
     private volatile double ratio = 1;
 
     private FrameCarry(int frame, LearningOutcome o, Double quality) {
@@ -46,23 +48,29 @@ public final class FrameCarry {
         this.match = o.keptMatch();
         this.choice = o.target();
         this.aimedModel = o.aimedModel();
+        this.needsReferences = quality != null && (match == null || choice == null
+            || choice.kind() == WavePolicy.Kind.FULL || match.buckets() == 0);
     }
 
     /**
-     * What {@code learning} (the render of {@code frame}) hands on, or null when it has nothing a
-     * later frame can render with: no model (the probe sent the frame to the rule before training),
-     * or a render to a quality whose patches chose full depth or were not kept.
+     * What {@code learning} (the render of {@code frame}) hands on, or null when it has no model (the
+     * probe sent the frame to the rule before training): the next frame then learns as the first did.
      */
     public static FrameCarry of(int frame, InRenderLearning learning, Double quality) {
         LearningOutcome o = learning.outcome();
         if (o.model() == null || o.backend() == null) {
             return null;
         }
-        if (quality != null && (o.keptMatch() == null || o.target() == null
-            || o.target().kind() == WavePolicy.Kind.FULL || o.keptMatch().buckets() == 0)) {
-            return null;
-        }
         return new FrameCarry(frame, o, quality);
+    }
+
+    /**
+     * Whether the next frame must match the model on full-depth patches of its own: a render to a
+     * quality whose patches chose full depth (neither family met the target on them) predicts no
+     * setting's error, so there is nothing to aim from.
+     */
+    public boolean needsReferences() {
+        return needsReferences;
     }
 
     /** The frame whose patches this carries. */
@@ -85,7 +93,7 @@ public final class FrameCarry {
 
     /** Whether the rule renders instead of the model: the frame's match found the model dearer at its quality. */
     public boolean ruleFallback() {
-        return quality == null ? ruleFallback : choice.kind() == WavePolicy.Kind.RULE;
+        return quality == null || choice == null ? ruleFallback : choice.kind() == WavePolicy.Kind.RULE;
     }
 
     /** The PSNR the frames render to, or null (to the rule's quality, at the frame's cutoff). */
@@ -119,8 +127,9 @@ public final class FrameCarry {
      * prediction corrected by the frame's probes so far; no patch is traced.
      */
     public ReusedAim aim(SamplerSettings s) {
-        if (quality == null) {
-            throw new IllegalStateException("a frame without a quality target renders at its cutoff");
+        if (quality == null || needsReferences) {
+            throw new IllegalStateException("a frame without a quality target renders at its cutoff, and one whose"
+                + " patches chose full depth matches on its own");
         }
         boolean learned = choice.kind() == WavePolicy.Kind.LEARNED && aimedModel != null;
         return new ReusedAim(this, match.sharing(), quality, learned ? aimedModel::cutoffAt : null, choice.family(),
@@ -146,12 +155,19 @@ public final class FrameCarry {
     }
 
     /**
-     * Whether a frame's probes show the model misjudges it: the target lies outside the estimate's
-     * interval by more than the interval's width (the image is plainly above or below it), unless
-     * every wave took its family's cheapest setting (above the target at the least the family traces:
-     * no aim could have spent less).
+     * Whether a frame's probes show the carried patches misjudge it: the target lies outside the
+     * estimate's interval by more than the interval's width (the image is plainly under it, or plainly
+     * over it unless every wave took its family's cheapest setting, where no aim could have spent
+     * less), or the error the probes measured over the frame is more than {@link
+     * QualityAim#SWITCH_RATIO} times, or less than its inverse, what the patches predicted (a wave's
+     * own noise is within about a factor of two: beyond that the prediction, not the noise, is off).
+     *
+     * @param ratio measured over predicted error over the frame ({@link ReusedAim#finish}); NaN for none
      */
-    public static boolean misjudges(QualityProbes.Estimate e, double target, boolean cheapest) {
+    public static boolean misjudges(QualityProbes.Estimate e, double target, boolean cheapest, double ratio) {
+        if (ratio > QualityAim.SWITCH_RATIO || ratio < 1 / QualityAim.SWITCH_RATIO) {
+            return true;
+        }
         double width = e.upperPsnr() - e.lowerPsnr();
         if (!Double.isFinite(width)) {
             return false;

@@ -89,13 +89,13 @@ public final class ReusedAim implements WaveControl {
 
     /**
      * After the frame: the ratio of what its probes measured to what the waves predicted, over the
-     * whole frame, becomes where the next frame starts; returned (NaN when nothing was predicted:
-     * every wave at full depth, or no error).
+     * whole frame, becomes where the next frame starts; returned (infinite for an error where none
+     * was predicted, NaN for neither: every wave at full depth).
      */
     public double finish(QualityProbes.Totals all) {
         double predicted = predictedDone + lastPerPixel * (all.points() - pixelsDone);
         double measured = all.meanError() * all.points();
-        double ratio = predicted > 0 ? measured / predicted : Double.NaN;
+        double ratio = predicted > 0 ? measured / predicted : measured > 0 ? Double.POSITIVE_INFINITY : Double.NaN;
         carry.ratio(ratio);
         return ratio;
     }

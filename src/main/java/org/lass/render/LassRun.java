@@ -132,7 +132,7 @@ final class LassRun {
         if (!(job.policy() instanceof PolicyChoice.Learn) || carried == null) {
             return run;
         }
-        if (previous.misjudged) {
+        if (previous.misjudged || carried.needsReferences()) {
             run.reused = carried.model();
             run.reusedBackend = carried.backend();
             run.reusedFrom = "model of frame " + carried.frame();
@@ -415,7 +415,7 @@ final class LassRun {
             QualityProbes.Totals totals = session.probes().totals();
             endRatio = reusedAim.finish(totals);
             misjudged = FrameCarry.misjudges(QualityProbes.estimate(totals, QualityTarget.CONFIDENCE), v.quality,
-                reusedAim.cheapest());
+                reusedAim.cheapest(), endRatio);
         }
     }
 

@@ -62,8 +62,9 @@ class FrameReuseTest {
             String what = "frame " + (k + 1) + ": " + frame.lass().policy() + " " + l;
             assertNotNull(l.reuse(), what);
             assertNull(l.training(), "no training after the first frame: " + what);
-            RenderResult.Reuse before = results.get(k - 1).lass().learning().reuse();
-            boolean called = before != null && before.misjudged();
+            RenderResult.Learning previous = results.get(k - 1).lass().learning();
+            boolean called = (previous.reuse() != null && previous.reuse().misjudged())
+                || previous.quality().policy().startsWith("full depth");
             assertEquals(called, l.reuse().rematched(), what);
             if (called) {
                 assertTrue(l.reuse().patchSamplesPerPixel() > 0, what);
@@ -86,6 +87,37 @@ class FrameReuseTest {
     }
 
     @Test
+    void aFrameTheCarriedPatchesMisjudgeSendsTheNextBackToFullDepthReferences() throws Exception {
+        // Frame 1 sees only the sky: its patches predict no error at any setting. Frames 2 and 3 see the
+        // set, so frame 2, aimed by that prediction, lands plainly under the target; frame 3 matches on
+        // patches of its own.
+        Path script = folder.resolve("sky-then-set.java");
+        java.nio.file.Files.writeString(script, String.join("\n",
+            "public void build() {",
+            "    Point3 eye = new Point3(0.4f, -11.5f, 3.9f);",
+            "    Point3 target = currentFrame() == 1 ? new Point3(0.4f, 0f, 40f) : new Point3(0.2f, 0f, 0.8f);",
+            "    parameter(\"transform\", Matrix4.lookAt(eye, target, new Vector3(0, 0, 1)));",
+            "    parameter(\"fov\", 38f);",
+            "    parameter(\"aspect\", 1.7778f);",
+            "    camera(\"view\", \"pinhole\");",
+            "    parameter(\"camera\", \"view\");",
+            "    options(DEFAULT_OPTIONS);",
+            "    include(\"" + ProjectDir.resolve("scenes/gumbo_part.sc").toString().replace("\\", "/") + "\");",
+            "}", ""));
+        List<RenderResult> results = RenderJob.of(script).withFrames(new RenderJob.Frames(1, 3)).withImage(SMALL)
+            .withPolicy(new PolicyChoice.Learn(null, null, null, TARGET)).run(NOWHERE, NOWHERE);
+        assertEquals(3, results.size());
+        RenderResult.Learning second = results.get(1).lass().learning();
+        RenderResult.Learning third = results.get(2).lass().learning();
+        assertEquals(0, second.patches().count(), second.toString());
+        assertTrue(second.reuse().misjudged(), second.quality().toString());
+        assertTrue(third.reuse().rematched(), third.toString());
+        assertTrue(third.reuse().patchSamplesPerPixel() > 0, third.toString());
+        assertTrue(third.patches().count() > 0, third.toString());
+        assertNull(third.training(), "a re-match trains nothing");
+    }
+
+    @Test
     void laterFramesOfALearningRenderAtTheFirstFramesCutoffWithoutPatches() {
         List<RenderResult> results = frames(new PolicyChoice.Learn(null, 0.25, null));
         RenderResult.Session first = results.get(0).lass();
@@ -102,17 +134,22 @@ class FrameReuseTest {
     }
 
     @Test
-    void probesMisjudgeAFrameWhenTheTargetIsFartherOutsideTheirIntervalThanItsWidth() {
+    void probesMisjudgeAFrameWhenTheTargetIsFartherOutsideTheirIntervalThanItsWidthOrTheRatioIsOff() {
         // An interval 44.5 to 45.5 dB: one decibel wide.
         QualityProbes.Estimate e = new QualityProbes.Estimate(45, 44.5, 45.5, 0.9, 1000);
-        assertFalse(FrameCarry.misjudges(e, 45, false), "inside");
-        assertFalse(FrameCarry.misjudges(e, 46.4, false), "above the interval by less than its width");
-        assertTrue(FrameCarry.misjudges(e, 46.6, false), "the image plainly under the target");
-        assertFalse(FrameCarry.misjudges(e, 43.6, false), "below the interval by less than its width");
-        assertTrue(FrameCarry.misjudges(e, 43.4, false), "the image plainly over the target: samples wasted");
-        assertFalse(FrameCarry.misjudges(e, 43.4, true), "over it at the family's cheapest: nothing to save");
-        assertTrue(FrameCarry.misjudges(e, 46.6, true), "under it is misjudged whatever the waves took");
+        assertFalse(FrameCarry.misjudges(e, 45, false, 1), "inside");
+        assertFalse(FrameCarry.misjudges(e, 46.4, false, 1), "above the interval by less than its width");
+        assertTrue(FrameCarry.misjudges(e, 46.6, false, 1), "the image plainly under the target");
+        assertFalse(FrameCarry.misjudges(e, 43.6, false, 1), "below the interval by less than its width");
+        assertTrue(FrameCarry.misjudges(e, 43.4, false, 1), "the image plainly over the target: samples wasted");
+        assertFalse(FrameCarry.misjudges(e, 43.4, true, 1), "over it at the family's cheapest: nothing to save");
+        assertTrue(FrameCarry.misjudges(e, 46.6, true, 1), "under it is misjudged whatever the waves took");
+        assertTrue(FrameCarry.misjudges(e, 45, false, 4.5), "inside, but the error 4.5 times the prediction");
+        assertTrue(FrameCarry.misjudges(e, 45, true, 0.2), "inside, but a fifth of the prediction");
+        assertTrue(FrameCarry.misjudges(e, 45, false, Double.POSITIVE_INFINITY), "an error where none was predicted");
+        assertFalse(FrameCarry.misjudges(e, 45, false, 3.5), "within four times the prediction");
+        assertFalse(FrameCarry.misjudges(e, 45, false, Double.NaN), "nothing predicted, nothing measured");
         QualityProbes.Estimate exact = new QualityProbes.Estimate(60, 60, Double.POSITIVE_INFINITY, 0.9, 1000);
-        assertFalse(FrameCarry.misjudges(exact, 45, false), "an interval without an upper end says nothing");
+        assertFalse(FrameCarry.misjudges(exact, 45, false, 1), "an interval without an upper end says nothing");
     }
 }
