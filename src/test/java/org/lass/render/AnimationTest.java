@@ -92,20 +92,20 @@ class AnimationTest {
     }
 
     @Test
-    void learnTrainsOnTheFirstFrameAndMatchesItsModelsCutoffOnEachOther() throws IOException {
+    void learnTrainsOnTheFirstFrameAndRendersTheOthersWithItsModelAndCutoff() throws IOException {
         Path model = folder.resolve("frame1.model");
         JobRun r = JobRun.of(TURNTABLE.withImage(SMALL2).withFrames(new RenderJob.Frames(1, 2))
             .withPolicy(new PolicyChoice.Learn(null, 0.25, null))
             .withOutputs(new Outputs(folder.resolve("learn.#.png"), null, null, model, null)));
         assertEquals(2, r.results().size());
         assertNotNull(r.results().get(0).lass().learning().patches(), r.results().get(0).toString());
-        assertEquals("learned (model of frame 1), cutoff matched in this frame", r.results().get(1).lass().policy());
-        for (RenderResult frame : r.results()) {
-            assertNotNull(frame.lass().learning().match(), frame.toString());
-        }
-        // Frame 2 is frame 1's saved model with its cutoff matched on frame 2's own patches.
+        assertNotNull(r.results().get(0).lass().learning().match(), r.results().get(0).toString());
+        assertEquals("learned (model of frame 1), cutoff of frame 1", r.results().get(1).lass().policy());
+        // No full-depth patch after the first frame (issue 32: a model is paid once).
+        assertEquals(0, r.results().get(1).lass().learning().patches().count(), r.results().get(1).toString());
+        // Frame 2 is frame 1's saved model at the cutoff it saved.
         JobRun.of(TURNTABLE.withImage(SMALL2).withFrames(new RenderJob.Frames(2, 2))
-            .withPolicy(new PolicyChoice.Match(model, 0.25, null))
+            .withPolicy(new PolicyChoice.Learned(model, null, null))
             .withOutputs(Jobs.writing(folder.resolve("adaptive.#.png")))).result();
         assertArrayEquals(pixels(folder.resolve("adaptive.0002.png")), pixels(folder.resolve("learn.0002.png")));
     }
