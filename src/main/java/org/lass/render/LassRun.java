@@ -32,6 +32,7 @@ import org.lass.scene.LoadedScene;
 import org.lass.scene.RenderOptions;
 import org.lass.scene.RenderStats;
 import org.lass.scene.SceneSettings;
+import org.lass.training.RenderDefaults;
 import org.lass.training.TrainerOptions;
 
 /**
@@ -202,7 +203,7 @@ final class LassRun {
                 throw new UsageException("nothing to learn at -aa " + grid.minDepth + " " + grid.maxDepth
                     + ": training needs a finest depth D >= 1 above the coarsest, e.g. -aa 0 2");
             }
-            FeatureSet fs = featureSet == null ? FeatureSet.CONTEXT : featureSet;
+            FeatureSet fs = featureSet == null ? RenderDefaults.FEATURES : featureSet;
             featureSet = fs;
             dump = TrainingDump.open(v.trainModel, v.out.arff(), FeatureSchema.of(fs), trainingInfo(scene), target, rule);
             session = new RenderSession("full (training)", s -> new FullPolicy()).addObserver(dump.observer());
