@@ -1,6 +1,5 @@
 package org.lass.fuzz;
 
-import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
@@ -26,7 +25,18 @@ import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
 import org.lass.model.ModelFile;
-import org.lass.cli.CliRun;
+import org.lass.features.FeatureSet;
+import org.lass.model.ModelTarget;
+import org.lass.render.Checks;
+import org.lass.render.Outputs;
+import org.lass.render.PolicyChoice;
+import org.lass.render.TrainingSettings;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
+import org.lass.training.ArffSample;
+import org.lass.training.RenderDefaults;
+import org.lass.training.Trainer;
+import org.lass.training.TrainerOptions;
 
 /**
  * Mutations of lass ARFFs (a class and a score ARFF written by a tiny training render, plain and
@@ -49,17 +59,16 @@ class ArffFuzzTest {
         inputs = Files.createDirectory(world.resolve("in"));
         out = Files.createDirectory(world.resolve("out"));
         Path scratch = Files.createDirectory(world.resolve("scratch"));
-        String scene = Fuzz.PROJECT.resolve("scenes/edges.sc").toString();
         for (String target : List.of("class", "score")) {
             for (String name : List.of(target + ".arff", target + ".arff.gz")) {
-                List<String> args = new java.util.ArrayList<>(List.of("render", scene, "-resolution", "12", "9", "-aa",
-                    "0", "2", "-threads", "1", "-v", "0", "--train", scratch.resolve("m.model").toString(), "--features",
-                    "extended", "--folds", "2", "--arff", inputs.resolve(name).toString()));
-                if (target.equals("score")) {
-                    args.addAll(List.of("--target", "score", "--classifier", "reptree"));
-                }
-                CliRun r = Fuzz.cli("training ARFF " + name, args.toArray(String[]::new));
-                assertEquals(0, r.code(), r.err());
+                // render scenes/edges.sc -resolution 12 9 -aa 0 2 -threads 1 -v 0 --train m.model --features extended
+                // --folds 2 --arff NAME, and for the score ARFFs --target score --classifier reptree
+                boolean score = target.equals("score");
+                TrainingSettings training = new TrainingSettings(score ? "reptree" : null, 2, RenderDefaults.SEED,
+                    RenderDefaults.BALANCE, null, false, score ? ModelTarget.SCORE : null, FeatureSet.EXTENDED);
+                JobRun.of(Jobs.of("edges.sc").withImage(Jobs.image(12, 9, 0, 2).withThreads(1))
+                    .withPolicy(new PolicyChoice.Train(scratch.resolve("m.model"), null)).withTraining(training)
+                    .withOutputs(new Outputs(null, null, null, null, inputs.resolve(name), null))).result();
             }
         }
         Fuzz.clear(scratch);
@@ -103,18 +112,27 @@ class ArffFuzzTest {
         Files.write(mutant, mutated);
         String description = c + ": " + what;
         try {
-            List<String> args = new java.util.ArrayList<>(List.of("train", mutant.toString(), "-o",
-                out.resolve("m.model").toString(), "--folds", "2"));
-            if (name.startsWith("score")) {
-                args.addAll(List.of("--classifier", "reptree"));
-            }
-            CliRun r = Fuzz.cli(description, args.toArray(String[]::new));
+            Fuzz.Outcome r = Fuzz.run(description, (stdout, stderr) -> train(mutant, name.startsWith("score")));
             Fuzz.tally("arff", r);
             Fuzz.check(description, r, out, inputs, mutant, file -> ModelFile.load(file), "m.model");
         } finally {
             Files.deleteIfExists(mutant);
             Fuzz.clear(out);
         }
+    }
+
+    /**
+     * What {@code lass train ARFF -o m.model --folds 2} (with {@code --classifier reptree} for a score
+     * ARFF) does, typed: the target read from the ARFF's header, the trainer's options checked against
+     * it, one model trained without cross-validation.
+     */
+    private static void train(Path arff, boolean score) throws IOException {
+        ModelTarget target = ArffSample.targetOf(arff);
+        TrainerOptions options = Checks.trainerOptions(score ? "reptree" : RenderDefaults.TRAIN_CLASSIFIER, 2,
+            RenderDefaults.SEED, RenderDefaults.TRAIN_MAX_INSTANCES, RenderDefaults.BALANCE, false, RenderDefaults.CUTOFF,
+            target);
+        options.crossValidate = false;
+        Trainer.trainFromArffs(List.of(arff), out.resolve("m.model"), options, null);
     }
 
     private static byte[] mutateBytes(byte[] bytes, Op op, Random random, StringBuilder what) {

@@ -33,16 +33,17 @@ import net.jqwik.api.lifecycle.AroundPropertyHook;
 import net.jqwik.api.lifecycle.PropertyExecutionResult;
 import net.jqwik.api.lifecycle.PropertyExecutor;
 import net.jqwik.api.lifecycle.PropertyLifecycleContext;
-import org.lass.cli.Main;
-import org.lass.cli.CliRun;
+import org.lass.render.RenderJob;
+import org.lass.testkit.Failure;
 import org.lass.testkit.ProjectDir;
 
 /**
- * What the fuzz suites share: the mutations, a run of the command line in-process exactly as
- * {@code ./lass} runs it ({@link Main#run} with the process's own standard streams, which are
- * captured), with a time limit, and the oracle every case must pass: exit 0 with the expected
- * output written, or exit 1 or 2 with exactly one {@code lass: error:} line and no output file;
- * never a stack trace, a hang past the limit or a partial or temporary file.
+ * What the fuzz suites share: the mutations, a run of the typed call under test (a render job, the
+ * trainer) in-process with the process's own standard streams captured, with a time limit, and the
+ * oracle every case must pass: it returns with the expected output written, or it throws what the
+ * command line reports as one {@code lass: error:} line with exit 1 or 2 ({@link Failure}: that
+ * mapping is {@code cli.MainTest}'s), prints nothing else and leaves no output file; never a stack
+ * trace, a hang past the limit or a partial or temporary file.
  */
 final class Fuzz {
     static final Path PROJECT = ProjectDir.path().toAbsolutePath().normalize();
@@ -200,15 +201,31 @@ final class Fuzz {
 
     // ------------------------------------------------------------------ running
 
-    /** Exit code and the process's standard output and error of one run. */
+    /** What one case did: what it returned or threw, and what was written to the process's two standard streams. */
+    record Outcome(Throwable thrown, String out, String err) {
+        boolean ok() {
+            return thrown == null;
+        }
+
+        /** How the input was refused (fails unless it was, in one line, as the command line needs it). */
+        Failure failure() {
+            return Failure.of(thrown);
+        }
+    }
+
+    /** A typed call under test: a job, the trainer, a loader, given the process's captured streams. */
+    interface Call {
+        void run(PrintStream out, PrintStream err) throws Exception;
+    }
+
+    /** The process's standard streams are swapped for one case at a time. */
     private static final Object STREAMS = new Object();
 
     /**
-     * Runs {@code lass ARGS} in-process as the launcher does ({@code Main.run(args, System.out,
-     * System.err)}), with both standard streams captured, so that whatever Sunflow or Weka print
-     * directly is seen too. Fails when the run takes longer than the limit.
+     * Runs the typed {@code call} with the process's standard streams captured (and handed to it), so
+     * that whatever Sunflow or Weka print directly is seen too. Fails when it takes longer than the limit.
      */
-    static CliRun cli(String description, String... args) {
+    static Outcome run(String description, Call call) {
         synchronized (STREAMS) {
             PrintStream originalOut = System.out;
             PrintStream originalErr = System.err;
@@ -218,18 +235,26 @@ final class Fuzz {
             PrintStream capturedErr = new PrintStream(err, true, StandardCharsets.UTF_8);
             System.setOut(capturedOut);
             System.setErr(capturedErr);
-            Future<Integer> run = RUNNER.submit(() -> Main.run(args, capturedOut, capturedErr));
+            Future<Throwable> run = RUNNER.submit(() -> {
+                try {
+                    call.run(capturedOut, capturedErr);
+                    return null;
+                } catch (Exception | VirtualMachineError e) {
+                    return e;
+                }
+            });
             try {
-                int code = run.get(LIMIT_SECONDS, TimeUnit.SECONDS);
-                return new CliRun(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+                Throwable thrown = run.get(LIMIT_SECONDS, TimeUnit.SECONDS);
+                return new Outcome(thrown, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
             } catch (TimeoutException e) {
                 run.cancel(true);
-                return fail("took longer than " + LIMIT_SECONDS + " s: " + description + "\n" + String.join(" ", args));
+                return fail("took longer than " + LIMIT_SECONDS + " s: " + description);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
                 return fail("interrupted: " + description);
             } catch (ExecutionException e) {
-                return fail("Main.run threw (" + e.getCause() + "): " + description, e.getCause());
+                return fail("threw what the command line cannot report (" + e.getCause() + "): " + description,
+                    e.getCause());
             } finally {
                 System.setOut(originalOut);
                 System.setErr(originalErr);
@@ -237,18 +262,25 @@ final class Fuzz {
         }
     }
 
+    /** Renders {@code job} as {@link #run} runs a call. */
+    static Outcome render(String description, RenderJob job) {
+        return run(description, (out, err) -> job.run(out, err));
+    }
+
     // ------------------------------------------------------------------ the tally
 
     private static final java.util.Map<String, java.util.Map<String, Integer>> TALLY = new java.util.concurrent.ConcurrentHashMap<>();
 
-    /** Counts a case's outcome: its exit code and, on failure, the kind of error (the line's first words). */
-    static void tally(String kind, CliRun r) {
-        String outcome = "exit " + r.code();
-        List<String> lines = r.errLines();
-        if (r.code() != 0 && !lines.isEmpty()) {
-            String line = lines.get(0).replaceFirst("^lass: error: ", "").replaceAll("/[^ ,:;]*/", "")
-                .replaceAll("[0-9]+", "N");
-            outcome += ": " + line.substring(0, Math.min(60, line.length()));
+    /**
+     * Counts a case's outcome: the exit code the command line ends with for it and, on failure, the
+     * kind of error (the message's first words).
+     */
+    static void tally(String kind, Outcome r) {
+        String outcome = "exit 0";
+        if (!r.ok()) {
+            Failure failure = Failure.of(r.thrown());
+            String line = failure.message().replaceAll("/[^ ,:;]*/", "").replaceAll("[0-9]+", "N");
+            outcome = "exit " + failure.kind().exitCode() + ": " + line.substring(0, Math.min(60, line.length()));
         }
         TALLY.computeIfAbsent(kind, k -> new java.util.TreeMap<>()).merge(outcome, 1, Integer::sum);
     }
@@ -279,20 +311,22 @@ final class Fuzz {
     };
 
     /**
-     * The oracle. {@code outputs} are the files a successful run writes into {@code outDir} (each
-     * checked by {@code written}; their siblings ending {@code .json} are allowed); {@code inputDir}
-     * must be left without temporary files. On failure the input is kept under target/fuzz-failures.
+     * The oracle. {@code outputs} are the files a successful call writes into {@code outDir} (each
+     * checked by {@code written}; their siblings ending {@code .json} are allowed). A refused input is
+     * an exception the command line reports as one line with exit 1 or 2 ({@link Failure}), with
+     * nothing else printed and no file left. Never a stack trace; {@code inputDir} must be left
+     * without temporary files. On failure the input is kept under target/fuzz-failures.
      */
-    static void check(String description, CliRun r, Path outDir, Path inputDir, Path input, Written written, String... outputs)
-        throws IOException {
+    static void check(String description, Outcome r, Path outDir, Path inputDir, Path input, Written written,
+        String... outputs) throws IOException {
         try {
             String all = r.out() + r.err();
             assertFalse(all.contains("\tat ") || all.contains("Exception in thread"), "stack trace");
             List<Path> files = filesIn(outDir);
-            if (r.code() == 0) {
+            if (r.ok()) {
                 for (String name : outputs) {
                     Path file = outDir.resolve(name);
-                    assertTrue(Files.isRegularFile(file) && Files.size(file) > 0, "exit 0 without " + name);
+                    assertTrue(Files.isRegularFile(file) && Files.size(file) > 0, "returned without " + name);
                     written.check(file);
                 }
                 for (Path file : files) {
@@ -301,10 +335,8 @@ final class Fuzz {
                     assertTrue(expected, "unexpected file written: " + name);
                 }
             } else {
-                assertTrue(r.code() == 1 || r.code() == 2, "exit code " + r.code());
-                List<String> lines = r.errLines();
-                assertEquals(1, lines.size(), "one error line expected");
-                assertTrue(lines.get(0).startsWith("lass: error: "), "error line: " + lines.get(0));
+                r.failure();
+                assertEquals("", r.err().strip(), "nothing printed beside the error line");
                 assertEquals("", r.out(), "nothing on standard output on failure");
                 assertEquals(List.of(), files, "no file left on failure");
             }
@@ -312,8 +344,8 @@ final class Fuzz {
             assertEquals(List.of(), temporary, "temporary files left beside the input");
         } catch (AssertionError e) {
             Path kept = keep(description, input);
-            throw new AssertionError(e.getMessage() + "\ncase: " + description + "\ninput kept as " + kept + "\nexit "
-                + r.code() + "\nstdout:\n" + r.out() + "\nstderr:\n" + r.err(), e);
+            throw new AssertionError(e.getMessage() + "\ncase: " + description + "\ninput kept as " + kept + "\nthrown: "
+                + r.thrown() + "\nstdout:\n" + r.out() + "\nstderr:\n" + r.err(), e);
         }
     }
 

@@ -27,7 +27,9 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
-import org.lass.cli.CliRun;
+import org.lass.render.Backend;
+import org.lass.render.PolicyChoice;
+import org.lass.testkit.Jobs;
 
 /**
  * Mutations of every shipped model ({@code models/} and the stored test model), as whole files and
@@ -89,9 +91,10 @@ class ModelFuzzTest {
         Files.write(mutant, mutated);
         String description = c + ": " + what;
         try {
-            CliRun r = Fuzz.cli(description, "render", Fuzz.PROJECT.resolve("scenes/edges.sc").toString(),
-                "-resolution", "8", "6", "-aa", "0", "2", "-threads", "1", "-v", "0", "--adaptive", mutant.toString(),
-                "--backend", c.weka() ? "weka" : "auto", "-o", out.resolve("x.png").toString());
+            // render scenes/edges.sc -resolution 8 6 -aa 0 2 -threads 1 -v 0 --adaptive MUTANT --backend weka|auto -o x.png
+            Fuzz.Outcome r = Fuzz.render(description, Jobs.of("edges.sc").withImage(Jobs.image(8, 6, 0, 2).withThreads(1))
+                .withPolicy(new PolicyChoice.Learned(mutant, null, c.weka() ? Backend.WEKA : Backend.AUTO))
+                .withOutputs(Jobs.writing(out.resolve("x.png"))));
             Fuzz.tally("models", r);
             Fuzz.check(description, r, out, world, mutant, Fuzz.IMAGE, "x.png");
         } finally {

@@ -25,7 +25,8 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
-import org.lass.cli.CliRun;
+import org.lass.render.ImageSettings;
+import org.lass.testkit.Jobs;
 
 /**
  * Mutations of the stored reference images ({@code src/test/resources/reference/}) as bytes and as
@@ -89,9 +90,11 @@ class ReferenceFuzzTest {
         Files.write(mutant, mutated);
         String description = c + ": " + what;
         try {
-            CliRun r = Fuzz.cli(description, "render", Fuzz.PROJECT.resolve("scenes/" + m.group(1) + ".sc").toString(),
-                "-resolution", m.group(2), m.group(3), "-aa", "0", "0", "-sampler", "bucket", "-threads", "1", "-v", "0",
-                "--reference", mutant.toString(), "-o", out.resolve("x.png").toString());
+            // render SCENE -resolution W H -aa 0 0 -sampler bucket -threads 1 -v 0 --reference MUTANT -o x.png
+            ImageSettings image = Jobs.image(Integer.parseInt(m.group(2)), Integer.parseInt(m.group(3)), 0, 0)
+                .withSampler("bucket").withThreads(1);
+            Fuzz.Outcome r = Fuzz.render(description, Jobs.of(m.group(1) + ".sc").withImage(image)
+                .withOutputs(Jobs.writing(out.resolve("x.png")).withReference(mutant)));
             Fuzz.tally("references", r);
             Fuzz.check(description, r, out, world, mutant, Fuzz.IMAGE, "x.png");
         } finally {

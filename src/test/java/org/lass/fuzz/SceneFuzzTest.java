@@ -22,7 +22,10 @@ import net.jqwik.api.ShrinkingMode;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
-import org.lass.cli.CliRun;
+import org.lass.render.ImageSettings;
+import org.lass.render.RenderJob;
+import org.lass.sampling.Policies;
+import org.lass.testkit.Jobs;
 
 /**
  * Mutations of every shipped scene ({@code scenes/}, {@code scenes/hard/} and the test resource
@@ -37,14 +40,22 @@ class SceneFuzzTest {
         INCLUDE_SELF, INCLUDE_CYCLE, INCLUDE_MISSING, BAD_TEXTURE, BAD_LIGHT_MAP
     }
 
-    /** Render settings a case uses: tiny, and each of lass's main paths. */
-    static final String[][] RENDERS = {
-        {"-aa", "0", "1"},
-        {"-aa", "0", "0", "-sampler", "bucket"},
-        {"-aa", "0", "1", "--policy", "contrast"},
-        {"-aa", "0", "1", "--policy", "oracle"},
-        {"-aa", "-1", "1", "--policy", "full", "-filter", "gaussian"},
-    };
+    /**
+     * Render settings a case uses: tiny, and each of lass's main paths. As flags, after
+     * {@code -resolution 8 6 -threads 1 -v 0}: {@code -aa 0 1}; {@code -aa 0 0 -sampler bucket};
+     * {@code -aa 0 1 --policy contrast}; {@code -aa 0 1 --policy oracle};
+     * {@code -aa -1 1 --policy full -filter gaussian}.
+     */
+    static final List<RenderJob> RENDERS = List.of(
+        RenderJob.of(Path.of("")).withImage(tiny(0, 1)),
+        RenderJob.of(Path.of("")).withImage(tiny(0, 0).withSampler("bucket")),
+        RenderJob.of(Path.of("")).withImage(tiny(0, 1)).withPolicy(Jobs.policy(Policies.CONTRAST)),
+        RenderJob.of(Path.of("")).withImage(tiny(0, 1)).withPolicy(Jobs.policy(Policies.ORACLE)),
+        RenderJob.of(Path.of("")).withImage(tiny(-1, 1).withFilter("gaussian")).withPolicy(Jobs.policy(Policies.FULL)));
+
+    private static ImageSettings tiny(int aaMin, int aaMax) {
+        return Jobs.image(8, 6, aaMin, aaMax).withThreads(1);
+    }
 
     private static final Pattern TEXTURE = Pattern.compile("texture\\s+\"([^\"]+)\"");
 
@@ -85,7 +96,7 @@ class SceneFuzzTest {
     @Provide
     Arbitrary<Case> cases() {
         return Combinators.combine(Arbitraries.integers().between(0, SCENES.size() - 1), Arbitraries.of(Op.class),
-            Arbitraries.longs(), Arbitraries.integers().between(0, RENDERS.length - 1)).as(Case::new);
+            Arbitraries.longs(), Arbitraries.integers().between(0, RENDERS.size() - 1)).as(Case::new);
     }
 
     @Property(tries = 250, seed = "15", shrinking = ShrinkingMode.OFF, edgeCases = EdgeCasesMode.NONE)
@@ -122,10 +133,8 @@ class SceneFuzzTest {
         Files.write(mutant, result);
         String description = c + ": " + what;
         try {
-            List<String> args = new ArrayList<>(List.of("render", mutant.toString(), "-resolution", "8", "6",
-                "-threads", "1", "-v", "0", "-o", out.resolve("x.png").toString()));
-            args.addAll(List.of(RENDERS[c.render()]));
-            CliRun r = Fuzz.cli(description, args.toArray(String[]::new));
+            Fuzz.Outcome r = Fuzz.render(description, RENDERS.get(c.render()).withScene(mutant)
+                .withOutputs(Jobs.writing(out.resolve("x.png"))));
             Fuzz.tally("scenes", r);
             Fuzz.check(description, r, out, folder, mutant, Fuzz.IMAGE, "x.png");
         } finally {
