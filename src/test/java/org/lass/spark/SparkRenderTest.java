@@ -14,7 +14,6 @@ import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.lass.cli.CliRun;
 import org.lass.render.ImageSettings;
 import org.lass.render.Outputs;
 import org.lass.render.PolicyChoice;
@@ -24,6 +23,7 @@ import org.lass.render.SparkResult;
 import org.lass.render.SummaryText;
 import org.lass.render.UsageException;
 import org.lass.sampling.Policies;
+import org.lass.testkit.Failure;
 import org.lass.testkit.JobRun;
 import org.lass.testkit.Jobs;
 import org.lass.testkit.ProjectDir;
@@ -269,11 +269,12 @@ class SparkRenderTest {
     }
 
     /*
-     * The command line's one-line errors for bad Spark input, through the cli package's fixture. They
-     * stay here, where they were, and not in cli.MainTest: the no-master case leaves a
-     * SparkContext starting in the background that Spark stops about a minute later, and that stop
-     * clears Spark's process-wide SparkEnv under whatever Spark job runs then (seen: SparkFaultsTest
-     * failing with a NullPointerException from SparkEnv.get() when these ran a minute before it).
+     * Bad Spark input, typed: each is refused with the exception the command line reports as one line
+     * with its exit code (testkit.Failure; that mapping is cli.MainTest's), and no image. They stay
+     * in this class: the no-master case leaves a SparkContext starting in the background that Spark
+     * stops about a minute later, and that stop clears Spark's process-wide SparkEnv under whatever
+     * Spark job runs then (seen: SparkFaultsTest failing with a NullPointerException from
+     * SparkEnv.get() when these ran a minute before it).
      */
     @Test
     void aSceneErrorOnTheExecutorsIsOneLine() throws Exception {
@@ -294,12 +295,8 @@ class SparkRenderTest {
             "    }",
             "}", ""));
         Path out = folder.resolve("never.png");
-        CliRun s = CliRun.of("spark", script.toString(), "--master", "local[1]", "-o", out.toString());
-        assertEquals(1, s.code(), s.err());
-        assertTrue(s.err().contains("executor_only.java failed in build() at line 11"), s.err());
-        assertTrue(s.err().contains("no lamp on this executor"), s.err());
-        assertEquals(1, s.err().lines().filter(l -> l.startsWith("lass: error:")).count(), s.err());
-        assertFalse(s.err().contains("\tat "), s.err());
+        SparkRuns.failure(RenderJob.of(script).withOutputs(Jobs.writing(out)), SparkRuns.Settings.on("local[1]"))
+            .expect(Failure.Kind.FAILURE, "executor_only.java failed in build() at line 11", "no lamp on this executor");
         assertFalse(Files.exists(out));
         assertNoTemporaryImages();
     }
@@ -307,34 +304,24 @@ class SparkRenderTest {
     @Test
     void badInputEndsWithOneLineAndNoImage() throws Exception {
         Path out = folder.resolve("never.png");
-        CliRun badMaster = CliRun.of("spark", SCENE.toString(), "--master", "nowhere://x", "-v", "0", "-o", out.toString());
-        assertEquals(2, badMaster.code(), badMaster.err());
-        assertTrue(badMaster.err().contains("unknown Spark master URL 'nowhere://x'"), badMaster.err());
+        RenderJob job = RenderJob.of(SCENE).withImage(Jobs.quiet()).withOutputs(Jobs.writing(out));
+        SparkRuns.failure(job, SparkRuns.Settings.on("nowhere://x"))
+            .expect(Failure.Kind.USAGE, "unknown Spark master URL 'nowhere://x'");
 
         int port;
         try (java.net.ServerSocket socket = new java.net.ServerSocket(0)) {
             port = socket.getLocalPort();
         }
-        CliRun noExecutor = CliRun.of("spark", SCENE.toString(), "--master", "spark://127.0.0.1:" + port, "--executor-timeout", "3",
-            "--conf", "spark.driver.host=127.0.0.1", "-v", "0", "-o", out.toString());
-        assertEquals(1, noExecutor.code(), noExecutor.err());
-        assertTrue(noExecutor.err().contains("no Spark master at spark://127.0.0.1:" + port + " registered the job"
-            + " within 3 s"), noExecutor.err());
+        SparkRuns.failure(job, SparkRuns.Settings.on("spark://127.0.0.1:" + port).withExecutorTimeout(3)
+            .withConf("spark.driver.host=127.0.0.1")).expect(Failure.Kind.FAILURE, "no Spark master at spark://127.0.0.1:"
+                + port + " registered the job within 3 s");
 
-        CliRun noOutput = CliRun.of("spark", SCENE.toString(), "--master", "local[1]");
-        assertEquals(2, noOutput.code(), noOutput.err());
-        assertTrue(noOutput.err().contains("needs -o FILE"), noOutput.err());
-
-        CliRun missing = CliRun.of("spark", folder.resolve("missing.sc").toString(), "--master", "local[1]", "-o", out.toString());
-        assertEquals(1, missing.code(), missing.err());
-        assertTrue(missing.err().contains("scene file not found"), missing.err());
-
-        CliRun unsupported = CliRun.of("spark", SCENE.toString(), "--heatmap", folder.resolve("h.png").toString(), "-o", out.toString());
-        assertEquals(2, unsupported.code(), unsupported.err());
-        for (CliRun r : List.of(badMaster, noExecutor, noOutput, missing, unsupported)) {
-            assertEquals(1, r.err().lines().filter(l -> l.startsWith("lass: error:")).count(), r.err());
-            assertFalse(r.err().contains("\tat "), r.err());
-        }
+        SparkRuns.failure(job.withOutputs(Outputs.NONE), SparkRuns.Settings.on("local[1]"))
+            .expect(Failure.Kind.USAGE, "needs -o FILE");
+        SparkRuns.failure(job.withScene(folder.resolve("missing.sc")), SparkRuns.Settings.on("local[1]"))
+            .expect(Failure.Kind.FAILURE, "scene file not found");
+        SparkRuns.failure(job.withOutputs(Jobs.writing(out).withHeatmap(folder.resolve("h.png"))),
+            SparkRuns.Settings.on(null)).expect(Failure.Kind.USAGE);
         assertFalse(Files.exists(out));
         assertNoTemporaryImages();
     }

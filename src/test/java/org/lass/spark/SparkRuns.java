@@ -3,8 +3,10 @@ package org.lass.spark;
 import java.util.ArrayList;
 import java.util.List;
 
+import org.lass.render.Io;
 import org.lass.render.RenderJob;
 import org.lass.render.RenderResult;
+import org.lass.testkit.Failure;
 import org.lass.testkit.JobRun;
 
 /**
@@ -64,15 +66,22 @@ public final class SparkRuns {
 
     /** {@code job} as {@code lass spark} renders it with {@code settings}; what it printed is captured. */
     public static JobRun run(RenderJob job, Settings settings) {
-        return JobRun.capture(io -> {
-            SparkCommand command = new SparkCommand(io, () -> job);
-            command.master = settings.master();
-            command.tiles = settings.tiles();
-            command.executorTimeout = settings.executorTimeout();
-            command.conf = new ArrayList<>(settings.conf());
-            List<RenderResult> results = new ArrayList<>();
-            command.onPrinted(results::add).call();
-            return List.copyOf(results);
-        });
+        return JobRun.capture(io -> call(job, settings, io));
+    }
+
+    /** How {@code lass spark} refuses {@code job} with {@code settings} (fails when it renders): see {@link Failure}. */
+    public static Failure failure(RenderJob job, Settings settings) {
+        return JobRun.failure(io -> call(job, settings, io));
+    }
+
+    private static List<RenderResult> call(RenderJob job, Settings settings, Io io) {
+        SparkCommand command = new SparkCommand(io, () -> job);
+        command.master = settings.master();
+        command.tiles = settings.tiles();
+        command.executorTimeout = settings.executorTimeout();
+        command.conf = new ArrayList<>(settings.conf());
+        List<RenderResult> results = new ArrayList<>();
+        command.onPrinted(results::add).call();
+        return List.copyOf(results);
     }
 }

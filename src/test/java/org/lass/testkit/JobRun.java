@@ -54,6 +54,18 @@ public record JobRun(List<Rendered> frames, List<RenderResult> results, String o
         return new JobRun(List.of(), results, streams.out(), streams.err());
     }
 
+    /**
+     * How a typed front end's entry point (as for {@link #capture}) refuses its input, as the command
+     * line will report it; fails when it succeeds, or when a stack trace was printed on the way.
+     */
+    public static Failure failure(Function<Io, ?> run) {
+        Captured streams = new Captured();
+        Failure failure = Failure.of(() -> run.apply(streams.io));
+        String printed = streams.out() + streams.err();
+        assertFalse(printed.contains("\tat ") || printed.contains("Exception in thread"), "stack trace:\n" + printed);
+        return failure;
+    }
+
     /** The message of the {@link UsageException} {@code job} fails with (fails when it renders). */
     public static String usageError(RenderJob job) {
         return assertThrows(UsageException.class, () -> of(job), "a usage error expected").getMessage();
