@@ -29,19 +29,29 @@ import org.lass.render.LabelSettings;
 import org.lass.render.Outputs;
 import org.lass.render.PolicyChoice;
 import org.lass.render.RenderJob;
+import org.lass.render.Checks;
 import org.lass.render.TrainingSettings;
 import org.lass.sampling.Policies;
 import org.lass.testkit.JobRun;
 import org.lass.testkit.Jobs;
+import org.lass.testkit.ProjectDir;
+import org.lass.training.ArffSample;
+import org.lass.training.ArffSet;
+import org.lass.training.Balance;
 import org.lass.training.RenderDefaults;
+import org.lass.training.Trainer;
+import org.lass.training.TrainerOptions;
+import org.lass.training.TrainingResult;
 
 /**
- * The {@code train} command (the ARFFs it reads are made by typed training renders): with several ARFFs (one model of several scenes, an even split of the instances,
- * mismatched data refused), {@code train --report}, a score target read from the ARFF, and the shipped
- * general model on a render.
+ * Training of general models, typed (what {@code lass train} calls; its flags are {@code MainTest}'s):
+ * several ARFFs made by typed training renders (one model of several scenes, an even split of the
+ * instances, mismatched data refused), cross-validation on request, a score target read from the
+ * ARFF, and the shipped general model on a render.
  */
 class GeneralModelTest {
-    static final String GLASS = MainTest.PROJECT.resolve("scenes/glass.sc").toString();
+    static final String EDGES = ProjectDir.resolve("scenes/edges.sc").toString();
+    static final String GLASS = ProjectDir.resolve("scenes/glass.sc").toString();
     static final ImageSettings TINY = Jobs.image(32, 24, 0, 2);
 
     @TempDir
@@ -54,7 +64,7 @@ class GeneralModelTest {
 
     @BeforeAll
     static void renderArffs() {
-        edgesArff = arff(MainTest.EDGES, "edges", FeatureSet.CONTEXT, 0.05, "reptree");
+        edgesArff = arff(EDGES, "edges", FeatureSet.CONTEXT, 0.05, "reptree");
         glassArff = arff(GLASS, "glass", FeatureSet.CONTEXT, 0.05, "reptree");
     }
 
@@ -69,6 +79,19 @@ class GeneralModelTest {
         return arff;
     }
 
+    /**
+     * What {@code lass train ARFFS -o MODEL} does with these options, typed: the target read from the
+     * first ARFF's header, the options checked against it (the command's own checks of its flags are
+     * {@code MainTest}'s), one model of all the ARFFs.
+     */
+    static TrainingResult train(List<Path> arffs, Path model, String classifier, int maxInstances, Balance balance,
+        int folds, boolean report) throws IOException {
+        TrainerOptions options = Checks.trainerOptions(classifier, folds, RenderDefaults.SEED, maxInstances, balance, false,
+            RenderDefaults.CUTOFF, ArffSample.targetOf(arffs.get(0)));
+        options.crossValidate = report;
+        return Trainer.trainFromArffs(arffs, model, options, null);
+    }
+
     @SuppressWarnings("unchecked")
     static Map<String, Object> report(Path model) throws IOException {
         return JsonText.readObject(Files.readString(model.resolveSibling(model.getFileName() + ".json")));
@@ -77,13 +100,13 @@ class GeneralModelTest {
     @Test
     void severalArffsTrainOneModelOfAllTheirScenesWithAnEvenSplit() throws IOException {
         Path model = folder.resolve("both.model");
-        CliRun r = MainTest.run("train", edgesArff.toString(), glassArff.toString(), "-o", model.toString(),
-            "--classifier", "reptree", "--max-instances", "2000");
-        assertEquals(0, r.code(), r.err());
+        // lass train EDGES GLASS -o both.model --classifier reptree --max-instances 2000
+        TrainingResult plain = train(List.of(edgesArff, glassArff), model, "reptree", 2000, RenderDefaults.BALANCE,
+            RenderDefaults.FOLDS, false);
         ModelInfo info = ModelFile.load(model).info();
         List<Provenance.TrainingScene> scenes = info.provenance().trainingScenes();
         assertEquals(2, scenes.size());
-        assertEquals(MainTest.EDGES, scenes.get(0).scene());
+        assertEquals(EDGES, scenes.get(0).scene());
         assertEquals(GLASS, scenes.get(1).scene());
         assertTrue(info.provenance().trainingScene().startsWith("general: 2 scenes (edges.sc, glass.sc)"), info.provenance().trainingScene());
         assertEquals(64, info.provenance().trainingSceneSha256().length());
@@ -99,42 +122,42 @@ class GeneralModelTest {
         // A plain fit: no cross-validation unless --report asks.
         assertNull(info.provenance().crossValidation());
         assertFalse(report(model).containsKey("crossValidation") && report(model).get("crossValidation") != null);
-        assertFalse(r.out().contains("Cross-validation"), r.out());
+        assertFalse(plain.report().toText().contains("Cross-validation"), plain.report().toText());
 
         Path reported = folder.resolve("reported.model");
-        CliRun withReport = MainTest.run("train", edgesArff.toString(), glassArff.toString(), "-o",
-            reported.toString(), "--classifier", "reptree", "--max-instances", "2000", "--report", "--folds", "3");
-        assertEquals(0, withReport.code(), withReport.err());
-        assertTrue(withReport.out().contains("Cross-validation (3 folds"), withReport.out());
+        // ... --report --folds 3
+        String withReport = train(List.of(edgesArff, glassArff), reported, "reptree", 2000, RenderDefaults.BALANCE, 3,
+            true).report().toText();
+        assertTrue(withReport.contains("Cross-validation (3 folds"), withReport);
         Map<String, Object> cv = (Map<String, Object>) report(reported).get("crossValidation");
         assertNotNull(cv);
         assertEquals(3, ((Number) cv.get("folds")).intValue());
         assertNotNull(ModelFile.load(reported).info().provenance().crossValidation().get("f1"));
     }
 
+    /**
+     * ARFFs that mean different things are refused before training, in one line naming both files
+     * ({@code lass train} makes it a usage error, exit 2, with no model written: {@code MainTest}'s table).
+     */
     @Test
-    void arffsWithOtherLabelsOrFeaturesAreRefusedNamingBothFiles() {
+    void arffsWithOtherLabelsOrFeaturesAreRefusedNamingBothFiles() throws IOException {
         Path other = arff(GLASS, "glass-t0.1", FeatureSet.CONTEXT, 0.1, "reptree");
-        CliRun r = MainTest.run("train", edgesArff.toString(), other.toString(), "-o",
-            folder.resolve("x.model").toString());
-        assertEquals(2, r.code(), r.err());
-        assertEquals(1, r.err().strip().lines().count(), r.err());
-        assertTrue(r.err().contains(other.toString()) && r.err().contains(edgesArff.toString())
-            && r.err().contains("threshold: 0.1 against 0.05"), r.err());
-        assertFalse(Files.exists(folder.resolve("x.model")));
+        String threshold = ArffSet.firstMismatch(List.of(edgesArff, other));
+        assertNotNull(threshold);
+        assertEquals(1, threshold.lines().count(), threshold);
+        assertTrue(threshold.contains(other.toString()) && threshold.contains(edgesArff.toString())
+            && threshold.contains("threshold: 0.1 against 0.05"), threshold);
 
         Path extended = arff(GLASS, "glass-extended", FeatureSet.EXTENDED, 0.05, null);
-        CliRun features = MainTest.run("train", edgesArff.toString(), extended.toString(), "-o",
-            folder.resolve("y.model").toString());
-        assertEquals(2, features.code(), features.err());
-        assertTrue(features.err().contains(extended.toString()) && features.err().contains("different attributes"),
-            features.err());
-        assertFalse(Files.exists(folder.resolve("y.model")));
+        String features = ArffSet.firstMismatch(List.of(edgesArff, extended));
+        assertNotNull(features);
+        assertEquals(1, features.lines().count(), features);
+        assertTrue(features.contains(extended.toString()) && features.contains("different attributes"), features);
     }
 
     @Test
     void theShippedGeneralModelRendersWithFewerSamplesThanFullDepth() throws IOException {
-        Path general = MainTest.PROJECT.resolve("models/general-context-reptree-t0.05.model");
+        Path general = ProjectDir.resolve("models/general-context-reptree-t0.05.model");
         ModelInfo info = ModelFile.load(general).info();
         assertEquals(7, info.provenance().trainingScenes().size());
         RenderJob gumbo = Jobs.of("gumbo_teapot.sc").withImage(Jobs.image(96, 54, 0, 2));
@@ -166,10 +189,10 @@ class GeneralModelTest {
         assertTrue(backend.predictsScore());
 
         Path second = folder.resolve("t.model");
-        CliRun r = CliRun.of("train", arff.toString(), "-o", second.toString(), "--classifier", "boost", "--balance",
-            "error", "--folds", "3", "--report");
-        r.ok();
-        assertTrue(r.out().contains("regression of the label score"), r.out());
+        // lass train s.arff -o t.model --classifier boost --balance error --folds 3 --report
+        String report = train(List.of(arff), second, "boost", RenderDefaults.TRAIN_MAX_INSTANCES, Balance.ERROR, 3, true)
+            .report().toText();
+        assertTrue(report.contains("regression of the label score"), report);
         ModelFile boosted = ModelFile.load(second);
         assertEquals(ModelTarget.SCORE, boosted.target());
         // AdditiveRegression stops before its 20 iterations once the residuals stop improving.
