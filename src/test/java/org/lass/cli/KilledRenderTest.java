@@ -21,6 +21,10 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.render.RenderJob;
+import org.lass.testkit.Failure;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /**
  * {@code lass render} in its own JVM (the command {@code ./lass} execs: {@code java ... org.lass.cli.Main},
@@ -32,6 +36,8 @@ import org.junit.jupiter.api.io.TempDir;
 @Timeout(value = 240, unit = TimeUnit.SECONDS)
 class KilledRenderTest {
     static final String[] SIZE = {"-resolution", "480", "360", "-aa", "0", "0", "-threads", "1", "-v", "0"};
+    /** edges.sc at {@link #SIZE}, typed: the frames the processes render, rendered in this JVM. */
+    static final RenderJob EDGES_JOB = Jobs.of("edges.sc").withImage(Jobs.image(480, 360, 0, 0).withThreads(1));
     static final int FRAMES = 8;
 
     @TempDir
@@ -43,8 +49,7 @@ class KilledRenderTest {
     @BeforeAll
     static void renderReference() throws IOException {
         Path ref = shared.resolve("ref.png");
-        CliRun r = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o", ref.toString()}, SIZE));
-        assertEquals(0, r.code(), r.err());
+        JobRun.of(EDGES_JOB.withOutputs(Jobs.writing(ref))).result();
         reference = Files.readAllBytes(ref);
     }
 
@@ -162,9 +167,7 @@ class KilledRenderTest {
         if (!temporaries.isEmpty()) {
             String frame = temporaries.get(0).substring(1, ".f.NNNN.png".length());
             Path target = out.resolve(frame);
-            CliRun again = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o",
-                target.toString()}, SIZE));
-            assertEquals(0, again.code(), again.err());
+            JobRun.of(EDGES_JOB.withOutputs(Jobs.writing(target))).result();
             assertFalse(names().contains(temporaries.get(0)), "the stale temporary was not cleaned: " + names());
             assertArrayEquals(reference, Files.readAllBytes(target));
         }
@@ -221,11 +224,12 @@ class KilledRenderTest {
         Path probes = Files.createDirectories(out.resolve("probes"));
         for (Path target : List.of(probes, out)) {
             long t0 = System.nanoTime();
-            CliRun r = MainTest.run("render", MainTest.EDGES, "-resolution", "4000", "3000", "-v", "0", "-o", target.toString());
-            assertEquals(1, r.code(), r.err());
-            assertEquals("lass: error: cannot write " + target + ": it is a folder, not an image file (name the image, e.g. "
-                + target.resolve("out.png") + ")\n", r.err());
-            assertEquals("", r.out());
+            // render edges.sc -resolution 4000 3000 -v 0 -o FOLDER, typed: refused as a failure (exit 1) in one line.
+            RenderJob big = Jobs.of("edges.sc").withImage(Jobs.quiet().withResolution(4000, 3000));
+            Failure refused = JobRun.failure(io -> big.withOutputs(Jobs.writing(target)).run(io.out(), io.err()));
+            refused.expect(Failure.Kind.FAILURE);
+            assertEquals("cannot write " + target + ": it is a folder, not an image file (name the image, e.g. "
+                + target.resolve("out.png") + ")", refused.message());
             // A 4000x3000 render takes far longer: the check comes first.
             assertTrue(System.nanoTime() - t0 < TimeUnit.SECONDS.toNanos(20), "checked after rendering?");
         }

@@ -15,6 +15,8 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.lass.testkit.JobRun;
+import org.lass.testkit.Jobs;
 
 /**
  * Load: several {@code lass render} JVMs side by side writing into one folder, three of them the
@@ -34,9 +36,9 @@ class SideBySideProcessesTest {
     @Test
     void rendersInParallelProcessesWriteCompleteCorrectImages() throws Exception {
         Path reference = ref.resolve("edges.png");
-        CliRun r = MainTest.run(concat(new String[] {"render", MainTest.EDGES, "-o", reference.toString()},
-            SIZE));
-        assertEquals(0, r.code(), r.err());
+        // The same render in this JVM, typed (edges.sc at SIZE).
+        JobRun.of(Jobs.of("edges.sc").withImage(Jobs.image(96, 72, 0, 1).withThreads(1))
+            .withOutputs(Jobs.writing(reference))).result();
         byte[] expected = Files.readAllBytes(reference);
 
         List<String[]> runs = new ArrayList<>();
