@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 import org.junit.jupiter.api.Test;
+import org.lass.io.AtomicFile;
 import org.lass.render.Io;
 import org.lass.testkit.ProjectDir;
 
@@ -17,7 +18,7 @@ class CliReferenceTest {
         Path doc = ProjectDir.path().resolve("docs/cli.md");
         String generated = CliReference.markdown();
         if (Boolean.getBoolean("lass.updateCliDoc")) {
-            CliReference.main(new String[] {doc.toString()});
+            AtomicFile.writeString(doc, generated, "command-line reference");
         }
         assertTrue(Files.exists(doc), doc + " is missing: run mvn -B -q verify -Dtest=CliReferenceTest -Dlass.updateCliDoc=true");
         assertEquals(generated, Files.readString(doc),
