@@ -927,33 +927,25 @@ class MainTest {
                 CliRun render = lass(args);
                 assertEquals(2, render.code(), String.join(" ", args) + " -> " + render.err());
                 if (!flags[flags.length - 1].equals("ipr")) {
-                    assertEquals(withoutHelp(render.errorLine()), withoutHelp(preview.errorLine()), "render's message for "
+                    assertEquals(withoutHelpPointer(render.errorLine()), withoutHelpPointer(preview.errorLine()), "render's message for "
                             + String.join(" ", flags));
                 }
             }
         }
 
-        /** An error line without picocli's pointer to the command's help. */
-        private String withoutHelp(String line) {
-            return line.replaceFirst(" \\(see: lass \\w+ --help\\)$", "");
-        }
-
         @Test
         void badFlagsAreUsageErrors() throws Exception {
             Path scene = PreparedPreviews.spheres(folder, 32, 24, 0, 1);
+            // Besides the values aBadValueReadsTheSameFromEveryCommand holds to render's message.
             String[][] cases = {
                 {"--policy", "sharpest"},
                 {"--policy", "full", "--adaptive", "m.model"},
                 {"--train", "m.model", "--adaptive", "m.model"},
                 {"--learn", "--policy", "full"},
                 {"--cutoff", "1.5"},
-                {"--threshold", "-0.1"},
-                {"--label", "median"},
                 {"-aa", "2", "0"},
                 {"-resolution", "0", "10"},
                 {"-resolution", "20000", "10"},
-                {"-aa", "6", "6"},
-                {"-threads", "-1"},
                 {"-v", "9"},
                 {"--cutoff", "-1"},
                 {folder.resolve("missing.sc").toString()},
