@@ -1,14 +1,11 @@
 package org.lass.cli;
 
 import java.io.ByteArrayOutputStream;
-import java.io.IOException;
 import java.io.PrintStream;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Path;
 
-import org.lass.io.AtomicFile;
 import org.lass.render.Io;
 
 import picocli.CommandLine;
@@ -60,11 +57,5 @@ public final class CliReference {
             md.setLength(md.length() - 1);
         }
         md.append("```\n");
-    }
-
-    /** Writes the reference to {@code args[0]} (default {@code docs/cli.md}). */
-    public static void main(String[] args) throws IOException {
-        Path target = Path.of(args.length > 0 ? args[0] : "docs/cli.md");
-        AtomicFile.writeString(target, markdown(), "command-line reference");
     }
 }
