@@ -4,7 +4,8 @@
 # alternated REPEATS times in fresh processes, medians of the render's wall time (learning
 # included). The rule's time and samples are interpolated at lass's PSNR, log-linearly between the
 # two swept contrasts that bracket it (PSNR is already a logarithm of the error: log-log); a PSNR
-# outside the sweep is said, not extrapolated. PSNR against Sunflow's aa 2 2, rendered once.
+# outside the sweep is said, not extrapolated; dominated contrasts (more samples for less PSNR) are left
+# out of the bracket, as the bench's Pareto front leaves them out. PSNR against Sunflow's aa 2 2, rendered once.
 # Usage: SCENES="still_life:320x180 field/dof_samples:320x180" LASS_FLAGS="--learn" \
 #        scripts/equal-psnr.sh [REPEATS] > docs/results/equal-psnr-learn.md
 set -euo pipefail
@@ -56,7 +57,11 @@ for entry in "${scenes[@]}"; do
   lp=$(jq '.reference.error.psnr // 200' "$work/r.lass")
   ls=$(jq '.samples.primarySamplesPerPixel' "$work/r.lass")
   lt=$(median < "$work/t.lass")
-  at=$(sort -g "$work/front" | awk -v p="$lp" '
+  # The rule's front: a contrast that costs more samples than one with a higher PSNR is dominated and
+  # dropped (Sunflow's rule need not improve as it refines: at samples > 1 its coverage quirk can make
+  # a tighter contrast worse, docs/robustness.md); bracketing through it would credit lass with the
+  # dominated point's samples. On a monotonic sweep every point stays.
+  at=$(sort -gr "$work/front" | awk 'NR == 1 || $3 < min { print; min = $3 }' | sort -g | awk -v p="$lp" '
     { ps[NR] = $1; ts[NR] = $2; ss[NR] = $3; cs[NR] = $4 }
     END {
       for (i = 1; i < NR; i++) {
