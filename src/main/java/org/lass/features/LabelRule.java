@@ -19,6 +19,10 @@ public record LabelRule(LabelKind kind, double threshold, double levelScale) {
     public static final double PAPER_LEVEL_SCALE = 1.0;
     /** The default for new models and the oracle: Sunflow's doubling per level (measured best, docs/lab-notebook.md). */
     public static final double DEFAULT_LEVEL_SCALE = 2.0;
+    /** The default label, by name: the paper's change of the node's mean colour. */
+    public static final String DEFAULT_KIND_NAME = "mean";
+    /** The default level-0 threshold T of the oracle and of training labels (Sunflow's own contrast threshold). */
+    public static final double DEFAULT_THRESHOLD = 0.1;
 
     public LabelRule {
         if (kind == null) {

@@ -72,9 +72,9 @@ public final class LassSampler implements ImageSampler {
     }
 
     private static RenderSession sessionFromOptions(Options options) {
-        Policies policy = Policies.parse(options.getString("lass.policy", "contrast"));
-        LabelKind label = LabelKind.parse(options.getString("lass.label", "mean"));
-        double threshold = options.getFloat("lass.threshold", 0.1f);
+        Policies policy = Policies.parse(options.getString("lass.policy", Policies.CONTRAST.toString()));
+        LabelKind label = LabelKind.parse(options.getString("lass.label", LabelRule.DEFAULT_KIND_NAME));
+        double threshold = options.getFloat("lass.threshold", (float) LabelRule.DEFAULT_THRESHOLD);
         double levelScale = options.getFloat("lass.levelscale", (float) LabelRule.DEFAULT_LEVEL_SCALE);
         return RenderSession.builtIn(policy, new LabelRule(label, threshold, levelScale));
     }

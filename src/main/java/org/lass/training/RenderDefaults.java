@@ -22,7 +22,7 @@ import org.lass.model.ModelTarget;
  */
 public final class RenderDefaults {
     /** Label threshold T of the oracle and of {@code --train}'s labels (Sunflow's own contrast threshold). */
-    public static final double THRESHOLD = 0.1;
+    public static final double THRESHOLD = LabelRule.DEFAULT_THRESHOLD;
     /** Cutoff on P(refine) of a model that has none of its own, and of a training report's headline figures. */
     public static final double CUTOFF = 0.5;
     /** {@code --train}'s classifier. */
@@ -52,7 +52,7 @@ public final class RenderDefaults {
     public static final String FEATURES_NAME = "context";
     public static final FeatureSet FEATURES = FeatureSet.parse(FEATURES_NAME);
     /** The label of the oracle and of every training, by name: the paper's change of the node's mean colour. */
-    public static final String LABEL_NAME = "mean";
+    public static final String LABEL_NAME = LabelRule.DEFAULT_KIND_NAME;
     public static final LabelKind LABEL = LabelKind.parse(LABEL_NAME);
     /** The label threshold's factor per level (Sunflow's doubling per level). */
     public static final double LEVEL_SCALE = LabelRule.DEFAULT_LEVEL_SCALE;
