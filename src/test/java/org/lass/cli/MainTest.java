@@ -447,6 +447,8 @@ class MainTest {
         CliRun train = run("train", fixture("paper.arff").toString(), "-o", model.toString(), "--folds", "2",
             "--report").ok();
         assertTrue(train.out().contains("Cross-validation (2 folds"), train.out());
+        assertTrue(train.out().contains("a model that never refines scores"), train.out());
+        assertTrue(train.out().contains("accuracy alone hides the class imbalance"), train.out());
         assertTrue(train.out().contains("wrote " + model), train.out());
         assertTrue(Files.size(model) > 0 && Files.isRegularFile(model.resolveSibling("m.model.json")));
     }

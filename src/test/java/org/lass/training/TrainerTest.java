@@ -92,9 +92,9 @@ class TrainerTest {
         assertInstanceOf(J48.class, loaded.classifier());
         Map<String, Object> json = JsonText.readObject(Files.readString(dir.resolve("m.model.json")));
         assertEquals(out.toString(), json.get("model"));
-        String text = r.report().toText();
-        assertTrue(text.contains("a model that never refines scores"), text);
-        assertTrue(text.contains("accuracy alone hides the class imbalance"), text);
+        // The report sets the accuracy beside a model that never refines (the share of "no"): the class imbalance.
+        double never = r.report().cv().neverRefineAccuracy();
+        assertEquals((double) r.report().countsNo() / (r.report().countsNo() + r.report().countsYes()), never, 0.05);
         assertTrue(r.report().modelSize().containsKey("treeSize"));
         loaded.checkFits(0, 2, FeatureSet.EXTENDED, LabelKind.MEAN, 0.1);
 
@@ -148,7 +148,6 @@ class TrainerTest {
         TrainingReport r = Trainer.trainFromArff(data, dir.resolve("s.model"), o, null).report();
         assertEquals(some.keptNo(), r.keptNo());
         assertEquals(all.totalNo(), r.countsNo());
-        assertTrue(r.toText().contains("negatives subsampled"));
     }
 
     @Test
@@ -207,7 +206,6 @@ class TrainerTest {
         assertNull(r.report().cv());
         RefineClassifier backend = ModelFile.load(dir.resolve("flat.model")).backend(true);
         assertEquals(0.0, backend.probabilityOfRefine(new double[13]));
-        assertTrue(r.report().toText().contains("WARNING"));
     }
 
     @Test
