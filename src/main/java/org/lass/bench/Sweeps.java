@@ -14,6 +14,7 @@ import org.lass.features.LabelKind;
 import org.lass.features.LabelRule;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.model.RefineClassifier;
+import org.lass.sampling.ContrastPolicy;
 import org.lass.sampling.FullDepthStore;
 import org.lass.sampling.OraclePolicy;
 import org.lass.sampling.Policies;
@@ -141,11 +142,33 @@ final class Sweeps {
 
     /** Contrast replays share the recorded pass: their images equal the stock renders (a check, noted). */
     void checkContrastReplay(Map<String, String> notes) throws IOException {
-        Run replayedContrast = lass(RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store));
+        RenderSession session = RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store);
+        Run replayedContrast = lass(session);
         measure.heatmap("sunflow-contrast-0.1", replayedContrast);
         notes.put("lass contrast replay vs stock contrast 0.1 (PSNR, must be inf)",
             ErrorMetrics.compare(replayedContrast.image(), measure.stockContrastImage()).psnrText());
+        if (session.settings().samplesPerPoint > 1) {
+            ownCoverageContrasts();
+        }
     }
+
+    /**
+     * With several rays a sample, Sunflow's rule keeps a filled point's coverage when it traces the
+     * point later, and its front bends (docs/robustness.md): the same rule with each traced point's
+     * own coverage, replayed at every contrast of the sweep, is the front a policy of lass should
+     * also be read against (lass's other policies trace with their points' own coverage).
+     */
+    private void ownCoverageContrasts() throws IOException {
+        BenchText.progress(log, "replaying the rule with each traced point's own coverage (samples > 1)");
+        for (float c : config.contrasts) {
+            Run r = lass(new RenderSession("contrast", ContrastPolicy.scaled(c / Run.CONTRAST)).replayFrom(store));
+            rows.add(measure.row(OWN_COVERAGE, String.format(Locale.ROOT, "aa %d %d, contrast %s", config.aaMin(),
+                config.aaMax(), BenchText.trim(c)), r, false, Double.NaN, ""));
+        }
+    }
+
+    /** The rows of Sunflow's rule replayed without its coverage quirk. */
+    static final String OWN_COVERAGE = "contrast, own coverage";
 
     private Run stock(int aaMin, int aaMax, float contrast) {
         return Run.stock(config.scene, config.image, aaMin, aaMax, contrast, log);
