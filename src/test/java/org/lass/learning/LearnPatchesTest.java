@@ -134,6 +134,29 @@ class LearnPatchesTest {
         return SessionRender.render(scene, session, new RenderOptions().resolution(width, height).antiAliasing(0, 2).threads(2));
     }
 
+    /** The size of the tests that stop or grow the patches. */
+    private static final int WIDE_W = 192;
+    private static final int WIDE_H = 96;
+    private static LoadedScene wideScene;
+    private static int[][] wide;
+
+    private static synchronized LoadedScene wideScene() {
+        if (wideScene == null) {
+            wideScene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
+        }
+        return wideScene;
+    }
+
+    /** Full depth's and the rule's pixels at that size, rendered once for the tests that compare with both. */
+    private static synchronized int[][] wide() {
+        if (wide == null) {
+            LoadedScene scene = wideScene();
+            wide = new int[][] {bytes(render(scene, new RenderSession("full", s -> new FullPolicy()), WIDE_W, WIDE_H)),
+                bytes(render(scene, new RenderSession("contrast", s -> new ContrastPolicy()), WIDE_W, WIDE_H))};
+        }
+        return wide;
+    }
+
     private static int[] bytes(CapturingDisplay d) {
         return d.toWrittenImage().toDisplayImage().getRGB(0, 0, d.width(), d.height(), null, 0, d.width());
     }
@@ -215,11 +238,11 @@ class LearnPatchesTest {
      */
     @Test
     void aLearnerThatCannotWinStopsThePatchesAndTheRuleRendersTheRest() {
-        int w = 192;
-        int h = 96;
-        LoadedScene scene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
-        int[] full = bytes(render(scene, new RenderSession("full", s -> new FullPolicy()), w, h));
-        int[] contrast = bytes(render(scene, new RenderSession("contrast", s -> new ContrastPolicy()), w, h));
+        int w = WIDE_W;
+        int h = WIDE_H;
+        LoadedScene scene = wideScene();
+        int[] full = wide()[0];
+        int[] contrast = wide()[1];
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
         int[] asked = new int[1];
@@ -254,13 +277,13 @@ class LearnPatchesTest {
     @ParameterizedTest(name = "asks for {0}")
     @CsvSource({"44, 44", "200, 60"})
     void aLearnerThatAsksForMorePatchesGetsThemUpToTheCap(int asked, int traced) {
-        int w = 192;
-        int h = 96;
+        int w = WIDE_W;
+        int h = WIDE_H;
         int planned = 32;
         int cap = 60;
-        LoadedScene scene = SceneLoader.load(PROJECT.resolve("scenes/gumbo_teapot.sc"));
-        int[] full = bytes(render(scene, new RenderSession("full", s -> new FullPolicy()), w, h));
-        int[] contrast = bytes(render(scene, new RenderSession("contrast", s -> new ContrastPolicy()), w, h));
+        LoadedScene scene = wideScene();
+        int[] full = wide()[0];
+        int[] contrast = wide()[1];
         Map<Integer, Seen> seen = new ConcurrentHashMap<>();
         SamplerSettings[] grid = new SamplerSettings[1];
         LearnPlan plan = recording(planned, cap, seen, new Learner() {
