@@ -24,22 +24,13 @@ final class QualityAim implements WaveControl {
      * image renders with the rule's family instead.
      */
     static final double SWITCH_RATIO = 4;
-    private final QualityMatch match;
     /** The learned policy at a cutoff, built when a wave takes it (the model is final by then). */
     private final DoubleFunction<PolicyFactory> learnedPolicy;
     private LearnedModel learned;
     private DoubleFunction<PolicyFactory> replayed;
     private double measuredBase;
     private int familyWave;
-    private final double[] pixels;
-    private final double budget;
-    private final double imagePixels;
-    private double predictedDone;
-    private long pixelsDone;
-    private double lastPerPixel;
-    /** Whether every wave so far took the family's cheapest setting. */
-    private boolean cheapest = true;
-    private final StringBuilder log = new StringBuilder();
+    private final WaveAllowance waves;
 
     /**
      * @param match the held-out patches (dropped after the last wave)
@@ -50,77 +41,39 @@ final class QualityAim implements WaveControl {
      */
     QualityAim(QualityMatch match, double quality, LearnedModel learned, DoubleFunction<PolicyFactory> replayed,
                DoubleFunction<PolicyFactory> learnedPolicy, SamplerSettings s) {
-        this.match = match;
         this.learned = learned;
         this.replayed = replayed;
         this.learnedPolicy = learnedPolicy;
-        this.pixels = match.bucketPixels();
-        this.imagePixels = (double) s.imageWidth * s.imageHeight;
-        this.budget = 3 * imagePixels * Math.pow(10, -(quality + MARGIN_DB) / 10);
-    }
-
-    /** Predicted summed squared error per pixel (RGB summed) of the family at u, from the held-out patches. */
-    private double perPixel(QualityMatch.Cost c) {
-        double p = 0;
-        for (double v : pixels) {
-            p += v;
-        }
-        return p > 0 ? c.squaredError() / p : 0;
+        this.waves = new WaveAllowance(match, quality, s);
     }
 
     @Override
     public WavePolicy policy(int wave, QualityProbes.Totals soFar, SamplerSettings s) {
-        long rendered = soFar.points();
-        double pixelsLeft = imagePixels - rendered;
-        predictedDone += lastPerPixel * (rendered - pixelsDone);
-        pixelsDone = rendered;
-        double measured = soFar.meanError() * rendered;
-        double ratio = wave == familyWave || predictedDone <= 0 ? 1 : (measured - measuredBase) / predictedDone;
+        double measured = waves.advance(soFar);
+        double predicted = waves.predicted();
+        double ratio = wave == familyWave || predicted <= 0 ? 1 : (measured - measuredBase) / predicted;
         if (learned != null && ratio > SWITCH_RATIO) {
             // The patches misjudge the model here: the rule's family from now on, its ratio measured afresh.
-            log.append(String.format(Locale.ROOT, "%swave %d: the model measured %.3g times its"
-                + " prediction, so the rule", wave == 0 ? "" : "; ", wave + 1, ratio));
+            waves.note(String.format(Locale.ROOT, "wave %d: the model measured %.3g times its prediction, so the rule",
+                wave + 1, ratio));
             learned = null;
             replayed = QualityTarget.ruleFamily();
             measuredBase = measured;
-            predictedDone = 0;
+            waves.restart();
             familyWave = wave;
             ratio = 1;
         }
-        final double r = ratio;
-        // A wave compensates for the error of those before it, but never aims below a quarter of the
-        // image's mean allowance: the waves' measurements are noisy, and full depth is dear.
-        double floor = budget / (4 * imagePixels);
-        double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
-        WavePolicy chosen;
-        QualityMatch.Search found = match.search(replayed, c -> r * perPixel(c) <= allowed, s);
-        cheapest &= found.reached() && found.at() == 1;
-        if (!found.reached()) {
-            lastPerPixel = 0;
-            chosen = WavePolicy.full();
-            log.append(String.format(Locale.ROOT, "%swave %d: full depth (ratio %.3g)",
-                log.length() == 0 ? "" : "; ", wave + 1, ratio));
-        } else {
-            lastPerPixel = perPixel(found.cost());
-            double setting = learned != null ? learned.cutoffAt(found.at()) : QualityTarget.ruleScaleAt(found.at());
-            chosen = learned != null ? WavePolicy.learned(setting, learnedPolicy.apply(setting))
-                : WavePolicy.rule(setting);
-            log.append(String.format(Locale.ROOT, "%swave %d: %s %.4g (ratio %.3g)",
-                log.length() == 0 ? "" : "; ", wave + 1, learned != null ? "cutoff" : "contrast x", setting, ratio));
-        }
-        if (wave == WaveControl.WAVES.length - 1) {
-            match.clear();
-        }
-        return chosen;
+        LearnedModel model = learned;
+        return waves.choose(wave, ratio, measured, replayed, model != null ? model::cutoffAt : null, learnedPolicy, s);
     }
 
     /** What the waves chose so far, in order. */
     String log() {
-        return log.toString();
+        return waves.log();
     }
 
     /** Whether every wave so far took its family's cheapest setting. */
     boolean cheapest() {
-        return cheapest;
+        return waves.cheapest();
     }
 }
