@@ -14,7 +14,8 @@ import org.lass.scene.SunflowLog;
 /**
  * Renders a job whose policy is a session the caller prepared ({@link PolicyChoice.Prepared}): the
  * scene with the job's image settings, lass's sampler with that session, and the result described
- * as {@link LassRun} describes a built-in policy's ({@link FrameResult}). One frame, nothing written;
+ * as {@link LassRun} describes a built-in policy's ({@link FrameResult}). One frame (the scene's default
+ * or the job's one frame, {@code Frames(f, f)}), nothing written;
  * or a frame rendered before, again with another session ({@link Rendered#renderAgain}).
  */
 final class PreparedRender {
@@ -29,7 +30,7 @@ final class PreparedRender {
             .progress(image.progress() || System.console() != null);
         LabelRule rule = job.labelRule();
         RenderOptions options = image.toRenderOptions().validate();
-        LoadedScene scene = SceneLoader.load(job.scene(), SceneLoader.DEFAULT_FRAME);
+        LoadedScene scene = SceneLoader.load(job.scene(), job.firstFrame());
         scene.apply(options);
         return render(scene, session, rule);
     }
@@ -60,8 +61,11 @@ final class PreparedRender {
     }
 
     private static void refuseWhatItCannotDo(RenderJob job) {
-        if (job.frames() != null) {
-            throw new UsageException("a prepared session renders one frame, not -anim");
+        // One frame: the scene's default, or the one frame of an animated scene the job names
+        // (-anim F F), e.g. the demo's full-depth pass of each frame.
+        if (job.frames() != null && job.frames().start() != job.frames().end()) {
+            throw new UsageException("a prepared session renders one frame, not -anim " + job.frames().start() + " "
+                + job.frames().end());
         }
         if (!job.outputs().equals(Outputs.NONE)) {
             throw new UsageException("a prepared session writes nothing: read the image from the result");
