@@ -30,6 +30,9 @@ public final class DemoCommand implements Callable<Integer> {
     /** The demo's animation, relative to the lass folder: one eighth of a turn per frame. */
     static final String SCENE = "scenes/turntable.java";
     static final int FIRST_FRAME = 1;
+    /** With {@code -views}: the set's cameras, the first learning the model the others reuse. */
+    static final List<String> VIEWS = List.of("scenes/gumbo_teapot.sc", "scenes/gumbo_view_side.sc",
+        "scenes/gumbo_view_high.sc");
     static final int LAST_FRAME = 8;
     /**
      * The demo's image: its size (a flag: chosen so the whole demo, references and the rule's timed
@@ -59,6 +62,11 @@ public final class DemoCommand implements Callable<Integer> {
             description = "Image width and height. Default: " + WIDTH + " " + HEIGHT + ".")
     int[] resolution = {WIDTH, HEIGHT};
 
+    @Option(names = "-views", description = "Render the set's three views (" + "gumbo_teapot, gumbo_view_side,"
+            + " gumbo_view_high) with one model instead of the turntable: the first learns it into a store, the"
+            + " others match the stored model.")
+    boolean views;
+
     @Option(names = "-anim", arity = "2", paramLabel = "N",
             description = "First and last frame of the turntable (1 to 8 is its whole turn). Default: " + FIRST_FRAME
                 + " " + LAST_FRAME + ".")
@@ -86,8 +94,11 @@ public final class DemoCommand implements Callable<Integer> {
         Path home = home();
         ImageSettings image = ImageSettings.SCENE.withResolution(resolution[0], resolution[1])
             .withAntiAliasing(AA_MIN, AA_MAX).withThreads(threads).withVerbosity(verbosity);
-        return new DemoRun.Spec(home.resolve(SCENE), new RenderJob.Frames(anim[0], anim[1]), image, CONTRASTS,
-            home.resolve("out/demo"));
+        Path out = home.resolve("out/demo");
+        if (views) {
+            return DemoRun.Spec.views(VIEWS.stream().map(home::resolve).toList(), image, CONTRASTS, out);
+        }
+        return DemoRun.Spec.animation(home.resolve(SCENE), new RenderJob.Frames(anim[0], anim[1]), image, CONTRASTS, out);
     }
 
     @Override
@@ -96,7 +107,7 @@ public final class DemoCommand implements Callable<Integer> {
         String table = DemoTable.of(new DemoRun(spec, io).run());
         AtomicFile.writeString(spec.out().resolve("summary.txt"), table, "demo summary");
         io.out().print(table);
-        io.out().println("Images: " + spec.out() + " (reference.*.png: full depth; learned.*.png: --learn), and"
+        io.out().println("Images: " + spec.out() + " (reference.*.png: full depth; learned.*.png: --learn) and"
             + " summary.txt.");
         return 0;
     }

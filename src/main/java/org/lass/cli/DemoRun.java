@@ -39,49 +39,82 @@ import org.lass.sampling.SunflowDefaults;
  */
 final class DemoRun {
     /**
+     * One image of the demo: a frame of an animated scene, or one scene's image (a view of a set).
+     *
+     * @param label its name in the table and its files' ({@code 0003} for frame 3, else the scene's name)
+     * @param frame the frame ({@code -anim F F}), or null for the scene's one image
+     */
+    record Shot(String label, Path scene, Integer frame) {
+        /** A job of this shot with {@code policy}. */
+        RenderJob job(ImageSettings settings, PolicyChoice policy, Outputs outputs) {
+            RenderJob job = RenderJob.of(scene).withImage(settings).withPolicy(policy).withOutputs(outputs);
+            return frame == null ? job : job.withFrames(new RenderJob.Frames(frame, frame));
+        }
+    }
+
+    /**
      * What to render.
      *
-     * @param scene the scene (an animated {@code .java} scene, or any scene for one frame)
-     * @param frames the frames (an animated scene's), or null for the scene's one image
+     * @param scene the animated scene, or null for views
+     * @param frames the animation's frames (with {@code scene}), or null for views
+     * @param views the scenes of one set, each one image (without {@code scene}): the first learns with
+     *     a model store ({@code --store}), the others take the stored model
      * @param image the image settings every render shares (size, anti-aliasing depths, threads, log)
      * @param contrasts the rule's sweep: Sunflow's {@code -contrast} thresholds
      * @param out the folder the images go to
      */
-    record Spec(Path scene, RenderJob.Frames frames, ImageSettings image, List<Float> contrasts, Path out) {
+    record Spec(Path scene, RenderJob.Frames frames, List<Path> views, ImageSettings image, List<Float> contrasts,
+                Path out) {
         Spec {
+            views = views == null ? List.of() : List.copyOf(views);
             contrasts = List.copyOf(contrasts);
+            if ((scene == null || frames == null) == views.isEmpty()) {
+                throw new IllegalArgumentException("a demo renders an animation's frames or a set's views, not both");
+            }
             if (contrasts.size() < 2) {
                 throw new IllegalArgumentException("a sweep needs at least two contrasts, got " + contrasts);
             }
         }
 
-        /** The frame numbers rendered, in order ({@code SceneLoader}'s default frame's number once for null frames). */
-        List<Integer> frameNumbers() {
-            List<Integer> numbers = new ArrayList<>();
-            if (frames == null) {
-                numbers.add(1);
-            } else {
+        /** An animation's frames {@code frames} of {@code scene}. */
+        static Spec animation(Path scene, RenderJob.Frames frames, ImageSettings image, List<Float> contrasts, Path out) {
+            return new Spec(scene, frames, null, image, contrasts, out);
+        }
+
+        /** Views of one set, one image each, one model learned on the first and stored for the others. */
+        static Spec views(List<Path> views, ImageSettings image, List<Float> contrasts, Path out) {
+            return new Spec(null, null, views, image, contrasts, out);
+        }
+
+        boolean animated() {
+            return views.isEmpty();
+        }
+
+        /** The images rendered, in order. */
+        List<Shot> shots() {
+            List<Shot> shots = new ArrayList<>();
+            if (animated()) {
                 for (int f = frames.start(); f <= frames.end(); f++) {
-                    numbers.add(f);
+                    shots.add(new Shot(String.format(Locale.ROOT, "%04d", f), scene, f));
+                }
+            } else {
+                for (Path v : views) {
+                    String name = v.getFileName().toString();
+                    shots.add(new Shot(name.substring(0, name.lastIndexOf('.') < 0 ? name.length()
+                        : name.lastIndexOf('.')), v, null));
                 }
             }
-            return numbers;
+            return shots;
         }
 
-        /** {@code name} for frame {@code f} in the output folder: {@code name.0003.png}, or {@code name.png} without frames. */
-        Path file(String name, int f) {
-            return out.resolve(frames == null ? name + ".png" : String.format(Locale.ROOT, "%s.%04d.png", name, f));
+        /** {@code name} for {@code shot} in the output folder, e.g. {@code reference.0003.png}. */
+        Path file(String name, Shot shot) {
+            return out.resolve(name + "." + shot.label() + ".png");
         }
 
-        /** The pattern of {@link #file} for a whole job's frames ({@code #}: the frame number). */
-        Path pattern(String name) {
-            return out.resolve(frames == null ? name + ".png" : name + ".#.png");
-        }
-
-        /** A job of this spec's scene and image with {@code policy}, for frame {@code f} alone ({@code -anim F F}). */
-        RenderJob frameJob(int f, ImageSettings settings, PolicyChoice policy, Outputs outputs) {
-            RenderJob job = RenderJob.of(scene).withImage(settings).withPolicy(policy).withOutputs(outputs);
-            return frames == null ? job : job.withFrames(new RenderJob.Frames(f, f));
+        /** The model store of a views demo, emptied when it starts. */
+        Path store() {
+            return out.resolve("store");
         }
     }
 
@@ -94,7 +127,10 @@ final class DemoRun {
         }
     }
 
-    /** What {@code --learn} did on a frame: learned (frame 1), reused an earlier frame's model, or fell back to the rule. */
+    /**
+     * What {@code --learn} did on an image: learned a model (the first), reused one (an earlier frame's,
+     * or the store's), or rendered with the rule (its probe or its match found the model would not pay).
+     */
     enum Learning {
         LEARNED("learned its model"), REUSED("reused the model"), RULE("fell back to the rule");
 
@@ -109,19 +145,21 @@ final class DemoRun {
             if (l == null || l.outcome() != RenderResult.Outcome.LEARNED) {
                 return RULE;
             }
-            return l.reuse() != null ? REUSED : LEARNED;
+            boolean storeHit = r.lass().stored() != null && r.lass().stored().hit();
+            return l.reuse() != null || storeHit ? REUSED : LEARNED;
         }
     }
 
     /**
-     * One frame's figures.
+     * One image's figures.
      *
-     * @param sweep the rule's sweep on this frame, replayed (exact samples and PSNR)
+     * @param shot the frame or view
+     * @param sweep the rule's sweep on this image, replayed (exact samples and PSNR)
      * @param bracket where lass's PSNR lies on the sweep's front, or null outside it
      * @param ruleLow the real render of the rule at the bracket's lower contrast (null without a bracket)
      * @param ruleHigh the real render at its higher one (the same render when the bracket is one point)
      */
-    record Frame(int frame, Measured reference, Measured lass, Learning learning, List<EqualPsnr.Point> sweep,
+    record Frame(Shot shot, Measured reference, Measured lass, Learning learning, List<EqualPsnr.Point> sweep,
                  EqualPsnr.Bracket bracket, Measured ruleLow, Measured ruleHigh) {
         Frame {
             sweep = List.copyOf(sweep);
@@ -141,7 +179,7 @@ final class DemoRun {
     /**
      * The whole demo.
      *
-     * @param frames each frame's figures, in order
+     * @param frames each image's figures, in order
      * @param replayMismatches real rule renders whose samples or PSNR differ from their replay (should be none)
      * @param wallSeconds the demo's own wall time, every render included
      */
@@ -151,7 +189,7 @@ final class DemoRun {
             replayMismatches = List.copyOf(replayMismatches);
         }
 
-        /** Whether every frame's PSNR lies on the rule's front (else there is no whole-run figure at equal PSNR). */
+        /** Whether every image's PSNR lies on the rule's front (else there is no whole-run figure at equal PSNR). */
         boolean allBracketed() {
             return frames.stream().allMatch(f -> f.bracket() != null);
         }
@@ -164,7 +202,7 @@ final class DemoRun {
             return frames.stream().mapToDouble(f -> f.lass().seconds()).sum();
         }
 
-        /** The rule's samples per pixel at each frame's PSNR, summed over the frames (NaN if one is outside). */
+        /** The rule's samples per pixel at each image's PSNR, summed over the images (NaN if one is outside). */
         double ruleSamples() {
             return frames.stream().mapToDouble(Frame::ruleSamples).sum();
         }
@@ -173,7 +211,7 @@ final class DemoRun {
             return frames.stream().mapToDouble(Frame::ruleSeconds).sum();
         }
 
-        /** lass's samples over the rule's at equal per-frame PSNR, the whole run. */
+        /** lass's samples over the rule's at equal per-image PSNR, the whole run. */
         double samplesRatio() {
             return lassSamples() / ruleSamples();
         }
@@ -194,79 +232,104 @@ final class DemoRun {
     Result run() throws IOException {
         long start = System.nanoTime();
         Files.createDirectories(spec.out());
-        List<Integer> numbers = spec.frameNumbers();
-        int n = numbers.size();
-        Map<Integer, Measured> references = new HashMap<>();
-        Map<Integer, List<EqualPsnr.Point>> sweeps = new HashMap<>();
-        for (int f : numbers) {
-            step("frame " + f + ": full depth (the reference), then the rule at " + spec.contrasts().size()
+        List<Shot> shots = spec.shots();
+        int n = shots.size();
+        Map<Shot, Measured> references = new HashMap<>();
+        Map<Shot, List<EqualPsnr.Point>> sweeps = new HashMap<>();
+        for (Shot shot : shots) {
+            step(shot.label() + ": full depth (the reference), then the rule at " + spec.contrasts().size()
                 + " contrasts replayed from its samples");
             FullDepthStore store = new FullDepthStore();
-            Rendered full = render(spec.frameJob(f, spec.image(), new PolicyChoice.Prepared(
+            Rendered full = render(shot.job(spec.image(), new PolicyChoice.Prepared(
                 RenderSession.builtIn(Policies.FULL, null).addObserver(store)), Outputs.NONE));
-            Path reference = spec.file("reference", f);
+            Path reference = spec.file("reference", shot);
             ImageIo.writePng(full.image().toWrittenImage().toDisplayImage(), reference);
             // Measured against the PNG as written, as every job with --reference is.
             ImageBuffer referencePixels = ImageIo.readBuffer(reference);
-            references.put(f, new Measured(full.render().wallTimeSeconds(), full.render().lass().gridSamplesPerPixel(),
-                Double.NaN));
+            references.put(shot, new Measured(full.render().wallTimeSeconds(),
+                full.render().lass().gridSamplesPerPixel(), Double.NaN));
             List<EqualPsnr.Point> sweep = new ArrayList<>();
             for (float c : spec.contrasts()) {
-                Rendered replay = render(spec.frameJob(f, spec.image().withContrast(c), new PolicyChoice.Prepared(
+                Rendered replay = render(shot.job(spec.image().withContrast(c), new PolicyChoice.Prepared(
                     RenderSession.builtIn(Policies.CONTRAST, null).replayFrom(store)), Outputs.NONE));
                 double psnr = ErrorMetrics.compare(replay.image().toWrittenImage(), referencePixels).psnr();
                 sweep.add(new EqualPsnr.Point(c, psnr, replay.render().lass().gridSamplesPerPixel()));
             }
-            sweeps.put(f, sweep);
+            sweeps.put(shot, sweep);
         }
 
-        step("lass --learn over " + (n == 1 ? "the image" : n + " frames") + " (the first learns, later frames reuse"
-            + " its model; probe, patches, training and match included)");
-        RenderJob learn = RenderJob.of(spec.scene()).withFrames(spec.frames()).withImage(spec.image())
-            .withPolicy(new PolicyChoice.Learn(null, null, null))
-            .withOutputs(new Outputs(spec.pattern("learned"), null, spec.pattern("reference"), null, null));
-        List<Rendered> learned = learn.render(io, null, r -> { }, true);
+        List<RenderResult> learned = new ArrayList<>();
+        PolicyChoice learn = new PolicyChoice.Learn(null, null, null);
+        if (spec.animated()) {
+            step("lass --learn over " + n + " frames (the first learns, later frames reuse its model; probe, patches,"
+                + " training and match included)");
+            RenderJob job = RenderJob.of(spec.scene()).withFrames(spec.frames()).withImage(spec.image()).withPolicy(learn)
+                .withOutputs(new Outputs(spec.out().resolve("learned.#.png"), null,
+                    spec.out().resolve("reference.#.png"), null, null));
+            job.render(io, null, r -> learned.add(r.render()), false);
+        } else {
+            // A fresh store: the first view learns and stores its model, the others take it (no training).
+            deleteStore();
+            step("lass --learn --store on " + n + " views (the first learns, the others match the stored model)");
+            for (Shot shot : shots) {
+                learned.add(render(shot.job(spec.image(), learn, new Outputs(spec.file("learned", shot), null,
+                    spec.file("reference", shot), null, null, spec.store()))).render());
+            }
+        }
         if (learned.size() != n) {
-            throw new IllegalStateException("--learn rendered " + learned.size() + " of " + n + " frames");
+            throw new IllegalStateException("--learn rendered " + learned.size() + " of " + n + " images");
         }
 
-        // The rule for real, timed, at the contrasts that bracket each frame's lass PSNR.
-        step("Sunflow's bucket sampler at the contrasts that bracket each frame's PSNR, timed");
+        // The rule for real, timed, at the contrasts that bracket each image's lass PSNR.
+        step("Sunflow's bucket sampler at the contrasts that bracket each image's PSNR, timed");
         List<Frame> frames = new ArrayList<>();
         List<String> mismatches = new ArrayList<>();
         for (int i = 0; i < n; i++) {
-            int f = numbers.get(i);
-            RenderResult lassResult = learned.get(i).render();
+            Shot shot = shots.get(i);
+            RenderResult lassResult = learned.get(i);
             Measured lass = Measured.of(lassResult);
-            EqualPsnr.Bracket bracket = EqualPsnr.at(sweeps.get(f), lass.psnr()).orElse(null);
+            EqualPsnr.Bracket bracket = EqualPsnr.at(sweeps.get(shot), lass.psnr()).orElse(null);
             Measured low = null;
             Measured high = null;
             if (bracket != null) {
                 Map<Float, Measured> real = new HashMap<>();
                 for (EqualPsnr.Point p : List.of(bracket.low(), bracket.high())) {
                     if (!real.containsKey(p.contrast())) {
-                        Measured m = stock(f, p.contrast());
+                        Measured m = stock(shot, p.contrast());
                         real.put(p.contrast(), m);
                         if (m.samplesPerPixel() != p.samplesPerPixel() || m.psnr() != p.psnr()) {
-                            mismatches.add(String.format(Locale.ROOT, "frame %d contrast %s: rendered %.4f spp %.3f dB,"
-                                + " replayed %.4f spp %.3f dB", f, p.contrast(), m.samplesPerPixel(), m.psnr(),
-                                p.samplesPerPixel(), p.psnr()));
+                            mismatches.add(String.format(Locale.ROOT, "%s contrast %s: rendered %.4f spp %.3f dB,"
+                                + " replayed %.4f spp %.3f dB", shot.label(), p.contrast(), m.samplesPerPixel(),
+                                m.psnr(), p.samplesPerPixel(), p.psnr()));
                         }
                     }
                 }
                 low = real.get(bracket.low().contrast());
                 high = real.get(bracket.high().contrast());
             }
-            frames.add(new Frame(f, references.get(f), lass, Learning.of(lassResult), sweeps.get(f), bracket, low, high));
+            frames.add(new Frame(shot, references.get(shot), lass, Learning.of(lassResult), sweeps.get(shot), bracket,
+                low, high));
         }
         return new Result(spec, frames, mismatches, (System.nanoTime() - start) / 1e9);
     }
 
-    /** Sunflow's own bucket sampler at {@code contrast} on frame {@code f}, against that frame's reference. */
-    private Measured stock(int f, float contrast) {
+    /** Sunflow's own bucket sampler at {@code contrast} on {@code shot}, against its reference. */
+    private Measured stock(Shot shot, float contrast) {
         ImageSettings stock = spec.image().withSampler(SunflowDefaults.SAMPLER).withContrast(contrast);
-        return Measured.of(render(spec.frameJob(f, stock, new PolicyChoice.Stock(),
-            Outputs.NONE.withReference(spec.file("reference", f)))).render());
+        return Measured.of(render(shot.job(stock, new PolicyChoice.Stock(),
+            Outputs.NONE.withReference(spec.file("reference", shot)))).render());
+    }
+
+    /** Empties the views demo's model store (an earlier demo's entry would make the first view a hit). */
+    private void deleteStore() throws IOException {
+        Path store = spec.store();
+        if (Files.isDirectory(store)) {
+            try (var files = Files.walk(store)) {
+                for (Path p : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                    Files.delete(p);
+                }
+            }
+        }
     }
 
     private Rendered render(RenderJob job) {

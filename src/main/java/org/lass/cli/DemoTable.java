@@ -17,11 +17,14 @@ final class DemoTable {
         DemoRun.Spec spec = r.spec();
         int n = r.frames().size();
         StringBuilder t = new StringBuilder();
-        String frames = spec.frames() == null ? "" : " -anim " + spec.frames().start() + " " + spec.frames().end();
-        t.append(String.format(Locale.ROOT, "lass demo: %s%s at %dx%d, aa %d %d; PSNR against each frame's full-depth"
-            + " render%n%n", DemoCommand.relative(spec.scene()), frames, spec.image().width(), spec.image().height(),
-            spec.image().aaMin(), spec.image().aaMax()));
-        String unit = n == 1 ? "" : " (sum of " + n + " frames)";
+        String what = spec.animated() ? DemoCommand.relative(spec.scene()) + " -anim " + spec.frames().start() + " "
+            + spec.frames().end() : String.join(", ", spec.views().stream().map(DemoCommand::relative).toList())
+            + " (one model, --store)";
+        String image = spec.animated() ? "frame" : "view";
+        t.append(String.format(Locale.ROOT, "lass demo: %s at %dx%d, aa %d %d; PSNR against each %s's full-depth"
+            + " render%n%n", what, spec.image().width(), spec.image().height(), spec.image().aaMin(), spec.image().aaMax(),
+            image));
+        String unit = n == 1 ? "" : " (sum of " + n + " " + image + "s)";
         t.append(String.format(Locale.ROOT, "%-44s %14s %11s %15s%n", "method", "time s" + (n == 1 ? "" : ", sum"),
             "samples/px", "PSNR dB"));
         row(t, "full depth (the references)", sum(r, f -> f.reference().seconds()),
@@ -29,7 +32,7 @@ final class DemoTable {
         row(t, "lass --learn (learning included)", r.lassSeconds(), r.lassSamples() / n,
             range(r.frames().stream().map(f -> f.lass().psnr()).toList()));
         if (r.allBracketed()) {
-            row(t, "Sunflow's rule at each frame's lass PSNR", r.ruleSeconds(), r.ruleSamples() / n, "(equal)");
+            row(t, "Sunflow's rule at each " + image + "'s lass PSNR", r.ruleSeconds(), r.ruleSamples() / n, "(equal)");
         }
         for (int i = 0; i < spec.contrasts().size(); i++) {
             int k = i;
@@ -39,24 +42,27 @@ final class DemoTable {
                 range(points.stream().map(EqualPsnr.Point::psnr).toList()));
         }
         t.append('\n');
+        t.append(spec.animated() ? "--learn prices its learning for all frames: frame " + spec.frames().start()
+            + " pays for any learning, later frames trace no full-depth patch and train nothing.\n" : "--learn --store: the first view"
+            + " learns and stores its model; the others match it on patches of their own (no training).\n");
         if (r.allBracketed()) {
             t.append(String.format(Locale.ROOT, "lass at equal PSNR on the rule's front%s: %.3fx its samples, %.3fx its"
                 + " time.%n", unit, r.samplesRatio(), r.timeRatio()));
         } else {
-            t.append("Some frame's PSNR lies outside the rule's sweep: no whole-run figure at equal PSNR.\n");
+            t.append("Some " + image + "'s PSNR lies outside the rule's sweep: no whole-run figure at equal PSNR.\n");
         }
-        t.append(String.format(Locale.ROOT, "%nframe %-22s %9s %8s %7s   %-26s %9s %8s%n", "lass --learn", "PSNR dB",
-            "spp", "s", "rule at that PSNR: spp, s", "samples", "time"));
+        t.append(String.format(Locale.ROOT, "%n%-15s %-17s %8s %7s %6s   %-26s %8s %7s%n", image, "lass --learn",
+            "PSNR dB", "spp", "s", "rule at that PSNR: spp, s", "samples", "time"));
         for (DemoRun.Frame f : r.frames()) {
             String rule = f.bracket() == null ? "outside the sweep" : String.format(Locale.ROOT, "%.3f, %.2f (%s)",
                 f.ruleSamples(), f.ruleSeconds(), f.bracket().contrasts());
-            t.append(String.format(Locale.ROOT, "%5d %-22s %9.2f %8.3f %7.2f   %-26s %9s %8s%n", f.frame(),
+            t.append(String.format(Locale.ROOT, "%-15s %-17s %8.2f %7.3f %6.2f   %-26s %8s %7s%n", f.shot().label(),
                 f.learning().words, f.lass().psnr(), f.lass().samplesPerPixel(), f.lass().seconds(), rule,
                 ratio(f.lass().samplesPerPixel(), f.ruleSamples()), ratio(f.lass().seconds(), f.ruleSeconds())));
         }
         t.append(String.format(Locale.ROOT, "%nThe rule's samples and PSNR at each contrast are replays of the"
             + " full-depth samples (exact%s); its times are real renders of Sunflow's bucket sampler at the two"
-            + " contrasts that bracket each frame, interpolated log-linearly in PSNR. Times are single runs on this"
+            + " contrasts that bracket each " + image + "'s PSNR, interpolated log-linearly in PSNR. Times are single runs on this"
             + " machine, as loaded as it is. The demo took %.1f s.%n", r.replayMismatches().isEmpty()
             ? ": the real renders traced the same samples and PSNR" : "; NOT equal to the real renders: "
             + String.join("; ", r.replayMismatches()), r.wallSeconds()));
