@@ -31,10 +31,11 @@ import org.lass.sampling.SunflowDefaults;
  *
  * <p>Per frame, in this order: a full-depth render (the reference, written as a PNG, its grids recorded);
  * the rule at every swept contrast replayed from those grids (exact samples and pixels, nothing
- * traced: lass's contrast policy decides as Sunflow's bucket sampler does); then {@code --learn}
- * over all frames, one job; then Sunflow's own bucket sampler, really rendered and timed, at the two
- * swept contrasts that bracket each lass frame's PSNR (the rule's time at equal PSNR needs real renders;
- * their samples and PSNR are checked against the replays). Every figure is read from the jobs' typed
+ * traced: lass's contrast policy decides as Sunflow's bucket sampler does). Then {@code --learn} over
+ * all frames, one job, each frame followed at once by Sunflow's own bucket sampler, really rendered and
+ * timed, at the two swept contrasts that bracket that frame's lass PSNR (the rule's time at equal PSNR
+ * needs real renders; their samples and PSNR are checked against the replays). Views of a set instead:
+ * each a {@code --learn} render with a model store, the same way. Every figure is read from the jobs' typed
  * results; lass's time and samples include its probe, patches, training and match.
  */
 final class DemoRun {
@@ -182,8 +183,13 @@ final class DemoRun {
      * @param frames each image's figures, in order
      * @param replayMismatches real rule renders whose samples or PSNR differ from their replay (should be none)
      * @param wallSeconds the demo's own wall time, every render included
+     * @param cpuSeconds the CPU time this JVM spent meanwhile (NaN when the JVM does not say): on a machine
+     *     others load, the demo's wall time on its own cores is about this over the thread count, or more
+     * @param loadAtStart the machine's one-minute load average when the demo started (negative: unknown)
+     * @param loadAtEnd the same when it ended: with the core count, how contended its times are
      */
-    record Result(Spec spec, List<Frame> frames, List<String> replayMismatches, double wallSeconds) {
+    record Result(Spec spec, List<Frame> frames, List<String> replayMismatches, double wallSeconds, double cpuSeconds,
+                  double loadAtStart, double loadAtEnd) {
         Result {
             frames = List.copyOf(frames);
             replayMismatches = List.copyOf(replayMismatches);
@@ -231,6 +237,8 @@ final class DemoRun {
 
     Result run() throws IOException {
         long start = System.nanoTime();
+        double cpuStart = processCpuSeconds();
+        double loadAtStart = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         Files.createDirectories(spec.out());
         List<Shot> shots = spec.shots();
         int n = shots.size();
@@ -258,59 +266,78 @@ final class DemoRun {
             sweeps.put(shot, sweep);
         }
 
-        List<RenderResult> learned = new ArrayList<>();
+        // Each lass image is followed at once by the rule's timed renders at the contrasts that bracket
+        // its PSNR, so lass and the rule it is compared with run side by side in time, under the same load.
+        List<Frame> frames = new ArrayList<>();
+        List<String> mismatches = new ArrayList<>();
         PolicyChoice learn = new PolicyChoice.Learn(null, null, null);
         if (spec.animated()) {
             step("lass --learn over " + n + " frames (the first learns, later frames reuse its model; probe, patches,"
-                + " training and match included)");
+                + " training and match included), each frame followed by Sunflow's bucket sampler at the two contrasts"
+                + " that bracket its PSNR, timed");
             RenderJob job = RenderJob.of(spec.scene()).withFrames(spec.frames()).withImage(spec.image()).withPolicy(learn)
                 .withOutputs(new Outputs(spec.out().resolve("learned.#.png"), null,
                     spec.out().resolve("reference.#.png"), null, null));
-            job.render(io, null, r -> learned.add(r.render()), false);
+            job.render(io, null, r -> {
+                Shot shot = shots.get(frames.size());
+                frames.add(place(shot, r.render(), references.get(shot), sweeps.get(shot), mismatches));
+            }, false);
         } else {
             // A fresh store: the first view learns and stores its model, the others take it (no training).
             deleteStore();
-            step("lass --learn --store on " + n + " views (the first learns, the others match the stored model)");
+            step("lass --learn --store on " + n + " views (the first learns, the others match the stored model), each"
+                + " followed by Sunflow's bucket sampler at the two contrasts that bracket its PSNR, timed");
             for (Shot shot : shots) {
-                learned.add(render(shot.job(spec.image(), learn, new Outputs(spec.file("learned", shot), null,
-                    spec.file("reference", shot), null, null, spec.store()))).render());
+                RenderResult lass = render(shot.job(spec.image(), learn, new Outputs(spec.file("learned", shot), null,
+                    spec.file("reference", shot), null, null, spec.store()))).render();
+                frames.add(place(shot, lass, references.get(shot), sweeps.get(shot), mismatches));
             }
         }
-        if (learned.size() != n) {
-            throw new IllegalStateException("--learn rendered " + learned.size() + " of " + n + " images");
+        if (frames.size() != n) {
+            throw new IllegalStateException("--learn rendered " + frames.size() + " of " + n + " images");
         }
+        return new Result(spec, frames, mismatches, (System.nanoTime() - start) / 1e9, processCpuSeconds() - cpuStart,
+            loadAtStart, java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage());
+    }
 
-        // The rule for real, timed, at the contrasts that bracket each image's lass PSNR.
-        step("Sunflow's bucket sampler at the contrasts that bracket each image's PSNR, timed");
-        List<Frame> frames = new ArrayList<>();
-        List<String> mismatches = new ArrayList<>();
-        for (int i = 0; i < n; i++) {
-            Shot shot = shots.get(i);
-            RenderResult lassResult = learned.get(i);
-            Measured lass = Measured.of(lassResult);
-            EqualPsnr.Bracket bracket = EqualPsnr.at(sweeps.get(shot), lass.psnr()).orElse(null);
-            Measured low = null;
-            Measured high = null;
-            if (bracket != null) {
-                Map<Float, Measured> real = new HashMap<>();
-                for (EqualPsnr.Point p : List.of(bracket.low(), bracket.high())) {
-                    if (!real.containsKey(p.contrast())) {
-                        Measured m = stock(shot, p.contrast());
-                        real.put(p.contrast(), m);
-                        if (m.samplesPerPixel() != p.samplesPerPixel() || m.psnr() != p.psnr()) {
-                            mismatches.add(String.format(Locale.ROOT, "%s contrast %s: rendered %.4f spp %.3f dB,"
-                                + " replayed %.4f spp %.3f dB", shot.label(), p.contrast(), m.samplesPerPixel(),
-                                m.psnr(), p.samplesPerPixel(), p.psnr()));
-                        }
+    /**
+     * {@code shot}'s lass render on the rule's front: the bracket of its PSNR on the replayed sweep,
+     * and the rule really rendered (timed) at the bracket's two contrasts; a real render whose samples or
+     * PSNR differ from its replay is noted in {@code mismatches}.
+     */
+    private Frame place(Shot shot, RenderResult lassResult, Measured reference, List<EqualPsnr.Point> sweep,
+                        List<String> mismatches) {
+        Measured lass = Measured.of(lassResult);
+        EqualPsnr.Bracket bracket = EqualPsnr.at(sweep, lass.psnr()).orElse(null);
+        Measured low = null;
+        Measured high = null;
+        if (bracket != null) {
+            Map<Float, Measured> real = new HashMap<>();
+            for (EqualPsnr.Point p : List.of(bracket.low(), bracket.high())) {
+                if (!real.containsKey(p.contrast())) {
+                    Measured m = stock(shot, p.contrast());
+                    real.put(p.contrast(), m);
+                    if (m.samplesPerPixel() != p.samplesPerPixel() || m.psnr() != p.psnr()) {
+                        mismatches.add(String.format(Locale.ROOT, "%s contrast %s: rendered %.4f spp %.3f dB,"
+                            + " replayed %.4f spp %.3f dB", shot.label(), p.contrast(), m.samplesPerPixel(), m.psnr(),
+                            p.samplesPerPixel(), p.psnr()));
                     }
                 }
-                low = real.get(bracket.low().contrast());
-                high = real.get(bracket.high().contrast());
             }
-            frames.add(new Frame(shot, references.get(shot), lass, Learning.of(lassResult), sweeps.get(shot), bracket,
-                low, high));
+            low = real.get(bracket.low().contrast());
+            high = real.get(bracket.high().contrast());
         }
-        return new Result(spec, frames, mismatches, (System.nanoTime() - start) / 1e9);
+        return new Frame(shot, reference, lass, Learning.of(lassResult), sweep, bracket, low, high);
+    }
+
+    /** This JVM's CPU time so far, all threads, or NaN when the platform does not say. */
+    static double processCpuSeconds() {
+        if (java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+            instanceof com.sun.management.OperatingSystemMXBean os) {
+            long nanos = os.getProcessCpuTime();
+            return nanos < 0 ? Double.NaN : nanos / 1e9;
+        }
+        return Double.NaN;
     }
 
     /** Sunflow's own bucket sampler at {@code contrast} on {@code shot}, against its reference. */

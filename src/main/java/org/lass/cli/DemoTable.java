@@ -51,21 +51,23 @@ final class DemoTable {
         } else {
             t.append("Some " + image + "'s PSNR lies outside the rule's sweep: no whole-run figure at equal PSNR.\n");
         }
-        t.append(String.format(Locale.ROOT, "%n%-15s %-17s %8s %7s %6s   %-26s %8s %7s%n", image, "lass --learn",
+        t.append(String.format(Locale.ROOT, "%n%-15s %-21s %8s %7s %6s   %-26s %8s %7s%n", image, "lass --learn",
             "PSNR dB", "spp", "s", "rule at that PSNR: spp, s", "samples", "time"));
         for (DemoRun.Frame f : r.frames()) {
             String rule = f.bracket() == null ? "outside the sweep" : String.format(Locale.ROOT, "%.3f, %.2f (%s)",
                 f.ruleSamples(), f.ruleSeconds(), f.bracket().contrasts());
-            t.append(String.format(Locale.ROOT, "%-15s %-17s %8.2f %7.3f %6.2f   %-26s %8s %7s%n", f.shot().label(),
+            t.append(String.format(Locale.ROOT, "%-15s %-21s %8.2f %7.3f %6.2f   %-26s %8s %7s%n", f.shot().label(),
                 f.learning().words, f.lass().psnr(), f.lass().samplesPerPixel(), f.lass().seconds(), rule,
                 ratio(f.lass().samplesPerPixel(), f.ruleSamples()), ratio(f.lass().seconds(), f.ruleSeconds())));
         }
         t.append(String.format(Locale.ROOT, "%nThe rule's samples and PSNR at each contrast are replays of the"
             + " full-depth samples (exact%s); its times are real renders of Sunflow's bucket sampler at the two"
             + " contrasts that bracket each " + image + "'s PSNR, interpolated log-linearly in PSNR. Times are single runs on this"
-            + " machine, as loaded as it is. The demo took %.1f s.%n", r.replayMismatches().isEmpty()
+            + " machine, as loaded as it is (load average %.1f at the start, %.1f at the end, %d cores). The demo took"
+            + " %.1f s (%.1f CPU seconds).%n", r.replayMismatches().isEmpty()
             ? ": the real renders traced the same samples and PSNR" : "; NOT equal to the real renders: "
-            + String.join("; ", r.replayMismatches()), r.wallSeconds()));
+            + String.join("; ", r.replayMismatches()), r.loadAtStart(), r.loadAtEnd(),
+            Runtime.getRuntime().availableProcessors(), r.wallSeconds(), r.cpuSeconds()));
         return t.toString();
     }
 
