@@ -35,11 +35,14 @@ public final class DemoCommand implements Callable<Integer> {
         "scenes/gumbo_view_high.sc");
     static final int LAST_FRAME = 8;
     /**
-     * The demo's image: its size (a flag: chosen so the whole demo, references and the rule's timed
-     * renders included, takes about a minute on 2 cores) and its anti-aliasing depths.
+     * The demo's image: its size (a flag) and its anti-aliasing depths. The size is the largest measured
+     * whose whole demo (references, replays, lass and the rule's timed renders) takes about a minute on 2
+     * cores: about 105 CPU seconds, where 240x135 took about 140 (docs/results/demo.md). A larger image
+     * gives the first frame's learning a smaller share; a single frame of this scene at 400x225 or less
+     * falls back to the rule, which is why the demo is an animation.
      */
-    static final int WIDTH = 240;
-    static final int HEIGHT = 135;
+    static final int WIDTH = 200;
+    static final int HEIGHT = 112;
     static final int AA_MIN = 0;
     static final int AA_MAX = 2;
     /**
