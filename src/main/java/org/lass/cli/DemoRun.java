@@ -46,6 +46,11 @@ final class DemoRun {
      * @param frame the frame ({@code -anim F F}), or null for the scene's one image
      */
     record Shot(String label, Path scene, Integer frame) {
+        /** What the demo's progress lines call it: "frame 3", or the scene's name. */
+        String describe() {
+            return frame == null ? label : "frame " + frame;
+        }
+
         /** A job of this shot with {@code policy}. */
         RenderJob job(ImageSettings settings, PolicyChoice policy, Outputs outputs) {
             RenderJob job = RenderJob.of(scene).withImage(settings).withPolicy(policy).withOutputs(outputs);
@@ -245,7 +250,7 @@ final class DemoRun {
         Map<Shot, Measured> references = new HashMap<>();
         Map<Shot, List<EqualPsnr.Point>> sweeps = new HashMap<>();
         for (Shot shot : shots) {
-            step(shot.label() + ": full depth (the reference), then the rule at " + spec.contrasts().size()
+            step(shot.describe() + ": full depth (the reference), then the rule at " + spec.contrasts().size()
                 + " contrasts replayed from its samples");
             FullDepthStore store = new FullDepthStore();
             Rendered full = render(shot.job(spec.image(), new PolicyChoice.Prepared(

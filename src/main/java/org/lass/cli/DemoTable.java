@@ -48,6 +48,19 @@ final class DemoTable {
         if (r.allBracketed()) {
             t.append(String.format(Locale.ROOT, "lass at equal PSNR on the rule's front%s: %.3fx its samples, %.3fx its"
                 + " time.%n", unit, r.samplesRatio(), r.timeRatio()));
+            if (spec.animated() && n > 1) {
+                // Where the cost is: the first frame pays for the learning, the others only use the model.
+                List<DemoRun.Frame> later = r.frames().subList(1, n);
+                DemoRun.Frame first = r.frames().get(0);
+                t.append(String.format(Locale.ROOT, "  frame %d alone (%s): %.3fx the samples, %.3fx the time; frames"
+                    + " %d-%d: %.3fx, %.3fx.%n", first.shot().frame(), first.learning().words,
+                    first.lass().samplesPerPixel() / first.ruleSamples(), first.lass().seconds() / first.ruleSeconds(),
+                    later.get(0).shot().frame(), later.get(later.size() - 1).shot().frame(),
+                    later.stream().mapToDouble(f -> f.lass().samplesPerPixel()).sum()
+                        / later.stream().mapToDouble(DemoRun.Frame::ruleSamples).sum(),
+                    later.stream().mapToDouble(f -> f.lass().seconds()).sum()
+                        / later.stream().mapToDouble(DemoRun.Frame::ruleSeconds).sum()));
+            }
         } else {
             t.append("Some " + image + "'s PSNR lies outside the rule's sweep: no whole-run figure at equal PSNR.\n");
         }

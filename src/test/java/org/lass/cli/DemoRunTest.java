@@ -44,6 +44,7 @@ class DemoRunTest {
             DemoCommand.CONTRASTS, out);
         result = new DemoRun(spec, io).run();
         log = err.toString(StandardCharsets.UTF_8);
+        System.out.println(DemoTable.of(result));
     }
 
     @Test
@@ -106,6 +107,13 @@ class DemoRunTest {
             assertEquals(result.lassSamples() / result.ruleSamples(), result.samplesRatio(), 1e-12);
             assertTrue(table.contains(String.format(Locale.ROOT, "%.3fx its samples, %.3fx its time",
                 result.samplesRatio(), result.timeRatio())), table);
+            DemoRun.Frame first = result.frames().get(0);
+            DemoRun.Frame second = result.frames().get(1);
+            assertTrue(table.contains(String.format(Locale.ROOT, "frame 1 alone (%s): %.3fx the samples",
+                first.learning().words, first.lass().samplesPerPixel() / first.ruleSamples())), table);
+            assertTrue(table.contains(String.format(Locale.ROOT, "frames 2-2: %.3fx, %.3fx.",
+                second.lass().samplesPerPixel() / second.ruleSamples(), second.lass().seconds() / second.ruleSeconds())),
+                table);
         } else {
             assertTrue(table.contains("no whole-run figure at equal PSNR"), table);
         }
