@@ -37,7 +37,7 @@ public final class DemoCommand implements Callable<Integer> {
     /**
      * The demo's image: its size (a flag) and its anti-aliasing depths. The size is the largest measured
      * whose whole demo (references, replays, lass and the rule's timed renders) takes about a minute on 2
-     * cores: about 105 CPU seconds, where 240x135 took about 140 (docs/results/demo.md). A larger image
+     * cores: about 100 CPU seconds, where 240x135 took about 140 (docs/results/demo.md). A larger image
      * gives the first frame's learning a smaller share; a single frame of this scene at 400x225 or less
      * falls back to the rule, which is why the demo is an animation.
      */

@@ -43,8 +43,8 @@ final class DemoTable {
         }
         t.append('\n');
         t.append(spec.animated() ? "--learn prices its learning for all frames: frame " + spec.frames().start()
-            + " pays for any learning, later frames trace no full-depth patch and train nothing.\n" : "--learn --store: the first view"
-            + " learns and stores its model; the others match it on patches of their own (no training).\n");
+            + " pays for any learning,\nlater frames trace no full-depth patch and train nothing.\n" : "--learn --store: the first view"
+            + " learns and stores its model;\nthe others match it on patches of their own (no training).\n");
         if (r.allBracketed()) {
             t.append(String.format(Locale.ROOT, "lass at equal PSNR on the rule's front%s: %.3fx its samples, %.3fx its"
                 + " time.%n", unit, r.samplesRatio(), r.timeRatio()));
@@ -73,14 +73,13 @@ final class DemoTable {
                 f.learning().words, f.lass().psnr(), f.lass().samplesPerPixel(), f.lass().seconds(), rule,
                 ratio(f.lass().samplesPerPixel(), f.ruleSamples()), ratio(f.lass().seconds(), f.ruleSeconds())));
         }
-        t.append(String.format(Locale.ROOT, "%nThe rule's samples and PSNR at each contrast are replays of the"
-            + " full-depth samples (exact%s); its times are real renders of Sunflow's bucket sampler at the two"
-            + " contrasts that bracket each " + image + "'s PSNR, interpolated log-linearly in PSNR. Times are single runs on this"
-            + " machine, as loaded as it is (load average %.1f at the start, %.1f at the end, %d cores). The demo took"
-            + " %.1f s (%.1f CPU seconds).%n", r.replayMismatches().isEmpty()
-            ? ": the real renders traced the same samples and PSNR" : "; NOT equal to the real renders: "
-            + String.join("; ", r.replayMismatches()), r.loadAtStart(), r.loadAtEnd(),
-            Runtime.getRuntime().availableProcessors(), r.wallSeconds(), r.cpuSeconds()));
+        t.append(String.format(Locale.ROOT, "%nThe rule's samples and PSNR at each contrast are replays of the full-depth"
+            + " samples (%s);%nits times are real renders of Sunflow's bucket sampler at the two contrasts that bracket"
+            + " each %s's PSNR,%ninterpolated log-linearly in PSNR. Times are single runs on this machine, as loaded as"
+            + " it is%n(load average %.1f at the start, %.1f at the end, %d cores). The demo took %.1f s (%.1f CPU"
+            + " seconds).%n", r.replayMismatches().isEmpty() ? "exact: the real renders traced the same samples and PSNR"
+            : "NOT equal to the real renders: " + String.join("; ", r.replayMismatches()), image, r.loadAtStart(),
+            r.loadAtEnd(), Runtime.getRuntime().availableProcessors(), r.wallSeconds(), r.cpuSeconds()));
         return t.toString();
     }
 
