@@ -72,6 +72,13 @@ public final class InRenderLearning implements Learner {
     private volatile EarlyCheck.Early early;
     /** What the match's bound cost the model of the first patches; null before the early check. */
     private volatile PatchAim aimCost;
+    /**
+     * A store hit's cutoff, to be confirmed on the probe's patches instead of matched on all of them
+     * ({@link #confirmStoredCutoff}); NaN otherwise.
+     */
+    private volatile double storedCutoff = Double.NaN;
+    /** What the probe's patches showed of {@link #storedCutoff}, or null (no check ran). */
+    private volatile StoredCutoff.Check storedCheck;
 
     /**
      * @param plan the model's metadata (feature set, label, threshold, level scale, target, depths,
@@ -136,6 +143,46 @@ public final class InRenderLearning implements Learner {
      */
     public void keepPatches() {
         keepPatches = true;
+    }
+
+    /**
+     * A match of a stored model ({@code render --store}, a hit) whose entry holds the cutoff its
+     * learning render matched: the probe's patches check that cutoff ({@link StoredCutoff}), and
+     * only when they show it misjudges this image are the other patches traced and the cutoff
+     * matched on them. For a match to the rule only (not to a quality, not with a share the user
+     * gave: that is traced whole).
+     */
+    public void confirmStoredCutoff(double cutoff) {
+        if (given == null || plan.quality() != null) {
+            throw new IllegalStateException("only a match of a given model to the rule confirms a stored cutoff");
+        }
+        storedCutoff = cutoff;
+    }
+
+    /**
+     * After the probe: a stored cutoff ({@link #confirmStoredCutoff}) that the probe's patches
+     * confirm settles the learning, and {@link #learn} renders the buckets at it without a match.
+     */
+    @Override
+    public boolean settlesOnProbe() {
+        return !Double.isNaN(storedCutoff) && given != null;
+    }
+
+    @Override
+    public boolean settledByProbe(SamplerSettings settings) {
+        if (!settlesOnProbe()) {
+            return false;
+        }
+        phases.accept("checking the stored model's cutoff on the probe's full-depth patches");
+        storedCheck = StoredCutoff.check(match, givenModel(), storedCutoff, Policies.factory("contrast", plan.rule()),
+            settings);
+        return storedCheck.kept();
+    }
+
+    /** The given model as the match replays it. */
+    private LearnedModel givenModel() {
+        return new LearnedModel(given.schema(), givenBackend, given.labels().levelScale(), spread,
+            given.labels().threshold() == null ? plan.info().labels().threshold() : given.labels().threshold());
     }
 
     /** What the full-depth patches report to: the node sample and the quality match. */
@@ -256,11 +303,17 @@ public final class InRenderLearning implements Learner {
             return target.policy(LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.labels().levelScale(),
                 spread));
         }
+        if (storedCheck != null && storedCheck.kept()) {
+            // The probe's patches confirmed the stored cutoff: no match, the buckets render at it.
+            backend = givenBackend;
+            cutoff = storedCutoff;
+            model = withCutoff(given, cutoff);
+            return LearnedPolicy.factory(given.schema(), givenBackend, cutoff, given.labels().levelScale(), spread);
+        }
         phases.accept("matching the model's cutoff to Sunflow's contrast rule on the full-depth patches");
         long matchStart = System.nanoTime();
-        quality = match.match(Policies.factory("contrast", plan.rule()), new LearnedModel(given.schema(),
-            givenBackend, given.labels().levelScale(), spread, given.labels().threshold() == null
-            ? plan.info().labels().threshold() : given.labels().threshold()), slack, RenderDefaults.MATCH_CONFIDENCE, settings);
+        quality = match.match(Policies.factory("contrast", plan.rule()), givenModel(), slack,
+            RenderDefaults.MATCH_CONFIDENCE, settings);
         backend = givenBackend;
         matched(matchStart, given.labels().cutoff() != null ? given.labels().cutoff() : plan.defaultCutoff());
         model = withCutoff(given, cutoff);
@@ -320,7 +373,7 @@ public final class InRenderLearning implements Learner {
         return new LearningOutcome(training, model, backend, quality, target, ruleFallback, cutoff, slack,
             matchedBuckets, uninformative, early != null,
             early != null ? EarlyCheck.EARLY_CONFIDENCE : RenderDefaults.MATCH_CONFIDENCE, heldOut, compileNanos,
-            matchNanos, keepPatches ? match : null, aimedModel);
+            matchNanos, keepPatches ? match : null, aimedModel, storedCheck);
     }
 
     /** The wave control of a render to a quality, or null. */

@@ -76,6 +76,15 @@ public final class LearnBudget {
                 count, true, imageRuleSamples, count);
         }
 
+        /**
+         * The same figures with the {@code probed} patches traced as all there are: the probe settled the
+         * learning ({@link Learner#settledByProbe}), whatever the allowance would have bought.
+         */
+        public Estimate settledAt(int probed) {
+            return new Estimate(this.probed, ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch,
+                fixedCost, probed, given, imageRuleSamples, probed);
+        }
+
         /** The same figures with the patches grown to {@code count} for the match's aim ({@link Learner#aimPatches}). */
         public Estimate grownTo(int count) {
             return new Estimate(probed, ruleSamples, oracleSamples, fullSamples, possibleSaving, costPerPatch, fixedCost,

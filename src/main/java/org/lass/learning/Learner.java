@@ -16,6 +16,25 @@ public interface Learner {
     PolicyFactory learn(SamplerSettings settings) throws Exception;
 
     /**
+     * Called once after the probe's patches when {@link #settlesOnProbe}: whether the learner needs
+     * no further patch (a stored model whose cutoff the probe's patches
+     * confirm, {@link StoredCutoff}), so that the render traces no more and {@link #learn} renders
+     * the buckets with what it has, whatever the probe's budget decided. It must depend on the
+     * patches alone, not on time.
+     */
+    default boolean settledByProbe(SamplerSettings settings) throws Exception {
+        return false;
+    }
+
+    /**
+     * Whether {@link #settledByProbe} may say yes: the probe then traces all its patches, even where
+     * its first ones show a learning could not pay (a stored model is paid for already).
+     */
+    default boolean settlesOnProbe() {
+        return false;
+    }
+
+    /**
      * Called once after a share of the patches ({@link LearningPhase#EARLY_SHARE}): whether a model
      * of the patches so far plainly cannot win (not even its most refining cutoff reaches the rule's
      * quality on the held-out ones), so that the render skips the other patches and {@link #learn}

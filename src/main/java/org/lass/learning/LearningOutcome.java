@@ -27,10 +27,12 @@ import org.lass.training.Trainer;
  * @param heldOut whether the quality match ran on buckets the model was not trained on
  * @param keptMatch the match's patches, kept after the render for an animation's later frames, or null
  * @param aimedModel the model as a render to a quality searched it (its cutoff range), or null
+ * @param storedCheck what a store hit's probe patches showed of the stored cutoff, or null (no check)
  */
 public record LearningOutcome(Trainer.FixedTraining training, ModelFile model, RefineClassifier backend,
                               QualityMatch.Match quality, QualityTarget.Choice target, boolean ruleFallback,
                               double cutoff, double slack, int matchBuckets, boolean uninformative,
                               boolean lostEarly, double matchConfidence, boolean heldOut, long compileNanos,
-                              long matchNanos, QualityMatch keptMatch, LearnedModel aimedModel) {
+                              long matchNanos, QualityMatch keptMatch, LearnedModel aimedModel,
+                              StoredCutoff.Check storedCheck) {
 }

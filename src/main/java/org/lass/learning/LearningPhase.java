@@ -18,9 +18,10 @@ import org.sunflow.system.UI.Module;
  * The phases of a {@link LearnPlan}: the probe's patches at full depth on the render threads
  * (sequence = position in {@link LearnPatches#spreadOrder}), the budget's decision, the rest of
  * the patches it buys (more when, after a share of them, the match's aim asks: {@link
- * Learner#aimPatches}), the learner on this thread (unless the budget sends the render to the
- * rule), then every bucket in bucket order, taking the patches' samples instead of tracing them
- * again; or, for a render to a quality, the buckets in the {@link WavePhase}'s waves.
+ * Learner#aimPatches}; none when the probe's patches settle it: a stored model's cutoff they
+ * confirm, {@link Learner#settledByProbe}), the learner on this thread (unless the budget sends
+ * the render to the rule), then every bucket in bucket order, taking the patches' samples instead
+ * of tracing them again; or, for a render to a quality, the buckets in the {@link WavePhase}'s waves.
  */
 final class LearningPhase {
     /**
@@ -54,7 +55,9 @@ final class LearningPhase {
         if (full.failure() == null && !phases.stopped()) {
             budget = LearnBudget.decide(geometries(patches, early), probeGrids, plan.rule(), plan.trains(),
                 plan.frames(), s, planned);
-            if (!plan.budgeted() || !budget.plainlyUnpaid()) {
+            // A learner that may settle on the probe (a stored cutoff to check) needs the whole of it.
+            boolean settles = plan.learner().settlesOnProbe();
+            if (!plan.budgeted() || settles || !budget.plainlyUnpaid()) {
                 BucketPhases.PhaseResult more = phases.tracePatches(patches, early, probe, plan.observer(), traced,
                     probeGrids);
                 full = new BucketPhases.PhaseResult(full.stats().plus(more.stats()), more.failure());
@@ -66,8 +69,24 @@ final class LearningPhase {
             if (!plan.budgeted()) {
                 budget = budget.given(planned);
             }
+            // A stored model whose cutoff the probe's patches confirm needs no further patch, and renders
+            // even where the budget would not buy a learning: it is paid for, the probe was its whole price.
+            boolean settled = false;
+            if (full.failure() == null && settles && !phases.stopped()) {
+                long c0 = System.nanoTime();
+                try {
+                    settled = plan.learner().settledByProbe(s);
+                } catch (Exception | LinkageError e) {
+                    session.learned(full.stats(), 0, null);
+                    return e;
+                }
+                checkNanos += System.nanoTime() - c0;
+                if (settled) {
+                    budget = budget.settledAt(full.stats().buckets());
+                }
+            }
             plan.budget(budget);
-            if (full.failure() == null && !budget.fallsBack() && budget.patches() > probe) {
+            if (full.failure() == null && !budget.fallsBack() && !settled && budget.patches() > probe) {
                 // A share of the rest first: a model of those that plainly cannot win stops the learning there.
                 int check = plan.trains() ? Math.max(probe, (int) Math.round(budget.patches() * EARLY_SHARE)) : probe;
                 BucketPhases.PhaseResult rest = phases.tracePatches(patches, probe, check, plan.observer(), traced, null);
@@ -83,7 +102,7 @@ final class LearningPhase {
                             budget = budget.grownTo(aimed);
                             plan.budget(budget);
                         }
-                        checkNanos = System.nanoTime() - c0;
+                        checkNanos += System.nanoTime() - c0;
                     } catch (Exception | LinkageError e) {
                         session.learned(full.stats(), 0, null);
                         return e;

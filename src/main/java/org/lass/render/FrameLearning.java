@@ -137,6 +137,16 @@ final class FrameLearning {
                 }
 
                 @Override
+                public boolean settlesOnProbe() {
+                    return learning.settlesOnProbe();
+                }
+
+                @Override
+                public boolean settledByProbe(SamplerSettings grid) throws Exception {
+                    return learning.settledByProbe(grid);
+                }
+
+                @Override
                 public int aimPatches(SamplerSettings grid, LearnBudget.Estimate budget) {
                     return learning.aimPatches(grid, budget);
                 }
@@ -156,6 +166,17 @@ final class FrameLearning {
     void keepPatchesForLaterFrames() {
         if (v.quality != null) {
             learning.keepPatches();
+        }
+    }
+
+    /**
+     * A store hit whose entry holds a winning match's cutoff: the probe's patches check it, and the
+     * other patches are traced and the cutoff matched only when they show it misjudges this image
+     * ({@code learning.StoredCutoff}). Not with a share the user gave (traced whole) or a quality.
+     */
+    void confirmStoredCutoff(double stored) {
+        if (matchOnly && v.givenShare == null && v.quality == null) {
+            learning.confirmStoredCutoff(stored);
         }
     }
 

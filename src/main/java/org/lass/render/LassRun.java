@@ -12,6 +12,7 @@ import org.lass.learning.FrameCarry;
 import org.lass.learning.LearnPlan;
 import org.lass.learning.QualityTarget;
 import org.lass.learning.ReusedAim;
+import org.lass.learning.StoredCutoff;
 import org.lass.learning.WaveControl;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
@@ -218,9 +219,17 @@ final class LassRun {
                     LearnedPolicy.factory(model.schema(), backend, cutoff, model.labels().levelScale(),
                         model.labels().cutoffSpread())));
             } else {
-                // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
-                prepareMatch("learned (" + reusedFrom + "), cutoff matched in this "
-                    + (storeHit() ? "render" : "frame"));
+                if (storeHit() && storeLookup.entry().modelWon() && v.givenShare == null && v.quality == null) {
+                    // A store hit pays its aim, not new references: the probe's patches check the stored
+                    // cutoff, and only when they show it misjudges this image is it matched on more of them.
+                    prepareMatch("learned (" + reusedFrom + "), its stored cutoff unless this render's probe"
+                        + " shows it misjudges the image");
+                    learning.confirmStoredCutoff(reused.labels().cutoff());
+                } else {
+                    // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
+                    prepareMatch("learned (" + reusedFrom + "), cutoff matched in this "
+                        + (storeHit() ? "render" : "frame"));
+                }
             }
         } else if (v.learnMode) {
             prepareLearning(scene);
@@ -255,7 +264,9 @@ final class LassRun {
      * model and the render goes on as {@code --adaptive ENTRY --match} would (its label, features and
      * cutoff those of that job; {@code --adaptive ENTRY --cutoff C} with a cutoff, {@code --adaptive
      * ENTRY --quality DB} with a target): no training, no model learned, only the match's full-depth
-     * patches traced. On a miss the render learns, and {@link #finish} writes the entry.
+     * patches traced; and without a share, cutoff or target, when the entry's learning rendered with
+     * its model, only the probe's patches unless they show the stored cutoff misjudges this image
+     * ({@code learning.StoredCutoff}). On a miss the render learns, and {@link #finish} writes the entry.
      */
     private void lookUpStore(LoadedScene scene, PrintStream err) {
         store = new ModelStore(v.store);
@@ -423,9 +434,12 @@ final class LassRun {
     /** What the model store gave or took ({@link ModelStore#result}): the model is stored only when this frame learned one. */
     private RenderResult.Stored stored(LoadedScene scene, RenderResult.Session described, PrintStream err) {
         boolean learned = learning != null && learning.learned() != null && model != null;
+        StoredCutoff.Check c = learning == null ? null : learning.inRender().outcome().storedCheck();
+        RenderResult.CutoffCheck check = c == null ? null : new RenderResult.CutoffCheck(c.cutoff(), c.patches(),
+            c.error(), c.ruleError(), c.lowerRatio(), c.sampleRatio(), c.kept());
         return store.result(storeKey, storeLookup, learned ? model : null, scene.file().toString(),
             scene.set().describe(), described == null ? null : described.learning(),
-            (long) settings.width() * settings.height(), err);
+            (long) settings.width() * settings.height(), check, err);
     }
 
     private String settingsText() {

@@ -24,9 +24,10 @@ import org.lass.sampling.SamplerSettings;
  * A folder of models learned in renders ({@code render --store DIR}), one entry per {@link StoreKey}:
  * {@code DIR/KEY.model}, a lass model file as {@code --save-model} writes it, and beside it
  * {@code DIR/KEY.json}, the key's parts in plain text, the scene the model was learned on, the date
- * and what the learning cost (patches, seconds, samples). A render that learns looks its key up
- * first; on a hit it matches the stored model instead of learning, on a miss it learns and, once
- * the render succeeded, writes the entry.
+ * and what the learning cost (patches, seconds, samples) and rendered with (its outcome). A render
+ * that learns looks its key up first; on a hit it renders with the stored model instead of learning
+ * (at the stored cutoff when its probe's patches confirm it, else matched again), on a miss it
+ * learns and, once the render succeeded, writes the entry.
  *
  * <p>Entries are untrusted input: they are read with {@link ModelFile#load} (bounded zip entries, the
  * deserialization allow-list) and checked against the render ({@link ModelFile#fitProblems}); an
@@ -51,7 +52,15 @@ final class ModelStore {
      * own metadata where the sidecar is missing or unreadable: then the cost is unknown, -1).
      */
     record Entry(Path file, ModelFile model, RefineClassifier backend, String learnedOn, String learnedAt, int patches,
-                 double seconds, long samples) {
+                 double seconds, long samples, String outcome) {
+        /**
+         * Whether the learning that stored the model rendered its buckets with it at the stored cutoff
+         * (its match found the model cheaper than the rule): only such a cutoff is worth checking on
+         * a hit's probe instead of matching again. False when unknown.
+         */
+        boolean modelWon() {
+            return RenderResult.Outcome.LEARNED.name().equals(outcome) && model.labels().cutoff() != null;
+        }
     }
 
     /** What a look-up found: the entry, or none; {@code ignored} the reason an entry at the key was ignored. */
@@ -61,8 +70,11 @@ final class ModelStore {
         }
     }
 
-    /** What a learning cost, for the sidecar: patches traced at full depth, seconds and samples they and training took. */
-    record Cost(int patches, double seconds, long samples) {
+    /**
+     * What a learning cost, for the sidecar: patches traced at full depth, seconds and samples they and
+     * training took; and what its buckets rendered with ({@link RenderResult.Outcome#name}).
+     */
+    record Cost(int patches, double seconds, long samples, String outcome) {
     }
 
     /** The model file of {@code key}. */
@@ -117,6 +129,7 @@ final class ModelStore {
         int patches = -1;
         double seconds = -1;
         long samples = -1;
+        String outcome = null;
         Path sidecar = sidecarFile(key);
         try {
             if (Files.isRegularFile(sidecar) && Files.size(sidecar) <= MAX_SIDECAR_BYTES) {
@@ -127,12 +140,13 @@ final class ModelStore {
                     patches = cost.get("patches") instanceof Number n ? n.intValue() : -1;
                     seconds = cost.get("seconds") instanceof Number n ? n.doubleValue() : -1;
                     samples = cost.get("samples") instanceof Number n ? n.longValue() : -1;
+                    outcome = fields.get("outcome") instanceof String o ? o : null;
                 }
             }
         } catch (IOException | RuntimeException e) {
             // The sidecar only describes the entry: the model's own metadata stands in for it.
         }
-        return new Entry(file, model, backend, learnedOn, learnedAt, patches, seconds, samples);
+        return new Entry(file, model, backend, learnedOn, learnedAt, patches, seconds, samples, outcome);
     }
 
     /** Largest sidecar read (a sidecar is a few hundred bytes). */
@@ -159,6 +173,7 @@ final class ModelStore {
         costs.put("seconds", cost.seconds());
         costs.put("samples", cost.samples());
         fields.put("cost", costs);
+        fields.put("outcome", cost.outcome());
         AtomicFile.writeString(sidecarFile(key), JsonText.write(fields) + "\n", "store sidecar");
         model.save(modelFile(key));
         return learnedAt;
@@ -171,16 +186,17 @@ final class ModelStore {
      * on {@code err}; the render stands.
      */
     RenderResult.Stored result(StoreKey key, Lookup lookup, ModelFile learned, String scene, String sceneSet,
-                               RenderResult.Learning learning, long pixels, PrintStream err) {
+                               RenderResult.Learning learning, long pixels, RenderResult.CutoffCheck check,
+                               PrintStream err) {
         String hex = key.hex();
         if (lookup.hit()) {
             Entry e = lookup.entry();
             return new RenderResult.Stored(hex, e.file().toString(), true, false, e.learnedOn(), e.learnedAt(),
-                e.patches(), e.seconds(), e.samples(), null);
+                e.patches(), e.seconds(), e.samples(), null, e.outcome(), check);
         }
         Path file = modelFile(key);
         RenderResult.Stored none = new RenderResult.Stored(hex, file.toString(), false, false, null, null, -1, -1, -1,
-            lookup.ignored());
+            lookup.ignored(), null, null);
         if (learned == null || learning == null || learning.patches() == null) {
             return none;
         }
@@ -189,9 +205,10 @@ final class ModelStore {
         // Per pixel of the patches (their share of the image), filter border included.
         long samples = Math.round(p.samplesPerPixel() * p.imageShare() * pixels);
         try {
-            String at = write(key, learned, scene, sceneSet, new Cost(p.count(), seconds, samples));
+            String outcome = learning.outcome().name();
+            String at = write(key, learned, scene, sceneSet, new Cost(p.count(), seconds, samples, outcome));
             return new RenderResult.Stored(hex, file.toString(), false, true, scene, at, p.count(), seconds, samples,
-                lookup.ignored());
+                lookup.ignored(), outcome, null);
         } catch (IOException | RuntimeException e) {
             err.println("lass: store: cannot write " + file + ": " + e.getMessage());
             return none;

@@ -107,8 +107,9 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
 
     /**
      * A render with a model store ({@code --store DIR}): the entry its key names, and whether the
-     * render used it (a hit: no training, the stored model's cutoff matched on this render's
-     * full-depth patches) or learned and wrote it.
+     * render used it (a hit: no training; the stored cutoff checked on the probe's full-depth
+     * patches, and matched on more of them only when they show it misjudges this image) or learned
+     * and wrote it.
      *
      * @param key the entry's key (hex SHA-256 of the scene's set and the learning's settings)
      * @param entry the entry's model file
@@ -120,13 +121,37 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param seconds what its learning took (patches, training and match), -1 when unknown
      * @param samples samples its patches traced, -1 when unknown
      * @param ignored why an entry found at the key was ignored (then learned and replaced), or null
+     * @param outcome what the stored model's learning rendered with ({@link Outcome#name}), or null when
+     *     unknown (a sidecar without it)
+     * @param check a hit's check of the stored cutoff on its probe's patches, or null (no check: not a
+     *     hit, a cutoff or a share or a quality given, an entry whose learning did not render with its
+     *     model, or a probe that sent the render to the rule)
      */
     public record Stored(String key, String entry, boolean hit, boolean written, String learnedOn, String learnedAt,
-                         int patches, double seconds, long samples, String ignored) {
+                         int patches, double seconds, long samples, String ignored, String outcome,
+                         CutoffCheck check) {
         public Stored {
             Objects.requireNonNull(key, "key");
             Objects.requireNonNull(entry, "entry");
         }
+    }
+
+    /**
+     * A store hit's check of the stored cutoff on the probe's full-depth patches
+     * ({@code learning.StoredCutoff}): kept unless they show, with the match's confidence, its error
+     * beyond {@code --learn}'s promise over the rule's, or plainly more samples than the rule's.
+     *
+     * @param cutoff the stored cutoff
+     * @param patches the probe's patches it was checked on
+     * @param error the model's squared error on them at the cutoff
+     * @param ruleError the rule's there
+     * @param lowerRatio the lower bound of the model's error over the rule's, at the match's confidence
+     * @param sampleRatio the model's samples over the rule's there
+     * @param kept whether the stored cutoff rendered the buckets (else more patches were traced and the
+     *     cutoff matched on them: the session's learning figures say so)
+     */
+    public record CutoffCheck(double cutoff, int patches, double error, double ruleError, double lowerRatio,
+                              double sampleRatio, boolean kept) {
     }
 
     /** The oracle's label: kind, threshold T and level scale. */

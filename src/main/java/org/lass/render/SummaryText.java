@@ -5,6 +5,7 @@ import java.util.Locale;
 import org.lass.learning.LearnBudget;
 import org.lass.metrics.ErrorReport;
 import org.lass.scene.RenderSummary;
+import org.lass.training.RenderDefaults;
 
 /**
  * The summary {@code lass render} prints, formatted from a {@link RenderResult}: the one place its
@@ -116,6 +117,14 @@ public final class SummaryText {
         if (st.hit()) {
             summary.add("model store", "used " + st.entry() + ", learned on " + st.learnedOn()
                 + (st.learnedAt() == null ? "" : " at " + st.learnedAt()) + cost + "; nothing trained in this render");
+            RenderResult.CutoffCheck c = st.check();
+            if (c != null) {
+                summary.add("stored cutoff", String.format(Locale.ROOT, "%s on %d probe patches: error %.4g against the"
+                        + " rule's %.4g (at least %.3fx, %.0f%% sure), %.3fx its samples: %s", trimmed(c.cutoff()),
+                    c.patches(), c.error(), c.ruleError(), c.lowerRatio(), 100 * RenderDefaults.MATCH_CONFIDENCE,
+                    c.sampleRatio(), c.kept() ? "kept, no other patch traced"
+                        : "it misjudges this image, so the cutoff is matched on more patches"));
+            }
         } else if (st.written()) {
             summary.add("model store", "stored " + st.entry() + cost + ignored);
         } else {
