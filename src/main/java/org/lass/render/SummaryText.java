@@ -123,7 +123,7 @@ public final class SummaryText {
                         + " rule's %.4g (at least %.3fx, %.0f%% sure), %.3fx its samples: %s", trimmed(c.cutoff()),
                     c.patches(), c.error(), c.ruleError(), c.lowerRatio(), 100 * RenderDefaults.MATCH_CONFIDENCE,
                     c.sampleRatio(), c.kept() ? "kept, no other patch traced"
-                        : "it misjudges this image, so the cutoff is matched on more patches"));
+                        : "refused, it misjudges this image (the render goes on as a match without a store does)"));
             }
         } else if (st.written()) {
             summary.add("model store", "stored " + st.entry() + cost + ignored);

@@ -216,4 +216,28 @@ class SummaryTextTest {
             + " 0.1: the buckets render with the rule, and the other patches are not traced (a saved model keeps cutoff"
             + " 0.35)", SummaryText.of(result).value("note"));
     }
+
+    @Test
+    void aStoreHitSaysWhereItsModelWasLearnedAndWhatTheProbeShowedOfItsCutoff() {
+        RenderResult.CutoffCheck kept = new RenderResult.CutoffCheck(0.578125, 8, 0.1054, 0.09474, 0.937, 0.674, true);
+        RenderResult.Stored hit = new RenderResult.Stored("3fa2", "store/3fa2.model", true, false,
+            "scenes/gumbo_teapot.sc", "2026-12-22T12:24:42Z", 144, 24.86, 257040, null, "LEARNED", kept);
+        RenderResult.Session session = new RenderResult.Session("learned (stored model 3fa2)",
+            "compiled REPTree (71 nodes)", 0.578125, null, 5.6, null, List.of(), 0, 2, 0.01, 0, false, 0, null, hit);
+        RenderResult result = new RenderResult(null, "scenes/gumbo_view_side.sc", 256, 144, "lass", 0, 2, "gaussian",
+            STOCK_SAMPLES, 1L, session, null, RenderResult.Files.NONE);
+        var text = SummaryText.of(result);
+        assertEquals("used store/3fa2.model, learned on scenes/gumbo_teapot.sc at 2026-12-22T12:24:42Z; its learning:"
+            + " 144 patches, 24.86 s, 257040 samples; nothing trained in this render", text.value("model store"));
+        assertEquals("0.5781 on 8 probe patches: error 0.1054 against the rule's 0.09474 (at least 0.937x, 75% sure),"
+            + " 0.674x its samples: kept, no other patch traced", text.value("stored cutoff"));
+        RenderResult.Stored refused = new RenderResult.Stored("3fa2", "store/3fa2.model", true, false,
+            "scenes/gumbo_teapot.sc", null, -1, -1, -1, null, "LEARNED",
+            new RenderResult.CutoffCheck(1.0, 8, 0.9, 0.09, 4.2, 0.3, false));
+        RenderResult other = new RenderResult(null, "scenes/gumbo_view_side.sc", 256, 144, "lass", 0, 2, "gaussian",
+            STOCK_SAMPLES, 1L, FrameResult.withStored(session, refused), null, RenderResult.Files.NONE);
+        assertEquals("1 on 8 probe patches: error 0.9000 against the rule's 0.09000 (at least 4.200x, 75% sure), 0.300x"
+            + " its samples: refused, it misjudges this image (the render goes on as a match without a store does)",
+            SummaryText.of(other).value("stored cutoff"));
+    }
 }
