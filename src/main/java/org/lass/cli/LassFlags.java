@@ -87,8 +87,10 @@ public final class LassFlags {
         description = "With --learn or --quality: keep learned models in DIR (made when missing), keyed by the scene's"
             + " set (every file it reads, its camera and frame aside) and the settings a model depends on (aa, filter,"
             + " samples, label, features, classifier, target). A later render of the same set and settings, from any"
-            + " camera or at any size, renders with the stored model as --adaptive ENTRY --match would: no training,"
-            + " only the match's full-depth patches; a miss learns and writes DIR/KEY.model after the render."
+            + " camera or at any size, renders with the stored model, no training: with --learn at the stored cutoff"
+            + " once the probe's 8 full-depth patches confirm it; else (the probe refuses it, or --learn-share or"
+            + " --quality given) as --adaptive ENTRY --match (--quality) would, the match's full-depth patches"
+            + " traced; with --cutoff at that cutoff. A miss learns and writes DIR/KEY.model after the render."
             + " Default: none.")
     Path store;
 
