@@ -101,6 +101,11 @@ public final class LearnBudget {
             return 4 * allowance() < fixedCost;
         }
 
+        /** Whether {@code cost} samples are within the allowance ({@link #SHARE_OF_SAVING} of the saving). */
+        public boolean pays(double cost) {
+            return allowance() >= cost;
+        }
+
         /** The allowance of {@link #SHARE_OF_SAVING} of the possible saving, in samples. */
         public double allowance() {
             return SHARE_OF_SAVING * possibleSaving;

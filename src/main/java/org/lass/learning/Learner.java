@@ -27,8 +27,9 @@ public interface Learner {
     }
 
     /**
-     * Whether {@link #settledByProbe} may say yes: the probe then traces all its patches, even where
-     * its first ones show a learning could not pay (a stored model is paid for already).
+     * Whether {@link #settledByProbe} may say yes: the probe then traces all its patches when their
+     * cost is within the allowance its first ones show (a stored model is paid for already: no
+     * training is priced), else the render goes to the rule after those.
      */
     default boolean settlesOnProbe() {
         return false;

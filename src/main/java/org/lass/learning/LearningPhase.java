@@ -55,9 +55,12 @@ final class LearningPhase {
         if (full.failure() == null && !phases.stopped()) {
             budget = LearnBudget.decide(geometries(patches, early), probeGrids, plan.rule(), plan.trains(),
                 plan.frames(), s, planned);
-            // A learner that may settle on the probe (a stored cutoff to check) needs the whole of it.
+            // A learner that may settle on the probe (a stored cutoff to check) trains nothing, and no later
+            // decision follows a settled probe: the rest of the probe, all it would pay, must be within the
+            // allowance the first patches show.
             boolean settles = plan.learner().settlesOnProbe();
-            if (!plan.budgeted() || settles || !budget.plainlyUnpaid()) {
+            boolean unpaid = settles ? !budget.pays((probe - early) * budget.costPerPatch()) : budget.plainlyUnpaid();
+            if (!plan.budgeted() || !unpaid) {
                 BucketPhases.PhaseResult more = phases.tracePatches(patches, early, probe, plan.observer(), traced,
                     probeGrids);
                 full = new BucketPhases.PhaseResult(full.stats().plus(more.stats()), more.failure());
@@ -72,7 +75,7 @@ final class LearningPhase {
             // A stored model whose cutoff the probe's patches confirm needs no further patch, and renders
             // even where the budget would not buy a learning: it is paid for, the probe was its whole price.
             boolean settled = false;
-            if (full.failure() == null && settles && !phases.stopped()) {
+            if (full.failure() == null && settles && full.stats().buckets() >= probe && !phases.stopped()) {
                 long c0 = System.nanoTime();
                 try {
                     settled = plan.learner().settledByProbe(s);

@@ -148,4 +148,20 @@ class StoreHitTest {
         assertArrayEquals(images[0], images[1]);
         assertEquals(rays[0], rays[1]);
     }
+
+    @Test
+    void onATinyImageTheFirstTwoProbePatchesStopAHitWhoseRestOfTheProbeWouldNotPay() {
+        // 64x36: the probe's other six patches would be 17% of the image at full depth.
+        JobRun hit = JobRun.of(learning(SIDE, SMALL.withResolution(64, 36), store, null));
+        RenderResult.Stored s = hit.session().stored();
+        assertTrue(s.hit());
+        RenderResult.Learning l = hit.session().learning();
+        RenderResult.Budget b = l.budget();
+        assertEquals(LearnBudget.EARLY_PROBE, b.probed(), "the probe stopped after its first patches");
+        double allowance = LearnBudget.SHARE_OF_SAVING * b.possibleSavingPerPixel() * 64 * 36;
+        assertTrue(allowance < (LearnBudget.PROBE - LearnBudget.EARLY_PROBE) * b.costPerPatch(),
+            "because the rest of the probe is past the allowance: " + b);
+        assertNull(s.check(), "no check on two patches");
+        assertEquals(RenderResult.Outcome.RULE_BY_PROBE, l.outcome());
+    }
 }
