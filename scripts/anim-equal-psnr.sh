@@ -14,6 +14,7 @@
 # again: its samples and PSNR are exact, its times were measured then.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+. scripts/front.sh
 repeats=${1:-3}
 scene=${SCENE:-turntable.java}
 size=${SIZE:-400x225}; w=${size%x*}; h=${size#*x}
@@ -38,10 +39,7 @@ frames() {
   jq -r '[.frame.frame, (.reference.error.psnr // 200), .samples.primarySamplesPerPixel, .wallTimeNanos / 1e9,
     ((.lass.learning.patches.samplesPerPixel // 0) * (.lass.learning.patches.imageShare // 0))] | @tsv' "$1"
 }
-labels=()
-while IFS='|' read -r label bin flags; do
-  [ -n "$label" ] && labels+=("$label")
-done <<< "$variants"
+mapfile -t labels < <(variant_labels "$variants")
 for ((i = 0; i < repeats; i++)); do
   for c in "${contrasts[@]}"; do
     if [ -n "${RULE_FROM:-}" ]; then

@@ -10,6 +10,7 @@
 #        scripts/equal-psnr.sh [REPEATS] > docs/results/equal-psnr-learn.md
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+. scripts/front.sh
 repeats=${1:-3}
 read -r -a scenes <<< "${SCENES:-still_life:320x180 gumbo_teapot:800x450 field/dof_samples:320x180}"
 read -r -a contrasts <<< "${CONTRASTS:-0.4 0.2 0.1 0.05 0.025 0.0125}"
@@ -57,23 +58,7 @@ for entry in "${scenes[@]}"; do
   lp=$(jq '.reference.error.psnr // 200' "$work/r.lass")
   ls=$(jq '.samples.primarySamplesPerPixel' "$work/r.lass")
   lt=$(median < "$work/t.lass")
-  # The rule's front: a contrast that costs more samples than one with a higher PSNR is dominated and
-  # dropped (Sunflow's rule need not improve as it refines: at samples > 1 its coverage quirk can make
-  # a tighter contrast worse, docs/robustness.md); bracketing through it would credit lass with the
-  # dominated point's samples. On a monotonic sweep every point stays.
-  at=$(sort -gr "$work/front" | awk 'NR == 1 || $3 < min { print; min = $3 }' | sort -g | awk -v p="$lp" '
-    { ps[NR] = $1; ts[NR] = $2; ss[NR] = $3; cs[NR] = $4 }
-    END {
-      for (i = 1; i < NR; i++) {
-        if (ps[i] <= p && p <= ps[i + 1]) {
-          f = ps[i + 1] > ps[i] ? (p - ps[i]) / (ps[i + 1] - ps[i]) : 0
-          printf "%.4f %.4f %s-%s\n", exp(log(ts[i]) + f * (log(ts[i + 1]) - log(ts[i]))),
-            exp(log(ss[i]) + f * (log(ss[i + 1]) - log(ss[i]))), cs[i], cs[i + 1]
-          exit
-        }
-      }
-      print "none"
-    }')
+  at=$(front_at "$work/front" "$lp")
   if [ "$at" = none ]; then
     printf "| %s | %sx%s | %.2f s, %.3f, %.2f dB | outside the sweep | | | %s |\n" "$name" "$w" "$h" "$lt" "$ls" "$lp" "$sweep"
   else

@@ -17,6 +17,7 @@
 #      render whose JSON is already there in WORK is not run again, so an interrupted run goes on).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+. scripts/front.sh
 repeats=${1:-3}
 first=${FIRST:-gumbo_teapot}
 second=${SECOND:-gumbo_view_side}
@@ -45,10 +46,7 @@ line() {
     ((.lass.learning.patches.samplesPerPixel // 0) * (.lass.learning.patches.imageShare // 0)),
     (.lass.stored.hit // false), (.lass.learning.outcome // "-"), .lass.policy] | @tsv' "$1"
 }
-labels=()
-while IFS='|' read -r label bin flags; do
-  [ -n "$label" ] && labels+=("$label")
-done <<< "$variants"
+mapfile -t labels < <(variant_labels "$variants")
 for ((i = 0; i < repeats; i++)); do
   for c in "${contrasts[@]}"; do
     if ! done_already "$work/rule.$c.$i.json"; then
@@ -86,22 +84,6 @@ for c in "${contrasts[@]}"; do
   sweep+=$(printf "| %s | %.2f dB | %.3f | %.2f s |\\\\n" "$c" "$p" "$s" "$t")
 done
 promise_psnr=$(awk -v c="$promise" '$4 == c {print $1}' "$work/front")
-# The rule at PSNR p on its Pareto front: "time samples bracket", or "none" outside the sweep.
-at() {
-  sort -gr "$work/front" | awk 'NR == 1 || $3 < min { print; min = $3 }' | sort -g | awk -v p="$1" '
-    { ps[NR] = $1; ts[NR] = $2; ss[NR] = $3; cs[NR] = $4 }
-    END {
-      for (i = 1; i < NR; i++) {
-        if (ps[i] <= p && p <= ps[i + 1]) {
-          f = ps[i + 1] > ps[i] ? (p - ps[i]) / (ps[i + 1] - ps[i]) : 0
-          printf "%.4f %.4f %s-%s\n", exp(log(ts[i]) + f * (log(ts[i + 1]) - log(ts[i]))),
-            exp(log(ss[i]) + f * (log(ss[i + 1]) - log(ss[i]))), cs[i], cs[i + 1]
-          exit
-        }
-      }
-      print "none"
-    }'
-}
 echo "# A second invocation from the store: $second after $first at ${w}x$h, on the rule's front"
 echo
 echo "Written by \`scripts/store-equal-psnr.sh $repeats\` on $(date -u +%Y-%m-%d), $(nproc) cores, -threads $threads, aa 0 2;"
@@ -114,7 +96,7 @@ echo "|---|---|---|---|---|---|---|"
 for label in "${labels[@]}"; do
   IFS=$'\t' read -r p1 s1 t1 _ hit1 _ _ <<< "$(med "$label.first")"
   IFS=$'\t' read -r p2 s2 t2 patch2 hit2 outcome2 policy2 <<< "$(med "$label.second")"
-  r=$(at "$p2")
+  r=$(front_at "$work/front" "$p2")
   d=$(echo "$p2 - $promise_psnr" | bc -l)
   if [ "$r" = none ]; then
     printf "| %s | %.2f s, %.3f, %.2f dB, hit %s | %.2f s, %.3f, %.3f, %.2f dB, hit %s, %s | outside the sweep | | | %+.2f dB |\n" \
