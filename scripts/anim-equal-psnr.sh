@@ -14,6 +14,7 @@
 # again: its samples and PSNR are exact, its times were measured then.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+# shellcheck source=scripts/front.sh
 . scripts/front.sh
 repeats=${1:-3}
 scene=${SCENE:-turntable.java}

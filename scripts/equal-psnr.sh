@@ -10,6 +10,7 @@
 #        scripts/equal-psnr.sh [REPEATS] > docs/results/equal-psnr-learn.md
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+# shellcheck source=scripts/front.sh
 . scripts/front.sh
 repeats=${1:-3}
 read -r -a scenes <<< "${SCENES:-still_life:320x180 gumbo_teapot:800x450 field/dof_samples:320x180}"

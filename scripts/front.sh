@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the equal-PSNR scripts (sourced, not run).
 
 # front_at FILE P: Sunflow's rule at PSNR P on its Pareto front, from FILE's lines "psnr time samples

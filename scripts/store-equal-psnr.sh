@@ -17,6 +17,7 @@
 #      render whose JSON is already there in WORK is not run again, so an interrupted run goes on).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
+# shellcheck source=scripts/front.sh
 . scripts/front.sh
 repeats=${1:-3}
 first=${FIRST:-gumbo_teapot}
