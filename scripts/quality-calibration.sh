@@ -48,6 +48,7 @@ echo "|---|---|---|---|---|---|---|---|---|"
 for entry in "${scenes[@]}"; do
   file=${entry%%:*}; name=${file%.*}; size=${entry#*:}; w=${size%x*}; h=${size#*x}
   ref=$refs/$name.${w}x$h.png
+  mkdir -p "$(dirname "$ref")"
   [ -f "$ref" ] || ./lass render "scenes/$file" -resolution "$w" "$h" -aa 2 2 -sampler bucket -o "$ref" > /dev/null
   sweep=()
   if [ -n "$sweep_from" ]; then
