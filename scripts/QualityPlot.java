@@ -66,7 +66,14 @@ public class QualityPlot {
             lp.addRangeMarker(m);
         }
         lp.addRangeMarker(new ValueMarker(0, Color.BLACK, new BasicStroke(1f)));
-        lp.getRangeAxis().setRange(-1.5, 1.5);
+        // Every pair in view, a miss of many dB too: at least the band and a decibel beyond.
+        double low = -1.5;
+        double high = 1.5;
+        for (XYSeries g : gaps.values()) {
+            low = Math.min(low, g.getMinY() - 0.5);
+            high = Math.max(high, g.getMaxY() + 0.5);
+        }
+        lp.getRangeAxis().setRange(low, high);
         JFreeChart right = ChartFactory.createScatterPlot("--quality over the rule at the PSNR it reached", "target (dB)",
             "--quality / rule", ratio, PlotOrientation.VERTICAL, true, false, false);
         right.getXYPlot().addRangeMarker(new ValueMarker(1, Color.BLACK, new BasicStroke(1f)));
