@@ -47,7 +47,12 @@ final class LearnPreview {
             (sequence, geometry, grid) -> {
                 plan.observer().bucketDone(sequence, geometry, grid);
                 watcher.patchDone();
-            }, new Learner() {
+            }, new Learner.Forwarding() {
+                @Override
+                public Learner delegate() {
+                    return learner;
+                }
+
                 @Override
                 public PolicyFactory learn(SamplerSettings settings) throws Exception {
                     model.setPhase(plan.trains() ? "training on the full-depth patches' nodes, then the cutoff"

@@ -62,4 +62,43 @@ public interface Learner {
     default WaveControl waves() {
         return null;
     }
+
+    /**
+     * A learner that hands every step to {@link #delegate}, for a wrapper that adds to some of them
+     * (a frame's bookkeeping, the preview's phase lines): a step added to {@link Learner} is
+     * forwarded here once, and no wrapper falls back to a default its learner does not have.
+     */
+    interface Forwarding extends Learner {
+        Learner delegate();
+
+        @Override
+        default PolicyFactory learn(SamplerSettings settings) throws Exception {
+            return delegate().learn(settings);
+        }
+
+        @Override
+        default boolean settledByProbe(SamplerSettings settings) throws Exception {
+            return delegate().settledByProbe(settings);
+        }
+
+        @Override
+        default boolean settlesOnProbe() {
+            return delegate().settlesOnProbe();
+        }
+
+        @Override
+        default boolean cannotWin(SamplerSettings settings) throws Exception {
+            return delegate().cannotWin(settings);
+        }
+
+        @Override
+        default int aimPatches(SamplerSettings settings, LearnBudget.Estimate budget) {
+            return delegate().aimPatches(settings, budget);
+        }
+
+        @Override
+        default WaveControl waves() {
+            return delegate().waves();
+        }
+    }
 }

@@ -116,7 +116,12 @@ final class FrameLearning {
         boolean budgeted = v.givenShare == null && v.quality == null;
         int aimedCap = budgeted && !matchOnly ? LearnPatches.aimedCap(grid, patches) : patches;
         return new LearnPlan(patches, rule, !matchOnly, matchOnly ? 1 : framesServed, budgeted, learning.observer(),
-            new Learner() {
+            new Learner.Forwarding() {
+                @Override
+                public Learner delegate() {
+                    return learning;
+                }
+
                 @Override
                 public PolicyFactory learn(SamplerSettings grid) throws Exception {
                     PolicyFactory adaptive = learning.learn(grid);
@@ -129,31 +134,6 @@ final class FrameLearning {
                     ruleFallback = outcome.ruleFallback();
                     onLearned.run();
                     return adaptive;
-                }
-
-                @Override
-                public boolean cannotWin(SamplerSettings grid) throws Exception {
-                    return learning.cannotWin(grid);
-                }
-
-                @Override
-                public boolean settlesOnProbe() {
-                    return learning.settlesOnProbe();
-                }
-
-                @Override
-                public boolean settledByProbe(SamplerSettings grid) throws Exception {
-                    return learning.settledByProbe(grid);
-                }
-
-                @Override
-                public int aimPatches(SamplerSettings grid, LearnBudget.Estimate budget) {
-                    return learning.aimPatches(grid, budget);
-                }
-
-                @Override
-                public WaveControl waves() {
-                    return learning.waves();
                 }
             }, aimedCap);
     }
