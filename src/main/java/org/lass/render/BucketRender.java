@@ -290,6 +290,16 @@ public final class BucketRender {
     }
 
     /**
+     * On the driver of a learning render with a model store ({@code --store DIR}), after {@link
+     * #finishDriver} and once the image is written: what the store gave (the entry a hit rendered with,
+     * what its learning cost then, the check of its cutoff) or took (the model this render learned,
+     * written to the store now, atomically, as a local render writes it); null without a store.
+     */
+    public RenderResult.Stored storeOnDriver(PrintStream err) {
+        return driver.store(err);
+    }
+
+    /**
      * What one task's render produced besides its pixels.
      *
      * @param stats Sunflow's ray counters and the wall time of the render call

@@ -468,6 +468,25 @@ final class LassRun {
         return learning == null ? null : FrameResult.quality(session, learning.inRender());
     }
 
+    /**
+     * The model store's entry when this frame renders with it at a given cutoff ({@code --learn --cutoff C
+     * --store DIR}, a hit): nothing is learned or matched, the buckets render with it at {@link #cutoff};
+     * else null. For the driver of {@code lass spark}, which ships it as it ships a learned model.
+     */
+    ModelFile storedModelAtGivenCutoff() {
+        return storeHit() && learning == null ? model : null;
+    }
+
+    /**
+     * On the driver of {@code lass spark}, once the image is written: what the model store gave or took,
+     * as {@link #finish} gives it locally (a miss's learned model written to the store now, atomically);
+     * null without a store. The driver's session rendered no bucket, but the store's figures are the
+     * learning's (its patches, training and match), which the driver traced as a local render does.
+     */
+    RenderResult.Stored storeOnDriver(LoadedScene scene, PrintStream err) {
+        return storeKey == null ? null : stored(scene, session == null ? null : describeSession(), err);
+    }
+
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */
     ModelFile learnedModel() {
         return learning == null ? null : learning.inRender().outcome().model();

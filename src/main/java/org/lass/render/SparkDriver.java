@@ -25,6 +25,8 @@ final class SparkDriver {
     private final RenderJob job;
     /** The run that learns before the buckets' stages (kept by {@link #plan} of a learning render), or null. */
     private LassRun run;
+    /** The learning run after {@link #finish}, until {@link #store} took the model store's part. */
+    private LassRun finished;
     private LoadedScene scene;
 
     SparkDriver(RenderJob job) {
@@ -70,9 +72,17 @@ final class SparkDriver {
     /**
      * After {@link #plan}: the local render's learning (its patches at full depth, the probe, training
      * and the quality match) with no bucket, and the model written to {@code modelFile} unless the
-     * buckets render with the rule.
+     * buckets render with the rule. With a model store ({@code --store}) the look-up was the plan's, with
+     * the local render's key: a hit learns nothing and its probe's patches check the stored cutoff (or
+     * match one) as locally; a hit at a given cutoff traces nothing and writes the stored model.
      */
     BucketRender.Learned learn(Path modelFile, int bucketsX, int bucketsY) {
+        ModelFile stored = run.storedModelAtGivenCutoff();
+        if (stored != null) {
+            save(stored, modelFile);
+            return new BucketRender.Learned(run.cutoff(), RenderResult.Outcome.LEARNED,
+                stored.info().provenance().classifierText(), 0, 0, 0);
+        }
         RenderSession session = run.session();
         session.onlyBuckets(bucketsX, bucketsY, new boolean[bucketsX * bucketsY]);
         long start = System.nanoTime();
@@ -86,11 +96,7 @@ final class SparkDriver {
         }
         String classifier = null;
         if (model != null) {
-            try {
-                model.save(modelFile);
-            } catch (IOException e) {
-                throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
-            }
+            save(model, modelFile);
             classifier = model.info().provenance().classifierText();
         }
         RenderResult.Outcome outcome = model == null ? RenderResult.Outcome.RULE_BY_PROBE
@@ -98,16 +104,38 @@ final class SparkDriver {
         return new BucketRender.Learned(run.cutoff(), outcome, classifier, run.learnPatches(), traced, seconds);
     }
 
+    private static void save(ModelFile model, Path file) {
+        try {
+            model.save(file);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot write the learned model: " + e.getMessage(), e);
+        }
+    }
+
     /** The waves of a render to a quality, steered by the learning's run (after {@link #learn}). */
     DriverWaves waves() {
         return new DriverWaves(run);
     }
 
-    /** Ends the driver's part of a learning render (releases its session). */
+    /**
+     * Ends the driver's part of a learning render (releases its session); what it learned stays for
+     * {@link #store}.
+     */
     void finish() {
         if (run != null) {
             run.abort();
+            finished = run;
             run = null;
         }
+    }
+
+    /**
+     * After {@link #finish}, once the frame's image is written: the model store's part, as a local
+     * render gives it (a miss's model written to the store now); null without a store or learning.
+     */
+    RenderResult.Stored store(PrintStream err) {
+        LassRun done = finished;
+        finished = null;
+        return done == null ? null : done.storeOnDriver(scene, err);
     }
 }

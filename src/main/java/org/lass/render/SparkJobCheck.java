@@ -26,10 +26,6 @@ final class SparkJobCheck {
         if (job.policy() instanceof PolicyChoice.Prepared) {
             throw new UsageException("lass spark renders a job's own policy: a prepared session stays in its process");
         }
-        if (o.store() != null) {
-            throw new UsageException("lass spark does not take --store yet: learn locally with lass render --learn"
-                + " --store DIR, or render on Spark with --adaptive DIR/KEY.model --match");
-        }
         RenderJob.Frames frames = job.frames();
         if (frames != null && stage == BucketRender.Stage.RENDER) {
             int start = frames.start();

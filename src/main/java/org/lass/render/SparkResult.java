@@ -16,9 +16,18 @@ import java.util.Objects;
  * @param learning the driver's learning and the buckets' stage of a {@code --learn} render, or null
  * @param failedAttempts task attempts of the frame that failed and that Spark retried
  * @param firstFailedAttempt the first of those, or null when none failed
+ * @param stored the model store's entry the driver used or wrote ({@code --store}), as a local render's
+ *     {@link RenderResult.Session#stored}; null without a store
  */
 public record SparkResult(String master, String policy, List<Executor> executors, Tasks tasks, Shipped shipped,
-                          Stages stages, DriverLearning learning, int failedAttempts, FailedAttempt firstFailedAttempt) {
+                          Stages stages, DriverLearning learning, int failedAttempts, FailedAttempt firstFailedAttempt,
+                          RenderResult.Stored stored) {
+    /** A render without a model store. */
+    public SparkResult(String master, String policy, List<Executor> executors, Tasks tasks, Shipped shipped,
+                       Stages stages, DriverLearning learning, int failedAttempts, FailedAttempt firstFailedAttempt) {
+        this(master, policy, executors, tasks, shipped, stages, learning, failedAttempts, firstFailedAttempt, null);
+    }
+
     public SparkResult {
         Objects.requireNonNull(master, "master");
         Objects.requireNonNull(policy, "policy");

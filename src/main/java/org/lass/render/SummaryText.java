@@ -261,8 +261,11 @@ public final class SummaryText {
                 tasks.bucketsX(), tasks.bucketsY(), tasks.bucketSize()))
             .add("shipped", shipped == null ? "none (--shared-fs)" : String.format(Locale.ROOT,
                 "scene folder %d files, %.1f kB%s", shipped.sceneFiles(), shipped.sceneBytes() / 1e3,
-                shipped.modelBytes() == null ? "" : String.format(Locale.ROOT, "; model %.1f kB", shipped.modelBytes() / 1e3)))
-            .add("stage: checks on the driver", seconds(stages.checks()))
+                shipped.modelBytes() == null ? "" : String.format(Locale.ROOT, "; model %.1f kB", shipped.modelBytes() / 1e3)));
+        if (spark.stored() != null) {
+            stored(spark.stored(), summary); // the local render's lines: the store lives on the driver
+        }
+        summary.add("stage: checks on the driver", seconds(stages.checks()))
             .add("stage: spark start-up", seconds(stages.sparkStartup()) + (stages.executors() > 0 ? ", executors "
                 + seconds(stages.executors()) : ""))
             .add("stage: render", seconds(stages.render()) + String.format(Locale.ROOT,

@@ -17,12 +17,13 @@ final class SparkFrameResult {
 
     /**
      * The frame's typed result: the image, its rays and what Spark did. {@code t} holds the frame's
-     * instants: start, checked, Spark started, executors up, rendered, written.
+     * instants: start, checked, Spark started, executors up, rendered, written; {@code stored} the
+     * model store's part ({@code --store}), or null.
      */
     static RenderResult of(BucketRender render, BucketRender.Plan plan, String master,
                            List<TileTask> tasks, List<TileResult> results, SceneBundle bundle,
                            ShippedFile model, long[] t, SparkResult.DriverLearning learning,
-                           List<SparkResult.FailedAttempt> failed, Path output) {
+                           List<SparkResult.FailedAttempt> failed, Path output, RenderResult.Stored stored) {
         SceneSettings s = plan.settings();
         double pixels = (double) s.width() * s.height();
         TileResult.Rays rays = TileResult.Rays.NONE;
@@ -42,7 +43,7 @@ final class SparkFrameResult {
             seconds(t[3] - t[2]), seconds(t[4] - t[3]), loadNanos / 1e9, renderNanos / 1e9, seconds(t[5] - t[4]));
         SparkResult spark = new SparkResult(master, plan.policy(), List.copyOf(executors.values()),
             new SparkResult.Tasks(tasks.size(), plan.buckets(), plan.bucketsX(), plan.bucketsY(), s.bucketSize()),
-            shipped, stages, learning, failed.size(), failed.isEmpty() ? null : failed.get(0));
+            shipped, stages, learning, failed.size(), failed.isEmpty() ? null : failed.get(0), stored);
         RenderResult.Samples samples = new RenderResult.Samples(rays.eye() / pixels, rays.eye(), rays.shadow(),
             rays.reflection(), rays.glossy(), rays.refraction(), rays.total());
         return new RenderResult(null, render.scene().toString(), s.width(), s.height(), LassSampler.NAME, s.aaMin(),

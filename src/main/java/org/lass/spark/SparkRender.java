@@ -104,6 +104,8 @@ final class SparkRender {
                         if (learning != null && render.saveModelTarget() != null && learning.model() != null) {
                             LearnStages.saveModel(learning.model(), render.saveModelTarget());
                         }
+                        // --store: a miss's model goes to the store only once the image is written, as locally.
+                        RenderResult.Stored stored = learning == null ? null : render.storeOnDriver(io.err());
                         long written = System.nanoTime();
                         long[] t = i == 0 ? new long[] {start, checked, started, executorsUp, rendered, written}
                             : new long[] {frameStart, planned, planned, planned, rendered, written};
@@ -111,7 +113,7 @@ final class SparkRender {
                         List<SparkResult.FailedAttempt> retried = failed.subList(failedBefore, failed.size());
                         RenderResult result = SparkFrameResult.of(render, plan, master, tasks, results, bundle, model, t,
                             learning == null ? null : learning.report(),
-                            retried, render.output(frame));
+                            retried, render.output(frame), stored);
                         if (render.animation()) {
                             result = result.withFrame(new RenderResult.Frame(frame, frames[0], frames[frames.length - 1]));
                         }
