@@ -480,11 +480,12 @@ final class LassRun {
     /**
      * On the driver of {@code lass spark}, once the image is written: what the model store gave or took,
      * as {@link #finish} gives it locally (a miss's learned model written to the store now, atomically);
-     * null without a store. The driver's session rendered no bucket, but the store's figures are the
-     * learning's (its patches, training and match), which the driver traced as a local render does.
+     * null without a store. The driver's session rendered no bucket, but a miss's figures are the
+     * learning's (its patches, training and match), which the driver traced as a local render does; a
+     * hit's are the entry's (and a hit at a given cutoff has no session figures: it rendered nothing here).
      */
     RenderResult.Stored storeOnDriver(LoadedScene scene, PrintStream err) {
-        return storeKey == null ? null : stored(scene, session == null ? null : describeSession(), err);
+        return storeKey == null ? null : stored(scene, storeHit() ? null : describeSession(), err);
     }
 
     /** The learned (or re-matched) model with its cutoff, or null (before learning, or when it fell back at the probe). */
