@@ -166,6 +166,39 @@ class SparkStoreTest {
     }
 
     @Test
+    void theOtherModesALocalStoreTakesHitOnSparkAsLocally() throws Exception {
+        // --learn --cutoff C: the stored model at C, nothing traced on the driver; --quality DB: the stored
+        // model matched on the render's own patches, then the waves, a stage each, as a local hit renders them.
+        PolicyChoice cutoff = new PolicyChoice.Learn(0.5, null, null);
+        PolicyChoice quality = new PolicyChoice.Stock().withQuality(38.0);
+        for (PolicyChoice policy : java.util.List.of(cutoff, quality)) {
+            String name = policy == cutoff ? "cutoff" : "quality";
+            Path sparkImage = folder.resolve(name + "-spark.png");
+            Path localImage = folder.resolve(name + "-local.png");
+            JobRun hit = SparkRuns.run(RenderJob.of(SIDE).withImage(SMALL).withPolicy(policy)
+                .withOutputs(Outputs.NONE.withStore(sparkStore).withImage(sparkImage)), MASTER);
+            JobRun local = JobRun.of(RenderJob.of(SIDE).withImage(SMALL.withThreads(2)).withPolicy(policy)
+                .withOutputs(Outputs.NONE.withStore(sparkStore).withImage(localImage)));
+            RenderResult.Stored s = hit.spark().stored();
+            assertTrue(s.hit(), name + ": " + hit.err());
+            assertFalse(s.written());
+            assertEquals(local.session().stored(), s, name + ": the store's part as the local render's");
+            assertNull(s.check(), name + ": no check of the stored cutoff with a cutoff or a target given");
+            assertArrayEquals(Files.readAllBytes(localImage), Files.readAllBytes(sparkImage), name + " differs");
+            SparkResult.DriverLearning learning = hit.spark().learning();
+            assertEquals(local.session().cutoff(), learning.cutoff(), name);
+            if (policy == cutoff) {
+                assertEquals(0, learning.patches(), "a given cutoff traces nothing on the driver");
+                assertEquals(0.5, learning.cutoff());
+            } else {
+                assertEquals(local.session().learning().patches().count(), learning.patches());
+                assertEquals(local.session().learning().quality(), learning.quality());
+                assertFalse(learning.waves().isEmpty());
+            }
+        }
+    }
+
+    @Test
     void aChangedSceneMissesOnSpark() throws Exception {
         // A copy of the set with one shader's colour changed; tiny, as the key does not hold the resolution
         // (at 64x36 the probe's first patches send the buckets to the rule: nothing is learned or stored).
