@@ -55,9 +55,23 @@ class SparkResultTest {
             7_522_100_000L, null, null, RenderResult.Files.NONE.withImage("q.png"), spark);
     }
 
+    /** A store hit on the driver ({@code --learn --store DIR}): the probe's 8 patches confirmed the stored cutoff. */
+    static RenderResult storedFrame() {
+        RenderResult.Stored hit = new RenderResult.Stored("637e", "store/637e.model", true, false,
+            "scenes/gumbo_teapot.sc", "2026-12-22T14:38:09Z", 60, 5.68, 107100, null, "LEARNED",
+            new RenderResult.CutoffCheck(0.66796875, 8, 0.07171, 0.06477, 1.018, 0.824, true));
+        SparkResult spark = new SparkResult("local[2]", "learned (stored model 637e)",
+            List.of(new SparkResult.Executor("driver", "vm")), new SparkResult.Tasks(6, 15, 5, 3, 32),
+            new SparkResult.Shipped(37, 95700, null), new SparkResult.Stages(0.8, 5.3, 0, 9.7, 0.3, 11.2, 0.18),
+            new SparkResult.DriverLearning(1.595, 8, RenderResult.Outcome.LEARNED, "REPTree -M 20", 0.66796875, 15, 6,
+                7.324), 0, null, hit);
+        return new RenderResult(null, "scenes/gumbo_view_side.sc", 160, 90, "lass", 0, 2, "gaussian", SAMPLES,
+            16_006_000_000L, null, null, RenderResult.Files.NONE.withImage("hit.png"), spark);
+    }
+
     @Test
     void theJsonReadsBackIntoTheSameResult() {
-        for (RenderResult result : List.of(learnedFrame(), ruleFrame(), qualityFrame())) {
+        for (RenderResult result : List.of(learnedFrame(), ruleFrame(), qualityFrame(), storedFrame())) {
             String json = ResultJson.write(result);
             assertEquals(-1, json.indexOf('\n'), json);
             assertEquals(result, JsonText.read(json, RenderResult.class), json);
@@ -68,6 +82,12 @@ class SparkResultTest {
         assertEquals(4, part.get("failedAttempts"));
         assertEquals(Map.of("task", 1, "attempt", 0, "executor", "0", "reason", "ExecutorLostFailure (executor 0 exited)"),
             part.get("firstFailedAttempt"));
+        assertNull(part.get("stored"), "no store, a null part");
+        @SuppressWarnings("unchecked")
+        Map<String, Object> stored = (Map<String, Object>) ((Map<String, Object>) JsonText.readObject(
+            ResultJson.write(storedFrame())).get("spark")).get("stored");
+        assertEquals(List.of(true, "store/637e.model", "scenes/gumbo_teapot.sc", 60), List.of(stored.get("hit"),
+            stored.get("entry"), stored.get("learnedOn"), stored.get("patches")));
         // A local render's JSON has the part, null.
         RenderResult local = new RenderResult(null, "s.sc", 8, 6, "bucket", 0, 0, "box", SAMPLES, 1L, null, null,
             RenderResult.Files.NONE);

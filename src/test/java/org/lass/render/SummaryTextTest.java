@@ -135,6 +135,21 @@ class SummaryTextTest {
     }
 
     @Test
+    void aSparkStoreHitHasTheLocalRendersStoreLinesAfterWhatWasShipped() {
+        String text = SummaryText.of(SparkResultTest.storedFrame()).format();
+        assertEquals(String.join(System.lineSeparator(),
+            "shipped:                     scene folder 37 files, 95.7 kB",
+            "model store:                 used store/637e.model, learned on scenes/gumbo_teapot.sc at"
+                + " 2026-12-22T14:38:09Z; its learning: 60 patches, 5.68 s, 107100 samples; nothing trained in this"
+                + " render",
+            "stored cutoff:               0.668 on 8 probe patches: error 0.07171 against the rule's 0.06477 (at least"
+                + " 1.018x, 75% sure), 0.824x its samples: kept, no other patch traced",
+            "stage: checks on the driver: 0.800 s", ""),
+            text.substring(text.indexOf("shipped:"), text.indexOf("stage: spark start-up:")));
+        assertNull(SummaryText.of(SparkResultTest.learnedFrame()).value("model store"), "no store, no line");
+    }
+
+    @Test
     void aQualityTargetsWavesAreStagesAndItsEstimateIsALocalRendersLines() {
         String text = SummaryText.of(SparkResultTest.qualityFrame()).format();
         assertEquals(String.join(System.lineSeparator(),
