@@ -199,6 +199,33 @@ class SparkStoreTest {
     }
 
     @Test
+    void aStoredCutoffTheProbeRefusesGoesOnAsALocalHitDoes() throws Exception {
+        // The entry's cutoff set to 1 (nearly no node refines): the driver's probe refuses it, and the
+        // render goes on as the local one does (more patches and a match, or the rule), to the same bytes.
+        Path dir = Files.createDirectories(folder.resolve("off"));
+        RenderResult.Stored written = sparkMiss.spark().stored();
+        Path entry = dir.resolve(Path.of(written.entry()).getFileName());
+        Files.copy(Path.of(written.entry()).resolveSibling(written.key() + ".json"), dir.resolve(written.key() + ".json"));
+        ModelFile m = ModelFile.load(Path.of(written.entry()));
+        ModelFile.of(m.classifier(), m.header(), m.info().toBuilder().cutoff(1.0).build()).save(entry);
+        Path sparkImage = folder.resolve("off-spark.png");
+        Path localImage = folder.resolve("off-local.png");
+        JobRun hit = SparkRuns.run(learning(SIDE, SMALL, dir, null, sparkImage), MASTER);
+        JobRun local = JobRun.of(learning(SIDE, SMALL.withThreads(2), dir, null, localImage));
+        RenderResult.Stored s = hit.spark().stored();
+        assertTrue(s.hit(), hit.err());
+        assertFalse(s.check().kept(), s.check().toString());
+        assertEquals(local.session().stored(), s);
+        SparkResult.DriverLearning learning = hit.spark().learning();
+        RenderResult.Learning l = local.session().learning();
+        assertEquals(l.outcome(), learning.outcome());
+        assertEquals(l.patches().count(), learning.patches());
+        assertTrue(learning.patches() > LearnBudget.PROBE || learning.outcome() == RenderResult.Outcome.RULE_BY_PROBE,
+            learning.toString());
+        assertArrayEquals(Files.readAllBytes(localImage), Files.readAllBytes(sparkImage));
+    }
+
+    @Test
     void aChangedSceneMissesOnSpark() throws Exception {
         // A copy of the set with one shader's colour changed; tiny, as the key does not hold the resolution
         // (at 64x36 the probe's first patches send the buckets to the rule: nothing is learned or stored).
