@@ -21,7 +21,10 @@ final class LearnStages {
     private LearnStages() {
     }
 
-    /** What {@link #learn} did: the learned model's file (null when none was written) and its figures. */
+    /**
+     * What {@link #learn} did: the learned (or matched) model's file, for {@code --save-model} (null when none
+     * was written, or the driver learned nothing: a store hit at a given cutoff), and its figures.
+     */
     record Outcome(Path model, SparkResult.DriverLearning report) {
     }
 
@@ -79,8 +82,11 @@ final class LearnStages {
             SparkResult.DriverLearning report = new SparkResult.DriverLearning(learned.seconds(),
                 learned.tracedPatches(), learned.outcome(), learned.classifier(), learned.cutoff(), plan.buckets(),
                 tasks.size(), (t1 - t0) / 1e9, waves, quality);
-            // A model that lost its match is still written (with its cutoff), as the local render saves it.
-            return new Outcome(java.nio.file.Files.isRegularFile(modelFile) ? modelFile : null, report);
+            // A model that lost its match is still written (with its cutoff), as the local render saves it. A store
+            // hit at a given cutoff asked for no patch and learned nothing: its shipped entry is not --save-model's,
+            // as a local render saves none then.
+            boolean learnedHere = learned.requestedPatches() > 0;
+            return new Outcome(learnedHere && java.nio.file.Files.isRegularFile(modelFile) ? modelFile : null, report);
         } finally {
             render.finishDriver();
         }

@@ -175,10 +175,15 @@ class SparkStoreTest {
             String name = policy == cutoff ? "cutoff" : "quality";
             Path sparkImage = folder.resolve(name + "-spark.png");
             Path localImage = folder.resolve(name + "-local.png");
+            Path sparkSaved = folder.resolve(name + "-spark.model");
+            Path localSaved = folder.resolve(name + "-local.model");
             JobRun hit = SparkRuns.run(RenderJob.of(SIDE).withImage(SMALL).withPolicy(policy)
-                .withOutputs(Outputs.NONE.withStore(sparkStore).withImage(sparkImage)), MASTER);
+                .withOutputs(new Outputs(sparkImage, null, null, sparkSaved, null, sparkStore)), MASTER);
             JobRun local = JobRun.of(RenderJob.of(SIDE).withImage(SMALL.withThreads(2)).withPolicy(policy)
-                .withOutputs(Outputs.NONE.withStore(sparkStore).withImage(localImage)));
+                .withOutputs(new Outputs(localImage, null, null, localSaved, null, sparkStore)));
+            // --save-model as locally: the matched model with --quality, nothing with a given cutoff (nothing learned).
+            assertEquals(Files.exists(localSaved), Files.exists(sparkSaved), name);
+            assertEquals(policy == quality, Files.exists(sparkSaved), name);
             RenderResult.Stored s = hit.spark().stored();
             assertTrue(s.hit(), name + ": " + hit.err());
             assertFalse(s.written());
