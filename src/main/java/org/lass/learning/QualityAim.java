@@ -50,8 +50,30 @@ final class QualityAim implements WaveControl {
     @Override
     public WavePolicy policy(int wave, QualityProbes.Totals soFar, SamplerSettings s) {
         double measured = waves.advance(soFar);
+        double ratio = ratio(wave, measured);
+        LearnedModel model = learned;
+        return waves.choose(wave, ratio, measured, replayed, model != null ? model::cutoffAt : null, learnedPolicy, s);
+    }
+
+    @Override
+    public Repair repair(QualityProbes.Totals all, SamplerSettings s) {
+        double measured = waves.advance(all);
+        double ratio = ratio(WAVES.length, measured);
+        LearnedModel model = learned;
+        return waves.repair(measured, ratio, replayed, model != null ? model::cutoffAt : null, learnedPolicy, s);
+    }
+
+    /**
+     * The ratio of the error the current family's waves measured to what the patches predicted for
+     * them (1 on its first wave); a model measured past {@link #SWITCH_RATIO} hands the rest of the
+     * image to the rule's family, from wave {@code wave} on.
+     */
+    private double ratio(int wave, double measured) {
         double predicted = waves.predicted();
-        double ratio = wave == familyWave || predicted <= 0 ? 1 : (measured - measuredBase) / predicted;
+        double since = measured - measuredBase;
+        // Error where the patches predicted none is a misjudgement no ratio scales: an infinite one.
+        double ratio = wave == familyWave ? 1 : predicted > 0 ? since / predicted
+            : since > 0 ? Double.POSITIVE_INFINITY : 1;
         if (learned != null && ratio > SWITCH_RATIO) {
             // The patches misjudge the model here: the rule's family from now on, its ratio measured afresh.
             waves.note(String.format(Locale.ROOT, "wave %d: the model measured %.3g times its prediction, so the rule",
@@ -63,8 +85,7 @@ final class QualityAim implements WaveControl {
             familyWave = wave;
             ratio = 1;
         }
-        LearnedModel model = learned;
-        return waves.choose(wave, ratio, measured, replayed, model != null ? model::cutoffAt : null, learnedPolicy, s);
+        return ratio;
     }
 
     /** What the waves chose so far, in order. */

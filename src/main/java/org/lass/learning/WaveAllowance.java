@@ -1,5 +1,7 @@
 package org.lass.learning;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import java.util.function.DoubleFunction;
 import java.util.function.DoubleUnaryOperator;
@@ -12,24 +14,68 @@ import org.lass.sampling.WavePolicy;
  * What a render's waves to a quality share, whoever corrects their prediction ({@link QualityAim}
  * in the frame that learned, {@link ReusedAim} in a later frame): the image's error allowance at
  * the target ({@link QualityAim#MARGIN_DB} above it), the error the held-out patches predicted for
- * the waves rendered so far, and each wave's choice, the family's setting with fewest samples whose
- * prediction, times the control's ratio of measured to predicted error, keeps the whole image within
- * the allowance (full depth when none does).
+ * the waves rendered so far, what each wave's probes measured, and each wave's choice: the family's
+ * setting with fewest samples whose prediction, times the control's ratio of measured to predicted
+ * error, keeps the whole image within the allowance (full depth when none does).
+ *
+ * <p>Where the rule's waves measure more than {@link QualityAim#SWITCH_RATIO} times the patches'
+ * prediction, the patches say little of this image (they may predict no error at all where the
+ * image has much, and no ratio corrects a prediction of none): the rule's waves then aim by what
+ * they measured ({@link #measuredLaw}). After the last wave, waves whose probes measured more than
+ * the image's mean allowance are rendered again at a finer setting when the image misses its target
+ * ({@link #repair}): the first waves' aim is corrected after all.
  */
 final class WaveAllowance {
+    /**
+     * How the rule's error per pixel is taken to fall with its contrast scale s, from a wave's scale
+     * to another, where the waves' own measurements aim: as s (refining) and as s squared
+     * (coarsening). An unrefined node's error is bounded by about the threshold, and the nodes the
+     * threshold leaves grow with it: between the two, each bound the cautious side of its direction.
+     */
+    static final double REFINING_POWER = 1;
+    static final double COARSENING_POWER = 2;
+
     private final QualityMatch match;
     private final double patchPixels;
     private final double imagePixels;
     /** The image's summed squared error (RGB summed) at the target. */
     private final double budget;
-    /** The error the patches predicted for the pixels rendered so far (since the last {@link #restart}). */
-    private double predictedDone;
+    /** The waves rendered so far, in order, and the one being rendered last. */
+    private final List<Wave> rendered = new ArrayList<>();
+    /** The family the waves render with from which wave on ({@link #restart}). */
+    private int familyStart;
     private long pixelsDone;
-    /** The predicted error per pixel of the last wave's setting (0 for full depth). */
-    private double lastPerPixel;
+    private double measuredDone;
     /** Whether every wave so far took the family's cheapest setting. */
     private boolean cheapest = true;
     private final StringBuilder log = new StringBuilder();
+
+    /**
+     * One wave: its setting (u of its family, the rule's contrast scale, or NaN for the model's
+     * family and for full depth), the patches' prediction of its error per pixel, and, once the next
+     * wave is set, its pixels and what its probes measured.
+     */
+    private static final class Wave {
+        final int index;
+        final WavePolicy policy;
+        final double u;
+        /** The patches' prediction of its error per pixel; a repaired wave's is its repair's. */
+        double perPixel;
+        long pixels;
+        double measured;
+
+        Wave(int index, WavePolicy policy, double u, double perPixel) {
+            this.index = index;
+            this.policy = policy;
+            this.u = u;
+            this.perPixel = perPixel;
+        }
+
+        /** The rule's contrast scale, or NaN. */
+        double scale() {
+            return policy.kind() == WavePolicy.Kind.RULE ? policy.setting() : Double.NaN;
+        }
+    }
 
     WaveAllowance(QualityMatch match, double quality, SamplerSettings s) {
         this.match = match;
@@ -42,61 +88,223 @@ final class WaveAllowance {
         this.budget = 3 * imagePixels * Math.pow(10, -(quality + QualityAim.MARGIN_DB) / 10);
     }
 
-    /** Books the pixels rendered since the last wave at that wave's prediction; returns the probes' summed error so far. */
+    /** Books the pixels and the probes' error since the last wave to that wave; returns the probes' summed error so far. */
     double advance(QualityProbes.Totals soFar) {
-        long rendered = soFar.points();
-        predictedDone += lastPerPixel * (rendered - pixelsDone);
-        pixelsDone = rendered;
-        return soFar.meanError() * rendered;
+        long points = soFar.points();
+        double measured = soFar.meanError() * points;
+        if (!rendered.isEmpty()) {
+            Wave last = rendered.get(rendered.size() - 1);
+            last.pixels += points - pixelsDone;
+            last.measured += measured - measuredDone;
+        }
+        pixelsDone = points;
+        measuredDone = measured;
+        return measured;
     }
 
-    /** The prediction booked so far. */
+    /** The prediction booked for the waves of the current family so far. */
     double predicted() {
-        return predictedDone;
+        double p = 0;
+        for (int w = familyStart; w < rendered.size(); w++) {
+            p += rendered.get(w).perPixel * rendered.get(w).pixels;
+        }
+        return p;
     }
 
     /** The prediction of the whole image: what was booked, and the last wave's setting over the pixels since. */
     double predictedOver(long points) {
-        return predictedDone + lastPerPixel * (points - pixelsDone);
+        double last = rendered.isEmpty() ? 0 : rendered.get(rendered.size() - 1).perPixel;
+        return predicted() + last * (points - pixelsDone);
     }
 
     /** Starts booking the prediction afresh (another family renders from here). */
     void restart() {
-        predictedDone = 0;
+        familyStart = rendered.size();
     }
 
     /**
      * Wave {@code wave}'s policy: the cheapest setting of {@code family} whose predicted error per
      * pixel times {@code ratio} is within what the pixels left may add to {@code measured}, but
      * never aiming below a quarter of the image's mean allowance (the waves' measurements are noisy,
-     * and full depth is dear); the last wave drops the patches' grids.
+     * and full depth is dear); the rule's by its waves' measurements when {@code ratio} says the
+     * patches misjudge it. The patches' grids are kept after the last wave, for its {@link #repair}.
      *
      * @param cutoffAt u of the family to the model's cutoff, or null when the rule's family renders
      * @param modelAt the model's policy at a cutoff (unused for the rule)
      */
-    WavePolicy choose(int wave, double ratio, double measured, DoubleFunction<PolicyFactory> family,
+    WavePolicy choose(int wave, double measuredRatio, double measured, DoubleFunction<PolicyFactory> family,
                       DoubleUnaryOperator cutoffAt, DoubleFunction<PolicyFactory> modelAt, SamplerSettings s) {
         double floor = budget / (4 * imagePixels);
         double pixelsLeft = imagePixels - pixelsDone;
         double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
-        QualityMatch.Search found = match.search(family, c -> ratio * perPixel(c) <= allowed, s);
-        cheapest &= found.reached() && found.at() == 1;
-        WavePolicy chosen;
-        if (!found.reached()) {
-            lastPerPixel = 0;
-            chosen = WavePolicy.full();
-            note(String.format(Locale.ROOT, "wave %d: full depth (ratio %.3g)", wave + 1, ratio));
-        } else {
-            lastPerPixel = perPixel(found.cost());
-            double setting = cutoffAt != null ? cutoffAt.applyAsDouble(found.at()) : QualityTarget.ruleScaleAt(found.at());
-            chosen = cutoffAt != null ? WavePolicy.learned(setting, modelAt.apply(setting)) : WavePolicy.rule(setting);
-            note(String.format(Locale.ROOT, "wave %d: %s %.4g (ratio %.3g)", wave + 1,
-                cutoffAt != null ? "cutoff" : "contrast x", setting, ratio));
+        double ratio = Math.max(measuredRatio, Double.parseDouble(System.getProperty("lass.minRatio", "0")));
+        boolean byMeasure = cutoffAt == null && ratio > QualityAim.SWITCH_RATIO && measuredLaw(1) > 0;
+        Choice found = byMeasure ? byMeasure(allowed, family, s)
+            : patches(family, c -> ratio * perPixel(c) <= allowed, s);
+        WavePolicy chosen = policy(found, cutoffAt, modelAt);
+        rendered.add(new Wave(wave, chosen, found.u, found.perPixel));
+        cheapest &= found.reached && found.u == 1;
+        note(String.format(Locale.ROOT, "wave %d: %s (ratio %.3g%s)", wave + 1, describe(chosen), ratio,
+            byMeasure ? ", aimed by the waves' probes" : ""));
+        return chosen;
+    }
+
+    /** A setting found: u of the family (NaN for full depth), and the patches' prediction of its error per pixel. */
+    private record Choice(boolean reached, double u, double perPixel) {
+        static final Choice FULL = new Choice(false, Double.NaN, 0);
+    }
+
+    private Choice patches(DoubleFunction<PolicyFactory> family, java.util.function.Predicate<QualityMatch.Cost> within,
+                           SamplerSettings s) {
+        QualityMatch.Search found = match.search(family, within, s);
+        return found.reached() ? new Choice(true, found.at(), perPixel(found.cost())) : Choice.FULL;
+    }
+
+    /**
+     * The rule's coarsest scale whose error per pixel by the waves' measurements ({@link #measuredLaw})
+     * is within {@code allowed}, by bisection over u as {@link QualityMatch#search}; full depth when
+     * none is.
+     */
+    private Choice byMeasure(double allowed, DoubleFunction<PolicyFactory> family, SamplerSettings s) {
+        if (measuredLaw(QualityTarget.ruleScaleAt(0)) > allowed) {
+            return Choice.FULL;
         }
-        if (wave == WaveControl.WAVES.length - 1) {
+        double lo = 0;
+        double hi = 1;
+        if (measuredLaw(QualityTarget.ruleScaleAt(1)) <= allowed) {
+            lo = 1;
+        } else {
+            for (int k = 0; k < QualityMatch.SEARCH_STEPS; k++) {
+                double mid = (lo + hi) / 2;
+                if (measuredLaw(QualityTarget.ruleScaleAt(mid)) <= allowed) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        }
+        return new Choice(true, lo, perPixel(match.cost(family.apply(lo), s)));
+    }
+
+    /**
+     * The rule's error per pixel at contrast scale {@code scale} by what its waves of the current
+     * family measured: each wave's pixels carried from its own scale to this one as {@link
+     * #REFINING_POWER} or {@link #COARSENING_POWER} of their ratio, the measured error over the
+     * pixels so carried. 0 when no rule wave has measured any error.
+     */
+    double measuredLaw(double scale) {
+        double measured = 0;
+        double carried = 0;
+        for (int w = familyStart; w < rendered.size(); w++) {
+            Wave wave = rendered.get(w);
+            if (wave.pixels == 0 || Double.isNaN(wave.scale())) {
+                continue;
+            }
+            double power = scale < wave.scale() ? REFINING_POWER : COARSENING_POWER;
+            measured += wave.measured;
+            carried += wave.pixels * Math.pow(wave.scale() / scale, power);
+        }
+        return carried > 0 ? measured / carried : 0;
+    }
+
+    private WavePolicy policy(Choice found, DoubleUnaryOperator cutoffAt, DoubleFunction<PolicyFactory> modelAt) {
+        if (!found.reached) {
+            return WavePolicy.full();
+        }
+        if (cutoffAt != null) {
+            double cutoff = cutoffAt.applyAsDouble(found.u);
+            return WavePolicy.learned(cutoff, modelAt.apply(cutoff));
+        }
+        return WavePolicy.rule(QualityTarget.ruleScaleAt(found.u));
+    }
+
+    private static String describe(WavePolicy p) {
+        return switch (p.kind()) {
+            case FULL -> "full depth";
+            case RULE -> String.format(Locale.ROOT, "contrast x %.4g", p.setting());
+            case LEARNED -> String.format(Locale.ROOT, "cutoff %.4g", p.setting());
+        };
+    }
+
+    /**
+     * After the last wave and its {@link #advance}, told the probes' error over the whole image
+     * ({@code measured}): when it is more than the allowance, the waves to render again and their
+     * setting. The setting the whole image would need is found first, from the patches' prediction
+     * times {@code ratio} and, for the rule, never below what its waves measured ({@link
+     * #measuredLaw}): every wave that rendered coarser than that, or with another family, renders
+     * again, at that setting or finer, as the other waves' measured error leaves room for. The waves
+     * are chosen by their settings, not by what their own probes measured: a wave picked for a high
+     * measurement would be one whose draws happened to find its error, and the waves left would read
+     * low. Null when the image is within the allowance or no wave rendered coarser. The patches'
+     * grids are dropped after it.
+     *
+     * @param ratio the control's ratio of measured to predicted error, as a wave would take it
+     */
+    WaveControl.Repair repair(double measured, double ratio, DoubleFunction<PolicyFactory> family,
+                              DoubleUnaryOperator cutoffAt, DoubleFunction<PolicyFactory> modelAt, SamplerSettings s) {
+        try {
+            if (measured <= budget || rendered.isEmpty()) {
+                return null;
+            }
+            boolean rule = cutoffAt == null;
+            Choice whole = cautious(family, ratio, rule, budget / imagePixels, s);
+            double kept = 0;
+            long over = 0;
+            List<Integer> waves = new ArrayList<>();
+            for (Wave w : rendered) {
+                boolean otherFamily = w.policy.kind() != WavePolicy.Kind.FULL
+                    && w.policy.kind() != (rule ? WavePolicy.Kind.RULE : WavePolicy.Kind.LEARNED);
+                boolean coarser = w.policy.kind() != WavePolicy.Kind.FULL && (!whole.reached || w.u > whole.u);
+                if (w.pixels > 0 && (otherFamily || coarser)) {
+                    waves.add(w.index);
+                    over += w.pixels;
+                } else {
+                    kept += w.measured;
+                }
+            }
+            if (waves.isEmpty()) {
+                note("repair: none (no wave rendered coarser than the image needs)");
+                return null;
+            }
+            Choice found = whole;
+            if (whole.reached) {
+                Choice left = cautious(family, ratio, rule, Math.max(budget / (4 * imagePixels), (budget - kept) / over), s);
+                if (!left.reached || left.u < whole.u) {
+                    found = left;
+                }
+            }
+            WavePolicy chosen = policy(found, cutoffAt, modelAt);
+            note(String.format(Locale.ROOT, "repair: waves %s again at %s", waves.stream().map(w -> w + 1).toList(),
+                describe(chosen)));
+            for (Wave w : rendered) {
+                if (waves.contains(w.index)) {
+                    w.perPixel = found.perPixel;
+                }
+            }
+            return new WaveControl.Repair(waves.stream().mapToInt(Integer::intValue).toArray(), chosen);
+        } finally {
             match.clear();
         }
-        return chosen;
+    }
+
+    /**
+     * The family's cheapest setting whose error per pixel is within {@code allowed}: the patches'
+     * prediction times {@code ratio} and, for the rule, at least what its waves measured.
+     */
+    private Choice cautious(DoubleFunction<PolicyFactory> family, double ratio, boolean rule, double allowed,
+                            SamplerSettings s) {
+        if (!rule || measuredLaw(1) <= 0) {
+            return patches(family, c -> ratio * perPixel(c) <= allowed, s);
+        }
+        if (ratio > QualityAim.SWITCH_RATIO) {
+            return byMeasure(allowed, family, s);
+        }
+        Choice byPatches = patches(family, c -> ratio * perPixel(c) <= allowed, s);
+        Choice byWaves = byMeasure(allowed, family, s);
+        if (!byPatches.reached || !byWaves.reached) {
+            return Choice.FULL;
+        }
+        return byPatches.u <= byWaves.u ? byPatches : byWaves;
     }
 
     /** Predicted summed squared error per pixel (RGB summed) of a setting, from the held-out patches. */

@@ -102,7 +102,8 @@ final class BucketTask {
                     session.renderWith(wave.kind() == WavePolicy.Kind.RULE ? WavePolicy.rule(wave.setting())
                         : WavePolicy.full());
                 }
-                session.probing(QualityProbes.forImage(lass.grid()));
+                QualityProbes probes = QualityProbes.forImage(lass.grid());
+                session.probing(wave.round() == 0 ? probes : probes.redrawn(wave.round()));
             }
             RenderStats stats = Renderer.render(scene, display);
             return new BucketRender.RenderedBuckets(stats, session.counters(),
