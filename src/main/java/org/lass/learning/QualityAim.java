@@ -55,14 +55,6 @@ final class QualityAim implements WaveControl {
         return waves.choose(wave, ratio, measured, replayed, model != null ? model::cutoffAt : null, learnedPolicy, s);
     }
 
-    @Override
-    public Repair repair(QualityProbes.Totals all, SamplerSettings s) {
-        double measured = waves.advance(all);
-        double ratio = ratio(WAVES.length, measured);
-        LearnedModel model = learned;
-        return waves.repair(measured, ratio, replayed, model != null ? model::cutoffAt : null, learnedPolicy, s);
-    }
-
     /**
      * The ratio of the error the current family's waves measured to what the patches predicted for
      * them (1 on its first wave); a model measured past {@link #SWITCH_RATIO} hands the rest of the

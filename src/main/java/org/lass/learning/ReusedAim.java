@@ -43,13 +43,6 @@ public final class ReusedAim implements WaveControl {
         return waves.choose(wave, ratio, measured, family, cutoffAt, modelAt, s);
     }
 
-    @Override
-    public Repair repair(QualityProbes.Totals all, SamplerSettings s) {
-        double measured = waves.advance(all);
-        double predicted = waves.predicted();
-        return waves.repair(measured, predicted > 0 ? measured / predicted : startRatio, family, cutoffAt, modelAt, s);
-    }
-
     /**
      * After the frame: the ratio of what its probes measured to what the waves predicted, over the
      * whole frame, becomes where the next frame starts; returned (infinite for an error where none

@@ -21,9 +21,7 @@ import org.lass.sampling.WavePolicy;
  * <p>Where the rule's waves measure more than {@link QualityAim#SWITCH_RATIO} times the patches'
  * prediction, the patches say little of this image (they may predict no error at all where the
  * image has much, and no ratio corrects a prediction of none): the rule's waves then aim by what
- * they measured ({@link #measuredLaw}). After the last wave, waves whose probes measured more than
- * the image's mean allowance are rendered again at a finer setting when the image misses its target
- * ({@link #repair}): the first waves' aim is corrected after all.
+ * they measured ({@link #measuredLaw}).
  */
 final class WaveAllowance {
     /**
@@ -59,8 +57,7 @@ final class WaveAllowance {
         final int index;
         final WavePolicy policy;
         final double u;
-        /** The patches' prediction of its error per pixel; a repaired wave's is its repair's. */
-        double perPixel;
+        final double perPixel;
         long pixels;
         double measured;
 
@@ -127,17 +124,16 @@ final class WaveAllowance {
      * pixel times {@code ratio} is within what the pixels left may add to {@code measured}, but
      * never aiming below a quarter of the image's mean allowance (the waves' measurements are noisy,
      * and full depth is dear); the rule's by its waves' measurements when {@code ratio} says the
-     * patches misjudge it. The patches' grids are kept after the last wave, for its {@link #repair}.
+     * patches misjudge it; the last wave drops the patches' grids.
      *
      * @param cutoffAt u of the family to the model's cutoff, or null when the rule's family renders
      * @param modelAt the model's policy at a cutoff (unused for the rule)
      */
-    WavePolicy choose(int wave, double measuredRatio, double measured, DoubleFunction<PolicyFactory> family,
+    WavePolicy choose(int wave, double ratio, double measured, DoubleFunction<PolicyFactory> family,
                       DoubleUnaryOperator cutoffAt, DoubleFunction<PolicyFactory> modelAt, SamplerSettings s) {
         double floor = budget / (4 * imagePixels);
         double pixelsLeft = imagePixels - pixelsDone;
         double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
-        double ratio = Math.max(measuredRatio, Double.parseDouble(System.getProperty("lass.minRatio", "0")));
         boolean byMeasure = cutoffAt == null && ratio > QualityAim.SWITCH_RATIO && measuredLaw(1) > 0;
         Choice found = byMeasure ? byMeasure(allowed, family, s)
             : patches(family, c -> ratio * perPixel(c) <= allowed, s);
@@ -146,6 +142,9 @@ final class WaveAllowance {
         cheapest &= found.reached && found.u == 1;
         note(String.format(Locale.ROOT, "wave %d: %s (ratio %.3g%s)", wave + 1, describe(chosen), ratio,
             byMeasure ? ", aimed by the waves' probes" : ""));
+        if (wave == WaveControl.WAVES.length - 1) {
+            match.clear();
+        }
         return chosen;
     }
 
@@ -224,87 +223,6 @@ final class WaveAllowance {
             case RULE -> String.format(Locale.ROOT, "contrast x %.4g", p.setting());
             case LEARNED -> String.format(Locale.ROOT, "cutoff %.4g", p.setting());
         };
-    }
-
-    /**
-     * After the last wave and its {@link #advance}, told the probes' error over the whole image
-     * ({@code measured}): when it is more than the allowance, the waves to render again and their
-     * setting. The setting the whole image would need is found first, from the patches' prediction
-     * times {@code ratio} and, for the rule, never below what its waves measured ({@link
-     * #measuredLaw}): every wave that rendered coarser than that, or with another family, renders
-     * again, at that setting or finer, as the other waves' measured error leaves room for. The waves
-     * are chosen by their settings, not by what their own probes measured: a wave picked for a high
-     * measurement would be one whose draws happened to find its error, and the waves left would read
-     * low. Null when the image is within the allowance or no wave rendered coarser. The patches'
-     * grids are dropped after it.
-     *
-     * @param ratio the control's ratio of measured to predicted error, as a wave would take it
-     */
-    WaveControl.Repair repair(double measured, double ratio, DoubleFunction<PolicyFactory> family,
-                              DoubleUnaryOperator cutoffAt, DoubleFunction<PolicyFactory> modelAt, SamplerSettings s) {
-        try {
-            if (measured <= budget || rendered.isEmpty()) {
-                return null;
-            }
-            boolean rule = cutoffAt == null;
-            Choice whole = cautious(family, ratio, rule, budget / imagePixels, s);
-            double kept = 0;
-            long over = 0;
-            List<Integer> waves = new ArrayList<>();
-            for (Wave w : rendered) {
-                boolean otherFamily = w.policy.kind() != WavePolicy.Kind.FULL
-                    && w.policy.kind() != (rule ? WavePolicy.Kind.RULE : WavePolicy.Kind.LEARNED);
-                boolean coarser = w.policy.kind() != WavePolicy.Kind.FULL && (!whole.reached || w.u > whole.u);
-                if (w.pixels > 0 && (otherFamily || coarser)) {
-                    waves.add(w.index);
-                    over += w.pixels;
-                } else {
-                    kept += w.measured;
-                }
-            }
-            if (waves.isEmpty()) {
-                note("repair: none (no wave rendered coarser than the image needs)");
-                return null;
-            }
-            Choice found = whole;
-            if (whole.reached) {
-                Choice left = cautious(family, ratio, rule, Math.max(budget / (4 * imagePixels), (budget - kept) / over), s);
-                if (!left.reached || left.u < whole.u) {
-                    found = left;
-                }
-            }
-            WavePolicy chosen = policy(found, cutoffAt, modelAt);
-            note(String.format(Locale.ROOT, "repair: waves %s again at %s", waves.stream().map(w -> w + 1).toList(),
-                describe(chosen)));
-            for (Wave w : rendered) {
-                if (waves.contains(w.index)) {
-                    w.perPixel = found.perPixel;
-                }
-            }
-            return new WaveControl.Repair(waves.stream().mapToInt(Integer::intValue).toArray(), chosen);
-        } finally {
-            match.clear();
-        }
-    }
-
-    /**
-     * The family's cheapest setting whose error per pixel is within {@code allowed}: the patches'
-     * prediction times {@code ratio} and, for the rule, at least what its waves measured.
-     */
-    private Choice cautious(DoubleFunction<PolicyFactory> family, double ratio, boolean rule, double allowed,
-                            SamplerSettings s) {
-        if (!rule || measuredLaw(1) <= 0) {
-            return patches(family, c -> ratio * perPixel(c) <= allowed, s);
-        }
-        if (ratio > QualityAim.SWITCH_RATIO) {
-            return byMeasure(allowed, family, s);
-        }
-        Choice byPatches = patches(family, c -> ratio * perPixel(c) <= allowed, s);
-        Choice byWaves = byMeasure(allowed, family, s);
-        if (!byPatches.reached || !byWaves.reached) {
-            return Choice.FULL;
-        }
-        return byPatches.u <= byWaves.u ? byPatches : byWaves;
     }
 
     /** Predicted summed squared error per pixel (RGB summed) of a setting, from the held-out patches. */

@@ -29,23 +29,6 @@ public interface WaveControl {
     WavePolicy policy(int wave, QualityProbes.Totals soFar, SamplerSettings settings);
 
     /**
-     * The buckets of some waves rendered again, after the last: {@code waves} by their index in
-     * {@link #waves}, every bucket of each, with {@code policy}. A bucket rendered again replaces its
-     * pixels and its probes; the samples of both renders are the render's.
-     */
-    record Repair(int[] waves, WavePolicy policy) {
-    }
-
-    /**
-     * Called once after the last wave, told the probes' totals over the whole image: the waves to
-     * render again so that the image meets its target after all, or null for none. It must depend on
-     * the totals alone, as {@link #policy} does.
-     */
-    default Repair repair(QualityProbes.Totals all, SamplerSettings settings) {
-        return null;
-    }
-
-    /**
      * The buckets 0 .. n-1 in a spread order (bit-reversed indices): every prefix covers the image,
      * so each wave is a sample of the whole of it.
      */

@@ -46,40 +46,8 @@ public final class WavePhase {
                 return r.failure();
             }
         }
-        long c0 = System.nanoTime();
-        WaveControl.Repair repair;
-        try {
-            repair = Boolean.parseBoolean(System.getProperty("lass.repair", "true"))
-                ? control.repair(session.probes().totals(), phases.settings()) : null;
-        } catch (RuntimeException e) {
-            session.learned(patches, learnNanos + controlNanos, done);
-            return e;
-        }
-        controlNanos += System.nanoTime() - c0;
-        if (repair != null) {
-            BucketPhases.PhaseResult r = phases.runPhase(repairBuckets(waves, repair), repair.policy(), traced,
-                session.probes().redrawn(1));
-            done = done == null ? r.stats() : done.plus(r.stats());
-            session.learned(patches, learnNanos + controlNanos, done);
-            if (Boolean.getBoolean("lass.dumpProbes")) {
-                for (org.lass.sampling.QualityProbes.Bucket b : session.probes().buckets()) {
-                    System.err.printf("PROBE %d %d %d %d %.6g%n", b.bucketX(), b.bucketY(), b.points(), b.drawn(), b.squaredError());
-                }
-            }
-            return r.failure();
-        }
         session.learned(patches, learnNanos + controlNanos, done);
-        if (Boolean.getBoolean("lass.dumpProbes")) {
-            for (org.lass.sampling.QualityProbes.Bucket b : session.probes().buckets()) {
-                System.err.printf("PROBE %d %d %d %d %.6g%n", b.bucketX(), b.bucketY(), b.points(), b.drawn(), b.squaredError());
-            }
-        }
         return null;
-    }
-
-    /** The buckets of a repair's waves, in wave order. */
-    public static int[] repairBuckets(int[][] waves, WaveControl.Repair repair) {
-        return java.util.Arrays.stream(repair.waves()).flatMap(w -> java.util.Arrays.stream(waves[w])).toArray();
     }
 
     /**

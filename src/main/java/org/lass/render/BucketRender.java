@@ -46,16 +46,9 @@ public final class BucketRender {
      *
      * @param kind the model, Sunflow's rule or full depth
      * @param setting the model's cutoff, the rule's contrast scale, or NaN for full depth
-     * @param round 0 for a wave, 1 for the repair after the last ({@code learning.WaveControl.Repair}),
-     *     whose buckets the probes measure with other draws ({@code QualityProbes.redrawn})
      */
-    public record WaveSetting(WavePolicy.Kind kind, double setting, int round) implements java.io.Serializable {
-        private static final long serialVersionUID = 2L;
-
-        /** A wave's setting, its buckets measured by the render's own draws. */
-        public WaveSetting(WavePolicy.Kind kind, double setting) {
-            this(kind, setting, 0);
-        }
+    public record WaveSetting(WavePolicy.Kind kind, double setting) implements java.io.Serializable {
+        private static final long serialVersionUID = 1L;
 
         /** The wave's policy, as the summary names it (the local render's wave log writes the same settings). */
         public String describe(float contrast) {
@@ -266,14 +259,6 @@ public final class BucketRender {
      */
     public WaveSetting wavePolicy(int wave) {
         return driver.waves().policy(wave);
-    }
-
-    /**
-     * After the last wave of {@link #waves}, its probes taken: the buckets to render again by position
-     * and their setting (round 1), as the local render repairs them; null for none.
-     */
-    public DriverWaves.Repair repairWave() {
-        return driver.waves().repair();
     }
 
     /** Takes the probes of a wave's task ({@link RenderedBuckets#probes}), in any order: the totals sum in bucket order. */

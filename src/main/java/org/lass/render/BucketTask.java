@@ -102,8 +102,7 @@ final class BucketTask {
                     session.renderWith(wave.kind() == WavePolicy.Kind.RULE ? WavePolicy.rule(wave.setting())
                         : WavePolicy.full());
                 }
-                QualityProbes probes = QualityProbes.forImage(lass.grid());
-                session.probing(wave.round() == 0 ? probes : probes.redrawn(wave.round()));
+                session.probing(QualityProbes.forImage(lass.grid()));
             }
             RenderStats stats = Renderer.render(scene, display);
             return new BucketRender.RenderedBuckets(stats, session.counters(),

@@ -17,7 +17,7 @@ import org.lass.sampling.WavePolicy;
  * wave's buckets, each wave's policy from the learning's own wave control and the probes the tasks
  * sent back, and what those probes measured; as the local render sets them.
  */
-public final class DriverWaves {
+final class DriverWaves {
     /** The driver's learning run, whose session sums the probes. */
     private final LassRun run;
 
@@ -56,30 +56,6 @@ public final class DriverWaves {
         RenderSession session = run.session();
         WavePolicy policy = control.policy(wave, session.probes().totals(), session.settings());
         return new BucketRender.WaveSetting(policy.kind(), policy.setting());
-    }
-
-    /**
-     * What the driver renders again after the last wave.
-     *
-     * @param buckets by position, in the repaired waves' order
-     * @param setting their policy, round 1
-     */
-    public record Repair(int[] buckets, BucketRender.WaveSetting setting) {
-    }
-
-    /** After the last wave's probes were taken: the learning's own control's repair, by position; null for none. */
-    Repair repair() {
-        WaveControl control = run.waves();
-        if (control == null) {
-            return null;
-        }
-        RenderSession session = run.session();
-        WaveControl.Repair r = control.repair(session.probes().totals(), session.settings());
-        if (r == null) {
-            return null;
-        }
-        return new Repair(WavePhase.repairBuckets(WavePhase.waveBuckets(session.settings()), r),
-            new BucketRender.WaveSetting(r.policy().kind(), r.policy().setting(), 1));
     }
 
     /** Takes the probes of a wave's task, in any order: the totals sum in bucket order. */

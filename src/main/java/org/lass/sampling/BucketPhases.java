@@ -142,11 +142,6 @@ public final class BucketPhases {
      * session's observers; returns when all are done.
      */
     public PhaseResult runPhase(int[] buckets, PolicyFactory policies, PatchSamples traced) {
-        return runPhase(buckets, policies, traced, session.probes());
-    }
-
-    /** {@link #runPhase} measured by {@code probes} (null: none) instead of the session's. */
-    public PhaseResult runPhase(int[] buckets, PolicyFactory policies, PatchSamples traced, QualityProbes probes) {
         SamplerSettings s = settings;
         long start = System.nanoTime();
         RenderCounters phase = new RenderCounters(s.levelOf(s.maxStep), s.decisionLevels());
@@ -156,7 +151,7 @@ public final class BucketPhases {
         for (int t = 0; t < threadCount; t++) {
             RefinePolicy policy = policies.create(s);
             Worker w = new Worker(t, new BucketRefiner(s, scene, policy, samplesPerPixel, session.replay())
-                .reusing(traced).probing(probes), display, dispatcher, observers);
+                .reusing(traced).probing(session.probes()), display, dispatcher, observers);
             w.setPriority(scene.getThreadPriority());
             workers.add(w);
             w.start();

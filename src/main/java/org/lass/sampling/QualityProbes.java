@@ -26,8 +26,8 @@ public final class QualityProbes {
     /** The renders' salt of the pixels' keys. */
     static final long SALT = 0x6C617373L;
     private final long salt;
-    private final TreeMap<Long, long[]> counts;
-    private final TreeMap<Long, double[]> errors;
+    private final TreeMap<Long, long[]> counts = new TreeMap<>();
+    private final TreeMap<Long, double[]> errors = new TreeMap<>();
 
     /** Fewest pixels drawn over an image by {@link #forImage}: at most {@link #POINTS} samples each. */
     public static final long DRAWS = 8_192;
@@ -68,11 +68,6 @@ public final class QualityProbes {
      * same image, for measuring the estimate's spread over its draws (every render uses {@link #SALT}).
      */
     QualityProbes(double rate, int pointsPerPixel, long salt) {
-        this(rate, pointsPerPixel, salt, new TreeMap<>(), new TreeMap<>());
-    }
-
-    private QualityProbes(double rate, int pointsPerPixel, long salt, TreeMap<Long, long[]> counts,
-                          TreeMap<Long, double[]> errors) {
         if (!(rate > 0 && rate <= 1)) {
             throw new IllegalArgumentException("a probe rate must be in (0, 1], got " + rate);
         }
@@ -82,18 +77,6 @@ public final class QualityProbes {
         this.rate = rate;
         this.pointsPerPixel = pointsPerPixel;
         this.salt = salt;
-        this.counts = counts;
-        this.errors = errors;
-    }
-
-    /**
-     * The same probes drawing other pixels and points ({@code round} mixed into the salt), recording
-     * into the same totals: a bucket rendered again after a decision its first probes took part in
-     * is measured by draws independent of them, so that what they measured does not select what is
-     * measured again.
-     */
-    public QualityProbes redrawn(int round) {
-        return new QualityProbes(rate, pointsPerPixel, mix(salt + 0x9E3779B97F4A7C15L * round), counts, errors);
     }
 
     public int pointsPerPixel() {

@@ -7,9 +7,7 @@ import java.util.List;
 import org.apache.spark.api.java.JavaSparkContext;
 import org.apache.spark.broadcast.Broadcast;
 import org.lass.learning.QualityTarget;
-import org.lass.learning.WaveControl;
 import org.lass.render.BucketRender;
-import org.lass.render.DriverWaves;
 import org.lass.render.RenderResult;
 import org.lass.render.SparkResult;
 import org.lass.sampling.WavePolicy;
@@ -133,62 +131,6 @@ final class LearnStages {
             waves.add(new SparkResult.Wave(w + 1, policy.describe(render.contrast()), buckets[w].length, split.size(),
                 (System.nanoTime() - w0) / 1e9));
         }
-        if (render.inWaves()) {
-            repair(sc, render, plan, sceneBroadcast, learnedModel, sceneAbsolute, tileCount, frame, learned, tasks,
-                results, waves, done);
-        }
         return waves;
-    }
-
-    /**
-     * The repair after the last wave, when the driver's control asks for one: its buckets rendered
-     * again in one more stage, whose tiles replace theirs from the waves (the waves' samples stay
-     * counted: they were traced), and whose probes replace theirs, as the local render repairs.
-     */
-    private static void repair(JavaSparkContext sc, BucketRender render, BucketRender.Plan plan,
-                               Broadcast<SceneBundle> sceneBroadcast, Broadcast<ShippedFile> learnedModel,
-                               Path sceneAbsolute, int tileCount, int frame, BucketRender.Learned learned,
-                               List<TileTask> tasks, List<TileResult> results, List<SparkResult.Wave> waves, int done) {
-        long r0 = System.nanoTime();
-        DriverWaves.Repair repair = render.repairWave();
-        if (repair == null) {
-            return;
-        }
-        BucketRender.WaveSetting policy = repair.setting();
-        if (policy.kind() == WavePolicy.Kind.LEARNED && learnedModel == null) {
-            throw new IllegalStateException("the repair renders with a model the driver did not ship");
-        }
-        List<TileTask> split = TileTask.split(repair.buckets(), tileCount);
-        RenderTiles function = new RenderTiles(render.taskJob(), sceneBroadcast,
-            policy.kind() == WavePolicy.Kind.LEARNED ? learnedModel : null,
-            sceneAbsolute.toString(), null, sceneAbsolute.getParent().toString(), plan.bucketsX(), plan.bucketsY(),
-            render.verbosity(), BucketRender.Stage.WAVE, Double.NaN, policy, frame, learned.requestedPatches(),
-            learned.tracedPatches());
-        List<TileResult> again = SparkStage.run(sc, split, function, done);
-        for (TileResult r : again) {
-            render.addProbes(r.probes());
-        }
-        int size = plan.settings().bucketSize();
-        java.util.Set<Long> replaced = new java.util.HashSet<>();
-        for (int b : repair.buckets()) {
-            replaced.add(((long) (b / plan.bucketsX()) * size << 32) | ((long) (b % plan.bucketsX()) * size));
-        }
-        results.replaceAll(r -> withoutTiles(r, replaced));
-        results.addAll(again);
-        tasks.addAll(split);
-        waves.add(new SparkResult.Wave(WaveControl.WAVES.length + 1, "repair at " + policy.describe(render.contrast()),
-            repair.buckets().length, split.size(), (System.nanoTime() - r0) / 1e9));
-    }
-
-    /** {@code r} without its tiles at the origins {@code (y << 32) | x} of {@code replaced}. */
-    private static TileResult withoutTiles(TileResult r, java.util.Set<Long> replaced) {
-        List<Tile> kept = new ArrayList<>();
-        for (Tile t : r.tiles()) {
-            if (!replaced.contains(((long) t.y() << 32) | t.x())) {
-                kept.add(t);
-            }
-        }
-        return kept.size() == r.tiles().size() ? r : new TileResult(r.task(), kept, r.error(), r.executorId(), r.host(),
-            r.samplesTaken(), r.rays(), r.renderNanos(), r.loadNanos(), r.probes());
     }
 }

@@ -1,9 +1,6 @@
 package org.lass.learning;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotNull;
-import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
@@ -15,7 +12,7 @@ import org.sunflow.core.Options;
 /**
  * The waves' aim where the held-out patches predict no error at all (they missed every feature the
  * image's own probes find): no ratio corrects a prediction of none, so the rule's waves aim by what
- * they measured, and the waves rendered coarser than the image needs are rendered again.
+ * they measured.
  */
 class WaveAllowanceTest {
     private static final int W = 64;
@@ -81,46 +78,5 @@ class WaveAllowanceTest {
         // So much error at scale 8 that even 2^-6 of it, as the scale, leaves more than the whole allowance.
         WavePolicy second = aim.policy(1, totals(512, BUDGET * 8 * 64 * 8), s);
         assertEquals(WavePolicy.Kind.FULL, second.kind(), aim.log());
-    }
-
-    @Test
-    void anImageWithinItsAllowanceIsNotRepaired() {
-        SamplerSettings s = settings();
-        QualityAim aim = new QualityAim(blind(), TARGET, null, QualityTarget.ruleFamily(), null, s);
-        renderWaves(aim, s, 0);
-        assertNull(aim.repair(totals((long) PIXELS, BUDGET * 0.9), s), aim.log());
-    }
-
-    @Test
-    void theWavesRenderedCoarserThanTheImageNeedsAreRenderedAgain() {
-        SamplerSettings s = settings();
-        QualityAim aim = new QualityAim(blind(), TARGET, null, QualityTarget.ruleFamily(), null, s);
-        int[] starts = renderWaves(aim, s, 0);
-        // The probes over the whole image: twice the allowance, none of it foreseen by the patches.
-        WaveControl.Repair repair = aim.repair(totals((long) PIXELS, 2 * BUDGET), s);
-        assertNotNull(repair, aim.log());
-        assertEquals(WavePolicy.Kind.RULE, repair.policy().kind(), aim.log());
-        assertTrue(repair.policy().setting() < 8, aim.log());
-        // Every wave rendered at the blind patches' coarsest scale, so every one is rendered again.
-        int[] all = new int[WaveControl.WAVES.length];
-        for (int w = 0; w < all.length; w++) {
-            all[w] = w;
-        }
-        assertArrayEquals(all, repair.waves(), aim.log());
-        assertEquals(WaveControl.WAVES.length + 1, starts.length);
-    }
-
-    /** Renders every wave with no error measured (each at the coarsest scale); returns the waves' pixel starts. */
-    private static int[] renderWaves(QualityAim aim, SamplerSettings s, double error) {
-        int[] starts = new int[WaveControl.WAVES.length + 1];
-        double cumulative = 0;
-        for (int w = 0; w < WaveControl.WAVES.length; w++) {
-            starts[w] = (int) Math.round(cumulative * PIXELS);
-            WavePolicy p = aim.policy(w, totals(starts[w], error * starts[w]), s);
-            assertEquals(8, p.setting(), 1e-12, aim.log());
-            cumulative += WaveControl.WAVES[w];
-        }
-        starts[WaveControl.WAVES.length] = (int) PIXELS;
-        return starts;
     }
 }
