@@ -72,7 +72,8 @@ public final class LassFlags {
 
     @Option(names = "--match", description = "With --adaptive: set the model's cutoff in this render, as --learn does "
         + "without training: full-depth patches first (--learn-share), the cutoff with fewest samples whose error there "
-        + "stays within Sunflow's contrast rule's, then every bucket. For a model made on another scene, view or size.")
+        + "stays within Sunflow's contrast rule's, then every bucket. For a model made on another scene, view or size. "
+        + "A model saved with a cutoff keeps it unless the probe's full-depth patches show it misjudges this image.")
     boolean match;
 
     /** --quality, shared with the preview. */

@@ -239,7 +239,13 @@ final class LassRun {
             backend = given.backend();
             cutoff = given.cutoff();
             double modelCutoff = cutoff;
-            if (v.match) {
+            Double saved = model.labels().cutoff();
+            if (v.match && saved != null && v.givenShare == null && v.quality == null) {
+                // A model is paid for: the probe's patches check the cutoff it was saved with, and only when they
+                // show it misjudges this image is it matched on more of them, as a store hit's.
+                prepareMatch("learned, its saved cutoff unless this render's probe shows it misjudges the image");
+                learning.confirmStoredCutoff(saved);
+            } else if (v.match) {
                 prepareMatch("learned, cutoff matched in the render");
             } else {
                 session = new RenderSession("learned", Checks.parse(() -> LearnedPolicy.factory(model.schema(), backend,

@@ -137,17 +137,18 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
     }
 
     /**
-     * A store hit's check of the stored cutoff on the probe's full-depth patches
+     * A check of a given cutoff (a store hit's, or the one a model given to {@code --match} was saved
+     * with) on the probe's full-depth patches
      * ({@code learning.StoredCutoff}): kept unless they show, with the match's confidence, its error
      * beyond {@code --learn}'s promise over the rule's, or plainly more samples than the rule's.
      *
-     * @param cutoff the stored cutoff
+     * @param cutoff the cutoff checked
      * @param patches the probe's patches it was checked on
      * @param error the model's squared error on them at the cutoff
      * @param ruleError the rule's there
      * @param lowerRatio the lower bound of the model's error over the rule's, at the match's confidence
      * @param sampleRatio the model's samples over the rule's there
-     * @param kept whether the stored cutoff rendered the buckets (else more patches were traced and the
+     * @param kept whether that cutoff rendered the buckets (else more patches were traced and the
      *     cutoff matched on them: the session's learning figures say so)
      */
     public record CutoffCheck(double cutoff, int patches, double error, double ruleError, double lowerRatio,
@@ -194,12 +195,22 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
      * @param buckets the buckets rendered after learning
      * @param quality a render to a PSNR's target and estimate, or null
      * @param reuse a later frame of {@code -anim} that rendered with an earlier frame's learning, or null
+     * @param check the probe's check of the cutoff a model came with ({@code --adaptive MODEL --match}: the
+     *     one it was saved with; a store hit: the stored one), or null when none was checked
      */
     public record Learning(Outcome outcome, float contrast, Budget budget, Patches patches, Training training,
                            Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets,
-                           Quality quality, Reuse reuse) {
+                           Quality quality, Reuse reuse, CutoffCheck check) {
         public Learning {
             Objects.requireNonNull(outcome, "outcome");
+        }
+
+        /** Figures without a check of a given cutoff. */
+        public Learning(Outcome outcome, float contrast, Budget budget, Patches patches, Training training,
+                        Match match, boolean uninformative, int matchPatches, Cost cost, Buckets buckets,
+                        Quality quality, Reuse reuse) {
+            this(outcome, contrast, budget, patches, training, match, uninformative, matchPatches, cost, buckets,
+                quality, reuse, null);
         }
 
         /** A frame's own learning (not a later frame's reuse). */
@@ -213,7 +224,7 @@ public record RenderResult(Frame frame, String scene, int width, int height, Str
         /** The same figures with {@code frames}' reuse. */
         public Learning withReuse(Reuse frames) {
             return new Learning(outcome, contrast, budget, patches, training, match, uninformative, matchPatches, cost,
-                buckets, quality, frames);
+                buckets, quality, frames, check);
         }
     }
 

@@ -88,6 +88,9 @@ public final class SummaryText {
         }
         if (learning != null) {
             learning(learning, s.cutoff(), summary);
+            if (s.stored() == null && learning.check() != null) {
+                cutoffCheck("saved cutoff", learning.check(), "a match of a model saved without a cutoff", summary);
+            }
         }
         StringBuilder levels = new StringBuilder();
         for (RenderResult.Level level : s.levels()) {
@@ -117,19 +120,23 @@ public final class SummaryText {
         if (st.hit()) {
             summary.add("model store", "used " + st.entry() + ", learned on " + st.learnedOn()
                 + (st.learnedAt() == null ? "" : " at " + st.learnedAt()) + cost + "; nothing trained in this render");
-            RenderResult.CutoffCheck c = st.check();
-            if (c != null) {
-                summary.add("stored cutoff", String.format(Locale.ROOT, "%s on %d probe patches: error %.4g against the"
-                        + " rule's %.4g (at least %.3fx, %.0f%% sure), %.3fx its samples: %s", trimmed(c.cutoff()),
-                    c.patches(), c.error(), c.ruleError(), c.lowerRatio(), 100 * RenderDefaults.MATCH_CONFIDENCE,
-                    c.sampleRatio(), c.kept() ? "kept, no other patch traced"
-                        : "refused, it misjudges this image (the render goes on as a match without a store does)"));
+            if (st.check() != null) {
+                cutoffCheck("stored cutoff", st.check(), "a match without a store", summary);
             }
         } else if (st.written()) {
             summary.add("model store", "stored " + st.entry() + cost + ignored);
         } else {
             summary.add("model store", "nothing stored at " + st.entry() + " (no model was learned)" + ignored);
         }
+    }
+
+    /** A given cutoff's check on the probe's patches: what it measured and whether the cutoff was kept. */
+    private static void cutoffCheck(String name, RenderResult.CutoffCheck c, String otherwise, RenderSummary summary) {
+        summary.add(name, String.format(Locale.ROOT, "%s on %d probe patches: error %.4g against the"
+                + " rule's %.4g (at least %.3fx, %.0f%% sure), %.3fx its samples: %s", trimmed(c.cutoff()),
+            c.patches(), c.error(), c.ruleError(), c.lowerRatio(), 100 * RenderDefaults.MATCH_CONFIDENCE,
+            c.sampleRatio(), c.kept() ? "kept, no other patch traced"
+                : "refused, it misjudges this image (the render goes on as " + otherwise + " does)"));
     }
 
     /** The split of a learning render: the probe, full-depth patches, training, the match, the buckets. */

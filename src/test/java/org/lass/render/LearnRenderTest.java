@@ -121,7 +121,7 @@ class LearnRenderTest {
     }
 
     @Test
-    void whenLearningWouldNotPayTheBucketsRenderWithSunflowsRuleAtOnce() throws IOException {
+    void whenLearningWouldNotPayTheBucketsRenderWithSunflowsRuleAtOnce() throws Exception {
         // The default share on an image this small: the probe's possible saving (a few thousand samples) cannot pay
         // for training, so the render traces the probe alone and renders every bucket with the rule.
         Path ruled = folder.resolve("ruled.png");
@@ -143,9 +143,14 @@ class LearnRenderTest {
         double mine = r.session().gridSamplesPerPixel();
         assertTrue(mine > rule && mine < rule + 2.5, mine + " vs the rule's " + rule);
         // A match without training falls back the same way; it costs less than training, so its probe may go on
-        // longer: the rule's pixels beyond its own probe's patches.
+        // longer: the rule's pixels beyond its own probe's patches. (A model saved without a cutoff: one saved with
+        // its cutoff is paid for, and the probe checks that cutoff instead, MatchSavedCutoffTest.)
+        Path uncut = folder.resolve("uncut.model");
+        org.lass.model.ModelFile saved = org.lass.model.ModelFile.load(model);
+        org.lass.model.ModelFile.of(saved.classifier(), saved.header(), saved.info().toBuilder().cutoff(null).build())
+            .save(uncut);
         Path matched = folder.resolve("ruled-match.png");
-        JobRun m = render(GLASS.withPolicy(new PolicyChoice.Match(model, null, null)), matched);
+        JobRun m = render(GLASS.withPolicy(new PolicyChoice.Match(uncut, null, null)), matched);
         assertEquals(RenderResult.Outcome.RULE_BY_PROBE, m.session().learning().outcome(), m.result().toString());
         int matchProbe = m.session().learning().patches().count();
         assertPatchesFullThenTheRest(matched, contrast, LearnPatches.spreadOrder(patches(LearnPatches.defaultCount(W,
