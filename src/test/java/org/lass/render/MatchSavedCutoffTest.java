@@ -17,7 +17,6 @@ import org.lass.model.ModelFile;
 import org.lass.sampling.Policies;
 import org.lass.testkit.JobRun;
 import org.lass.testkit.Jobs;
-import org.lass.testkit.ProjectDir;
 
 /**
  * {@code --adaptive MODEL --match} with a model saved with its cutoff (issue 32: a model is paid
@@ -28,9 +27,10 @@ import org.lass.testkit.ProjectDir;
  * whole and matched as before. Read from the typed results, at 160x90.
  */
 class MatchSavedCutoffTest {
-    static final Path TEAPOT = ProjectDir.resolve("scenes/gumbo_teapot.sc");
-    static final Path SIDE = ProjectDir.resolve("scenes/gumbo_view_side.sc");
-    static final ImageSettings SMALL = Jobs.quiet().withThreads(2).withAntiAliasing(0, 2).withResolution(160, 90);
+    /** The store hit's scenes and size: a match of a saved model is checked as a hit is. */
+    static final Path TEAPOT = StoreHitTest.TEAPOT;
+    static final Path SIDE = StoreHitTest.SIDE;
+    static final ImageSettings SMALL = StoreHitTest.SMALL;
 
     @TempDir
     static Path folder;
