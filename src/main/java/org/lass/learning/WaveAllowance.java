@@ -18,10 +18,9 @@ import org.lass.sampling.WavePolicy;
  * setting with fewest samples whose prediction, times the control's ratio of measured to predicted
  * error, keeps the whole image within the allowance (full depth when none does).
  *
- * <p>Where the rule's waves measure more than {@link QualityAim#SWITCH_RATIO} times the patches'
- * prediction, the patches say little of this image (they may predict no error at all where the
- * image has much, and no ratio corrects a prediction of none): the rule's waves then aim by what
- * they measured ({@link #measuredLaw}).
+ * <p>Where the rule's waves measured error and the patches predicted none (patches that missed
+ * every feature the probes find), no ratio corrects the prediction: the rule's waves then aim by
+ * what they measured ({@link #measuredLaw}).
  */
 final class WaveAllowance {
     /**
@@ -123,8 +122,9 @@ final class WaveAllowance {
      * Wave {@code wave}'s policy: the cheapest setting of {@code family} whose predicted error per
      * pixel times {@code ratio} is within what the pixels left may add to {@code measured}, but
      * never aiming below a quarter of the image's mean allowance (the waves' measurements are noisy,
-     * and full depth is dear); the rule's by its waves' measurements when {@code ratio} says the
-     * patches misjudge it; the last wave drops the patches' grids.
+     * and full depth is dear); the rule's by its waves' measurements when {@code ratio} is infinite
+     * (the patches predicted no error where the waves measured some); the last wave drops the
+     * patches' grids.
      *
      * @param cutoffAt u of the family to the model's cutoff, or null when the rule's family renders
      * @param modelAt the model's policy at a cutoff (unused for the rule)
@@ -134,7 +134,7 @@ final class WaveAllowance {
         double floor = budget / (4 * imagePixels);
         double pixelsLeft = imagePixels - pixelsDone;
         double allowed = pixelsLeft > 0 ? Math.max(floor, (budget - measured) / pixelsLeft) : floor;
-        boolean byMeasure = cutoffAt == null && ratio > QualityAim.SWITCH_RATIO && measuredLaw(1) > 0;
+        boolean byMeasure = cutoffAt == null && Double.isInfinite(ratio) && measuredLaw(1) > 0;
         Choice found = byMeasure ? byMeasure(allowed, family, s)
             : patches(family, c -> ratio * perPixel(c) <= allowed, s);
         WavePolicy chosen = policy(found, cutoffAt, modelAt);
