@@ -48,22 +48,17 @@ final class WaveAllowance {
     private final StringBuilder log = new StringBuilder();
 
     /**
-     * One wave: its setting (u of its family, the rule's contrast scale, or NaN for the model's
-     * family and for full depth), the patches' prediction of its error per pixel, and, once the next
-     * wave is set, its pixels and what its probes measured.
+     * One wave: its policy, the patches' prediction of its error per pixel, and, once the next wave
+     * is set, its pixels and what its probes measured.
      */
     private static final class Wave {
-        final int index;
         final WavePolicy policy;
-        final double u;
         final double perPixel;
         long pixels;
         double measured;
 
-        Wave(int index, WavePolicy policy, double u, double perPixel) {
-            this.index = index;
+        Wave(WavePolicy policy, double perPixel) {
             this.policy = policy;
-            this.u = u;
             this.perPixel = perPixel;
         }
 
@@ -138,7 +133,7 @@ final class WaveAllowance {
         Choice found = byMeasure ? byMeasure(allowed, family, s)
             : patches(family, c -> ratio * perPixel(c) <= allowed, s);
         WavePolicy chosen = policy(found, cutoffAt, modelAt);
-        rendered.add(new Wave(wave, chosen, found.u, found.perPixel));
+        rendered.add(new Wave(chosen, found.perPixel));
         cheapest &= found.reached && found.u == 1;
         note(String.format(Locale.ROOT, "wave %d: %s (ratio %.3g%s)", wave + 1, describe(chosen), ratio,
             byMeasure ? ", aimed by the waves' probes" : ""));

@@ -150,9 +150,10 @@ final class FrameLearning {
     }
 
     /**
-     * A store hit whose entry holds a winning match's cutoff: the probe's patches check it, and the
-     * other patches are traced and the cutoff matched only when they show it misjudges this image
-     * ({@code learning.StoredCutoff}). Not with a share the user gave (traced whole) or a quality.
+     * A match of a model that comes with a cutoff worth trusting (a store hit's that won its match, or
+     * the one a model was saved with): the probe's patches check it, and the other patches are traced
+     * and the cutoff matched only when they show it misjudges this image ({@code learning.StoredCutoff}).
+     * Not with a share the user gave (traced whole) or a quality.
      */
     void confirmStoredCutoff(double stored) {
         if (matchOnly && v.givenShare == null && v.quality == null) {

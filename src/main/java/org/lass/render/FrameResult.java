@@ -161,11 +161,15 @@ final class FrameResult {
             adaptive.seconds(), adaptive.samplesPerPixel(s));
         RenderResult.Outcome outcome = budget != null && budget.fallsBack() ? RenderResult.Outcome.RULE_BY_PROBE
             : frame.ruleFallback() ? RenderResult.Outcome.RULE_BY_MATCH : RenderResult.Outcome.LEARNED;
-        org.lass.learning.StoredCutoff.Check c = learning.storedCheck();
-        RenderResult.CutoffCheck check = c == null ? null : new RenderResult.CutoffCheck(c.cutoff(), c.patches(),
-            c.error(), c.ruleError(), c.lowerRatio(), c.sampleRatio(), c.kept());
         return new RenderResult.Learning(outcome, s.contrast, probe, patches, training, match, uninformative,
-            learning.matchBuckets(), cost, buckets, quality(session, frame.inRender()), null, check);
+            learning.matchBuckets(), cost, buckets, quality(session, frame.inRender()), null,
+            cutoffCheck(learning.storedCheck()));
+    }
+
+    /** A given cutoff's check on the probe's patches as the typed result gives it, or null for none. */
+    static RenderResult.CutoffCheck cutoffCheck(org.lass.learning.StoredCutoff.Check c) {
+        return c == null ? null : new RenderResult.CutoffCheck(c.cutoff(), c.patches(), c.error(), c.ruleError(),
+            c.lowerRatio(), c.sampleRatio(), c.kept());
     }
 
     /**

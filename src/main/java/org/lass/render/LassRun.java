@@ -12,7 +12,6 @@ import org.lass.learning.FrameCarry;
 import org.lass.learning.LearnPlan;
 import org.lass.learning.QualityTarget;
 import org.lass.learning.ReusedAim;
-import org.lass.learning.StoredCutoff;
 import org.lass.learning.WaveControl;
 import org.lass.metrics.ErrorMetrics;
 import org.lass.metrics.ErrorReport;
@@ -219,17 +218,12 @@ final class LassRun {
                     LearnedPolicy.factory(model.schema(), backend, cutoff, model.labels().levelScale(),
                         model.labels().cutoffSpread())));
             } else {
-                if (storeHit() && storeLookup.entry().modelWon() && v.givenShare == null && v.quality == null) {
-                    // A store hit pays its aim, not new references: the probe's patches check the stored
-                    // cutoff, and only when they show it misjudges this image is it matched on more of them.
-                    prepareMatch("learned (" + reusedFrom + "), its stored cutoff unless this render's probe"
-                        + " shows it misjudges the image");
-                    learning.confirmStoredCutoff(reused.labels().cutoff());
-                } else {
-                    // A cutoff does not carry its quality to another view: each frame matches its own on its patches.
-                    prepareMatch("learned (" + reusedFrom + "), cutoff matched in this "
-                        + (storeHit() ? "render" : "frame"));
-                }
+                // A store hit pays its aim, not new references (its cutoff won its match); otherwise a cutoff does
+                // not carry its quality to another view: each frame matches its own on its patches.
+                prepareMatch(storeHit() && storeLookup.entry().modelWon() ? reused.labels().cutoff() : null,
+                    "learned (" + reusedFrom + "), its stored cutoff unless this render's probe shows it misjudges"
+                        + " the image",
+                    "learned (" + reusedFrom + "), cutoff matched in this " + (storeHit() ? "render" : "frame"));
             }
         } else if (v.learnMode) {
             prepareLearning(scene);
@@ -239,14 +233,11 @@ final class LassRun {
             backend = given.backend();
             cutoff = given.cutoff();
             double modelCutoff = cutoff;
-            Double saved = model.labels().cutoff();
-            if (v.match && saved != null && v.givenShare == null && v.quality == null) {
-                // A model is paid for: the probe's patches check the cutoff it was saved with, and only when they
-                // show it misjudges this image is it matched on more of them, as a store hit's.
-                prepareMatch("learned, its saved cutoff unless this render's probe shows it misjudges the image");
-                learning.confirmStoredCutoff(saved);
-            } else if (v.match) {
-                prepareMatch("learned, cutoff matched in the render");
+            if (v.match) {
+                // A model is paid for: the cutoff it was saved with is checked as a store hit's.
+                prepareMatch(model.labels().cutoff(),
+                    "learned, its saved cutoff unless this render's probe shows it misjudges the image",
+                    "learned, cutoff matched in the render");
             } else {
                 session = new RenderSession("learned", Checks.parse(() -> LearnedPolicy.factory(model.schema(), backend,
                     modelCutoff, model.labels().levelScale(), model.labels().cutoffSpread())));
@@ -329,6 +320,22 @@ final class LassRun {
             reusedAim = carry.aim(grid);
             session = new RenderSession(what + ", aimed by this frame's probes", s -> new FullPolicy())
                 .learnFirst(FrameCarry.waves(reusedAim)).probing(QualityProbes.forImage(grid));
+        }
+    }
+
+    /**
+     * A match of a model that comes with a cutoff worth trusting ({@code given}: a store hit's that won its
+     * match, or the one a model was saved with; null for none): at the default share and without a quality,
+     * the probe's patches check it and only when they show it misjudges this image is it matched on more
+     * of them ({@code learning.StoredCutoff}); else the cutoff is matched on the patches. The session is
+     * named {@code checked} or {@code matched} accordingly.
+     */
+    private void prepareMatch(Double given, String checked, String matched) {
+        if (given != null && v.givenShare == null && v.quality == null) {
+            prepareMatch(checked);
+            learning.confirmStoredCutoff(given);
+        } else {
+            prepareMatch(matched);
         }
     }
 
@@ -440,9 +447,8 @@ final class LassRun {
     /** What the model store gave or took ({@link ModelStore#result}): the model is stored only when this frame learned one. */
     private RenderResult.Stored stored(LoadedScene scene, RenderResult.Session described, PrintStream err) {
         boolean learned = learning != null && learning.learned() != null && model != null;
-        StoredCutoff.Check c = learning == null ? null : learning.inRender().outcome().storedCheck();
-        RenderResult.CutoffCheck check = c == null ? null : new RenderResult.CutoffCheck(c.cutoff(), c.patches(),
-            c.error(), c.ruleError(), c.lowerRatio(), c.sampleRatio(), c.kept());
+        RenderResult.CutoffCheck check = learning == null ? null
+            : FrameResult.cutoffCheck(learning.inRender().outcome().storedCheck());
         return store.result(storeKey, storeLookup, learned ? model : null, scene.file().toString(),
             scene.set().describe(), described == null ? null : described.learning(),
             (long) settings.width() * settings.height(), check, err);
